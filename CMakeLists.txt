@@ -1,0 +1,88 @@
+# ssi: symbolic derivation (derive/, C++17 + GiNaC) -> generated C99 (generated/)
+# -> freestanding solver core (runtime/core) and host tools (runtime/host).
+cmake_minimum_required(VERSION 3.25)
+project(ssi VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+pkg_check_modules(GINAC IMPORTED_TARGET ginac)
+pkg_check_modules(CLN IMPORTED_TARGET cln)
+
+enable_testing()
+
+# Warnings for host code; the core and generated code get the strict set.
+set(SSI_WARN -Wall -Wextra -Wpedantic)
+set(SSI_CORE_WARN -std=c99 -pedantic -Wall -Wextra -Werror -Wconversion
+    -Wshadow -Wdouble-promotion -Wcast-qual -Wstrict-prototypes
+    -Wmissing-prototypes)
+
+set(SSI_GENERATED_FILES
+  ssi_gen.h ssi_gen_df.c ssi_gen_paper.c ssi_gen_rotary.c ssi_gen_rigid.c
+  ssi_gen_registry.c sigma.md)
+
+# ---- derive/: ssi-derive, run at build time when GiNaC is present --------
+if(GINAC_FOUND AND CLN_FOUND)
+  add_executable(ssi-derive derive/main.cpp derive/model.cpp derive/cse.cpp
+                            derive/emit.cpp)
+  target_include_directories(ssi-derive PRIVATE derive)
+  target_link_libraries(ssi-derive PRIVATE PkgConfig::GINAC PkgConfig::CLN)
+  target_compile_options(ssi-derive PRIVATE ${SSI_WARN})
+
+  set(SSI_GEN_DIR ${CMAKE_BINARY_DIR}/generated)
+  list(TRANSFORM SSI_GENERATED_FILES PREPEND ${SSI_GEN_DIR}/
+       OUTPUT_VARIABLE SSI_GEN_OUTPUTS)
+  add_custom_command(
+    OUTPUT ${SSI_GEN_OUTPUTS}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${SSI_GEN_DIR}
+    COMMAND ssi-derive --out ${SSI_GEN_DIR} --preamble ${CMAKE_SOURCE_DIR}/derive/preamble.h
+    DEPENDS ssi-derive derive/preamble.h
+    COMMENT "ssi-derive: deriving sigma, residuals and Jacobians"
+    VERBATIM)
+  add_custom_target(ssi-generate ALL DEPENDS ${SSI_GEN_OUTPUTS})
+
+  # `cmake --build build --target update-generated` refreshes generated/.
+  add_custom_target(update-generated
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${SSI_GEN_OUTPUTS}
+            ${CMAKE_SOURCE_DIR}/generated
+    DEPENDS ${SSI_GEN_OUTPUTS}
+    COMMENT "Copying regenerated sources into generated/"
+    VERBATIM)
+
+  add_test(NAME generated_up_to_date
+    COMMAND ${CMAKE_COMMAND} -DGEN=${SSI_GEN_DIR}
+            -DSRC=${CMAKE_SOURCE_DIR}/generated
+            "-DFILES=${SSI_GENERATED_FILES}"
+            -P ${CMAKE_SOURCE_DIR}/tests/compare_generated.cmake)
+else()
+  message(STATUS "GiNaC/CLN not found: building runtime from committed generated/")
+endif()
+
+# ---- runtime/core + generated/: the freestanding library -----------------
+# Always compiled from the committed generated/ so that the shipped sources
+# are the ones tested; generated_up_to_date guards that they match derive/.
+add_library(ssi_core STATIC
+  generated/ssi_gen_df.c generated/ssi_gen_paper.c generated/ssi_gen_rotary.c
+  generated/ssi_gen_rigid.c generated/ssi_gen_registry.c
+  runtime/core/status.c runtime/core/params.c runtime/core/foundation.c
+  runtime/core/response.c runtime/core/newton.c)
+target_include_directories(ssi_core PUBLIC generated runtime/core)
+target_compile_options(ssi_core PRIVATE ${SSI_CORE_WARN})
+target_link_libraries(ssi_core PUBLIC m)
+
+# ---- runtime/host: the ssi command ---------------------------------------
+add_executable(ssi runtime/host/ssi.c runtime/host/options.c)
+target_include_directories(ssi PRIVATE runtime/host)
+target_link_libraries(ssi PRIVATE ssi_core PkgConfig::GSL)
+target_compile_options(ssi PRIVATE ${SSI_WARN})
+
+add_subdirectory(tests)

@@ -1,0 +1,67 @@
+// ssi-derive: derives sigma, the averaged equations and their Jacobians
+// from the model declaration (model.cpp) and writes generated/.
+// Usage: ssi-derive --out DIR --preamble derive/preamble.h
+#include "ssi_derive.h"
+
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+
+#include <sys/personality.h>
+#include <unistd.h>
+
+namespace ssi { std::string read_text(const std::string &path); }
+
+static int usage(const char *why) {
+    std::cerr << "ssi-derive: " << why << "\n"
+              << "usage: ssi-derive --out DIR --preamble FILE\n";
+    return 2;
+}
+
+// GiNaC orders terms by hash values that mix in addresses of its type
+// descriptors, so address-space randomisation changes the order of terms
+// from run to run.  Re-executing once without randomisation makes the
+// output byte-stable for a given build (checked by generated_up_to_date).
+static void stabilise_address_space(char **argv) {
+    int cur = personality(0xffffffff);
+    if (cur == -1 || (cur & ADDR_NO_RANDOMIZE)) return;
+    if (std::getenv("SSI_DERIVE_REEXEC")) {
+        std::cerr << "ssi-derive: warning: cannot disable address randomisation; "
+                     "term order may vary between runs\n";
+        return;
+    }
+    if (personality(static_cast<unsigned long>(cur) | ADDR_NO_RANDOMIZE) == -1) return;
+    setenv("SSI_DERIVE_REEXEC", "1", 1);
+    execv("/proc/self/exe", argv);
+}
+
+int main(int argc, char **argv) {
+    stabilise_address_space(argv);
+    std::string out, preamble;
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
+        else if (!std::strcmp(argv[i], "--preamble") && i + 1 < argc) preamble = argv[++i];
+        else if (!std::strcmp(argv[i], "--help")) { usage("help"); return 0; }
+        else return usage((std::string("unknown argument '") + argv[i] + "'").c_str());
+    }
+    if (out.empty() || preamble.empty()) return usage("--out and --preamble are required");
+    try {
+        std::filesystem::create_directories(out);
+        auto t0 = std::chrono::steady_clock::now();
+        std::vector<ssi::Derived> ds;
+        for (const ssi::Variant &v : ssi::variants()) ds.push_back(ssi::derive_variant(v));
+        auto t1 = std::chrono::steady_clock::now();
+        ssi::EmitStats st = ssi::emit_all(out, ds, ssi::read_text(preamble));
+        auto t2 = std::chrono::steady_clock::now();
+        std::chrono::duration<double> dd = t1 - t0, de = t2 - t1;
+        std::cout << "ssi-derive: derivation " << dd.count() << " s, CSE + emission "
+                  << de.count() << " s; operations " << st.before.total() << " -> "
+                  << st.after.total() << " after CSE\n";
+    } catch (const std::exception &e) {
+        std::cerr << "ssi-derive: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

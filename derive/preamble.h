@@ -1,0 +1,81 @@
+/*
+ * Fixed part of generated/ssi_gen.h: the scalar type, the math macros the
+ * generated bodies use, the parameter layout and the model interface.
+ * ssi-derive copies this text verbatim ahead of the generated declarations.
+ */
+#include <math.h>
+
+/* Precision: define SSI_SINGLE for a float build (literals and libm calls
+ * follow, so -Wdouble-promotion stays clean). */
+#ifdef SSI_SINGLE
+typedef float ssi_real;
+#define SSI_C(x) x##f
+#define SSI_SQRT sqrtf
+#define SSI_ATAN2 atan2f
+#define SSI_SIN sinf
+#define SSI_COS cosf
+#define SSI_FABS fabsf
+#else
+typedef double ssi_real;
+#define SSI_C(x) x
+#define SSI_SQRT sqrt
+#define SSI_ATAN2 atan2
+#define SSI_SIN sin
+#define SSI_COS cos
+#define SSI_FABS fabs
+#endif
+
+#define SSI_PI SSI_C(3.14159265358979323846)
+
+/* Largest unknown count of any registered model (sizes caller workspaces). */
+#define SSI_NZ_MAX 4
+
+/*
+ * Model constants of the building models, nondimensional in the units
+ * M1 = 1, w_x = 1, R = 1 (mass of the floor, rigid-base translational
+ * frequency, footing radius).  runtime/core/params.c fills them from
+ * Table 1's inputs; see docs/model.md.
+ */
+enum ssi_param {
+    SSI_P_H1,          /* h1/R                                            */
+    SSI_P_J1,          /* polar moment of inertia of the floor, J1        */
+    SSI_P_I1,          /* floor's own rotary inertia I1 (rotary variant)  */
+    SSI_P_KV,          /* foundation horizontal stiffness K_v             */
+    SSI_P_CV,          /* foundation horizontal dashpot C_v               */
+    SSI_P_KPHI,        /* foundation rocking stiffness K_phi              */
+    SSI_P_CPHI,        /* foundation rocking dashpot C_phi                */
+    SSI_P_KTHETA,      /* foundation torsional stiffness K_theta          */
+    SSI_P_CTHETA,      /* foundation torsional dashpot C_theta            */
+    SSI_P_ZETA_X,      /* zeta_x, eq. (11)                                */
+    SSI_P_ZETA_THETA,  /* zeta_theta, eq. (11)                            */
+    SSI_P_OMEGA_THETA, /* Omega_theta = w_theta/w_x = beta_2, eq. (17)    */
+    SSI_P_ETA,         /* unbalanced stiffness factor eta, eq. (27)       */
+    SSI_P_ALPHA,       /* bilinear coefficient alpha                      */
+    SSI_P_GA,          /* G_a = u_g/(delta_y w_x^2)                       */
+    SSI_NP
+};
+
+/*
+ * One model variant.  All arrays are flat; matrices are row-major.
+ * Nullable outputs are skipped when NULL.
+ */
+typedef struct ssi_model {
+    const char *name;              /* "paper", "rotary", ...                 */
+    const char *description;       /* one line                               */
+    int nz;                        /* unknowns                               */
+    int np;                        /* parameters read from p[]               */
+    int nsigma;                    /* 4 for building models, 0 otherwise     */
+    const char *const *z_names;    /* nz names of the unknowns               */
+    const char *const *param_names;/* np names, in the order of p[]          */
+    /* sigma[nsigma] at omega; dsigma (d sigma/d omega) nullable.
+     * NULL when nsigma == 0. */
+    void (*sigma)(ssi_real omega, const ssi_real *p, ssi_real *sigma,
+                  ssi_real *dsigma);
+    /* Production residual F[nz]; J[nz*nz] = dF/dz and dFdomega[nz] nullable. */
+    void (*residual)(ssi_real omega, const ssi_real *z, const ssi_real *p,
+                     ssi_real *F, ssi_real *J, ssi_real *dFdomega);
+    /* The paper's polar form, eqs. (24a-d) with (23), unknowns
+     * y = (A1, Phi1, A2, Phi2); NULL where the model has no polar form. */
+    void (*residual_polar)(ssi_real omega, const ssi_real *y,
+                           const ssi_real *p, ssi_real *F);
+} ssi_model;

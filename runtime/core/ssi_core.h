@@ -1,0 +1,128 @@
+/*
+ * ssi core: the freestanding solver around the generated model code.
+ * Exports the status codes, the parameter set (Table 1 inputs -> model
+ * constants), the Richart-Hall-Woods foundation, response amplitudes and
+ * the damped Newton solver.  Depends on <math.h> and generated/ssi_gen.h only.
+ */
+#ifndef SSI_CORE_H
+#define SSI_CORE_H
+
+#include "ssi_gen.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Status codes: 0 is success, SSI_CONTINUE is the non-error "keep iterating". */
+enum ssi_status {
+    SSI_SUCCESS = 0,       /* converged / valid                                 */
+    SSI_CONTINUE = 1,      /* iteration not finished yet (not an error)         */
+    SSI_EBADPARAM = 2,     /* a parameter is outside its valid range or not finite */
+    SSI_ESINGULAR = 3,     /* the Jacobian is singular to working precision     */
+    SSI_EMAXITER = 4,      /* iteration limit reached without convergence       */
+    SSI_ENOPROG = 5,       /* line search could not reduce the residual         */
+    SSI_ENONFINITE = 6,    /* residual or iterate became NaN or infinite        */
+    SSI_EBADMODEL = 7,     /* model struct unusable (sizes, missing function)    */
+    SSI_ESTEP = 8          /* continuation step size underflow                  */
+};
+
+/* Name of a status code; never NULL. */
+const char *ssi_strerror(int status);
+
+/* Which parameter failed validation (for messages): index into this list. */
+enum ssi_input_id {
+    SSI_IN_H_RATIO, SSI_IN_CHI, SSI_IN_NU, SSI_IN_DENSITY_RATIO, SSI_IN_EBAR,
+    SSI_IN_OMEGA_THETA, SSI_IN_ZETA_X, SSI_IN_ZETA_THETA, SSI_IN_ALPHA,
+    SSI_IN_GA, SSI_IN_GYRATION_RATIO, SSI_IN_FLOOR_GYRATION_RATIO,
+    SSI_IN_COUNT
+};
+
+/* Table 1's nondimensional inputs (the `ssi` model options). */
+typedef struct ssi_inputs {
+    double h_ratio;              /* h1/R                         default 4      */
+    double chi;                  /* 2 pi V_s/(h1 w_x)            default 100    */
+    double nu;                   /* soil Poisson ratio           default 0.33   */
+    double density_ratio;        /* M1/(pi R^2 h1 rho)           default 0.15   */
+    double ebar;                 /* e'/r, eq. (27)               default 0.2    */
+    double omega_theta;          /* w_theta/w_x                  default 1      */
+    double zeta_x;               /* eq. (11)                     default 0.05   */
+    double zeta_theta;           /* eq. (11)                     default 0.05   */
+    double alpha;                /* bilinear coefficient         default 0.1    */
+    double ga;                   /* u_g/(delta_y w_x^2)          default 1      */
+    double gyration_ratio;       /* r/R, J1 = M1 r^2             default 1/sqrt2*/
+    double floor_gyration_ratio; /* I1 = M1 (ratio R)^2, rotary  default 0.5    */
+} ssi_inputs;
+
+/* Fill with the defaults above. */
+void ssi_inputs_default(ssi_inputs *in);
+
+/* Valid range of one input, for error messages: lo/hi and whether each end
+ * is included.  Returns the option name ("h-ratio", "chi", ...). */
+const char *ssi_input_range(int id, double *lo, int *lo_closed, double *hi,
+                            int *hi_closed);
+
+/* Validate; on failure returns SSI_EBADPARAM and sets *bad to the id of the
+ * first offending input (bad nullable). */
+int ssi_inputs_validate(const ssi_inputs *in, int *bad);
+
+/* Richart-Hall-Woods lumped coefficients of a rigid circular footing,
+ * nondimensional (M1 = w_x = R = 1).  I_phi is the rocking inertia about the
+ * base, J the torsional inertia.  See docs/model.md for the formulas. */
+typedef struct ssi_foundation {
+    double kv, cv, kphi, cphi, ktheta, ctheta;
+} ssi_foundation;
+int ssi_foundation_rhw(double nu, double rho, double vs, double i_phi,
+                       double j, ssi_foundation *out);
+
+/* Inputs -> model constants p[SSI_NP] for the model m (rotary uses I1;
+ * paper and rigid set I1 = 0 in eq. (2); rigid ignores the foundation).
+ * Validates first. */
+int ssi_constants(const ssi_model *m, const ssi_inputs *in, ssi_real *p);
+
+/* Response quantities from the production unknowns
+ * z = (A1 cos Phi1, A1 sin Phi1, A2 cos Phi2, A2 sin Phi2):
+ * out = (A1, Phi1, A2, Phi2, A3, A4), eqs. (21)-(23). */
+void ssi_response(const ssi_real *z, ssi_real *out);
+
+/* Inverse map (A1, Phi1, A2, Phi2) -> z. */
+void ssi_polar_to_z(const ssi_real *y, ssi_real *z);
+
+/* Initial guess: the linear (alpha = 1) solution at omega, from the 2x2
+ * complex system.  Works for building models (nsigma == 4). */
+int ssi_linear_guess(const ssi_model *m, const ssi_real *p, ssi_real omega,
+                     ssi_real *z);
+
+/* ---- damped Newton: INIT / ITERATE / TEST ------------------------------ */
+typedef struct ssi_newton {
+    const ssi_model *m;
+    const ssi_real *p;
+    ssi_real omega;
+    int n;
+    int iter;                          /* iterations taken                  */
+    ssi_real z[SSI_NZ_MAX];            /* current iterate                   */
+    ssi_real F[SSI_NZ_MAX];            /* residual at z                     */
+    ssi_real J[SSI_NZ_MAX * SSI_NZ_MAX];
+    ssi_real dz[SSI_NZ_MAX];           /* last step taken                   */
+    ssi_real fnorm;                    /* max |F_i| at z                    */
+} ssi_newton;
+
+int ssi_newton_init(ssi_newton *s, const ssi_model *m, const ssi_real *p,
+                    ssi_real omega, const ssi_real *z0);
+/* One damped step (Newton direction by LU with partial pivoting, then
+ * backtracking on |F|^2). */
+int ssi_newton_iterate(ssi_newton *s);
+/* SSI_SUCCESS when fnorm <= ftol, else SSI_CONTINUE. */
+int ssi_newton_test(const ssi_newton *s, ssi_real ftol);
+/* init + up to max_iter iterate/test.  z is in/out. *iters nullable. */
+int ssi_newton_solve(const ssi_model *m, const ssi_real *p, ssi_real omega,
+                     ssi_real *z, ssi_real ftol, int max_iter, int *iters);
+
+/* LU with partial pivoting of an n x n row-major matrix (n <= SSI_NZ_MAX),
+ * in place; solves A x = b overwriting b.  Returns SSI_ESINGULAR on a zero
+ * pivot. */
+int ssi_lu_solve(int n, ssi_real *a, ssi_real *b);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
