@@ -28,7 +28,7 @@ set(SSI_CORE_WARN -std=c99 -pedantic -Wall -Wextra -Werror -Wconversion
 
 set(SSI_GENERATED_FILES
   ssi_gen.h ssi_gen_df.c ssi_gen_paper.c ssi_gen_rotary.c ssi_gen_rigid.c
-  ssi_gen_registry.c sigma.md)
+  ssi_gen_registry.c ssi_gen_duffing.c sigma.md)
 
 # ---- derive/: ssi-derive, run at build time when GiNaC is present --------
 if(GINAC_FOUND AND CLN_FOUND)
@@ -72,7 +72,7 @@ endif()
 # are the ones tested; generated_up_to_date guards that they match derive/.
 add_library(ssi_core STATIC
   generated/ssi_gen_df.c generated/ssi_gen_paper.c generated/ssi_gen_rotary.c
-  generated/ssi_gen_rigid.c generated/ssi_gen_registry.c
+  generated/ssi_gen_rigid.c generated/ssi_gen_registry.c generated/ssi_gen_duffing.c
   runtime/core/status.c runtime/core/params.c runtime/core/foundation.c
   runtime/core/response.c runtime/core/newton.c)
 target_include_directories(ssi_core PUBLIC generated runtime/core)
@@ -80,9 +80,15 @@ target_compile_options(ssi_core PRIVATE ${SSI_CORE_WARN})
 target_link_libraries(ssi_core PUBLIC m)
 
 # ---- runtime/host: the ssi command ---------------------------------------
-add_executable(ssi runtime/host/ssi.c runtime/host/options.c)
+add_executable(ssi runtime/host/ssi.c runtime/host/options.c runtime/host/output.c)
 target_include_directories(ssi PRIVATE runtime/host)
 target_link_libraries(ssi PRIVATE ssi_core PkgConfig::GSL)
 target_compile_options(ssi PRIVATE ${SSI_WARN})
 
 add_subdirectory(tests)
+
+# Feature modules: each owns one file under cmake/ (audit, spectrum,
+# verification, embedded targets and hardening, benchmarks).
+foreach(feature audit spectrum figures verify embedded bench)
+  include(${CMAKE_SOURCE_DIR}/cmake/${feature}.cmake OPTIONAL)
+endforeach()

@@ -87,7 +87,7 @@ bool worth(const ex &e) {
 } // namespace
 
 std::vector<ex> Cse::run(const std::vector<ex> &outputs,
-                         std::vector<std::pair<ex, ex>> &new_temps) {
+                         std::vector<std::pair<ex, ex>> &new_temps, bool persist) {
     Counts uses;
     for (const ex &o : outputs) count_uses(o, uses);
 
@@ -118,6 +118,12 @@ std::vector<ex> Cse::run(const std::vector<ex> &outputs,
     std::vector<ex> out;
     out.reserve(outputs.size());
     for (const ex &o : outputs) out.push_back(rewrite(o));
+    if (!persist)   // temporaries of a conditional block are out of scope later
+        for (auto it = done_.begin(); it != done_.end();) {
+            bool mine = false;
+            for (const auto &t : new_temps) mine |= it->second.is_equal(t.first);
+            it = mine ? done_.erase(it) : std::next(it);
+        }
     return out;
 }
 

@@ -160,10 +160,12 @@ public:
     FunctionWriter(std::ostream &os, Names names, std::string prefix, EmitStats &st)
         : os_(os), names_(std::move(names)), cse_(std::move(prefix)), st_(st) {}
 
+    // Blocks at function level persist their temporaries; blocks inside an
+    // `if` (deeper indent) do not.
     void block(const Block &b, const std::string &indent) {
         for (const ex &v : b.values) st_.before += count_ops(v);
         std::vector<std::pair<ex, ex>> temps;
-        std::vector<ex> out = cse_.run(b.values, temps);
+        std::vector<ex> out = cse_.run(b.values, temps, indent.size() <= 4);
         for (auto &t : temps) names_[t.first] = ex_to<symbol>(t.first).get_name();
         CPrinter pr(names_);
         os_ << indent << "/* intermediate terms (" << temps.size() << ") */\n";
@@ -405,10 +407,129 @@ std::string emit_variant(const Derived &d, EmitStats &st) {
         os << "}\n\n";
     }
 
+    // Time domain, eqs. (1)-(7) without the frequency-domain elimination.
+    const size_t ny = d.rhs.size();
+    {
+        Names names = base_names();
+        for (size_t i = 0; i < ny; ++i) names[S.x[i]] = "x" + std::to_string(i);
+        names[S.ug_acc] = "ug_acc";
+        names[S.f1] = "f[0]";
+        names[S.f2] = "f[1]";
+        os << "static const char *const ssi_" << v << "_x_names[" << ny << "] = {";
+        for (size_t i = 0; i < ny; ++i) os << (i ? ", " : "") << "\"" << d.x_names[i] << "\"";
+        os << "};\n\n";
+        std::set<ex, ex_is_less> used;
+        for (const ex &r : d.rhs) collect_symbols(r, used);
+        os << "/* Time-domain right-hand side dx/dtau of eqs. (1)-(5); x = (";
+        for (size_t i = 0; i < ny; ++i) os << (i ? ", " : "") << d.x_names[i];
+        os << "). */\n"
+           << "void ssi_" << v << "_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,\n"
+           << "    const ssi_real *p, ssi_real *dxdt)\n{\n"
+           << declare_inputs(used, false, false);
+        for (size_t i = 0; i < ny; ++i)
+            if (used.count(S.x[i])) os << "    const ssi_real x" << i << " = x[" << i << "];\n";
+        FunctionWriter fw(os, names, "t", st);
+        std::vector<std::string> tg;
+        for (size_t i = 0; i < ny; ++i) tg.push_back("dxdt[" + std::to_string(i) + "]");
+        fw.block({tg, d.rhs}, "    ");
+        os << "}\n\n";
+
+        // Constant Jacobians.
+        std::vector<ex> dfdx, dfdf, ddel;
+        std::vector<std::string> tx, tf, td;
+        for (size_t i = 0; i < ny; ++i) {
+            for (size_t j = 0; j < ny; ++j) {
+                dfdx.push_back(d.rhs[i].diff(ex_to<symbol>(S.x[j])));
+                tx.push_back("dfdx[" + std::to_string(ny * i + j) + "]");
+            }
+            dfdf.push_back(d.rhs[i].diff(S.f1));
+            dfdf.push_back(d.rhs[i].diff(S.f2));
+            tf.push_back("dfdf[" + std::to_string(2 * i) + "]");
+            tf.push_back("dfdf[" + std::to_string(2 * i + 1) + "]");
+        }
+        for (int r = 0; r < 2; ++r)
+            for (size_t j = 0; j < ny; ++j) {
+                ddel.push_back(d.delta[r].diff(ex_to<symbol>(S.x[j])));
+                td.push_back("ddelta[" + std::to_string(ny * r + j) + "]");
+            }
+        std::set<ex, ex_is_less> uj;
+        for (const ex &r : dfdx) collect_symbols(r, uj);
+        for (const ex &r : dfdf) collect_symbols(r, uj);
+        for (const ex &r : ddel) collect_symbols(r, uj);
+        for (const ex &r : dfdx) if (r.has(S.ug_acc) || r.has(S.f1) || r.has(S.f2)) throw std::logic_error("td: nonconstant Jacobian");
+        os << "/* Constant Jacobians of the time-domain form: d rhs/dx, d rhs/df, d delta/dx. */\n"
+           << "void ssi_" << v << "_td_jac(const ssi_real *p, ssi_real *dfdx, ssi_real *dfdf,\n"
+           << "    ssi_real *ddelta)\n{\n"
+           << declare_inputs(uj, false, false);
+        FunctionWriter fj(os, names, "t", st);
+        os << "    if (dfdx) {\n";
+        fj.block({tx, dfdx}, "        ");
+        os << "    }\n    if (dfdf) {\n";
+        fj.block({tf, dfdf}, "        ");
+        os << "    }\n    if (ddelta) {\n";
+        fj.block({td, ddel}, "        ");
+        os << "    }\n}\n\n";
+
+        std::set<ex, ex_is_less> ud;
+        for (int r = 0; r < 2; ++r) { collect_symbols(d.delta[r], ud); collect_symbols(d.gam[r], ud); }
+        os << "/* Element displacements, eq. (7), and (Gamma_x, Gamma_theta), eq. (14). */\n"
+           << "void ssi_" << v << "_td_delta(const ssi_real *x, const ssi_real *p, ssi_real *delta,\n"
+           << "    ssi_real *gam)\n{\n"
+           << declare_inputs(ud, false, false);
+        for (size_t i = 0; i < ny; ++i)
+            if (ud.count(S.x[i])) os << "    const ssi_real x" << i << " = x[" << i << "];\n";
+        FunctionWriter fd(os, names, "t", st);
+        fd.block({{"delta[0]", "delta[1]"}, {d.delta[0], d.delta[1]}}, "    ");
+        os << "    if (gam) {\n";
+        fd.block({{"gam[0]", "gam[1]"}, {d.gam[0], d.gam[1]}}, "        ");
+        os << "    }\n}\n\n";
+    }
+
     os << "const ssi_model ssi_model_" << v << " = {\n"
        << "    \"" << v << "\",\n    \"" << d.v.description << "\",\n"
        << "    4, SSI_NP, 4, ssi_building_z_names, ssi_building_param_names,\n"
-       << "    ssi_" << v << "_sigma, ssi_" << v << "_residual, ssi_" << v << "_residual_polar};\n";
+       << "    ssi_" << v << "_sigma, ssi_" << v << "_residual, ssi_" << v << "_residual_polar,\n"
+       << "    " << ny << ", ssi_" << v << "_x_names, ssi_" << v << "_td_rhs, ssi_" << v
+       << "_td_jac, ssi_" << v << "_td_delta};\n";
+    return os.str();
+}
+
+std::string emit_duffing(const DerivedDuffing &d, EmitStats &st) {
+    const Symbols &S = syms();
+    std::ostringstream os;
+    os << kBanner
+       << "/* Test model: the Duffing oscillator x'' + 2 zeta x' + x + gamma x^3 =\n"
+          " * F cos(Omega t) in first-harmonic balance, derived by the same pipeline.\n"
+          " * Known to fold; used to test continuation.  z = (Re X, Im X). */\n"
+       << "#include \"ssi_gen.h\"\n\n"
+       << "static const char *const ssi_duffing_z_names[2] = {\"Re X\", \"Im X\"};\n"
+       << "static const char *const ssi_duffing_param_names[SSI_DUFFING_NP] = {\n"
+          "    \"zeta\", \"gamma\", \"F\"};\n\n"
+       << "void ssi_duffing_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,\n"
+          "    ssi_real *F, ssi_real *J, ssi_real *dFdomega)\n{\n"
+          "    const ssi_real zeta = p[SSI_DUFFING_ZETA];\n"
+          "    const ssi_real gamma = p[SSI_DUFFING_GAMMA];\n"
+          "    const ssi_real Fa = p[SSI_DUFFING_F];\n"
+          "    const ssi_real z0 = z[0];\n    const ssi_real z1 = z[1];\n";
+    Names n;
+    n[S.Omega] = "omega";
+    n[S.d_zeta] = "zeta";
+    n[S.d_gamma] = "gamma";
+    n[S.d_F] = "Fa";
+    n[S.z[0]] = "z0";
+    n[S.z[1]] = "z1";
+    FunctionWriter fw(os, n, "t", st);
+    fw.block({{"F[0]", "F[1]"}, {d.F[0], d.F[1]}}, "    ");
+    os << "    if (J) {\n";
+    fw.block({{"J[0]", "J[1]", "J[2]", "J[3]"}, {d.J[0], d.J[1], d.J[2], d.J[3]}}, "        ");
+    os << "    }\n    if (dFdomega) {\n";
+    fw.block({{"dFdomega[0]", "dFdomega[1]"}, {d.dF[0], d.dF[1]}}, "        ");
+    os << "    }\n    (void)Fa;\n}\n\n"
+       << "const ssi_model ssi_model_duffing = {\n"
+          "    \"duffing\",\n"
+          "    \"test model: Duffing oscillator in first-harmonic balance (folds)\",\n"
+          "    2, SSI_DUFFING_NP, 0, ssi_duffing_z_names, ssi_duffing_param_names,\n"
+          "    0, ssi_duffing_residual, 0, 0, 0, 0, 0, 0};\n";
     return os.str();
 }
 
@@ -421,7 +542,7 @@ std::string latex(const ex &e) {
 } // namespace
 
 EmitStats emit_all(const std::string &dir, const std::vector<Derived> &ds,
-                   const std::string &preamble) {
+                   const DerivedDuffing &duff, const std::string &preamble) {
     EmitStats total;
     std::vector<std::pair<std::string, std::string>> files;
     std::vector<std::pair<std::string, EmitStats>> per;
@@ -433,6 +554,11 @@ EmitStats emit_all(const std::string &dir, const std::vector<Derived> &ds,
         EmitStats st;
         files.emplace_back("ssi_gen_" + d.v.name + ".c", emit_variant(d, st));
         per.emplace_back(d.v.name, st);
+    }
+    {
+        EmitStats st;
+        files.emplace_back("ssi_gen_duffing.c", emit_duffing(duff, st));
+        per.emplace_back("duffing (test model)", st);
     }
     for (auto &p : per) { total.before += p.second.before; total.after += p.second.after; }
 
@@ -466,9 +592,21 @@ EmitStats emit_all(const std::string &dir, const std::vector<Derived> &ds,
           << "    ssi_real *F, ssi_real *J, ssi_real *dFdomega);\n"
           << "void ssi_" << v << "_residual_polar(ssi_real omega, const ssi_real *y,\n"
           << "    const ssi_real *p, ssi_real *F);\n"
+          << "void ssi_" << v << "_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,\n"
+          << "    const ssi_real *p, ssi_real *dxdt);\n"
+          << "void ssi_" << v << "_td_jac(const ssi_real *p, ssi_real *dfdx, ssi_real *dfdf,\n"
+          << "    ssi_real *ddelta);\n"
+          << "void ssi_" << v << "_td_delta(const ssi_real *x, const ssi_real *p, ssi_real *delta,\n"
+          << "    ssi_real *gam);\n"
           << "extern const ssi_model ssi_model_" << v << ";\n\n";
     }
-    h << "/* Every registered model, in declaration order. */\n"
+    h << "/* Test model (not a building; not in ssi_models[]): Duffing oscillator\n"
+         " * x'' + 2 zeta x' + x + gamma x^3 = F cos(Omega t), first-harmonic balance. */\n"
+      << "enum ssi_duffing_param { SSI_DUFFING_ZETA, SSI_DUFFING_GAMMA, SSI_DUFFING_F, SSI_DUFFING_NP };\n"
+      << "void ssi_duffing_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,\n"
+      << "    ssi_real *F, ssi_real *J, ssi_real *dFdomega);\n"
+      << "extern const ssi_model ssi_model_duffing;\n\n";
+    h << "/* Every registered building model, in declaration order. */\n"
       << "extern const ssi_model *const ssi_models[];\n"
       << "extern const int ssi_model_count;\n\n"
       << "#ifdef __cplusplus\n}\n#endif\n#endif\n";

@@ -12,11 +12,15 @@
 #include <sys/personality.h>
 #include <unistd.h>
 
+#ifdef SSI_HAVE_AUDIT
+#include "audit.h"
+#endif
+
 namespace ssi { std::string read_text(const std::string &path); }
 
 static int usage(const char *why) {
     std::cerr << "ssi-derive: " << why << "\n"
-              << "usage: ssi-derive --out DIR --preamble FILE\n";
+              << "usage: ssi-derive --out DIR --preamble FILE [--audit FILE.json] [--audit-md FILE.md]\n";
     return 2;
 }
 
@@ -39,10 +43,12 @@ static void stabilise_address_space(char **argv) {
 
 int main(int argc, char **argv) {
     stabilise_address_space(argv);
-    std::string out, preamble;
+    std::string out, preamble, audit_json, audit_md;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
         else if (!std::strcmp(argv[i], "--preamble") && i + 1 < argc) preamble = argv[++i];
+        else if (!std::strcmp(argv[i], "--audit") && i + 1 < argc) audit_json = argv[++i];
+        else if (!std::strcmp(argv[i], "--audit-md") && i + 1 < argc) audit_md = argv[++i];
         else if (!std::strcmp(argv[i], "--help")) { usage("help"); return 0; }
         else return usage((std::string("unknown argument '") + argv[i] + "'").c_str());
     }
@@ -53,12 +59,25 @@ int main(int argc, char **argv) {
         std::vector<ssi::Derived> ds;
         for (const ssi::Variant &v : ssi::variants()) ds.push_back(ssi::derive_variant(v));
         auto t1 = std::chrono::steady_clock::now();
-        ssi::EmitStats st = ssi::emit_all(out, ds, ssi::read_text(preamble));
+        ssi::DerivedDuffing duff = ssi::derive_duffing();
+        ssi::EmitStats st = ssi::emit_all(out, ds, duff, ssi::read_text(preamble));
         auto t2 = std::chrono::steady_clock::now();
         std::chrono::duration<double> dd = t1 - t0, de = t2 - t1;
         std::cout << "ssi-derive: derivation " << dd.count() << " s, CSE + emission "
                   << de.count() << " s; operations " << st.before.total() << " -> "
                   << st.after.total() << " after CSE\n";
+        if (!audit_json.empty() || !audit_md.empty()) {
+#ifdef SSI_HAVE_AUDIT
+            auto t3 = std::chrono::steady_clock::now();
+            int rc = ssi::run_audit(ds, audit_json, audit_md);
+            std::chrono::duration<double> da = std::chrono::steady_clock::now() - t3;
+            std::cout << "ssi-derive: audit " << da.count() << " s\n";
+            if (rc != 0) return rc;
+#else
+            std::cerr << "ssi-derive: built without the audit (derive/audit.cpp)\n";
+            return 2;
+#endif
+        }
     } catch (const std::exception &e) {
         std::cerr << "ssi-derive: " << e.what() << "\n";
         return 1;

@@ -6,6 +6,7 @@
 // derivatives.  Nothing here is a typed-in result of the paper.
 #include "ssi_derive.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -82,7 +83,11 @@ Symbols::Symbols()
       z{realsymbol("z0"), realsymbol("z1"), realsymbol("z2"), realsymbol("z3")},
       A1("A1", "A_1"), Phi1("Phi1", "\\Phi_1"), A2("A2", "A_2"),
       Phi2("Phi2", "\\Phi_2"), Q3("Q3", "A_3^2"), Q4("Q4", "A_4^2"),
-      A3("A3", "A_3"), Phi3("Phi3", "\\Phi_3"), A4("A4", "A_4"), Phi4("Phi4", "\\Phi_4") {}
+      A3("A3", "A_3"), Phi3("Phi3", "\\Phi_3"), A4("A4", "A_4"), Phi4("Phi4", "\\Phi_4"),
+      x{realsymbol("x0"), realsymbol("x1"), realsymbol("x2"), realsymbol("x3"),
+        realsymbol("x4"), realsymbol("x5"), realsymbol("x6"), realsymbol("x7")},
+      ug_acc("ug_acc"), f1("f1"), f2("f2"), d_zeta("zeta"), d_gamma("gamma"),
+      d_F("F") {}
 
 std::vector<std::pair<ex, std::string>> Symbols::params() const {
     return {{h1, "SSI_P_H1"},         {J1, "SSI_P_J1"},
@@ -144,20 +149,6 @@ struct TimeModel {
 // ---- helpers ---------------------------------------------------------------
 static ex re(const ex &e) { return real_part(e); }
 static ex im(const ex &e) { return imag_part(e); }
-
-// Real and imaginary part of a rational function of real symbols: multiply
-// by the conjugate of the denominator.
-static std::pair<ex, ex> split_rational(const ex &e) {
-    // numer_denom() keeps the pair consistent (separate numer()/denom()
-    // calls may normalise signs differently).
-    ex nd = e.numer_denom();
-    ex num = nd.op(0), den = nd.op(1);
-    ex dc = den.conjugate();
-    ex nn = expand(num * dc), dd = expand(den * dc);
-    if (!normal(imag_part(dd)).is_zero())
-        throw std::logic_error("split_rational: |den|^2 not real");
-    return {normal(real_part(nn) / dd), normal(imag_part(nn) / dd)};
-}
 
 static void require_zero(const ex &e, const std::string &what) {
     if (!normal(e).is_zero())
@@ -269,6 +260,112 @@ const DescribingFunction &describing_function() {
     return d;
 }
 
+
+// ---- time domain -------------------------------------------------------------
+// First-order form of eqs. (1)-(5) with no frequency-domain step, for the
+// independent time-history check.  The floor DOFs are re-expressed through
+// s = u_b + h1 phi + u1 (floor displacement relative to the ground) and
+// theta_t = theta_0 + theta, so the massless base leaves first-order
+// equations for u_b, theta_0 (and phi unless I1 is kept).  For each DOF the
+// highest derivative present is an unknown; the rest are states.
+static void derive_time_domain(const Variant &v, TimeModel &m,
+                               const std::vector<ex> &feqs, const ex &eq4,
+                               const ex &eq5, Derived &out) {
+    const Symbols &S = syms();
+    Dof s("s"), tht("theta_t");
+    lst sub;
+    for (int n = 0; n < 3; ++n) {
+        ex fnd = v.foundation ? ex(m.ub.d[n] + S.h1 * m.phi.d[n]) : ex(0);
+        ex fth = v.foundation ? ex(m.th0.d[n]) : ex(0);
+        sub.append(m.u1.d[n] == s.d[n] - fnd);
+        sub.append(m.th.d[n] == tht.d[n] - fth);
+    }
+    std::vector<ex> eqs;
+    for (const ex &e : feqs) eqs.push_back(expand(e.subs(sub)));
+    eqs.push_back(expand(eq4.subs(sub)));
+    eqs.push_back(expand(eq5.subs(sub)));
+    std::vector<Dof *> dofs = {&s};
+    if (v.foundation) { dofs.push_back(&m.ub); dofs.push_back(&m.phi); }
+    dofs.push_back(&tht);
+    if (v.foundation) dofs.push_back(&m.th0);
+
+    lst unknowns;
+    std::vector<ex> state;            // symbols of the state, in order
+    std::vector<ex> rate;             // d/dtau of each state (symbol)
+    int k = 0;
+    for (Dof *q : dofs) {
+        int order = 0;
+        for (const ex &e : eqs)
+            for (int n = 0; n < 3; ++n)
+                if (e.has(q->d[n])) order = std::max(order, n);
+        if (order == 0) throw std::logic_error("time domain: DOF without dynamics: " + q->name);
+        for (int n = 0; n < order; ++n) {
+            state.push_back(q->d[n]);
+            rate.push_back(q->d[n + 1]);
+            out.x_names.push_back(n == 0 ? q->name : q->name + "_t");
+            ++k;
+        }
+        unknowns.append(q->d[order]);
+    }
+    if (k > 8) throw std::logic_error("time domain: state larger than SSI_NY_MAX");
+    lst eql;
+    for (const ex &e : eqs) eql.append(e == 0);
+    ex sol = lsolve(eql, unknowns);
+    if (sol.nops() != unknowns.nops())
+        throw std::logic_error("time domain: singular mass-damping system");
+
+    // Nondimensional: M1 = w_x = delta_y = 1, tau = t; element forces
+    // R_ix = k_ix f_i (eq. (6)); p = Omega_theta sqrt(J1) (eq. (17)).
+    lst nd{S.M1 == 1, S.w_x == 1, S.delta_y == 1,
+           S.k1x == 1 / (2 + S.eta), S.k2x == (1 + S.eta) / (2 + S.eta),
+           S.C1 == 2 * S.zeta_x, S.Cthp == 2 * S.zeta_theta * S.J1 * S.Omega_theta,
+           S.pe == S.Omega_theta * sqrt(S.J1)};
+    lst forces{m.R1x == S.k1x * S.f1, m.R2x == S.k2x * S.f2, m.ug.d[2] == S.ug_acc};
+    lst tox;
+    for (size_t i = 0; i < state.size(); ++i) tox.append(state[i] == S.x[i]);
+    auto finish = [&](const ex &e) {
+        return normal(e.subs(forces).subs(nd).subs(tox));
+    };
+    lst sl = ex_to<lst>(sol);
+    for (size_t i = 0; i < state.size(); ++i) {
+        ex r = rate[i];
+        for (size_t j = 0; j < sl.nops(); ++j)
+            if (sl.op(j).lhs().is_equal(r)) r = sl.op(j).rhs();
+        out.rhs.push_back(finish(r));
+        for (int j = 0; j < 3; ++j)
+            for (Dof *q : dofs)
+                if (out.rhs.back().has(q->d[j]))
+                    throw std::logic_error("time domain: rhs not closed in the state");
+    }
+    // eq. (7) and eq. (14): delta_{1,2} = u1 +/- p theta, Gamma_theta = p theta.
+    ex u1 = ex(m.u1.d[0]).subs(sub), th = ex(m.th.d[0]).subs(sub);
+    out.delta[0] = finish(u1 + S.pe * th);
+    out.delta[1] = finish(u1 - S.pe * th);
+    out.gam[0] = finish(u1);
+    out.gam[1] = finish(S.pe * th);
+}
+
+// ---- Duffing -----------------------------------------------------------------
+// First harmonic of x^3 by expanding x = (X e + conj(X)/e)/2 in e = e^{i psi}
+// and keeping twice the e^1 coefficient; D -> i Omega on the linear part.
+DerivedDuffing derive_duffing() {
+    const Symbols &S = syms();
+    DerivedDuffing d;
+    symbol X("X"), Xb("Xbar"), e("e");
+    ex x = (X * e + Xb / e) / 2;
+    ex h3 = 2 * expand(pow(x, 3)).coeff(e, 1);
+    const ex W = S.Omega;
+    ex E = (-pow(W, 2) + 2 * I * S.d_zeta * W + 1) * X + S.d_gamma * h3 - S.d_F;
+    ex Ez = expand(E.subs(lst{X == S.z[0] + I * S.z[1], Xb == S.z[0] - I * S.z[1]}));
+    d.F[0] = re(Ez);
+    d.F[1] = im(Ez);
+    for (int i = 0; i < 2; ++i) {
+        for (int j = 0; j < 2; ++j) d.J[2 * i + j] = d.F[i].diff(S.z[j]);
+        d.dF[i] = d.F[i].diff(S.Omega);
+    }
+    return d;
+}
+
 // ---- the building ----------------------------------------------------------
 Derived derive_variant(const Variant &v) {
     const Symbols &S = syms();
@@ -364,17 +461,35 @@ Derived derive_variant(const Variant &v) {
     // Definitions of sigma, eqs. (9)-(10) / (19)-(20):
     //   X coefficient  = -W^2 + i W (2 zeta_x + W^2 sigma1) + W^2 sigma2,
     //   Theta coefficient = -W^2 + i W (2 zeta_theta Omega_theta + sigma3) + sigma4.
-    auto [aXr, aXi] = split_rational(aX);
-    auto [aTr, aTi] = split_rational(aT);
-    out.sigma[1] = normal((aXr + pow(W, 2)) / pow(W, 2));
-    out.sigma[0] = normal((aXi / W - 2 * S.zeta_x) / pow(W, 2));
-    out.sigma[3] = normal(aTr + pow(W, 2));
-    out.sigma[2] = normal(aTi / W - 2 * S.zeta_theta * S.Omega_theta);
+    // sigma2 + i Omega sigma1 = -H and sigma4 + i Omega sigma3 = K with
+    // H, K the foundation parts of those coefficients.  Each is emitted as
+    // a quotient of complex polynomials N/D evaluated through their real and
+    // imaginary parts, so the generated code never forms the expanded |D|^2
+    // polynomial (which loses digits to cancellation near the foundation's
+    // resonances).
+    ex H = normal(-(aX + pow(W, 2) - 2 * I * S.zeta_x * W) / pow(W, 2));
+    ex K = normal(aT + pow(W, 2) - 2 * I * S.zeta_theta * S.Omega_theta * W);
+    auto parts = [&](const ex &q, ex &nr, ex &ni, ex &dr, ex &di) {
+        ex nd = q.numer_denom();
+        ex n = expand(nd.op(0)), dd = expand(nd.op(1));
+        nr = collect(re(n), W); ni = collect(im(n), W);
+        dr = collect(re(dd), W); di = collect(im(dd), W);
+    };
+    ex Nr, Ni, Dr, Di, Mr, Mi, Er, Ei;
+    parts(H, Nr, Ni, Dr, Di);
+    parts(K, Mr, Mi, Er, Ei);
+    out.sigma[1] = H.is_zero() ? ex(0) : -(Nr * Dr + Ni * Di) / (pow(Dr, 2) + pow(Di, 2));
+    out.sigma[0] = H.is_zero() ? ex(0) : -(Ni * Dr - Nr * Di) / ((pow(Dr, 2) + pow(Di, 2)) * W);
+    out.sigma[3] = K.is_zero() ? ex(0) : (Mr * Er + Mi * Ei) / (pow(Er, 2) + pow(Ei, 2));
+    out.sigma[2] = K.is_zero() ? ex(0) : (Mi * Er - Mr * Ei) / ((pow(Er, 2) + pow(Ei, 2)) * W);
+    require_zero(out.sigma[1] + I * W * out.sigma[0] + H, "sigma1, sigma2 from H");
+    require_zero(out.sigma[3] + I * W * out.sigma[2] - K, "sigma3, sigma4 from K");
     for (int k = 0; k < 4; ++k) {
         if (out.sigma[k].has(S.zeta_x) || out.sigma[k].has(S.zeta_theta)
             || out.sigma[k].has(S.eta) || out.sigma[k].has(S.Ga))
             throw std::logic_error("sigma depends on structural parameters");
-        out.sigma[k] = normal(out.sigma[k].subs(S.I1 == (v.rotary ? ex(S.I1) : ex(0))));
+        if (!v.rotary && out.sigma[k].has(S.I1))
+            throw std::logic_error("I1 left in a variant without it");
         out.dsigma[k] = out.sigma[k].diff(W);
     }
     // The paper's structure of (9)-(10), checked exactly against the
@@ -475,6 +590,8 @@ Derived derive_variant(const Variant &v) {
     out.P[1] = -re(R1);
     out.P[2] = im(R2);
     out.P[3] = -re(R2);
+
+    derive_time_domain(v, m, foundation_eqs, eq4, eq5, out);
     return out;
 }
 

@@ -27,8 +27,11 @@ typedef double ssi_real;
 
 #define SSI_PI SSI_C(3.14159265358979323846)
 
-/* Largest unknown count of any registered model (sizes caller workspaces). */
+/* Largest unknown and time-domain state counts of any model (size caller
+ * workspaces with these). */
 #define SSI_NZ_MAX 4
+#define SSI_NY_MAX 8
+#define SSI_NSIGMA_MAX 4
 
 /*
  * Model constants of the building models, nondimensional in the units
@@ -78,4 +81,20 @@ typedef struct ssi_model {
      * y = (A1, Phi1, A2, Phi2); NULL where the model has no polar form. */
     void (*residual_polar)(ssi_real omega, const ssi_real *y,
                            const ssi_real *p, ssi_real *F);
+    /* Time-domain form of eqs. (1)-(7), first order in the state x[ny]
+     * (ny == 0 and NULL functions where the model has none).  tau = w_x t;
+     * ug_acc = ground acceleration u_g''(tau)/(delta_y w_x^2); f = (f1, f2)
+     * the normalised element forces of eq. (6), R_ix = k_ix delta_y f_i. */
+    int ny;
+    const char *const *x_names;
+    void (*td_rhs)(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,
+                   const ssi_real *p, ssi_real *dxdt);
+    /* Constant Jacobians: dfdx[ny*ny] = d rhs/dx at fixed f,
+     * dfdf[ny*2] = d rhs/d f, ddelta[2*ny] = d delta/dx; each nullable. */
+    void (*td_jac)(const ssi_real *p, ssi_real *dfdx, ssi_real *dfdf,
+                   ssi_real *ddelta);
+    /* delta[2] = element displacements delta_i/delta_y, eq. (7);
+     * gam[2] = (Gamma_x, Gamma_theta), eq. (14); gam nullable. */
+    void (*td_delta)(const ssi_real *x, const ssi_real *p, ssi_real *delta,
+                     ssi_real *gam);
 } ssi_model;

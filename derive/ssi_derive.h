@@ -49,6 +49,10 @@ struct Symbols {
     GiNaC::realsymbol Q3, Q4;
     // Element amplitudes and phases of (22), used by the polar form.
     GiNaC::realsymbol A3, Phi3, A4, Phi4;
+    // Time domain: state x[], ground acceleration, element forces f1, f2.
+    GiNaC::realsymbol x[8], ug_acc, f1, f2;
+    // Duffing test model x'' + 2 zeta x' + x + gamma x^3 = F cos(Omega t).
+    GiNaC::realsymbol d_zeta, d_gamma, d_F;
     Symbols();
     // (symbol, C name of p[] index) in enum ssi_param order.
     std::vector<std::pair<ex, std::string>> params() const;
@@ -85,7 +89,18 @@ struct Derived {
     ex Q3, Q4;         // Symbols::Q3, Q4 in z (F, J, dF are built on the symbols)
     ex Q3p, Q4p;       // the same in the polar unknowns, eq. (23a,b)
     ex Phi3p, Phi4p;   // eq. (23c,d) with atan2
+    // Time-domain first-order form of eqs. (1)-(7).
+    std::vector<std::string> x_names;
+    std::vector<ex> rhs;          // dx/dtau in x, ug_acc, f1, f2, p[]
+    ex delta[2], gam[2];          // eq. (7) and eq. (14) in x
 };
+
+// The Duffing oscillator through the same harmonic-balance pipeline, as a
+// model known to fold (continuation tests).
+struct DerivedDuffing {
+    ex F[2], J[4], dF[2];
+};
+DerivedDuffing derive_duffing();
 
 Derived derive_variant(const Variant &v);
 
@@ -103,10 +118,12 @@ OpCount count_ops(const ex &e);
 class Cse {
 public:
     explicit Cse(std::string prefix) : prefix_(std::move(prefix)) {}
-    // Rewrites outputs over temporaries; temporaries made by earlier calls
-    // are reused.  New temporaries are appended to the returned list.
+    // Rewrites outputs over temporaries; temporaries made by earlier
+    // persistent calls are reused.  New temporaries are appended to
+    // new_temps; with persist == false (a block inside an `if`) they are not
+    // offered to later calls.
     std::vector<ex> run(const std::vector<ex> &outputs,
-                        std::vector<std::pair<ex, ex>> &new_temps);
+                        std::vector<std::pair<ex, ex>> &new_temps, bool persist = true);
 private:
     std::string prefix_;
     int next_ = 0;
@@ -120,7 +137,7 @@ struct EmitStats {
 
 // Writes every file of generated/ into dir.  Returns the op counts.
 EmitStats emit_all(const std::string &dir, const std::vector<Derived> &ds,
-                   const std::string &preamble);
+                   const DerivedDuffing &duff, const std::string &preamble);
 
 } // namespace ssi
 

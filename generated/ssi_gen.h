@@ -36,8 +36,11 @@ typedef double ssi_real;
 
 #define SSI_PI SSI_C(3.14159265358979323846)
 
-/* Largest unknown count of any registered model (sizes caller workspaces). */
+/* Largest unknown and time-domain state counts of any model (size caller
+ * workspaces with these). */
 #define SSI_NZ_MAX 4
+#define SSI_NY_MAX 8
+#define SSI_NSIGMA_MAX 4
 
 /*
  * Model constants of the building models, nondimensional in the units
@@ -87,15 +90,32 @@ typedef struct ssi_model {
      * y = (A1, Phi1, A2, Phi2); NULL where the model has no polar form. */
     void (*residual_polar)(ssi_real omega, const ssi_real *y,
                            const ssi_real *p, ssi_real *F);
+    /* Time-domain form of eqs. (1)-(7), first order in the state x[ny]
+     * (ny == 0 and NULL functions where the model has none).  tau = w_x t;
+     * ug_acc = ground acceleration u_g''(tau)/(delta_y w_x^2); f = (f1, f2)
+     * the normalised element forces of eq. (6), R_ix = k_ix delta_y f_i. */
+    int ny;
+    const char *const *x_names;
+    void (*td_rhs)(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,
+                   const ssi_real *p, ssi_real *dxdt);
+    /* Constant Jacobians: dfdx[ny*ny] = d rhs/dx at fixed f,
+     * dfdf[ny*2] = d rhs/d f, ddelta[2*ny] = d delta/dx; each nullable. */
+    void (*td_jac)(const ssi_real *p, ssi_real *dfdx, ssi_real *dfdf,
+                   ssi_real *ddelta);
+    /* delta[2] = element displacements delta_i/delta_y, eq. (7);
+     * gam[2] = (Gamma_x, Gamma_theta), eq. (14); gam nullable. */
+    void (*td_delta)(const ssi_real *x, const ssi_real *p, ssi_real *delta,
+                     ssi_real *gam);
 } ssi_model;
 
 /* Operation counts of the generated bodies (add + mul + div + call),
  * as expression trees before CSE and as emitted after CSE:
  *   describing function        98 ->     70
- *   paper                    3716 ->   1390
- *   rotary                   4780 ->   1622
- *   rigid                    2323 ->   1051
- *   total                   10917 ->   4133
+ *   paper                    4923 ->   1794
+ *   rotary                   5346 ->   1815
+ *   rigid                    2412 ->   1132
+ *   duffing (test model)       77 ->     69
+ *   total                   12856 ->   4880
  */
 
 #ifdef __cplusplus
@@ -114,6 +134,12 @@ void ssi_paper_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
     ssi_real *F, ssi_real *J, ssi_real *dFdomega);
 void ssi_paper_residual_polar(ssi_real omega, const ssi_real *y,
     const ssi_real *p, ssi_real *F);
+void ssi_paper_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,
+    const ssi_real *p, ssi_real *dxdt);
+void ssi_paper_td_jac(const ssi_real *p, ssi_real *dfdx, ssi_real *dfdf,
+    ssi_real *ddelta);
+void ssi_paper_td_delta(const ssi_real *x, const ssi_real *p, ssi_real *delta,
+    ssi_real *gam);
 extern const ssi_model ssi_model_paper;
 
 /* rotary: eq. (2) with the floor's rotary inertia I1 */
@@ -123,6 +149,12 @@ void ssi_rotary_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
     ssi_real *F, ssi_real *J, ssi_real *dFdomega);
 void ssi_rotary_residual_polar(ssi_real omega, const ssi_real *y,
     const ssi_real *p, ssi_real *F);
+void ssi_rotary_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,
+    const ssi_real *p, ssi_real *dxdt);
+void ssi_rotary_td_jac(const ssi_real *p, ssi_real *dfdx, ssi_real *dfdf,
+    ssi_real *ddelta);
+void ssi_rotary_td_delta(const ssi_real *x, const ssi_real *p, ssi_real *delta,
+    ssi_real *gam);
 extern const ssi_model ssi_model_rotary;
 
 /* rigid: rigid base: no soil-structure interaction (sigma = 0) */
@@ -132,9 +164,22 @@ void ssi_rigid_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
     ssi_real *F, ssi_real *J, ssi_real *dFdomega);
 void ssi_rigid_residual_polar(ssi_real omega, const ssi_real *y,
     const ssi_real *p, ssi_real *F);
+void ssi_rigid_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,
+    const ssi_real *p, ssi_real *dxdt);
+void ssi_rigid_td_jac(const ssi_real *p, ssi_real *dfdx, ssi_real *dfdf,
+    ssi_real *ddelta);
+void ssi_rigid_td_delta(const ssi_real *x, const ssi_real *p, ssi_real *delta,
+    ssi_real *gam);
 extern const ssi_model ssi_model_rigid;
 
-/* Every registered model, in declaration order. */
+/* Test model (not a building; not in ssi_models[]): Duffing oscillator
+ * x'' + 2 zeta x' + x + gamma x^3 = F cos(Omega t), first-harmonic balance. */
+enum ssi_duffing_param { SSI_DUFFING_ZETA, SSI_DUFFING_GAMMA, SSI_DUFFING_F, SSI_DUFFING_NP };
+void ssi_duffing_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
+    ssi_real *F, ssi_real *J, ssi_real *dFdomega);
+extern const ssi_model ssi_model_duffing;
+
+/* Every registered building model, in declaration order. */
 extern const ssi_model *const ssi_models[];
 extern const int ssi_model_count;
 

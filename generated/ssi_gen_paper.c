@@ -19,50 +19,57 @@ void ssi_paper_sigma(ssi_real omega, const ssi_real *p, ssi_real *sigma,
     const ssi_real Cphi = p[SSI_P_CPHI];
     const ssi_real Ktheta = p[SSI_P_KTHETA];
     const ssi_real Ctheta = p[SSI_P_CTHETA];
-    /* intermediate terms (18) */
-    const ssi_real s0 = omega*omega*omega*omega;
-    const ssi_real s1 = h1*h1;
-    const ssi_real s2 = Cv*Cv;
-    const ssi_real s3 = Kphi*Kphi;
-    const ssi_real s4 = omega*omega;
-    const ssi_real s5 = Cphi*Cphi;
-    const ssi_real s6 = Kv*Kv;
-    const ssi_real s7 = omega*omega*omega*omega*omega*omega;
-    const ssi_real s8 = SSI_C(2.0)*Cphi*s7*s1*Cv;
-    const ssi_real s9 = s3*s0;
-    const ssi_real s10 = h1*h1*h1*h1;
-    const ssi_real s11 = s2*s7*s10;
-    const ssi_real s12 = s6*s0*s10;
-    const ssi_real s13 = SSI_C(2.0)*Kphi*s0*Kv*s1;
-    const ssi_real s14 = s7*s5;
-    const ssi_real s15 = SSI_C(1.0)/(s2*s3*s4 + s2*s0*s5 - SSI_C(2.0)*s2*Kphi*s0*s1 + s12 + s6*s4*s5 + s9 - SSI_C(2.0)*s0*Kv*s5 + s13 - SSI_C(2.0)*s3*Kv*s4 + s6*s3 - SSI_C(2.0)*Kphi*s6*s4*s1 + s14 + s8 + s11);
-    const ssi_real s16 = J1*J1;
-    const ssi_real s17 = -SSI_C(1.0)/(s0*s16 + (Ctheta*Ctheta)*s4 - SSI_C(2.0)*J1*s4*Ktheta + Ktheta*Ktheta);
-    sigma[0] = s15*(s0*Cv*s5 + s6*Cphi*s4*s1 + s2*s0*Cphi*s1 + s3*s4*Cv);
-    sigma[1] = -s15*(s2*Kphi*s0*s1 - s12 - s9 + s0*Kv*s5 - s13 + s3*Kv*s4 + Kphi*s6*s4*s1 - s14 - s8 - s11);
-    sigma[2] = -J1*Ctheta*s0*s17;
-    sigma[3] = (J1*s0*Ktheta - s16*s7)*s17;
+    /* intermediate terms (19) */
+    const ssi_real s0 = Kv*Kv;
+    const ssi_real s1 = omega*omega*omega*omega;
+    const ssi_real s2 = h1*h1;
+    const ssi_real s3 = Cv*Cv;
+    const ssi_real s4 = s2*s3;
+    const ssi_real s5 = s2*Kv;
+    const ssi_real s6 = omega*omega;
+    const ssi_real s7 = s2*s0;
+    const ssi_real s8 = s1*(s4 + Kphi + s5 + SSI_C(2.0)*Cphi*Cv) - s6*(s7 + SSI_C(2.0)*Cphi*Kv*Cv + SSI_C(2.0)*Kphi*Kv + Kphi*s3) + Kphi*s0;
+    const ssi_real s9 = omega*omega*omega;
+    const ssi_real s10 = SSI_C(2.0)*s2*Kv*Cv;
+    const ssi_real s11 = s2*Cv + Cphi;
+    const ssi_real s12 = omega*omega*omega*omega*omega;
+    const ssi_real s13 = (SSI_C(2.0)*Cphi*Kv + Cphi*s3 + SSI_C(2.0)*Kphi*Cv + s10)*s9 - s11*s12 - omega*(SSI_C(2.0)*Kphi*Kv*Cv + Cphi*s0);
+    const ssi_real s14 = SSI_C(1.0)/(s8*s8 + s13*s13);
+    const ssi_real s15 = -(Cphi*Kv + Kphi*Cv + s10)*s9 + s11*s12;
+    const ssi_real s16 = -(s4 + Kphi + s5 + Cphi*Cv)*s1 + (s7 + Kphi*Kv)*s6;
+    const ssi_real s17 = J1*s6 - Ktheta;
+    const ssi_real s18 = SSI_C(1.0)/((Ctheta*Ctheta)*s6 + s17*s17);
+    sigma[0] = s14*(s8*s15 - s16*s13)/omega;
+    sigma[1] = -s14*(s15*s13 + s8*s16);
+    sigma[2] = J1*s1*Ctheta*s18;
+    sigma[3] = J1*s1*s17*s18;
     if (dsigma) {
-        /* intermediate terms (15) */
-        const ssi_real s18 = s2*s3*s4 + s2*s0*s5 - SSI_C(2.0)*s2*Kphi*s0*s1 + s12 + s6*s4*s5 + s9 - SSI_C(2.0)*s0*Kv*s5 + s13 - SSI_C(2.0)*s3*Kv*s4 + s6*s3 - SSI_C(2.0)*Kphi*s6*s4*s1 + s14 + s8 + s11;
-        const ssi_real s19 = SSI_C(1.0)/(s18*s18);
-        const ssi_real s20 = omega*omega*omega;
-        const ssi_real s21 = SSI_C(4.0)*Kphi*Kv*s20*s1;
-        const ssi_real s22 = SSI_C(2.0)*s6*s10*s20;
-        const ssi_real s23 = omega*omega*omega*omega*omega;
-        const ssi_real s24 = SSI_C(6.0)*Cphi*s23*s1*Cv;
-        const ssi_real s25 = SSI_C(3.0)*s2*s10*s23;
-        const ssi_real s26 = SSI_C(2.0)*s3*s20;
-        const ssi_real s27 = SSI_C(3.0)*s23*s5;
-        const ssi_real s28 = -SSI_C(2.0)*s3*omega*Kv + s21 - SSI_C(4.0)*s2*Kphi*s20*s1 + s27 + SSI_C(2.0)*s2*s20*s5 + s22 + s6*omega*s5 + s25 + s2*s3*omega - SSI_C(4.0)*Kv*s20*s5 + s26 - SSI_C(2.0)*Kphi*s6*omega*s1 + s24;
-        const ssi_real s29 = Ctheta*Ctheta;
-        const ssi_real s30 = -s0*s16 + SSI_C(2.0)*J1*s4*Ktheta - Ktheta*Ktheta - s4*s29;
-        const ssi_real s31 = SSI_C(1.0)/(s30*s30);
-        const ssi_real s32 = -SSI_C(2.0)*J1*omega*Ktheta + SSI_C(2.0)*s16*s20 + omega*s29;
-        dsigma[0] = -SSI_C(2.0)*s19*s28*(s0*Cv*s5 + s6*Cphi*s4*s1 + s2*s0*Cphi*s1 + s3*s4*Cv) + SSI_C(2.0)*s15*(s6*omega*Cphi*s1 + SSI_C(2.0)*s2*Cphi*s20*s1 + SSI_C(2.0)*s20*Cv*s5 + s3*omega*Cv);
-        dsigma[1] = -SSI_C(2.0)*s15*(s3*omega*Kv - s21 + SSI_C(2.0)*s2*Kphi*s20*s1 - s27 - s22 - s25 + SSI_C(2.0)*Kv*s20*s5 - s26 + Kphi*s6*omega*s1 - s24) + SSI_C(2.0)*s19*s28*(s2*Kphi*s0*s1 - s12 - s9 + s0*Kv*s5 - s13 + s3*Kv*s4 + Kphi*s6*s4*s1 - s14 - s8 - s11);
-        dsigma[2] = -SSI_C(4.0)*J1*Ctheta*s20*s17 - SSI_C(2.0)*J1*Ctheta*s31*s0*s32;
-        dsigma[3] = SSI_C(2.0)*s31*(J1*s0*Ktheta - s16*s7)*s32 + SSI_C(2.0)*(SSI_C(2.0)*J1*s20*Ktheta - SSI_C(3.0)*s16*s23)*s17;
+        /* intermediate terms (21) */
+        const ssi_real s19 = Cphi*s0;
+        const ssi_real s20 = SSI_C(2.0)*Kphi*Kv*Cv;
+        const ssi_real s21 = SSI_C(2.0)*Cphi*Kv + Cphi*s3 + SSI_C(2.0)*Kphi*Cv + s10;
+        const ssi_real s22 = s20 - SSI_C(3.0)*s21*s6 + s19 + SSI_C(5.0)*s1*s11;
+        const ssi_real s23 = s4 + Kphi + s5 + SSI_C(2.0)*Cphi*Cv;
+        const ssi_real s24 = s7 + SSI_C(2.0)*Cphi*Kv*Cv + SSI_C(2.0)*Kphi*Kv + Kphi*s3;
+        const ssi_real s25 = SSI_C(2.0)*s23*s9 - s24*omega;
+        const ssi_real s26 = -SSI_C(2.0)*s8*s25 + s22*s13;
+        const ssi_real s27 = SSI_C(1.0)/omega;
+        const ssi_real s28 = s8*s8 + s13*s13;
+        const ssi_real s29 = SSI_C(1.0)/(s28*s28);
+        const ssi_real s30 = s8*s15 - s16*s13;
+        const ssi_real s31 = s4 + Kphi + s5 + Cphi*Cv;
+        const ssi_real s32 = s7 + Kphi*Kv;
+        const ssi_real s33 = SSI_C(2.0)*s9*s31 - omega*s32;
+        const ssi_real s34 = Cphi*Kv + Kphi*Cv + s10;
+        const ssi_real s35 = SSI_C(3.0)*s34*s6 - SSI_C(5.0)*s1*s11;
+        const ssi_real s36 = Ctheta*Ctheta;
+        const ssi_real s37 = s17*s17 + s36*s6;
+        const ssi_real s38 = SSI_C(1.0)/(s37*s37);
+        const ssi_real s39 = s36*omega + SSI_C(2.0)*J1*s17*omega;
+        dsigma[0] = SSI_C(2.0)*s29*s27*s30*s26 + s14*s27*(SSI_C(2.0)*s15*s25 - s8*s35 + SSI_C(2.0)*s33*s13 + s22*s16) - s14*s30/(omega*omega);
+        dsigma[1] = -SSI_C(2.0)*s29*(s15*s13 + s8*s16)*s26 + s14*(s35*s13 - SSI_C(2.0)*s25*s16 + SSI_C(2.0)*s33*s8 + s15*s22);
+        dsigma[2] = -SSI_C(2.0)*J1*s39*s1*Ctheta*s38 + SSI_C(4.0)*J1*Ctheta*s18*s9;
+        dsigma[3] = SSI_C(4.0)*J1*s17*s18*s9 + SSI_C(2.0)*(J1*J1)*s18*s12 - SSI_C(2.0)*J1*s39*s1*s17*s38;
     }
 }
 
@@ -89,83 +96,83 @@ void ssi_paper_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
     ssi_gen_df(Q3, alpha, d3);
     ssi_gen_df(Q4, alpha, d4);
     /* intermediate terms (4) */
-    const ssi_real t0 = omega*omega;
-    const ssi_real t1 = SSI_C(1.0)/(eta + SSI_C(2.0));
-    const ssi_real t2 = omega*omega*omega;
+    const ssi_real t0 = SSI_C(1.0)/(eta + SSI_C(2.0));
+    const ssi_real t1 = omega*omega*omega;
+    const ssi_real t2 = omega*omega;
     const ssi_real t3 = Omega_theta*Omega_theta;
-    F[0] = -SSI_C(2.0)*omega*zeta_x*z1 + t1*z1*d3[1] + Ga - t0*z0 - d4[1]*t1*z3 + z2*t1*d3[0] - Ga*sg[1] + t1*eta*z0*d4[0] + t0*sg[1]*z0 + d4[1]*t1*z1 - z2*t1*eta*d4[0] + t1*z0*d4[0] + t1*z3*d3[1] + d4[1]*t1*eta*z1 - z2*t1*d4[0] - t2*z1*sg[0] - d4[1]*t1*eta*z3 + t1*z0*d3[0];
-    F[1] = z0*t2*sg[0] + t1*z3*d3[0] - d4[1]*t1*eta*z0 - Ga*omega*sg[0] - t1*z0*d3[1] + t1*eta*d4[0]*z1 + t1*d3[0]*z1 + t1*d4[0]*z1 - t0*z1 - z2*t1*d3[1] + d4[1]*z2*t1 + SSI_C(2.0)*omega*zeta_x*z0 - t1*eta*z3*d4[0] + d4[1]*z2*t1*eta - t1*z3*d4[0] + t0*sg[1]*z1 - d4[1]*t1*z0;
-    F[2] = -t1*eta*z0*d4[0]*t3 - d4[1]*t1*z1*t3 + z2*t1*eta*d4[0]*t3 - t1*z0*d4[0]*t3 + t1*z0*d3[0]*t3 + z2*sg[3] - t0*z2 + d4[1]*t1*eta*z3*t3 + d4[1]*t1*z3*t3 - SSI_C(2.0)*Omega_theta*omega*z3*zeta_theta + z2*t1*d3[0]*t3 - omega*z3*sg[2] + z2*t1*d4[0]*t3 + t1*z3*d3[1]*t3 - d4[1]*t1*eta*z1*t3 + t1*z1*d3[1]*t3;
-    F[3] = -t1*eta*d4[0]*z1*t3 + t1*d3[0]*z1*t3 + z3*sg[3] - t1*d4[0]*z1*t3 + d4[1]*t1*z0*t3 - t1*z0*d3[1]*t3 - d4[1]*z2*t1*t3 + t1*eta*z3*d4[0]*t3 + t1*z3*d3[0]*t3 - d4[1]*z2*t1*eta*t3 + t1*z3*d4[0]*t3 + d4[1]*t1*eta*z0*t3 - t0*z3 + SSI_C(2.0)*Omega_theta*z2*omega*zeta_theta + z2*omega*sg[2] - z2*t1*d3[1]*t3;
+    F[0] = t0*d4[1]*z1 + d3[0]*z2*t0 - z2*d4[0]*t0 - eta*z3*t0*d4[1] + Ga - SSI_C(2.0)*omega*zeta_x*z1 + eta*t0*d4[1]*z1 - t2*z0 + d4[0]*t0*z0 - z3*t0*d4[1] + d3[1]*t0*z1 - sg[0]*t1*z1 - z2*d4[0]*eta*t0 + d3[0]*t0*z0 + d4[0]*eta*t0*z0 + d3[1]*z3*t0 + t2*z0*sg[1] - Ga*sg[1];
+    F[1] = d3[0]*t0*z1 - d3[1]*t0*z0 - d4[0]*eta*z3*t0 - Ga*omega*sg[0] + d3[0]*z3*t0 + d4[0]*eta*t0*z1 + sg[0]*z0*t1 + SSI_C(2.0)*omega*zeta_x*z0 - z2*d3[1]*t0 - t0*z0*d4[1] + z2*eta*t0*d4[1] - d4[0]*z3*t0 + t2*sg[1]*z1 + z2*t0*d4[1] - t2*z1 + d4[0]*t0*z1 - eta*t0*z0*d4[1];
+    F[2] = -t2*z2 + d3[0]*t3*t0*z0 + z2*sg[3] + t3*z3*t0*d4[1] - t3*t0*d4[1]*z1 - sg[2]*omega*z3 - SSI_C(2.0)*Omega_theta*omega*z3*zeta_theta + t3*eta*z3*t0*d4[1] + d3[1]*t3*t0*z1 + z2*d4[0]*t3*t0 + d3[0]*z2*t3*t0 - d4[0]*t3*t0*z0 + d3[1]*t3*z3*t0 + z2*d4[0]*t3*eta*t0 - t3*eta*t0*d4[1]*z1 - d4[0]*t3*eta*t0*z0;
+    F[3] = d4[0]*t3*eta*z3*t0 - z2*t3*eta*t0*d4[1] - d3[1]*t3*t0*z0 + d4[0]*t3*z3*t0 - d4[0]*t3*eta*t0*z1 + t3*eta*t0*z0*d4[1] + SSI_C(2.0)*Omega_theta*z2*omega*zeta_theta + sg[2]*z2*omega - d4[0]*t3*t0*z1 + sg[3]*z3 - t2*z3 - z2*t3*t0*d4[1] + d3[0]*t3*t0*z1 - z2*d3[1]*t3*t0 + t3*t0*z0*d4[1] + d3[0]*t3*z3*t0;
     if (J) {
         /* intermediate terms (44) */
-        const ssi_real t4 = d3[2]*t1*z0 + z2*d3[2]*t1 + t1*d3[3]*z1 + t1*z3*d3[3];
-        const ssi_real t5 = z2 + z0;
-        const ssi_real t6 = SSI_C(2.0)*t4*t5;
-        const ssi_real t7 = t1*d4[0];
-        const ssi_real t8 = z2 - z0;
-        const ssi_real t9 = -z2*t1*eta*d4[2] - t1*z3*d4[3] - t1*eta*z3*d4[3] + t1*d4[2]*z0 + t1*eta*d4[2]*z0 + t1*d4[3]*z1 + t1*eta*d4[3]*z1 - z2*t1*d4[2];
-        const ssi_real t10 = t1*eta*d4[0];
-        const ssi_real t11 = t0*sg[1];
-        const ssi_real t12 = t1*d3[0];
-        const ssi_real t13 = -t0;
-        const ssi_real t14 = t1*d3[1];
-        const ssi_real t15 = d4[1]*t1;
-        const ssi_real t16 = z3 - z1;
-        const ssi_real t17 = d4[1]*t1*eta;
-        const ssi_real t18 = z3 + z1;
-        const ssi_real t19 = SSI_C(2.0)*t4*t18;
-        const ssi_real t20 = -t1*d4[0];
-        const ssi_real t21 = -t1*eta*d4[0];
-        const ssi_real t22 = -d4[1]*t1;
-        const ssi_real t23 = -d4[1]*t1*eta;
-        const ssi_real t24 = -t1*d3[1];
-        const ssi_real t25 = -z2*t1*d4[3] + t1*z0*d4[3] - z2*t1*eta*d4[3] + t1*d4[2]*z3 + t1*eta*z0*d4[3] + t1*eta*d4[2]*z3 - t1*d4[2]*z1 - t1*eta*d4[2]*z1;
-        const ssi_real t26 = t1*d3[3]*z0 - d3[2]*t1*z3 + z2*t1*d3[3] - d3[2]*t1*z1;
-        const ssi_real t27 = -SSI_C(2.0)*t26*t5;
-        const ssi_real t28 = -SSI_C(2.0)*t26*t18;
-        const ssi_real t29 = -t1*d4[0]*t3;
-        const ssi_real t30 = -t1*eta*d4[0]*t3;
-        const ssi_real t31 = t1*d3[0]*t3;
-        const ssi_real t32 = z2*d3[2]*t1*t3 + d3[2]*t1*z0*t3 + t1*z3*d3[3]*t3 + t1*d3[3]*z1*t3;
-        const ssi_real t33 = SSI_C(2.0)*t32*t5;
-        const ssi_real t34 = -z2*t1*d4[2]*t3 + t1*d4[2]*z0*t3 + t1*eta*d4[2]*z0*t3 - t1*z3*d4[3]*t3 - t1*eta*z3*d4[3]*t3 - z2*t1*eta*d4[2]*t3 + t1*d4[3]*z1*t3 + t1*eta*d4[3]*z1*t3;
-        const ssi_real t35 = t1*d3[1]*t3;
-        const ssi_real t36 = -d4[1]*t1*t3;
-        const ssi_real t37 = SSI_C(2.0)*t32*t18;
-        const ssi_real t38 = -d4[1]*t1*eta*t3;
-        const ssi_real t39 = t1*d4[0]*t3;
-        const ssi_real t40 = t1*eta*d4[0]*t3;
-        const ssi_real t41 = d4[1]*t1*t3;
-        const ssi_real t42 = d4[1]*t1*eta*t3;
-        const ssi_real t43 = -t1*d3[1]*t3;
-        const ssi_real t44 = -z2*t1*d4[3]*t3 - t1*d4[2]*z1*t3 - t1*eta*d4[2]*z1*t3 + t1*d4[2]*z3*t3 + t1*z0*d4[3]*t3 - z2*t1*eta*d4[3]*t3 + t1*eta*d4[2]*z3*t3 + t1*eta*z0*d4[3]*t3;
-        const ssi_real t45 = d3[2]*t1*z1*t3 - z2*t1*d3[3]*t3 + d3[2]*t1*z3*t3 - t1*d3[3]*z0*t3;
-        const ssi_real t46 = SSI_C(2.0)*t45*t5;
-        const ssi_real t47 = SSI_C(2.0)*t45*t18;
-        J[0] = t13 + t7 + t10 - SSI_C(2.0)*t8*t9 + t11 + t12 + t6;
-        J[1] = t19 - t2*sg[0] - SSI_C(2.0)*omega*zeta_x + t17 + t14 - SSI_C(2.0)*t16*t9 + t15;
-        J[2] = t20 + SSI_C(2.0)*t8*t9 + t21 + t12 + t6;
-        J[3] = t19 + t23 + t14 + SSI_C(2.0)*t16*t9 + t22;
-        J[4] = t23 + t2*sg[0] + SSI_C(2.0)*omega*zeta_x + t27 + SSI_C(2.0)*t8*t25 + t24 + t22;
-        J[5] = t13 + t7 + t10 + t11 + SSI_C(2.0)*t16*t25 + t12 + t28;
-        J[6] = t17 + t27 - SSI_C(2.0)*t8*t25 + t24 + t15;
-        J[7] = t20 - SSI_C(2.0)*t16*t25 + t21 + t12 + t28;
-        J[8] = t29 + t33 + t30 + SSI_C(2.0)*t8*t34 + t31;
-        J[9] = t35 + t36 + t37 + SSI_C(2.0)*t16*t34 + t38;
-        J[10] = t13 + t39 + t33 + t40 - SSI_C(2.0)*t8*t34 + t31 + sg[3];
-        J[11] = t41 + t35 + t42 - omega*sg[2] + t37 - SSI_C(2.0)*t16*t34 - SSI_C(2.0)*Omega_theta*omega*zeta_theta;
-        J[12] = t41 + t42 + t46 + t43 - SSI_C(2.0)*t8*t44;
-        J[13] = t29 + t30 - SSI_C(2.0)*t16*t44 + t31 + t47;
-        J[14] = t36 + t46 + omega*sg[2] + t43 + SSI_C(2.0)*t8*t44 + SSI_C(2.0)*Omega_theta*omega*zeta_theta + t38;
-        J[15] = t13 + t39 + SSI_C(2.0)*t16*t44 + t40 + t31 + t47 + sg[3];
+        const ssi_real t4 = t2*sg[1];
+        const ssi_real t5 = -d4[3]*eta*z3*t0 - z2*eta*t0*d4[2] + t0*z0*d4[2] - d4[3]*z3*t0 - z2*t0*d4[2] + eta*t0*z0*d4[2] + d4[3]*eta*t0*z1 + d4[3]*t0*z1;
+        const ssi_real t6 = z2 - z0;
+        const ssi_real t7 = d3[0]*t0;
+        const ssi_real t8 = d4[0]*eta*t0;
+        const ssi_real t9 = d4[0]*t0;
+        const ssi_real t10 = -t2;
+        const ssi_real t11 = z2 + z0;
+        const ssi_real t12 = t0*z1*d3[3] + z3*t0*d3[3] + z2*t0*d3[2] + t0*z0*d3[2];
+        const ssi_real t13 = SSI_C(2.0)*t12*t11;
+        const ssi_real t14 = d3[1]*t0;
+        const ssi_real t15 = eta*t0*d4[1];
+        const ssi_real t16 = z3 + z1;
+        const ssi_real t17 = SSI_C(2.0)*t12*t16;
+        const ssi_real t18 = t0*d4[1];
+        const ssi_real t19 = z3 - z1;
+        const ssi_real t20 = -d4[0]*eta*t0;
+        const ssi_real t21 = -d4[0]*t0;
+        const ssi_real t22 = -eta*t0*d4[1];
+        const ssi_real t23 = -t0*d4[1];
+        const ssi_real t24 = -d3[1]*t0;
+        const ssi_real t25 = z2*t0*d3[3] - z3*t0*d3[2] + t0*z0*d3[3] - t0*d3[2]*z1;
+        const ssi_real t26 = -SSI_C(2.0)*t25*t11;
+        const ssi_real t27 = -eta*t0*z1*d4[2] - z2*d4[3]*eta*t0 - z2*d4[3]*t0 - t0*z1*d4[2] + eta*z3*t0*d4[2] + z3*t0*d4[2] + d4[3]*t0*z0 + d4[3]*eta*t0*z0;
+        const ssi_real t28 = -SSI_C(2.0)*t25*t16;
+        const ssi_real t29 = -d4[0]*t3*eta*t0;
+        const ssi_real t30 = z2*t3*t0*d4[2] + d4[3]*t3*z3*t0 - d4[3]*t3*eta*t0*z1 - t3*t0*z0*d4[2] - d4[3]*t3*t0*z1 + d4[3]*t3*eta*z3*t0 + z2*t3*eta*t0*d4[2] - t3*eta*t0*z0*d4[2];
+        const ssi_real t31 = d3[0]*t3*t0;
+        const ssi_real t32 = -d4[0]*t3*t0;
+        const ssi_real t33 = t3*t0*z1*d3[3] + t3*t0*z0*d3[2] + z2*t3*t0*d3[2] + t3*z3*t0*d3[3];
+        const ssi_real t34 = SSI_C(2.0)*t33*t11;
+        const ssi_real t35 = SSI_C(2.0)*t16*t33;
+        const ssi_real t36 = d3[1]*t3*t0;
+        const ssi_real t37 = -t3*t0*d4[1];
+        const ssi_real t38 = -t3*eta*t0*d4[1];
+        const ssi_real t39 = d4[0]*t3*eta*t0;
+        const ssi_real t40 = d4[0]*t3*t0;
+        const ssi_real t41 = t3*t0*d4[1];
+        const ssi_real t42 = t3*eta*t0*d4[1];
+        const ssi_real t43 = -t3*t0*z1*d4[2] + t3*eta*z3*t0*d4[2] - z2*d4[3]*t3*t0 + d4[3]*t3*eta*t0*z0 + t3*z3*t0*d4[2] - t3*eta*t0*z1*d4[2] + d4[3]*t3*t0*z0 - z2*d4[3]*t3*eta*t0;
+        const ssi_real t44 = -d3[1]*t3*t0;
+        const ssi_real t45 = -t3*t0*z0*d3[3] + t3*z3*t0*d3[2] - z2*t3*t0*d3[3] + t3*t0*d3[2]*z1;
+        const ssi_real t46 = SSI_C(2.0)*t45*t11;
+        const ssi_real t47 = SSI_C(2.0)*t16*t45;
+        J[0] = t8 - SSI_C(2.0)*t5*t6 + t9 + t13 + t10 + t7 + t4;
+        J[1] = -sg[0]*t1 + t18 + t15 - SSI_C(2.0)*omega*zeta_x - SSI_C(2.0)*t5*t19 + t17 + t14;
+        J[2] = t21 + SSI_C(2.0)*t5*t6 + t13 + t7 + t20;
+        J[3] = SSI_C(2.0)*t5*t19 + t22 + t23 + t17 + t14;
+        J[4] = t24 + sg[0]*t1 + SSI_C(2.0)*omega*zeta_x + t22 + t26 + t23 + SSI_C(2.0)*t27*t6;
+        J[5] = t8 + t28 + t9 + t10 + t7 + t4 + SSI_C(2.0)*t27*t19;
+        J[6] = t24 + t18 + t15 + t26 - SSI_C(2.0)*t27*t6;
+        J[7] = t21 + t28 + t7 - SSI_C(2.0)*t27*t19 + t20;
+        J[8] = -SSI_C(2.0)*t6*t30 + t34 + t31 + t32 + t29;
+        J[9] = t36 - SSI_C(2.0)*t19*t30 + t37 + t35 + t38;
+        J[10] = SSI_C(2.0)*t6*t30 + t34 + t31 + t40 + sg[3] + t10 + t39;
+        J[11] = t36 + SSI_C(2.0)*t19*t30 + t35 - SSI_C(2.0)*Omega_theta*omega*zeta_theta + t41 - sg[2]*omega + t42;
+        J[12] = -SSI_C(2.0)*t43*t6 + t46 + t44 + t41 + t42;
+        J[13] = -SSI_C(2.0)*t43*t19 + t31 + t47 + t32 + t29;
+        J[14] = SSI_C(2.0)*t43*t6 + t46 + t37 + t44 + SSI_C(2.0)*Omega_theta*omega*zeta_theta + t38 + sg[2]*omega;
+        J[15] = SSI_C(2.0)*t43*t19 + t31 + t40 + sg[3] + t47 + t10 + t39;
     }
     if (dFdomega) {
         /* intermediate terms (0) */
-        dFdomega[0] = -SSI_C(2.0)*zeta_x*z1 + t0*dsg[1]*z0 - SSI_C(2.0)*omega*z0 - Ga*dsg[1] - SSI_C(3.0)*t0*z1*sg[0] - dsg[0]*t2*z1 + SSI_C(2.0)*sg[1]*omega*z0;
-        dFdomega[1] = -SSI_C(2.0)*omega*z1 + SSI_C(2.0)*sg[1]*omega*z1 - Ga*dsg[0]*omega - Ga*sg[0] + SSI_C(3.0)*t0*z0*sg[0] + dsg[0]*z0*t2 + SSI_C(2.0)*zeta_x*z0 + t0*dsg[1]*z1;
-        dFdomega[2] = -omega*z3*dsg[2] - SSI_C(2.0)*z2*omega - SSI_C(2.0)*Omega_theta*z3*zeta_theta - z3*sg[2] + dsg[3]*z2;
-        dFdomega[3] = z2*omega*dsg[2] + dsg[3]*z3 - SSI_C(2.0)*omega*z3 + z2*sg[2] + SSI_C(2.0)*Omega_theta*z2*zeta_theta;
+        dFdomega[0] = -dsg[1]*Ga + SSI_C(2.0)*omega*z0*sg[1] - SSI_C(2.0)*zeta_x*z1 + dsg[1]*t2*z0 - SSI_C(3.0)*t2*sg[0]*z1 - SSI_C(2.0)*omega*z0 - dsg[0]*t1*z1;
+        dFdomega[1] = -SSI_C(2.0)*omega*z1 + dsg[1]*t2*z1 + SSI_C(2.0)*omega*sg[1]*z1 + SSI_C(3.0)*t2*sg[0]*z0 - Ga*omega*dsg[0] - Ga*sg[0] + z0*dsg[0]*t1 + SSI_C(2.0)*zeta_x*z0;
+        dFdomega[2] = -dsg[2]*omega*z3 - SSI_C(2.0)*z2*omega - sg[2]*z3 - SSI_C(2.0)*Omega_theta*z3*zeta_theta + z2*dsg[3];
+        dFdomega[3] = sg[2]*z2 + z2*dsg[2]*omega - SSI_C(2.0)*omega*z3 + SSI_C(2.0)*Omega_theta*z2*zeta_theta + z3*dsg[3];
     }
     (void)dsg;
 }
@@ -185,40 +192,224 @@ void ssi_paper_residual_polar(ssi_real omega, const ssi_real *y,
     const ssi_real Phi1 = y[1];
     const ssi_real A2 = y[2];
     const ssi_real Phi2 = y[3];
-    const ssi_real Q3 = SSI_C(2.0)*SSI_COS(Phi1 - Phi2)*A2*A1 + A1*A1 + A2*A2; /* eq. (23a) */
-    const ssi_real Q4 = -SSI_C(2.0)*SSI_COS(Phi1 - Phi2)*A2*A1 + A1*A1 + A2*A2; /* eq. (23b) */
+    const ssi_real Q3 = A2*A2 + SSI_C(2.0)*SSI_COS(Phi1 - Phi2)*A2*A1 + A1*A1; /* eq. (23a) */
+    const ssi_real Q4 = A2*A2 - SSI_C(2.0)*SSI_COS(Phi1 - Phi2)*A2*A1 + A1*A1; /* eq. (23b) */
     const ssi_real A3 = SSI_SQRT(Q3);
     const ssi_real A4 = SSI_SQRT(Q4);
-    const ssi_real Phi3 = SSI_ATAN2(SSI_SIN(Phi1)*A1 + SSI_SIN(Phi2)*A2, A2*SSI_COS(Phi2) + SSI_COS(Phi1)*A1); /* eq. (23c) */
-    const ssi_real Phi4 = SSI_ATAN2(SSI_SIN(Phi1)*A1 - SSI_SIN(Phi2)*A2, -A2*SSI_COS(Phi2) + SSI_COS(Phi1)*A1); /* eq. (23d) */
+    const ssi_real Phi3 = SSI_ATAN2(SSI_SIN(Phi1)*A1 + SSI_SIN(Phi2)*A2, SSI_COS(Phi1)*A1 + A2*SSI_COS(Phi2)); /* eq. (23c) */
+    const ssi_real Phi4 = SSI_ATAN2(SSI_SIN(Phi1)*A1 - SSI_SIN(Phi2)*A2, SSI_COS(Phi1)*A1 - A2*SSI_COS(Phi2)); /* eq. (23d) */
     ssi_paper_sigma(omega, p, sg, 0);
     ssi_gen_df(Q3, alpha, d3);
     ssi_gen_df(Q4, alpha, d4);
     /* intermediate terms (16) */
-    const ssi_real t0 = SSI_COS(Phi1);
-    const ssi_real t1 = SSI_C(1.0)/(eta + SSI_C(2.0));
-    const ssi_real t2 = SSI_SIN(Phi3);
-    const ssi_real t3 = SSI_SIN(Phi1);
+    const ssi_real t0 = SSI_C(1.0)/(eta + SSI_C(2.0));
+    const ssi_real t1 = SSI_COS(Phi4);
+    const ssi_real t2 = SSI_SIN(Phi1);
+    const ssi_real t3 = SSI_COS(Phi1);
     const ssi_real t4 = SSI_COS(Phi3);
-    const ssi_real t5 = SSI_COS(Phi4);
-    const ssi_real t6 = SSI_SIN(Phi4);
-    const ssi_real t7 = t0*t0;
-    const ssi_real t8 = omega*omega*omega;
-    const ssi_real t9 = t3*t3;
+    const ssi_real t5 = t3*t3;
+    const ssi_real t6 = omega*omega*omega;
+    const ssi_real t7 = SSI_SIN(Phi3);
+    const ssi_real t8 = SSI_SIN(Phi4);
+    const ssi_real t9 = t2*t2;
     const ssi_real t10 = omega*omega;
     const ssi_real t11 = Omega_theta*Omega_theta;
-    const ssi_real t12 = SSI_COS(Phi2);
-    const ssi_real t13 = SSI_SIN(Phi2);
-    const ssi_real t14 = t13*t13;
-    const ssi_real t15 = t12*t12;
-    F[0] = -t3*Ga - t3*A4*eta*t1*t5*d4[0] + SSI_C(2.0)*t7*omega*zeta_x*A1 + t6*t0*A4*eta*t1*d4[0] - t3*t1*A3*t2*d3[1] - d4[1]*t0*A4*eta*t1*t5 - t0*t4*t1*A3*d3[1] - d4[1]*t0*A4*t1*t5 + t7*t8*A1*sg[0] - Ga*t0*omega*sg[0] + t9*t8*A1*sg[0] - t3*t4*t1*d3[0]*A3 + t3*Ga*sg[1] - t6*d4[1]*t3*A4*t1 + t0*t1*d3[0]*A3*t2 - t6*d4[1]*t3*A4*eta*t1 + SSI_C(2.0)*t9*omega*zeta_x*A1 + t6*t0*A4*t1*d4[0] - t3*A4*t1*t5*d4[0];
-    F[1] = t3*Ga*omega*sg[0] + Ga*t0*sg[1] - t3*t1*d3[0]*A3*t2 - t6*t3*A4*t1*d4[0] - t6*d4[1]*t0*A4*eta*t1 - t0*A4*t1*t5*d4[0] - t0*t4*t1*d3[0]*A3 - sg[1]*t7*t10*A1 - t0*t1*A3*t2*d3[1] + d4[1]*t3*A4*eta*t1*t5 + t3*t4*t1*A3*d3[1] + d4[1]*t3*A4*t1*t5 - t6*t3*A4*eta*t1*d4[0] + t9*t10*A1 - t9*sg[1]*t10*A1 - t0*A4*eta*t1*t5*d4[0] - t6*d4[1]*t0*A4*t1 + t7*t10*A1 - Ga*t0;
-    F[2] = t13*A4*t1*t11*t5*d4[0] + SSI_C(2.0)*Omega_theta*omega*A2*t14*zeta_theta + t6*d4[1]*t13*A4*eta*t1*t11 + t12*d4[1]*A4*t1*t11*t5 + t12*t1*d3[0]*t11*A3*t2 + omega*A2*sg[2]*t14 - t12*t4*t1*t11*A3*d3[1] - t13*t4*t1*d3[0]*t11*A3 - t13*t1*t11*A3*t2*d3[1] - t12*t6*A4*t1*t11*d4[0] + t6*d4[1]*t13*A4*t1*t11 - t12*t6*A4*eta*t1*t11*d4[0] + omega*A2*sg[2]*t15 + t12*d4[1]*A4*eta*t1*t11*t5 + t13*A4*eta*t1*t11*t5*d4[0] + SSI_C(2.0)*Omega_theta*omega*A2*zeta_theta*t15;
-    F[3] = t12*t6*d4[1]*A4*eta*t1*t11 + t10*A2*t15 + t12*t6*d4[1]*A4*t1*t11 - t12*t4*t1*d3[0]*t11*A3 + t12*A4*eta*t1*t11*t5*d4[0] - t12*t1*t11*A3*t2*d3[1] + t6*t13*A4*eta*t1*t11*d4[0] - d4[1]*t13*A4*t1*t11*t5 + t6*t13*A4*t1*t11*d4[0] - d4[1]*t13*A4*eta*t1*t11*t5 + t13*t4*t1*t11*A3*d3[1] + t12*A4*t1*t11*t5*d4[0] + t10*A2*t14 - t13*t1*d3[0]*t11*A3*t2 - A2*sg[3]*t15 - A2*t14*sg[3];
+    const ssi_real t12 = SSI_SIN(Phi2);
+    const ssi_real t13 = t12*t12;
+    const ssi_real t14 = SSI_COS(Phi2);
+    const ssi_real t15 = t14*t14;
+    F[0] = -t1*d4[0]*A4*t2*eta*t0 - Ga*omega*sg[0]*t3 - t1*d4[0]*A4*t2*t0 + sg[0]*t9*t6*A1 - t1*A4*eta*d4[1]*t3*t0 - t7*d3[1]*t2*A3*t0 + SSI_C(2.0)*omega*zeta_x*t9*A1 + t5*sg[0]*t6*A1 - Ga*t2 - t4*d3[1]*t3*A3*t0 + d4[0]*t8*A4*t3*t0 + Ga*t2*sg[1] - t1*A4*d4[1]*t3*t0 - t8*A4*t2*d4[1]*t0 - d3[0]*t4*t2*A3*t0 + SSI_C(2.0)*omega*t5*zeta_x*A1 + d4[0]*t8*A4*eta*t3*t0 + d3[0]*t7*t3*A3*t0 - t8*A4*t2*eta*d4[1]*t0;
+    F[1] = t9*A1*t10 + t4*d3[1]*t2*A3*t0 - t7*d3[1]*t3*A3*t0 - t1*d4[0]*A4*t3*t0 - d4[0]*t8*A4*t2*t0 - t1*d4[0]*A4*eta*t3*t0 - t8*A4*d4[1]*t3*t0 + t1*A4*t2*d4[1]*t0 + t5*A1*t10 + t1*A4*t2*eta*d4[1]*t0 - t9*sg[1]*A1*t10 + Ga*t2*omega*sg[0] - d4[0]*t8*A4*t2*eta*t0 - d3[0]*t7*t2*A3*t0 - t5*sg[1]*A1*t10 + Ga*t3*sg[1] - d3[0]*t4*t3*A3*t0 - t8*A4*eta*d4[1]*t3*t0 - Ga*t3;
+    F[2] = -t4*t14*t11*d3[1]*A3*t0 + sg[2]*omega*t15*A2 + t1*t14*t11*A4*eta*d4[1]*t0 - d3[0]*t4*t11*t12*A3*t0 - t14*d4[0]*t11*t8*A4*t0 + t1*d4[0]*t11*A4*eta*t12*t0 - t7*t11*d3[1]*t12*A3*t0 - t14*d4[0]*t11*t8*A4*eta*t0 + t1*t14*t11*A4*d4[1]*t0 + t11*t8*A4*eta*d4[1]*t12*t0 + t1*d4[0]*t11*A4*t12*t0 + d3[0]*t7*t14*t11*A3*t0 + SSI_C(2.0)*Omega_theta*omega*t15*A2*zeta_theta + sg[2]*omega*A2*t13 + SSI_C(2.0)*Omega_theta*omega*A2*zeta_theta*t13 + t11*t8*A4*d4[1]*t12*t0;
+    F[3] = A2*t13*t10 - sg[3]*A2*t13 + d4[0]*t11*t8*A4*t12*t0 + t14*t11*t8*A4*eta*d4[1]*t0 - d3[0]*t7*t11*t12*A3*t0 + t1*t14*d4[0]*t11*A4*t0 + t14*t11*t8*A4*d4[1]*t0 - sg[3]*t15*A2 + t4*t11*d3[1]*t12*A3*t0 - t7*t14*t11*d3[1]*A3*t0 - t1*t11*A4*eta*d4[1]*t12*t0 + d4[0]*t11*t8*A4*eta*t12*t0 + t15*A2*t10 - d3[0]*t4*t14*t11*A3*t0 + t1*t14*d4[0]*t11*A4*eta*t0 - t1*t11*A4*d4[1]*t12*t0;
+}
+
+static const char *const ssi_paper_x_names[7] = {"s", "s_t", "u_b", "phi", "theta_t", "theta_t_t", "theta_0"};
+
+/* Time-domain right-hand side dx/dtau of eqs. (1)-(5); x = (s, s_t, u_b, phi, theta_t, theta_t_t, theta_0). */
+void ssi_paper_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,
+    const ssi_real *p, ssi_real *dxdt)
+{
+    const ssi_real h1 = p[SSI_P_H1];
+    const ssi_real J1 = p[SSI_P_J1];
+    const ssi_real Kv = p[SSI_P_KV];
+    const ssi_real Cv = p[SSI_P_CV];
+    const ssi_real Kphi = p[SSI_P_KPHI];
+    const ssi_real Cphi = p[SSI_P_CPHI];
+    const ssi_real Ktheta = p[SSI_P_KTHETA];
+    const ssi_real Ctheta = p[SSI_P_CTHETA];
+    const ssi_real zeta_x = p[SSI_P_ZETA_X];
+    const ssi_real zeta_theta = p[SSI_P_ZETA_THETA];
+    const ssi_real Omega_theta = p[SSI_P_OMEGA_THETA];
+    const ssi_real eta = p[SSI_P_ETA];
+    const ssi_real x1 = x[1];
+    const ssi_real x2 = x[2];
+    const ssi_real x3 = x[3];
+    const ssi_real x5 = x[5];
+    const ssi_real x6 = x[6];
+    /* intermediate terms (5) */
+    const ssi_real t0 = h1*h1;
+    const ssi_real t1 = SSI_C(1.0)/(SSI_C(2.0)*zeta_x*t0*Cv + SSI_C(2.0)*zeta_x*Cphi + Cphi*Cv);
+    const ssi_real t2 = SSI_C(1.0)/(eta + SSI_C(2.0));
+    const ssi_real t3 = SSI_SQRT(J1);
+    const ssi_real t4 = SSI_C(1.0)/(Ctheta + SSI_C(2.0)*J1*Omega_theta*zeta_theta);
+    dxdt[0] = x1;
+    dxdt[1] = -t1*t2*(SSI_C(4.0)*zeta_x*Cphi*x2*Kv + SSI_C(4.0)*Kphi*zeta_x*h1*x3*Cv + SSI_C(4.0)*x1*zeta_x*Cphi*Cv + SSI_C(2.0)*Kphi*eta*zeta_x*h1*x3*Cv + SSI_C(4.0)*zeta_x*ug_acc*t0*Cv + SSI_C(2.0)*Cphi*ug_acc*Cv + SSI_C(2.0)*eta*zeta_x*Cphi*x2*Kv + SSI_C(2.0)*x1*eta*zeta_x*Cphi*Cv + SSI_C(4.0)*zeta_x*Cphi*ug_acc + Cphi*f[0]*Cv + eta*Cphi*ug_acc*Cv + SSI_C(2.0)*eta*zeta_x*Cphi*ug_acc + SSI_C(2.0)*eta*zeta_x*ug_acc*t0*Cv + f[1]*eta*Cphi*Cv + f[1]*Cphi*Cv);
+    dxdt[2] = -t1*t2*(SSI_C(2.0)*Cphi*x2*Kv + SSI_C(2.0)*eta*zeta_x*x2*Kv*t0 - SSI_C(2.0)*Kphi*eta*zeta_x*h1*x3 + eta*Cphi*x2*Kv - SSI_C(4.0)*Kphi*zeta_x*h1*x3 - f[1]*Cphi - f[1]*eta*Cphi + SSI_C(4.0)*zeta_x*x2*Kv*t0 - SSI_C(2.0)*x1*eta*zeta_x*Cphi - Cphi*f[0] - SSI_C(4.0)*x1*zeta_x*Cphi);
+    dxdt[3] = -t1*(SSI_C(2.0)*Kphi*x3*Cv - f[1]*h1*Cv - f[1]*eta*h1*Cv - SSI_C(2.0)*x1*eta*zeta_x*h1*Cv - h1*f[0]*Cv - SSI_C(4.0)*zeta_x*x2*Kv*h1 + SSI_C(4.0)*Kphi*zeta_x*x3 + Kphi*eta*x3*Cv - SSI_C(4.0)*x1*zeta_x*h1*Cv + SSI_C(2.0)*Kphi*eta*zeta_x*x3 - SSI_C(2.0)*eta*zeta_x*x2*Kv*h1)*t2;
+    dxdt[4] = x5;
+    dxdt[5] = (Omega_theta*Ctheta*f[1]*eta + Omega_theta*Ctheta*f[1] - SSI_C(4.0)*Omega_theta*t3*zeta_theta*Ktheta*x6 - SSI_C(2.0)*Omega_theta*Ctheta*eta*x5*t3*zeta_theta - Omega_theta*Ctheta*f[0] - SSI_C(2.0)*Omega_theta*eta*t3*zeta_theta*Ktheta*x6 - SSI_C(4.0)*Omega_theta*Ctheta*x5*t3*zeta_theta)*t4*t2/SSI_SQRT(J1);
+    dxdt[6] = t4*(SSI_C(2.0)*J1*Omega_theta*eta*x5*zeta_theta - Omega_theta*f[1]*t3 - eta*Ktheta*x6 - Omega_theta*f[1]*eta*t3 - SSI_C(2.0)*Ktheta*x6 + Omega_theta*t3*f[0] + SSI_C(4.0)*J1*Omega_theta*x5*zeta_theta)*t2;
+}
+
+/* Constant Jacobians of the time-domain form: d rhs/dx, d rhs/df, d delta/dx. */
+void ssi_paper_td_jac(const ssi_real *p, ssi_real *dfdx, ssi_real *dfdf,
+    ssi_real *ddelta)
+{
+    const ssi_real h1 = p[SSI_P_H1];
+    const ssi_real J1 = p[SSI_P_J1];
+    const ssi_real Kv = p[SSI_P_KV];
+    const ssi_real Cv = p[SSI_P_CV];
+    const ssi_real Kphi = p[SSI_P_KPHI];
+    const ssi_real Cphi = p[SSI_P_CPHI];
+    const ssi_real Ktheta = p[SSI_P_KTHETA];
+    const ssi_real Ctheta = p[SSI_P_CTHETA];
+    const ssi_real zeta_x = p[SSI_P_ZETA_X];
+    const ssi_real zeta_theta = p[SSI_P_ZETA_THETA];
+    const ssi_real Omega_theta = p[SSI_P_OMEGA_THETA];
+    const ssi_real eta = p[SSI_P_ETA];
+    if (dfdx) {
+        /* intermediate terms (8) */
+        const ssi_real t0 = h1*h1;
+        const ssi_real t1 = SSI_C(2.0)*zeta_x*Cphi;
+        const ssi_real t2 = SSI_C(1.0)/(SSI_C(2.0)*t0*zeta_x*Cv + t1 + Cphi*Cv);
+        const ssi_real t3 = SSI_C(1.0)/(eta + SSI_C(2.0));
+        const ssi_real t4 = SSI_C(1.0)/SSI_SQRT(J1);
+        const ssi_real t5 = SSI_C(2.0)*J1*Omega_theta*zeta_theta;
+        const ssi_real t6 = SSI_C(1.0)/(t5 + Ctheta);
+        const ssi_real t7 = SSI_SQRT(J1);
+        dfdx[0] = SSI_C(0.0);
+        dfdx[1] = SSI_C(1.0);
+        dfdx[2] = SSI_C(0.0);
+        dfdx[3] = SSI_C(0.0);
+        dfdx[4] = SSI_C(0.0);
+        dfdx[5] = SSI_C(0.0);
+        dfdx[6] = SSI_C(0.0);
+        dfdx[7] = SSI_C(0.0);
+        dfdx[8] = -SSI_C(2.0)*t2*t3*(eta*zeta_x*Cphi*Cv + SSI_C(2.0)*zeta_x*Cphi*Cv);
+        dfdx[9] = -SSI_C(2.0)*t2*(eta*zeta_x*Cphi*Kv + SSI_C(2.0)*zeta_x*Cphi*Kv)*t3;
+        dfdx[10] = -SSI_C(2.0)*t2*t3*(SSI_C(2.0)*Kphi*zeta_x*h1*Cv + Kphi*eta*zeta_x*h1*Cv);
+        dfdx[11] = SSI_C(0.0);
+        dfdx[12] = SSI_C(0.0);
+        dfdx[13] = SSI_C(0.0);
+        dfdx[14] = SSI_C(0.0);
+        dfdx[15] = SSI_C(2.0)*t2*(t1 + eta*zeta_x*Cphi)*t3;
+        dfdx[16] = -t2*t3*(SSI_C(4.0)*t0*zeta_x*Kv + SSI_C(2.0)*Cphi*Kv + eta*Cphi*Kv + SSI_C(2.0)*eta*t0*zeta_x*Kv);
+        dfdx[17] = SSI_C(2.0)*t2*(Kphi*eta*zeta_x*h1 + SSI_C(2.0)*Kphi*zeta_x*h1)*t3;
+        dfdx[18] = SSI_C(0.0);
+        dfdx[19] = SSI_C(0.0);
+        dfdx[20] = SSI_C(0.0);
+        dfdx[21] = SSI_C(0.0);
+        dfdx[22] = SSI_C(2.0)*t2*t3*(SSI_C(2.0)*zeta_x*h1*Cv + eta*zeta_x*h1*Cv);
+        dfdx[23] = SSI_C(2.0)*t2*t3*(eta*zeta_x*Kv*h1 + SSI_C(2.0)*zeta_x*Kv*h1);
+        dfdx[24] = -t2*(SSI_C(2.0)*Kphi*eta*zeta_x + Kphi*eta*Cv + SSI_C(4.0)*Kphi*zeta_x + SSI_C(2.0)*Kphi*Cv)*t3;
+        dfdx[25] = SSI_C(0.0);
+        dfdx[26] = SSI_C(0.0);
+        dfdx[27] = SSI_C(0.0);
+        dfdx[28] = SSI_C(0.0);
+        dfdx[29] = SSI_C(0.0);
+        dfdx[30] = SSI_C(0.0);
+        dfdx[31] = SSI_C(0.0);
+        dfdx[32] = SSI_C(0.0);
+        dfdx[33] = SSI_C(1.0);
+        dfdx[34] = SSI_C(0.0);
+        dfdx[35] = SSI_C(0.0);
+        dfdx[36] = SSI_C(0.0);
+        dfdx[37] = SSI_C(0.0);
+        dfdx[38] = SSI_C(0.0);
+        dfdx[39] = SSI_C(0.0);
+        dfdx[40] = -SSI_C(2.0)*t6*t3*(SSI_C(2.0)*Omega_theta*Ctheta*t7*zeta_theta + Omega_theta*Ctheta*eta*t7*zeta_theta)*t4;
+        dfdx[41] = -SSI_C(2.0)*(Omega_theta*eta*t7*zeta_theta*Ktheta + SSI_C(2.0)*Omega_theta*t7*zeta_theta*Ktheta)*t6*t3*t4;
+        dfdx[42] = SSI_C(0.0);
+        dfdx[43] = SSI_C(0.0);
+        dfdx[44] = SSI_C(0.0);
+        dfdx[45] = SSI_C(0.0);
+        dfdx[46] = SSI_C(0.0);
+        dfdx[47] = SSI_C(2.0)*t6*(t5 + J1*Omega_theta*eta*zeta_theta)*t3;
+        dfdx[48] = -t6*t3*(eta*Ktheta + SSI_C(2.0)*Ktheta);
+    }
+    if (dfdf) {
+        /* intermediate terms (6) */
+        const ssi_real t8 = Cphi*Cv;
+        const ssi_real t9 = SSI_C(1.0)/(SSI_C(2.0)*zeta_x*(h1*h1)*Cv + SSI_C(2.0)*zeta_x*Cphi + t8);
+        const ssi_real t10 = SSI_C(1.0)/(eta + SSI_C(2.0));
+        const ssi_real t11 = SSI_C(1.0)/SSI_SQRT(J1);
+        const ssi_real t12 = SSI_C(1.0)/(Ctheta + SSI_C(2.0)*J1*Omega_theta*zeta_theta);
+        const ssi_real t13 = SSI_SQRT(J1);
+        dfdf[0] = SSI_C(0.0);
+        dfdf[1] = SSI_C(0.0);
+        dfdf[2] = -t9*Cphi*t10*Cv;
+        dfdf[3] = -(eta*Cphi*Cv + t8)*t9*t10;
+        dfdf[4] = t9*Cphi*t10;
+        dfdf[5] = t9*t10*(eta*Cphi + Cphi);
+        dfdf[6] = t9*t10*h1*Cv;
+        dfdf[7] = t9*t10*(h1*Cv + eta*h1*Cv);
+        dfdf[8] = SSI_C(0.0);
+        dfdf[9] = SSI_C(0.0);
+        dfdf[10] = -Omega_theta*Ctheta*t12*t10*t11;
+        dfdf[11] = t12*(Omega_theta*Ctheta + Omega_theta*Ctheta*eta)*t10*t11;
+        dfdf[12] = Omega_theta*t12*t13*t10;
+        dfdf[13] = -t12*t10*(Omega_theta*t13 + Omega_theta*eta*t13);
+    }
+    if (ddelta) {
+        /* intermediate terms (3) */
+        const ssi_real t14 = SSI_SQRT(J1);
+        const ssi_real t15 = Omega_theta*t14;
+        const ssi_real t16 = -Omega_theta*t14;
+        ddelta[0] = SSI_C(1.0);
+        ddelta[1] = SSI_C(0.0);
+        ddelta[2] = -SSI_C(1.0);
+        ddelta[3] = -h1;
+        ddelta[4] = t15;
+        ddelta[5] = SSI_C(0.0);
+        ddelta[6] = t16;
+        ddelta[7] = SSI_C(1.0);
+        ddelta[8] = SSI_C(0.0);
+        ddelta[9] = -SSI_C(1.0);
+        ddelta[10] = -h1;
+        ddelta[11] = t16;
+        ddelta[12] = SSI_C(0.0);
+        ddelta[13] = t15;
+    }
+}
+
+/* Element displacements, eq. (7), and (Gamma_x, Gamma_theta), eq. (14). */
+void ssi_paper_td_delta(const ssi_real *x, const ssi_real *p, ssi_real *delta,
+    ssi_real *gam)
+{
+    const ssi_real h1 = p[SSI_P_H1];
+    const ssi_real J1 = p[SSI_P_J1];
+    const ssi_real Omega_theta = p[SSI_P_OMEGA_THETA];
+    const ssi_real x0 = x[0];
+    const ssi_real x2 = x[2];
+    const ssi_real x3 = x[3];
+    const ssi_real x4 = x[4];
+    const ssi_real x6 = x[6];
+    /* intermediate terms (2) */
+    const ssi_real t0 = SSI_SQRT(J1);
+    const ssi_real t1 = -h1*x3;
+    delta[0] = t1 - Omega_theta*t0*x6 - x2 + Omega_theta*x4*t0 + x0;
+    delta[1] = t1 + Omega_theta*t0*x6 - x2 - Omega_theta*x4*t0 + x0;
+    if (gam) {
+        /* intermediate terms (0) */
+        gam[0] = t1 - x2 + x0;
+        gam[1] = Omega_theta*(x4 - x6)*t0;
+    }
 }
 
 const ssi_model ssi_model_paper = {
     "paper",
     "eq. (2) without the floor's rotary inertia I1, as the Appendix assumes",
     4, SSI_NP, 4, ssi_building_z_names, ssi_building_param_names,
-    ssi_paper_sigma, ssi_paper_residual, ssi_paper_residual_polar};
+    ssi_paper_sigma, ssi_paper_residual, ssi_paper_residual_polar,
+    7, ssi_paper_x_names, ssi_paper_td_rhs, ssi_paper_td_jac, ssi_paper_td_delta};

@@ -50,83 +50,83 @@ void ssi_rigid_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
     ssi_gen_df(Q3, alpha, d3);
     ssi_gen_df(Q4, alpha, d4);
     /* intermediate terms (4) */
-    const ssi_real t0 = omega*omega;
-    const ssi_real t1 = SSI_C(1.0)/(eta + SSI_C(2.0));
-    const ssi_real t2 = omega*omega*omega;
+    const ssi_real t0 = SSI_C(1.0)/(eta + SSI_C(2.0));
+    const ssi_real t1 = omega*omega*omega;
+    const ssi_real t2 = omega*omega;
     const ssi_real t3 = Omega_theta*Omega_theta;
-    F[0] = -SSI_C(2.0)*omega*zeta_x*z1 + t1*z1*d3[1] + z3*t1*d3[1] + eta*z0*t1*d4[0] - z2*eta*t1*d4[0] + Ga - t0*z0 - Ga*sg[1] + z2*d3[0]*t1 + t0*sg[1]*z0 + d4[1]*t1*z1 - d4[1]*z3*t1 + z0*d3[0]*t1 - z1*t2*sg[0] + z0*t1*d4[0] - z2*t1*d4[0] - d4[1]*eta*z3*t1 + d4[1]*eta*t1*z1;
-    F[1] = -d4[1]*eta*z0*t1 + z0*t2*sg[0] + d4[1]*z2*t1 - z3*t1*d4[0] - Ga*omega*sg[0] + t1*d4[0]*z1 - z0*t1*d3[1] - eta*z3*t1*d4[0] - t0*z1 - z2*t1*d3[1] + d4[1]*z2*eta*t1 - d4[1]*z0*t1 + SSI_C(2.0)*omega*zeta_x*z0 + d3[0]*t1*z1 + t0*sg[1]*z1 + eta*t1*d4[0]*z1 + z3*d3[0]*t1;
-    F[2] = -z2*t0 + z2*t3*eta*t1*d4[0] - t3*z0*t1*d4[0] + z2*t3*d3[0]*t1 - d4[1]*t3*t1*z1 + z2*sg[3] + d4[1]*t3*z3*t1 + z2*t3*t1*d4[0] + t3*z0*d3[0]*t1 - SSI_C(2.0)*Omega_theta*omega*z3*zeta_theta - omega*z3*sg[2] - t3*eta*z0*t1*d4[0] - d4[1]*t3*eta*t1*z1 + d4[1]*t3*eta*z3*t1 + t3*z3*t1*d3[1] + t3*t1*z1*d3[1];
-    F[3] = t3*z3*d3[0]*t1 + d4[1]*t3*eta*z0*t1 - t3*eta*t1*d4[0]*z1 + z3*sg[3] + t3*d3[0]*t1*z1 - d4[1]*z2*t3*eta*t1 + t3*eta*z3*t1*d4[0] - t3*z0*t1*d3[1] - t3*t1*d4[0]*z1 - z2*t3*t1*d3[1] + d4[1]*t3*z0*t1 - t0*z3 + SSI_C(2.0)*Omega_theta*z2*omega*zeta_theta - d4[1]*z2*t3*t1 + t3*z3*t1*d4[0] + z2*omega*sg[2];
+    F[0] = Ga - t0*z3*d4[1] + t0*d3[1]*z1 - t0*eta*z3*d4[1] + t0*d4[0]*z0 - SSI_C(2.0)*omega*zeta_x*z1 + t0*d4[1]*z1 + t0*eta*d4[1]*z1 + z0*sg[1]*t2 + t0*d3[1]*z3 + d3[0]*z2*t0 - z0*t2 - sg[0]*t1*z1 + d3[0]*t0*z0 - z2*t0*d4[0]*eta - z2*t0*d4[0] - Ga*sg[1] + t0*d4[0]*eta*z0;
+    F[1] = sg[0]*t1*z0 - t0*d4[0]*eta*z3 + d3[0]*t0*z1 + z2*t0*eta*d4[1] - Ga*omega*sg[0] + sg[1]*t2*z1 - z2*t0*d3[1] + d3[0]*t0*z3 + t0*d4[0]*eta*z1 - t0*d3[1]*z0 + t0*d4[0]*z1 + SSI_C(2.0)*omega*zeta_x*z0 - t2*z1 + z2*t0*d4[1] - t0*d4[0]*z3 - t0*eta*z0*d4[1] - t0*z0*d4[1];
+    F[2] = -z2*t2 - t3*t0*d4[0]*z0 + t3*t0*d3[1]*z1 + t3*t0*z3*d4[1] + z2*sg[3] - t3*t0*eta*d4[1]*z1 + t3*t0*d3[1]*z3 + t3*t0*eta*z3*d4[1] - t3*t0*d4[1]*z1 - sg[2]*omega*z3 - SSI_C(2.0)*Omega_theta*omega*z3*zeta_theta + d3[0]*t3*t0*z0 + d3[0]*t3*z2*t0 + t3*z2*t0*d4[0] - t3*t0*d4[0]*eta*z0 + t3*z2*t0*d4[0]*eta;
+    F[3] = -t3*t0*d4[0]*eta*z1 + d3[0]*t3*t0*z1 - z3*t2 - t3*z2*t0*eta*d4[1] + t3*t0*d4[0]*eta*z3 - t3*z2*t0*d3[1] + d3[0]*t3*t0*z3 + SSI_C(2.0)*Omega_theta*z2*omega*zeta_theta + sg[2]*z2*omega + t3*t0*eta*z0*d4[1] + sg[3]*z3 - t3*t0*d4[0]*z1 - t3*t0*d3[1]*z0 + t3*t0*z0*d4[1] + t3*t0*d4[0]*z3 - t3*z2*t0*d4[1];
     if (J) {
         /* intermediate terms (44) */
-        const ssi_real t4 = z3*d3[3]*t1 + d3[2]*z0*t1 + d3[3]*t1*z1 + z2*d3[2]*t1;
-        const ssi_real t5 = z2 + z0;
-        const ssi_real t6 = SSI_C(2.0)*t4*t5;
-        const ssi_real t7 = t1*d4[0];
-        const ssi_real t8 = z2 - z0;
-        const ssi_real t9 = eta*t1*d4[3]*z1 - z2*eta*d4[2]*t1 + d4[2]*z0*t1 - eta*z3*t1*d4[3] + t1*d4[3]*z1 - z3*t1*d4[3] - z2*d4[2]*t1 + eta*d4[2]*z0*t1;
-        const ssi_real t10 = eta*t1*d4[0];
-        const ssi_real t11 = t0*sg[1];
-        const ssi_real t12 = d3[0]*t1;
-        const ssi_real t13 = -t0;
-        const ssi_real t14 = t1*d3[1];
-        const ssi_real t15 = d4[1]*t1;
-        const ssi_real t16 = z3 - z1;
-        const ssi_real t17 = d4[1]*eta*t1;
-        const ssi_real t18 = z3 + z1;
-        const ssi_real t19 = SSI_C(2.0)*t4*t18;
-        const ssi_real t20 = -t1*d4[0];
-        const ssi_real t21 = -eta*t1*d4[0];
-        const ssi_real t22 = -d4[1]*t1;
-        const ssi_real t23 = -d4[1]*eta*t1;
-        const ssi_real t24 = -t1*d3[1];
-        const ssi_real t25 = eta*d4[2]*z3*t1 - eta*d4[2]*t1*z1 - z2*t1*d4[3] + z0*t1*d4[3] - d4[2]*t1*z1 + d4[2]*z3*t1 - z2*eta*t1*d4[3] + eta*z0*t1*d4[3];
-        const ssi_real t26 = d3[3]*z0*t1 + z2*d3[3]*t1 - d3[2]*z3*t1 - d3[2]*t1*z1;
-        const ssi_real t27 = -SSI_C(2.0)*t26*t5;
-        const ssi_real t28 = -SSI_C(2.0)*t26*t18;
-        const ssi_real t29 = -t3*t1*d4[0];
-        const ssi_real t30 = -t3*eta*t1*d4[0];
-        const ssi_real t31 = t3*d3[0]*t1;
-        const ssi_real t32 = z2*d3[2]*t3*t1 + t3*d3[3]*t1*z1 + d3[2]*t3*z0*t1 + t3*z3*d3[3]*t1;
-        const ssi_real t33 = SSI_C(2.0)*t32*t5;
-        const ssi_real t34 = -t3*z3*t1*d4[3] + t3*eta*d4[2]*z0*t1 - z2*t3*eta*d4[2]*t1 + t3*t1*d4[3]*z1 - t3*eta*z3*t1*d4[3] + t3*d4[2]*z0*t1 + t3*eta*t1*d4[3]*z1 - z2*t3*d4[2]*t1;
-        const ssi_real t35 = t3*t1*d3[1];
-        const ssi_real t36 = -d4[1]*t3*t1;
-        const ssi_real t37 = SSI_C(2.0)*t32*t18;
-        const ssi_real t38 = -d4[1]*t3*eta*t1;
-        const ssi_real t39 = t3*t1*d4[0];
-        const ssi_real t40 = t3*eta*t1*d4[0];
-        const ssi_real t41 = d4[1]*t3*t1;
-        const ssi_real t42 = d4[1]*t3*eta*t1;
-        const ssi_real t43 = -t3*t1*d3[1];
-        const ssi_real t44 = t3*eta*z0*t1*d4[3] - z2*t3*t1*d4[3] + t3*d4[2]*z3*t1 - t3*d4[2]*t1*z1 + t3*z0*t1*d4[3] - z2*t3*eta*t1*d4[3] - t3*eta*d4[2]*t1*z1 + t3*eta*d4[2]*z3*t1;
-        const ssi_real t45 = d3[2]*t3*z3*t1 - t3*d3[3]*z0*t1 + d3[2]*t3*t1*z1 - z2*t3*d3[3]*t1;
-        const ssi_real t46 = SSI_C(2.0)*t45*t5;
-        const ssi_real t47 = SSI_C(2.0)*t45*t18;
-        J[0] = t6 + t13 + t10 + t7 - SSI_C(2.0)*t9*t8 + t11 + t12;
-        J[1] = t19 - SSI_C(2.0)*omega*zeta_x - t2*sg[0] + t14 - SSI_C(2.0)*t9*t16 + t17 + t15;
-        J[2] = t6 + SSI_C(2.0)*t9*t8 + t20 + t21 + t12;
-        J[3] = t22 + t19 + t23 + t14 + SSI_C(2.0)*t9*t16;
-        J[4] = SSI_C(2.0)*t25*t8 + t22 + SSI_C(2.0)*omega*zeta_x + t2*sg[0] + t23 + t27 + t24;
-        J[5] = t28 + t13 + t10 + t7 + t11 + SSI_C(2.0)*t25*t16 + t12;
-        J[6] = -SSI_C(2.0)*t25*t8 + t17 + t27 + t24 + t15;
-        J[7] = t28 + t20 + t21 - SSI_C(2.0)*t25*t16 + t12;
-        J[8] = SSI_C(2.0)*t34*t8 + t29 + t30 + t33 + t31;
-        J[9] = t38 + t35 + SSI_C(2.0)*t34*t16 + t36 + t37;
-        J[10] = -SSI_C(2.0)*t34*t8 + t13 + t39 + t33 + t40 + sg[3] + t31;
-        J[11] = t41 + t35 + t42 - SSI_C(2.0)*t34*t16 - omega*sg[2] + t37 - SSI_C(2.0)*Omega_theta*omega*zeta_theta;
-        J[12] = -SSI_C(2.0)*t44*t8 + t41 + t42 + t46 + t43;
-        J[13] = t47 + t29 + t30 - SSI_C(2.0)*t44*t16 + t31;
-        J[14] = SSI_C(2.0)*t44*t8 + t38 + omega*sg[2] + t36 + t46 + t43 + SSI_C(2.0)*Omega_theta*omega*zeta_theta;
-        J[15] = t47 + t13 + t39 + SSI_C(2.0)*t44*t16 + t40 + sg[3] + t31;
+        const ssi_real t4 = sg[1]*t2;
+        const ssi_real t5 = -d4[3]*t0*z3 + t0*eta*z0*d4[2] + d4[3]*t0*z1 + t0*z0*d4[2] - z2*t0*d4[2] - d4[3]*t0*eta*z3 - z2*t0*eta*d4[2] + d4[3]*t0*eta*z1;
+        const ssi_real t6 = z2 - z0;
+        const ssi_real t7 = d3[0]*t0;
+        const ssi_real t8 = t0*d4[0]*eta;
+        const ssi_real t9 = t0*d4[0];
+        const ssi_real t10 = -t2;
+        const ssi_real t11 = z2 + z0;
+        const ssi_real t12 = t0*z1*d3[3] + z2*t0*d3[2] + t0*z0*d3[2] + t0*z3*d3[3];
+        const ssi_real t13 = SSI_C(2.0)*t12*t11;
+        const ssi_real t14 = t0*d3[1];
+        const ssi_real t15 = t0*eta*d4[1];
+        const ssi_real t16 = z3 + z1;
+        const ssi_real t17 = SSI_C(2.0)*t12*t16;
+        const ssi_real t18 = t0*d4[1];
+        const ssi_real t19 = z3 - z1;
+        const ssi_real t20 = -t0*d4[0]*eta;
+        const ssi_real t21 = -t0*d4[0];
+        const ssi_real t22 = -t0*eta*d4[1];
+        const ssi_real t23 = -t0*d4[1];
+        const ssi_real t24 = -t0*d3[1];
+        const ssi_real t25 = z2*t0*d3[3] + t0*z0*d3[3] - t0*z3*d3[2] - t0*d3[2]*z1;
+        const ssi_real t26 = -SSI_C(2.0)*t25*t11;
+        const ssi_real t27 = -t0*z1*d4[2] - t0*eta*z1*d4[2] + d4[3]*t0*eta*z0 - z2*d4[3]*t0*eta + t0*z3*d4[2] + t0*eta*z3*d4[2] - z2*d4[3]*t0 + d4[3]*t0*z0;
+        const ssi_real t28 = -SSI_C(2.0)*t25*t16;
+        const ssi_real t29 = -t3*t0*d4[0]*eta;
+        const ssi_real t30 = -t3*t0*eta*z0*d4[2] + t3*d4[3]*t0*z3 + t3*z2*t0*d4[2] - t3*t0*z0*d4[2] - t3*d4[3]*t0*z1 - t3*d4[3]*t0*eta*z1 + t3*d4[3]*t0*eta*z3 + t3*z2*t0*eta*d4[2];
+        const ssi_real t31 = d3[0]*t3*t0;
+        const ssi_real t32 = -t3*t0*d4[0];
+        const ssi_real t33 = t3*t0*z1*d3[3] + t3*t0*z0*d3[2] + t3*z2*t0*d3[2] + t3*t0*z3*d3[3];
+        const ssi_real t34 = SSI_C(2.0)*t33*t11;
+        const ssi_real t35 = SSI_C(2.0)*t16*t33;
+        const ssi_real t36 = t3*t0*d3[1];
+        const ssi_real t37 = -t3*t0*d4[1];
+        const ssi_real t38 = -t3*t0*eta*d4[1];
+        const ssi_real t39 = t3*t0*d4[0]*eta;
+        const ssi_real t40 = t3*t0*d4[0];
+        const ssi_real t41 = t3*t0*d4[1];
+        const ssi_real t42 = t3*t0*eta*d4[1];
+        const ssi_real t43 = -t3*z2*d4[3]*t0*eta + t3*d4[3]*t0*eta*z0 - t3*t0*z1*d4[2] - t3*t0*eta*z1*d4[2] + t3*t0*z3*d4[2] + t3*d4[3]*t0*z0 + t3*t0*eta*z3*d4[2] - t3*z2*d4[3]*t0;
+        const ssi_real t44 = -t3*t0*d3[1];
+        const ssi_real t45 = -t3*t0*z0*d3[3] - t3*z2*t0*d3[3] + t3*t0*z3*d3[2] + t3*t0*d3[2]*z1;
+        const ssi_real t46 = SSI_C(2.0)*t45*t11;
+        const ssi_real t47 = SSI_C(2.0)*t16*t45;
+        J[0] = t13 + t7 + t10 - SSI_C(2.0)*t6*t5 + t4 + t8 + t9;
+        J[1] = -SSI_C(2.0)*omega*zeta_x - sg[0]*t1 + t17 + t14 + t18 + t15 - SSI_C(2.0)*t19*t5;
+        J[2] = t13 + t7 + SSI_C(2.0)*t6*t5 + t20 + t21;
+        J[3] = t22 + t23 + t17 + t14 + SSI_C(2.0)*t19*t5;
+        J[4] = t22 + SSI_C(2.0)*omega*zeta_x + t23 + t26 + sg[0]*t1 + SSI_C(2.0)*t6*t27 + t24;
+        J[5] = SSI_C(2.0)*t19*t27 + t28 + t7 + t10 + t4 + t8 + t9;
+        J[6] = t26 - SSI_C(2.0)*t6*t27 + t24 + t18 + t15;
+        J[7] = -SSI_C(2.0)*t19*t27 + t28 + t7 + t20 + t21;
+        J[8] = t32 - SSI_C(2.0)*t6*t30 + t29 + t34 + t31;
+        J[9] = t38 + t35 + t36 - SSI_C(2.0)*t19*t30 + t37;
+        J[10] = SSI_C(2.0)*t6*t30 + sg[3] + t10 + t39 + t40 + t34 + t31;
+        J[11] = t41 + t35 + t42 - SSI_C(2.0)*Omega_theta*omega*zeta_theta + t36 + SSI_C(2.0)*t19*t30 - sg[2]*omega;
+        J[12] = t41 + t44 + t42 - SSI_C(2.0)*t6*t43 + t46;
+        J[13] = t47 - SSI_C(2.0)*t19*t43 + t32 + t29 + t31;
+        J[14] = t44 + t38 + SSI_C(2.0)*Omega_theta*omega*zeta_theta + SSI_C(2.0)*t6*t43 + t46 + t37 + sg[2]*omega;
+        J[15] = t47 + SSI_C(2.0)*t19*t43 + sg[3] + t10 + t39 + t40 + t31;
     }
     if (dFdomega) {
         /* intermediate terms (0) */
-        dFdomega[0] = -dsg[0]*z1*t2 - SSI_C(2.0)*zeta_x*z1 + t0*dsg[1]*z0 - SSI_C(2.0)*omega*z0 - Ga*dsg[1] - SSI_C(3.0)*t0*z1*sg[0] + SSI_C(2.0)*sg[1]*omega*z0;
-        dFdomega[1] = -SSI_C(2.0)*omega*z1 + dsg[0]*z0*t2 + SSI_C(2.0)*sg[1]*omega*z1 - Ga*dsg[0]*omega - Ga*sg[0] + SSI_C(3.0)*t0*z0*sg[0] + SSI_C(2.0)*zeta_x*z0 + t0*dsg[1]*z1;
-        dFdomega[2] = -omega*z3*dsg[2] - SSI_C(2.0)*z2*omega - SSI_C(2.0)*Omega_theta*z3*zeta_theta - z3*sg[2] + dsg[3]*z2;
-        dFdomega[3] = z2*omega*dsg[2] + dsg[3]*z3 - SSI_C(2.0)*omega*z3 + z2*sg[2] + SSI_C(2.0)*Omega_theta*z2*zeta_theta;
+        dFdomega[0] = -dsg[1]*Ga + SSI_C(2.0)*omega*z0*sg[1] + dsg[1]*z0*t2 - SSI_C(2.0)*zeta_x*z1 - SSI_C(3.0)*sg[0]*t2*z1 - SSI_C(2.0)*omega*z0 - t1*dsg[0]*z1;
+        dFdomega[1] = -SSI_C(2.0)*omega*z1 + SSI_C(2.0)*omega*sg[1]*z1 - Ga*omega*dsg[0] + dsg[1]*t2*z1 - Ga*sg[0] + SSI_C(3.0)*sg[0]*z0*t2 + SSI_C(2.0)*zeta_x*z0 + t1*z0*dsg[0];
+        dFdomega[2] = -dsg[2]*omega*z3 - SSI_C(2.0)*z2*omega - sg[2]*z3 - SSI_C(2.0)*Omega_theta*z3*zeta_theta + z2*dsg[3];
+        dFdomega[3] = sg[2]*z2 + z2*dsg[2]*omega - SSI_C(2.0)*omega*z3 + SSI_C(2.0)*Omega_theta*z2*zeta_theta + z3*dsg[3];
     }
     (void)dsg;
 }
@@ -146,40 +146,139 @@ void ssi_rigid_residual_polar(ssi_real omega, const ssi_real *y,
     const ssi_real Phi1 = y[1];
     const ssi_real A2 = y[2];
     const ssi_real Phi2 = y[3];
-    const ssi_real Q3 = SSI_C(2.0)*SSI_COS(Phi1 - Phi2)*A2*A1 + A1*A1 + A2*A2; /* eq. (23a) */
-    const ssi_real Q4 = -SSI_C(2.0)*SSI_COS(Phi1 - Phi2)*A2*A1 + A1*A1 + A2*A2; /* eq. (23b) */
+    const ssi_real Q3 = A2*A2 + SSI_C(2.0)*SSI_COS(Phi1 - Phi2)*A2*A1 + A1*A1; /* eq. (23a) */
+    const ssi_real Q4 = A2*A2 - SSI_C(2.0)*SSI_COS(Phi1 - Phi2)*A2*A1 + A1*A1; /* eq. (23b) */
     const ssi_real A3 = SSI_SQRT(Q3);
     const ssi_real A4 = SSI_SQRT(Q4);
-    const ssi_real Phi3 = SSI_ATAN2(SSI_SIN(Phi1)*A1 + SSI_SIN(Phi2)*A2, A2*SSI_COS(Phi2) + SSI_COS(Phi1)*A1); /* eq. (23c) */
-    const ssi_real Phi4 = SSI_ATAN2(SSI_SIN(Phi1)*A1 - SSI_SIN(Phi2)*A2, -A2*SSI_COS(Phi2) + SSI_COS(Phi1)*A1); /* eq. (23d) */
+    const ssi_real Phi3 = SSI_ATAN2(SSI_SIN(Phi1)*A1 + SSI_SIN(Phi2)*A2, SSI_COS(Phi1)*A1 + A2*SSI_COS(Phi2)); /* eq. (23c) */
+    const ssi_real Phi4 = SSI_ATAN2(SSI_SIN(Phi1)*A1 - SSI_SIN(Phi2)*A2, SSI_COS(Phi1)*A1 - A2*SSI_COS(Phi2)); /* eq. (23d) */
     ssi_rigid_sigma(omega, p, sg, 0);
     ssi_gen_df(Q3, alpha, d3);
     ssi_gen_df(Q4, alpha, d4);
     /* intermediate terms (16) */
-    const ssi_real t0 = SSI_COS(Phi1);
-    const ssi_real t1 = SSI_C(1.0)/(eta + SSI_C(2.0));
-    const ssi_real t2 = SSI_SIN(Phi3);
-    const ssi_real t3 = SSI_SIN(Phi1);
+    const ssi_real t0 = SSI_C(1.0)/(eta + SSI_C(2.0));
+    const ssi_real t1 = SSI_COS(Phi4);
+    const ssi_real t2 = SSI_SIN(Phi1);
+    const ssi_real t3 = SSI_COS(Phi1);
     const ssi_real t4 = SSI_COS(Phi3);
-    const ssi_real t5 = SSI_COS(Phi4);
-    const ssi_real t6 = SSI_SIN(Phi4);
-    const ssi_real t7 = t0*t0;
-    const ssi_real t8 = omega*omega*omega;
-    const ssi_real t9 = t3*t3;
+    const ssi_real t5 = t3*t3;
+    const ssi_real t6 = omega*omega*omega;
+    const ssi_real t7 = SSI_SIN(Phi3);
+    const ssi_real t8 = SSI_SIN(Phi4);
+    const ssi_real t9 = t2*t2;
     const ssi_real t10 = omega*omega;
     const ssi_real t11 = Omega_theta*Omega_theta;
-    const ssi_real t12 = SSI_COS(Phi2);
-    const ssi_real t13 = SSI_SIN(Phi2);
-    const ssi_real t14 = t13*t13;
-    const ssi_real t15 = t12*t12;
-    F[0] = -Ga*t3 + t2*t0*d3[0]*A3*t1 + t6*A4*t0*t1*d4[0] + t6*A4*eta*t0*t1*d4[0] + SSI_C(2.0)*t9*omega*zeta_x*A1 - d4[1]*A4*t0*t1*t5 + t9*A1*t8*sg[0] - d4[1]*t6*A4*t3*t1 + t7*A1*t8*sg[0] - t0*t4*A3*t1*d3[1] - d4[1]*t6*A4*t3*eta*t1 - Ga*omega*t0*sg[0] - t2*t3*A3*t1*d3[1] - t3*d3[0]*t4*A3*t1 - d4[1]*A4*eta*t0*t1*t5 + SSI_C(2.0)*omega*zeta_x*t7*A1 - A4*t3*t1*d4[0]*t5 - A4*t3*eta*t1*d4[0]*t5 + Ga*sg[1]*t3;
-    F[1] = -t0*d3[0]*t4*A3*t1 + Ga*t3*omega*sg[0] - d4[1]*t6*A4*eta*t0*t1 - t6*A4*t3*eta*t1*d4[0] - A4*t0*t1*d4[0]*t5 - t6*A4*t3*t1*d4[0] + t9*t10*A1 - Ga*t0 + d4[1]*A4*t3*t1*t5 - sg[1]*t10*t7*A1 - t2*t0*A3*t1*d3[1] + Ga*sg[1]*t0 + d4[1]*A4*t3*eta*t1*t5 + t10*t7*A1 - t2*t3*d3[0]*A3*t1 + t3*t4*A3*t1*d3[1] - d4[1]*t6*A4*t0*t1 - A4*eta*t0*t1*d4[0]*t5 - t9*sg[1]*t10*A1;
-    F[2] = -t12*t4*A3*t1*t11*d3[1] + t2*t12*d3[0]*A3*t1*t11 + d4[1]*t12*A4*t1*t11*t5 + A4*eta*t13*t1*d4[0]*t11*t5 + SSI_C(2.0)*t15*Omega_theta*omega*A2*zeta_theta + d4[1]*t6*A4*t13*t1*t11 + t15*omega*A2*sg[2] + omega*A2*sg[2]*t14 + SSI_C(2.0)*Omega_theta*omega*A2*t14*zeta_theta + d4[1]*t6*A4*eta*t13*t1*t11 - t13*d3[0]*t4*A3*t1*t11 + A4*t13*t1*d4[0]*t11*t5 + d4[1]*t12*A4*eta*t1*t11*t5 - t12*t6*A4*eta*t1*d4[0]*t11 - t12*t6*A4*t1*d4[0]*t11 - t2*t13*A3*t1*t11*d3[1];
-    F[3] = t12*A4*t1*d4[0]*t11*t5 + d4[1]*t12*t6*A4*eta*t1*t11 + A2*t10*t14 + t15*A2*t10 - t2*t13*d3[0]*A3*t1*t11 + t13*t4*A3*t1*t11*d3[1] - d4[1]*A4*t13*t1*t11*t5 - d4[1]*A4*eta*t13*t1*t11*t5 - A2*t14*sg[3] + t6*A4*t13*t1*d4[0]*t11 + t6*A4*eta*t13*t1*d4[0]*t11 + t12*A4*eta*t1*d4[0]*t11*t5 - t12*d3[0]*t4*A3*t1*t11 - t2*t12*A3*t1*t11*d3[1] - t15*A2*sg[3] + d4[1]*t12*t6*A4*t1*t11;
+    const ssi_real t12 = SSI_SIN(Phi2);
+    const ssi_real t13 = t12*t12;
+    const ssi_real t14 = SSI_COS(Phi2);
+    const ssi_real t15 = t14*t14;
+    F[0] = -d3[0]*t0*t4*A3*t2 - t3*t0*A4*d4[1]*t1 - d4[0]*t0*A4*eta*t1*t2 + d4[0]*t3*t0*A4*t8 + d3[0]*t3*t0*t7*A3 - t0*A4*d4[1]*t8*t2 - Ga*t2 - t0*A4*eta*d4[1]*t8*t2 + Ga*sg[1]*t2 + t9*t6*sg[0]*A1 + SSI_C(2.0)*omega*zeta_x*A1*t5 - t3*t0*A4*eta*d4[1]*t1 - d3[1]*t0*t7*A3*t2 + SSI_C(2.0)*t9*omega*zeta_x*A1 + t6*sg[0]*A1*t5 - Ga*t3*omega*sg[0] - t3*d3[1]*t0*t4*A3 - d4[0]*t0*A4*t1*t2 + d4[0]*t3*t0*A4*eta*t8;
+    F[1] = -d4[0]*t3*t0*A4*eta*t1 + Ga*t3*sg[1] - d4[0]*t0*A4*t8*t2 - d3[0]*t3*t0*t4*A3 - Ga*t3 + t10*A1*t5 - t3*t0*A4*eta*d4[1]*t8 + d3[1]*t0*t4*A3*t2 + t0*A4*eta*d4[1]*t1*t2 + Ga*omega*sg[0]*t2 + t0*A4*d4[1]*t1*t2 + t9*t10*A1 - t3*d3[1]*t0*t7*A3 - d4[0]*t3*t0*A4*t1 - d4[0]*t0*A4*eta*t8*t2 - t10*sg[1]*A1*t5 - t3*t0*A4*d4[1]*t8 - d3[0]*t0*t7*A3*t2 - t9*t10*sg[1]*A1;
+    F[2] = t0*A4*d4[1]*t1*t14*t11 + t12*t0*A4*eta*d4[1]*t8*t11 + t12*t0*A4*d4[1]*t8*t11 + t12*d4[0]*t0*A4*eta*t1*t11 + SSI_C(2.0)*Omega_theta*omega*t13*A2*zeta_theta - d3[0]*t12*t0*t4*A3*t11 + t0*A4*eta*d4[1]*t1*t14*t11 + SSI_C(2.0)*Omega_theta*t15*omega*A2*zeta_theta - d4[0]*t0*A4*eta*t14*t8*t11 + sg[2]*t15*omega*A2 - d4[0]*t0*A4*t14*t8*t11 + t12*d4[0]*t0*A4*t1*t11 + d3[0]*t0*t7*A3*t14*t11 - d3[1]*t0*t4*A3*t14*t11 - t12*d3[1]*t0*t7*A3*t11 + sg[2]*omega*t13*A2;
+    F[3] = d4[0]*t0*A4*eta*t1*t14*t11 + t0*A4*eta*d4[1]*t14*t8*t11 + t12*d3[1]*t0*t4*A3*t11 - d3[1]*t0*t7*A3*t14*t11 - d3[0]*t0*t4*A3*t14*t11 - sg[3]*t13*A2 + t12*d4[0]*t0*A4*t8*t11 + t0*A4*d4[1]*t14*t8*t11 - d3[0]*t12*t0*t7*A3*t11 + t15*A2*t10 + t13*A2*t10 + t12*d4[0]*t0*A4*eta*t8*t11 - t15*sg[3]*A2 - t12*t0*A4*eta*d4[1]*t1*t11 - t12*t0*A4*d4[1]*t1*t11 + d4[0]*t0*A4*t1*t14*t11;
+}
+
+static const char *const ssi_rigid_x_names[4] = {"s", "s_t", "theta_t", "theta_t_t"};
+
+/* Time-domain right-hand side dx/dtau of eqs. (1)-(5); x = (s, s_t, theta_t, theta_t_t). */
+void ssi_rigid_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,
+    const ssi_real *p, ssi_real *dxdt)
+{
+    const ssi_real J1 = p[SSI_P_J1];
+    const ssi_real zeta_x = p[SSI_P_ZETA_X];
+    const ssi_real zeta_theta = p[SSI_P_ZETA_THETA];
+    const ssi_real Omega_theta = p[SSI_P_OMEGA_THETA];
+    const ssi_real eta = p[SSI_P_ETA];
+    const ssi_real x1 = x[1];
+    const ssi_real x3 = x[3];
+    /* intermediate terms (2) */
+    const ssi_real t0 = SSI_C(1.0)/(eta + SSI_C(2.0));
+    const ssi_real t1 = SSI_SQRT(J1);
+    dxdt[0] = x1;
+    dxdt[1] = -t0*(f[1] + SSI_C(2.0)*x1*eta*zeta_x + f[1]*eta + SSI_C(2.0)*ug_acc + eta*ug_acc + f[0] + SSI_C(4.0)*x1*zeta_x);
+    dxdt[2] = x3;
+    dxdt[3] = t0*(Omega_theta*f[1] - SSI_C(4.0)*Omega_theta*t1*zeta_theta*x3 - SSI_C(2.0)*Omega_theta*eta*t1*zeta_theta*x3 - Omega_theta*f[0] + Omega_theta*f[1]*eta)/SSI_SQRT(J1);
+}
+
+/* Constant Jacobians of the time-domain form: d rhs/dx, d rhs/df, d delta/dx. */
+void ssi_rigid_td_jac(const ssi_real *p, ssi_real *dfdx, ssi_real *dfdf,
+    ssi_real *ddelta)
+{
+    const ssi_real J1 = p[SSI_P_J1];
+    const ssi_real zeta_x = p[SSI_P_ZETA_X];
+    const ssi_real zeta_theta = p[SSI_P_ZETA_THETA];
+    const ssi_real Omega_theta = p[SSI_P_OMEGA_THETA];
+    const ssi_real eta = p[SSI_P_ETA];
+    if (dfdx) {
+        /* intermediate terms (2) */
+        const ssi_real t0 = SSI_C(1.0)/(eta + SSI_C(2.0));
+        const ssi_real t1 = SSI_SQRT(J1);
+        dfdx[0] = SSI_C(0.0);
+        dfdx[1] = SSI_C(1.0);
+        dfdx[2] = SSI_C(0.0);
+        dfdx[3] = SSI_C(0.0);
+        dfdx[4] = SSI_C(0.0);
+        dfdx[5] = -SSI_C(2.0)*t0*(eta*zeta_x + SSI_C(2.0)*zeta_x);
+        dfdx[6] = SSI_C(0.0);
+        dfdx[7] = SSI_C(0.0);
+        dfdx[8] = SSI_C(0.0);
+        dfdx[9] = SSI_C(0.0);
+        dfdx[10] = SSI_C(0.0);
+        dfdx[11] = SSI_C(1.0);
+        dfdx[12] = SSI_C(0.0);
+        dfdx[13] = SSI_C(0.0);
+        dfdx[14] = SSI_C(0.0);
+        dfdx[15] = -SSI_C(2.0)*t0*(SSI_C(2.0)*Omega_theta*t1*zeta_theta + Omega_theta*t1*eta*zeta_theta)/SSI_SQRT(J1);
+    }
+    if (dfdf) {
+        /* intermediate terms (2) */
+        const ssi_real t2 = SSI_C(1.0)/(eta + SSI_C(2.0));
+        const ssi_real t3 = SSI_C(1.0)/SSI_SQRT(J1);
+        dfdf[0] = SSI_C(0.0);
+        dfdf[1] = SSI_C(0.0);
+        dfdf[2] = -t2;
+        dfdf[3] = -(eta + SSI_C(1.0))*t2;
+        dfdf[4] = SSI_C(0.0);
+        dfdf[5] = SSI_C(0.0);
+        dfdf[6] = -Omega_theta*t2*t3;
+        dfdf[7] = t2*(Omega_theta + Omega_theta*eta)*t3;
+    }
+    if (ddelta) {
+        /* intermediate terms (1) */
+        const ssi_real t4 = SSI_SQRT(J1);
+        ddelta[0] = SSI_C(1.0);
+        ddelta[1] = SSI_C(0.0);
+        ddelta[2] = Omega_theta*t4;
+        ddelta[3] = SSI_C(0.0);
+        ddelta[4] = SSI_C(1.0);
+        ddelta[5] = SSI_C(0.0);
+        ddelta[6] = -Omega_theta*t4;
+        ddelta[7] = SSI_C(0.0);
+    }
+}
+
+/* Element displacements, eq. (7), and (Gamma_x, Gamma_theta), eq. (14). */
+void ssi_rigid_td_delta(const ssi_real *x, const ssi_real *p, ssi_real *delta,
+    ssi_real *gam)
+{
+    const ssi_real J1 = p[SSI_P_J1];
+    const ssi_real Omega_theta = p[SSI_P_OMEGA_THETA];
+    const ssi_real x0 = x[0];
+    const ssi_real x2 = x[2];
+    /* intermediate terms (1) */
+    const ssi_real t0 = SSI_SQRT(J1);
+    delta[0] = Omega_theta*t0*x2 + x0;
+    delta[1] = -Omega_theta*t0*x2 + x0;
+    if (gam) {
+        /* intermediate terms (0) */
+        gam[0] = x0;
+        gam[1] = Omega_theta*t0*x2;
+    }
 }
 
 const ssi_model ssi_model_rigid = {
     "rigid",
     "rigid base: no soil-structure interaction (sigma = 0)",
     4, SSI_NP, 4, ssi_building_z_names, ssi_building_param_names,
-    ssi_rigid_sigma, ssi_rigid_residual, ssi_rigid_residual_polar};
+    ssi_rigid_sigma, ssi_rigid_residual, ssi_rigid_residual_polar,
+    4, ssi_rigid_x_names, ssi_rigid_td_rhs, ssi_rigid_td_jac, ssi_rigid_td_delta};
