@@ -84,6 +84,7 @@ add_executable(ssi runtime/host/ssi.c runtime/host/options.c runtime/host/output
 target_include_directories(ssi PRIVATE runtime/host)
 target_link_libraries(ssi PRIVATE ssi_core PkgConfig::GSL)
 target_compile_options(ssi PRIVATE ${SSI_WARN})
+target_compile_definitions(ssi PRIVATE SSI_VERSION="${PROJECT_VERSION}")
 
 add_subdirectory(tests)
 

@@ -1,0 +1,24 @@
+# ctest suite: generated model code and solver core checked against
+# independent numerical paths (GSL complex LU, finite differences), plus the
+# CLI's bad-input handling when its script is present.
+
+# ssi_add_test(name): build tests/test_<name>.c against ssi_core and GSL with
+# the host warning set as errors, and register it as ctest test <name>.
+function(ssi_add_test name)
+  add_executable(test_${name} test_${name}.c)
+  target_link_libraries(test_${name} PRIVATE ssi_core PkgConfig::GSL m)
+  target_compile_options(test_${name} PRIVATE ${SSI_WARN} -Werror)
+  add_test(NAME ${name} COMMAND test_${name})
+endfunction()
+
+ssi_add_test(core)
+ssi_add_test(sigma)
+ssi_add_test(jacobian)
+ssi_add_test(linear)
+ssi_add_test(polar)
+ssi_add_test(sweep)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh)
+  add_test(NAME cli_bad_input
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:ssi>)
+endif()
