@@ -22,3 +22,4 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh)
   add_test(NAME cli_bad_input
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:ssi>)
 endif()
+ssi_add_test(df)
