@@ -26,8 +26,10 @@ enum ssi_status {
     SSI_ESTEP = 8          /* continuation step size underflow                  */
 };
 
-/* Name of a status code; never NULL. */
+/* One-sentence description of a status code; never NULL. */
 const char *ssi_strerror(int status);
+/* Short machine-readable name ("ok", "no_convergence", ...); never NULL. */
+const char *ssi_status_name(int status);
 
 /* Which parameter failed validation (for messages): index into this list. */
 enum ssi_input_id {
@@ -57,7 +59,10 @@ typedef struct ssi_inputs {
 void ssi_inputs_default(ssi_inputs *in);
 
 /* Valid range of one input, for error messages: lo/hi and whether each end
- * is included.  Returns the option name ("h-ratio", "chi", ...). */
+ * is included (every output nullable; unbounded ends are HUGE_VAL).  For
+ * ebar the upper bound is omega_theta, which validate checks; hi is
+ * HUGE_VAL here.  Returns the option name ("h-ratio", ...), NULL for an
+ * unknown id. */
 const char *ssi_input_range(int id, double *lo, int *lo_closed, double *hi,
                             int *hi_closed);
 
@@ -74,9 +79,12 @@ typedef struct ssi_foundation {
 int ssi_foundation_rhw(double nu, double rho, double vs, double i_phi,
                        double j, ssi_foundation *out);
 
-/* Inputs -> model constants p[SSI_NP] for the model m (rotary uses I1;
- * paper and rigid set I1 = 0 in eq. (2); rigid ignores the foundation).
- * Validates first. */
+/* Inputs -> model constants p[SSI_NP] for the building model m.  Validates
+ * first.  p[SSI_P_I1] is always floor_gyration_ratio^2; variants without I1
+ * in eq. (2) ignore it.  The rocking inertia of the foundation is
+ * h1^2 + I1 exactly when m's sigma reads p[SSI_P_I1] (probed, so the core
+ * never switches on variant names), else h1^2.  SSI_EBADMODEL if m is not
+ * a building model. */
 int ssi_constants(const ssi_model *m, const ssi_inputs *in, ssi_real *p);
 
 /* Response quantities from the production unknowns
@@ -87,8 +95,9 @@ void ssi_response(const ssi_real *z, ssi_real *out);
 /* Inverse map (A1, Phi1, A2, Phi2) -> z. */
 void ssi_polar_to_z(const ssi_real *y, ssi_real *z);
 
-/* Initial guess: the linear (alpha = 1) solution at omega, from the 2x2
- * complex system.  Works for building models (nsigma == 4). */
+/* Initial guess: the linear (alpha = 1) solution at omega.  The residual is
+ * affine in z at alpha = 1, so one LU solve of the model's own residual
+ * from z = 0 gives it exactly.  Requires nz == 4 and np == SSI_NP. */
 int ssi_linear_guess(const ssi_model *m, const ssi_real *p, ssi_real omega,
                      ssi_real *z);
 
@@ -113,13 +122,15 @@ int ssi_newton_init(ssi_newton *s, const ssi_model *m, const ssi_real *p,
 int ssi_newton_iterate(ssi_newton *s);
 /* SSI_SUCCESS when fnorm <= ftol, else SSI_CONTINUE. */
 int ssi_newton_test(const ssi_newton *s, ssi_real ftol);
-/* init + up to max_iter iterate/test.  z is in/out. *iters nullable. */
+/* init + up to max_iter iterate/test.  z is in/out: on return it holds the
+ * last accepted iterate, also on error.  *iters nullable. */
 int ssi_newton_solve(const ssi_model *m, const ssi_real *p, ssi_real omega,
                      ssi_real *z, ssi_real ftol, int max_iter, int *iters);
 
 /* LU with partial pivoting of an n x n row-major matrix (n <= SSI_NZ_MAX),
- * in place; solves A x = b overwriting b.  Returns SSI_ESINGULAR on a zero
- * pivot. */
+ * in place; solves A x = b overwriting b.  SSI_ESINGULAR when a pivot is
+ * <= n eps max|a_ij|; SSI_EBADPARAM for n out of range or NULL arguments;
+ * SSI_ENONFINITE for non-finite entries. */
 int ssi_lu_solve(int n, ssi_real *a, ssi_real *b);
 
 #ifdef __cplusplus

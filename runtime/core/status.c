@@ -19,3 +19,21 @@ const char *ssi_strerror(int status)
     default:             return "unknown status";
     }
 }
+
+/* Short, stable names for CSV status columns; ssi_strerror gives the
+ * sentence for diagnostics. */
+const char *ssi_status_name(int status)
+{
+    switch (status) {
+    case SSI_SUCCESS:    return "ok";
+    case SSI_CONTINUE:   return "not_finished";
+    case SSI_EBADPARAM:  return "bad_param";
+    case SSI_ESINGULAR:  return "singular";
+    case SSI_EMAXITER:   return "no_convergence";
+    case SSI_ENOPROG:    return "no_progress";
+    case SSI_ENONFINITE: return "nonfinite";
+    case SSI_EBADMODEL:  return "bad_model";
+    case SSI_ESTEP:      return "step_underflow";
+    default:             return "error";
+    }
+}

@@ -72,24 +72,6 @@ static const subcommand subcommands[] = {
 };
 #define N_SUBCOMMANDS (sizeof subcommands / sizeof subcommands[0])
 
-/* Short, stable, machine-readable names for the CSV status column; the
- * core's ssi_strerror gives the sentence for the stderr diagnostic. */
-static const char *status_name(int status)
-{
-    switch (status) {
-    case SSI_SUCCESS:    return "ok";
-    case SSI_CONTINUE:   return "not_finished";
-    case SSI_EBADPARAM:  return "bad_param";
-    case SSI_ESINGULAR:  return "singular";
-    case SSI_EMAXITER:   return "no_convergence";
-    case SSI_ENOPROG:    return "no_progress";
-    case SSI_ENONFINITE: return "nonfinite";
-    case SSI_EBADMODEL:  return "bad_model";
-    case SSI_ESTEP:      return "step_underflow";
-    default:             return "error";
-    }
-}
-
 static void usage_main(FILE *fp)
 {
     size_t i;
@@ -363,20 +345,20 @@ static int cmd_solve(const subcommand *sc, int argc, char **argv)
         /* A failed solve has no values at omega: leave the fields empty
          * rather than print an iterate that is not a solution. */
         put_field(st == SSI_SUCCESS ? (double)out[i] : (double)NAN);
-    printf(",%s\n", status_name(st));
+    printf(",%s\n", ssi_status_name(st));
     if (st == SSI_SUCCESS)
         return finish_output(SSI_EXIT_OK);
 
     if (isnan(reached))
-        ssi_opt_error("solve: %s at omega=%.10g: %s", status_name(st),
+        ssi_opt_error("solve: %s at omega=%.10g: %s", ssi_status_name(st),
                       omega < SOLVE_OMEGA_START ? omega : SOLVE_OMEGA_START,
                       ssi_strerror(st));
     else if (halvings > 0)
         ssi_opt_error("solve: %s: continuation stalled at omega=%.10g after "
-                      "%d step halvings: %s", status_name(st), reached,
+                      "%d step halvings: %s", ssi_status_name(st), reached,
                       halvings, ssi_strerror(st));
     else
-        ssi_opt_error("solve: %s at omega=%.10g: %s", status_name(st), omega,
+        ssi_opt_error("solve: %s at omega=%.10g: %s", ssi_status_name(st), omega,
                       ssi_strerror(st));
     return finish_output(SSI_EXIT_NOCONV);
 }
