@@ -2,7 +2,9 @@
 // operation counts recorded in the generated banner.
 #include "ssi_derive.h"
 
+#include <algorithm>
 #include <functional>
+#include <sstream>
 
 using namespace GiNaC;
 
@@ -50,9 +52,11 @@ OpCount count_ops(const ex &e) {
             long n = ex_to<numeric>(x).to_long();
             if (n < 0) { c.div += 1; n = -n; }
             c.mul += n - 1;
-        } else if (x.is_equal(numeric(1, 2)) || x.is_equal(numeric(-1, 2))) {
-            c.call += 1;
-            if (x.is_equal(numeric(-1, 2))) c.div += 1;
+        } else if (is_a<numeric>(x) && ex_to<numeric>(x).denom().is_equal(2)) {
+            long n = ex_to<numeric>(x).numer().to_long();
+            c.call += 1;   // sqrt
+            if (n < 0) { c.div += 1; n = -n; }
+            c.mul += (n - 1) / 2;
         } else {
             c.call += 1;   // pow()
         }
@@ -63,6 +67,72 @@ OpCount count_ops(const ex &e) {
     }
     for (size_t i = 0; i < e.nops(); ++i) c += count_ops(e.op(i));
     return c;
+}
+
+ex conj_real(const ex &e) {
+    if (is_a<numeric>(e)) return ex_to<numeric>(e).conjugate();
+    if (is_a<symbol>(e) || is_a<constant>(e) || is_a<function>(e)) return e;
+    struct Fn : map_function {
+        ex operator()(const ex &x) override { return conj_real(x); }
+    } fn;
+    return e.map(fn);
+}
+
+ex re_part(const ex &e) { return expand((e + conj_real(e)) / 2); }
+ex im_part(const ex &e) { return expand((e - conj_real(e)) / (2 * I)); }
+
+std::string canon_key(const ex &e) {
+    static std::map<ex, std::string, ex_is_less> memo;
+    auto it = memo.find(e);
+    if (it != memo.end()) return it->second;
+    std::string k;
+    if (is_a<symbol>(e)) {
+        k = "s:" + ex_to<symbol>(e).get_name();
+    } else if (is_a<numeric>(e) || is_a<constant>(e)) {
+        std::ostringstream os;
+        os << e;
+        k = "n:" + os.str();
+    } else {
+        std::vector<std::string> ch;
+        for (size_t i = 0; i < e.nops(); ++i) ch.push_back(canon_key(e.op(i)));
+        std::string head;
+        if (is_a<add>(e)) { head = "+"; std::sort(ch.begin(), ch.end()); }
+        else if (is_a<mul>(e)) { head = "*"; std::sort(ch.begin(), ch.end()); }
+        else if (is_a<power>(e)) head = "^";
+        else if (is_a<function>(e)) head = "f:" + ex_to<function>(e).get_name();
+        else if (is_a<lst>(e)) head = "lst";
+        else {
+            std::ostringstream os;
+            os << e;
+            head = "?" + os.str();
+        }
+        k = head + "(";
+        for (size_t i = 0; i < ch.size(); ++i) k += (i ? "," : "") + ch[i];
+        k += ")";
+    }
+    memo.emplace(e, k);
+    return k;
+}
+
+std::pair<ex, ex> canon_rational(const ex &e) {
+    ex nd = e.numer_denom();
+    ex N = expand(nd.op(0)), D = expand(nd.op(1));
+    // leading term of D by key, and its numeric coefficient
+    ex lead = D;
+    if (is_a<add>(D)) {
+        std::string best;
+        for (size_t i = 0; i < D.nops(); ++i) {
+            std::string k = canon_key(D.op(i) / D.op(i).integer_content());
+            if (i == 0 || k < best) { best = k; lead = D.op(i); }
+        }
+    }
+    ex coef = 1;
+    if (is_a<numeric>(lead)) coef = lead;
+    else if (is_a<mul>(lead))
+        for (size_t i = 0; i < lead.nops(); ++i)
+            if (is_a<numeric>(lead.op(i))) coef = lead.op(i);
+    if (coef.is_zero()) coef = 1;
+    return {expand(N / coef), expand(D / coef)};
 }
 
 namespace {
@@ -92,13 +162,22 @@ std::vector<ex> Cse::run(const std::vector<ex> &outputs,
     for (const ex &o : outputs) count_uses(o, uses);
 
     // Post-order rewrite: a node used twice or more (or already a
-    // temporary from an earlier block) becomes a temporary.
+    // temporary from an earlier block) becomes a temporary.  Children are
+    // visited in canon_key order so temporaries are numbered the same way
+    // whatever GiNaC's internal term order is.
+    std::map<ex, ex, ex_is_less> memo;
     std::function<ex(const ex &)> rewrite = [&](const ex &e) -> ex {
         if (atomic(e)) return e;
         auto d = done_.find(e);
         if (d != done_.end()) return d->second;
+        auto mm = memo.find(e);
+        if (mm != memo.end()) return mm->second;
         ex r = e;
         if (e.nops() > 0) {
+            std::vector<std::pair<std::string, size_t>> order;
+            for (size_t i = 0; i < e.nops(); ++i) order.emplace_back(canon_key(e.op(i)), i);
+            std::sort(order.begin(), order.end());
+            for (auto &o : order) rewrite(e.op(o.second));
             struct Fn : map_function {
                 std::function<ex(const ex &)> *f;
                 ex operator()(const ex &c) override { return (*f)(c); }
@@ -113,6 +192,7 @@ std::vector<ex> Cse::run(const std::vector<ex> &outputs,
             done_.emplace(e, t);
             return t;
         }
+        memo.emplace(e, r);
         return r;
     };
     std::vector<ex> out;

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <algorithm>
 #include <functional>
 #include <sstream>
 #include <stdexcept>
@@ -72,17 +73,19 @@ private:
         if (is_a<symbol>(e))
             throw std::logic_error("unmapped symbol in C output: " + ex_to<symbol>(e).get_name());
         if (is_a<add>(e)) {
-            std::string s;
+            // Terms in a fixed order (positive ones first, each group sorted
+            // by text) so the output does not follow GiNaC's hash order.
+            std::vector<std::string> pos, neg;
             for (size_t i = 0; i < e.nops(); ++i) {
                 const ex &t = e.op(i);
-                if (i == 0) {
-                    s = wrap(t, 0);
-                } else if (negative_term(t)) {
-                    s += " - " + wrap(-t, 1);
-                } else {
-                    s += " + " + wrap(t, 1);
-                }
+                if (negative_term(t)) neg.push_back(wrap(-t, 1));
+                else pos.push_back(wrap(t, 1));
             }
+            std::sort(pos.begin(), pos.end());
+            std::sort(neg.begin(), neg.end());
+            std::string s;
+            for (const auto &t : pos) s += (s.empty() ? "" : " + ") + t;
+            for (const auto &t : neg) s += (s.empty() ? "-" : " - ") + t;
             prec = 0;
             return s;
         }
@@ -100,13 +103,18 @@ private:
             }
             bool neg = coef.is_negative();
             if (neg) coef = -coef;
+            std::vector<std::string> ns, ds;
+            for (const ex &f : num) ns.push_back(wrap(f, 2));
+            for (const ex &f : den) ds.push_back(wrap(f, 2));
+            std::sort(ns.begin(), ns.end());
+            std::sort(ds.begin(), ds.end());
             std::string s;
             if (!coef.is_equal(1) || num.empty()) s = literal(coef);
-            for (const ex &f : num) s += (s.empty() ? "" : "*") + wrap(f, 2);
-            if (!den.empty()) {
+            for (const auto &f : ns) s += (s.empty() ? "" : "*") + f;
+            if (!ds.empty()) {
                 std::string d;
-                for (const ex &f : den) d += (d.empty() ? "" : "*") + wrap(f, 2);
-                s += "/" + (den.size() > 1 ? "(" + d + ")" : d);
+                for (const auto &f : ds) d += (d.empty() ? "" : "*") + f;
+                s += "/" + (ds.size() > 1 ? "(" + d + ")" : d);
             }
             if (neg) { prec = 0; return "-" + s; }
             prec = 1;
@@ -129,6 +137,17 @@ private:
             if (x.is_equal(numeric(-1, 2))) {
                 prec = 1;
                 return "SSI_C(1.0)/SSI_SQRT(" + (*this)(b) + ")";
+            }
+            if (is_a<numeric>(x) && ex_to<numeric>(x).denom().is_equal(2)) {
+                // x^(n/2) = x^((n-1)/2) sqrt(x) for odd n
+                numeric n = ex_to<numeric>(x).numer();
+                bool negp = n.is_negative();
+                if (negp) n = -n;
+                ex whole = pow(b, (n - 1) / 2);
+                std::string s = "SSI_SQRT(" + (*this)(b) + ")";
+                if (!whole.is_equal(1)) s = wrap(whole, 2) + "*" + s;
+                prec = 1;
+                return negp ? "SSI_C(1.0)/(" + s + ")" : s;
             }
             throw std::logic_error("non-integer power in C output");
         }

@@ -80,12 +80,12 @@ Symbols::Symbols()
       delta_y("delta_y", "\\delta_y"), k1x("k1x", "k_{1x}"),
       k2x("k2x", "k_{2x}"), C1("C1", "C_1"), Cthp("Cthp", "C'_\\theta"),
       pe("p", "p"), ug_hat("ug_hat", "\\hat u_g"),
-      z{realsymbol("z0"), realsymbol("z1"), realsymbol("z2"), realsymbol("z3")},
+      z{symbol("z0"), symbol("z1"), symbol("z2"), symbol("z3")},
       A1("A1", "A_1"), Phi1("Phi1", "\\Phi_1"), A2("A2", "A_2"),
       Phi2("Phi2", "\\Phi_2"), Q3("Q3", "A_3^2"), Q4("Q4", "A_4^2"),
       A3("A3", "A_3"), Phi3("Phi3", "\\Phi_3"), A4("A4", "A_4"), Phi4("Phi4", "\\Phi_4"),
-      x{realsymbol("x0"), realsymbol("x1"), realsymbol("x2"), realsymbol("x3"),
-        realsymbol("x4"), realsymbol("x5"), realsymbol("x6"), realsymbol("x7")},
+      x{symbol("x0"), symbol("x1"), symbol("x2"), symbol("x3"),
+        symbol("x4"), symbol("x5"), symbol("x6"), symbol("x7")},
       ug_acc("ug_acc"), f1("f1"), f2("f2"), d_zeta("zeta"), d_gamma("gamma"),
       d_F("F") {}
 
@@ -121,16 +121,16 @@ const std::vector<Variant> &variants() {
 namespace {
 struct Dof {
     std::string name;
-    realsymbol d[3];
+    symbol d[3];
     symbol amp;  // complex first-harmonic amplitude
     explicit Dof(const std::string &n)
-        : name(n), d{realsymbol(n), realsymbol(n + "_t"), realsymbol(n + "_tt")},
+        : name(n), d{symbol(n), symbol(n + "_t"), symbol(n + "_tt")},
           amp(n + "_hat") {}
 };
 
 struct TimeModel {
     Dof ub{"u_b"}, phi{"phi"}, th0{"theta_0"}, u1{"u_1"}, th{"theta"}, ug{"u_g"};
-    realsymbol R1x{"R1x"}, R2x{"R2x"};   // hysteretic forces, eq. (6): symbols
+    symbol R1x{"R1x"}, R2x{"R2x"};   // hysteretic forces, eq. (6): symbols
     std::vector<Dof *> all() { return {&ub, &phi, &th0, &u1, &th, &ug}; }
 
     ex D(const ex &e) {
@@ -147,8 +147,8 @@ struct TimeModel {
 } // namespace
 
 // ---- helpers ---------------------------------------------------------------
-static ex re(const ex &e) { return real_part(e); }
-static ex im(const ex &e) { return imag_part(e); }
+static ex re(const ex &e) { return re_part(e); }
+static ex im(const ex &e) { return im_part(e); }
 
 static void require_zero(const ex &e, const std::string &what) {
     if (!normal(e).is_zero())
@@ -209,7 +209,7 @@ static ex definite(const ex &F, const symbol &psi, const ex &a, const ex &b) {
 
 static DescribingFunction build_df() {
     const Symbols &S = syms();
-    DescribingFunction r{realsymbol("w"), 0, 0, 0, 0};
+    DescribingFunction r{symbol("w"), 0, 0, 0, 0};
     symbol A("A"), psi("psi"), th("thstar"), ct("cos_thstar"), st("sin_thstar");
     ex al = S.alpha;
     ex x = A * cos(psi);
@@ -237,15 +237,15 @@ static DescribingFunction build_df() {
     require_zero(ctw - (Aw - 2) / Aw, "theta* from loop continuity");
     ex thw = 2 * atan2(1, r.w);
     auto to_w = [&](const ex &e) {
-        return normal(e.subs(lst{ct == ctw, st == stw}).subs(A == Aw))
+        return canon(normal(e.subs(lst{ct == ctw, st == stw}).subs(A == Aw)))
             .subs(th == thw);
     };
     r.c = to_w(C / A);
     r.s = to_w(S_ / A);
     // Q = A^2 = (1 + w^2)^2, dQ/dw = 4 w (1 + w^2).
     ex dQdw = 4 * r.w * Aw;
-    r.dc_dQ = normal(r.c.diff(r.w) / dQdw);
-    r.ds_dQ = normal(r.s.diff(r.w) / dQdw);
+    r.dc_dQ = canon(r.c.diff(r.w) / dQdw);
+    r.ds_dQ = canon(r.s.diff(r.w) / dQdw);
     // Limits: A -> 1 (w = 0) gives the elastic c = 1, s = 0; alpha = 1 is
     // linear everywhere.
     require_zero(r.c.subs(r.w == 0) - 1, "C(A)/A continuous at A = 1");
@@ -324,7 +324,7 @@ static void derive_time_domain(const Variant &v, TimeModel &m,
     lst tox;
     for (size_t i = 0; i < state.size(); ++i) tox.append(state[i] == S.x[i]);
     auto finish = [&](const ex &e) {
-        return normal(e.subs(forces).subs(nd).subs(tox));
+        return canon(e.subs(forces).subs(nd).subs(tox));
     };
     lst sl = ex_to<lst>(sol);
     for (size_t i = 0; i < state.size(); ++i) {
@@ -457,7 +457,7 @@ Derived derive_variant(const Variant &v) {
     ex aX = normal(E1.diff(X).subs(lst{N3 == 0, N4 == 0}));
     ex aT = normal(E2.diff(TH).subs(lst{N3 == 0, N4 == 0}));
     ex ag = normal(E1.diff(S.Ga));
-    const realsymbol &W = S.Omega;
+    const symbol &W = S.Omega;
     // Definitions of sigma, eqs. (9)-(10) / (19)-(20):
     //   X coefficient  = -W^2 + i W (2 zeta_x + W^2 sigma1) + W^2 sigma2,
     //   Theta coefficient = -W^2 + i W (2 zeta_theta Omega_theta + sigma3) + sigma4.
@@ -470,8 +470,8 @@ Derived derive_variant(const Variant &v) {
     ex H = normal(-(aX + pow(W, 2) - 2 * I * S.zeta_x * W) / pow(W, 2));
     ex K = normal(aT + pow(W, 2) - 2 * I * S.zeta_theta * S.Omega_theta * W);
     auto parts = [&](const ex &q, ex &nr, ex &ni, ex &dr, ex &di) {
-        ex nd = q.numer_denom();
-        ex n = expand(nd.op(0)), dd = expand(nd.op(1));
+        auto nd = canon_rational(q);
+        ex n = nd.first, dd = nd.second;
         nr = collect(re(n), W); ni = collect(im(n), W);
         dr = collect(re(dd), W); di = collect(im(dd), W);
     };

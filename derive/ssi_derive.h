@@ -34,25 +34,34 @@ DECLARE_FUNCTION_1P(dsig2)
 DECLARE_FUNCTION_1P(dsig3)
 DECLARE_FUNCTION_1P(dsig4)
 
-// Every real symbol of the model, created once (creation order fixes
+// Real and imaginary parts and conjugate of an expression whose symbols
+// and functions are all real.  ssi uses plain GiNaC symbols and these
+// helpers rather than GiNaC's realsymbol: realsymbol's type-info name is
+// emitted into the ssi-derive binary, so its hash seed (and with it GiNaC's
+// term order) would move with the binary's layout.
+ex conj_real(const ex &e);
+ex re_part(const ex &e);
+ex im_part(const ex &e);
+
+// Every (real) symbol of the model, created once (creation order fixes
 // GiNaC's term order, which keeps the output byte-stable).
 struct Symbols {
     // Nondimensional model constants, the layout of p[] (enum ssi_param).
-    GiNaC::realsymbol Omega, h1, J1, I1, Kv, Cv, Kphi, Cphi, Ktheta, Ctheta,
+    GiNaC::symbol Omega, h1, J1, I1, Kv, Cv, Kphi, Cphi, Ktheta, Ctheta,
         zeta_x, zeta_theta, Omega_theta, eta, alpha, Ga;
     // Dimensional quantities of eqs. (1)-(7).
-    GiNaC::realsymbol M1, w_x, omega, delta_y, k1x, k2x, C1, Cthp, pe, ug_hat;
+    GiNaC::symbol M1, w_x, omega, delta_y, k1x, k2x, C1, Cthp, pe, ug_hat;
     // Production unknowns z and polar unknowns y.
-    GiNaC::realsymbol z[4];
-    GiNaC::realsymbol A1, Phi1, A2, Phi2;
+    GiNaC::symbol z[4];
+    GiNaC::symbol A1, Phi1, A2, Phi2;
     // A3^2 and A4^2, computed once per evaluation (eq. (23a,b)).
-    GiNaC::realsymbol Q3, Q4;
+    GiNaC::symbol Q3, Q4;
     // Element amplitudes and phases of (22), used by the polar form.
-    GiNaC::realsymbol A3, Phi3, A4, Phi4;
+    GiNaC::symbol A3, Phi3, A4, Phi4;
     // Time domain: state x[], ground acceleration, element forces f1, f2.
-    GiNaC::realsymbol x[8], ug_acc, f1, f2;
+    GiNaC::symbol x[8], ug_acc, f1, f2;
     // Duffing test model x'' + 2 zeta x' + x + gamma x^3 = F cos(Omega t).
-    GiNaC::realsymbol d_zeta, d_gamma, d_F;
+    GiNaC::symbol d_zeta, d_gamma, d_F;
     Symbols();
     // (symbol, C name of p[] index) in enum ssi_param order.
     std::vector<std::pair<ex, std::string>> params() const;
@@ -72,7 +81,7 @@ const std::vector<Variant> &variants();
 // The describing function derived from the bilinear loop, in the variable
 // w = sqrt(A - 1) (A > 1), with theta* = 2 atan2(1, w).
 struct DescribingFunction {
-    GiNaC::realsymbol w;
+    GiNaC::symbol w;
     ex c, s, dc_dQ, ds_dQ;   // functions of w and alpha
 };
 const DescribingFunction &describing_function();
@@ -114,6 +123,21 @@ struct OpCount {
     }
 };
 OpCount count_ops(const ex &e);
+
+// A key for e that depends only on its mathematical structure and symbol
+// names, never on GiNaC's hash-based term order (which varies with the
+// address layout of the ssi-derive binary).  Children of sums and
+// products are sorted by key.  Used to order output deterministically.
+std::string canon_key(const ex &e);
+
+// N/D with N and D expanded and scaled so that the denominator term with
+// the smallest canon_key has coefficient 1: a normal form of a rational
+// expression that does not depend on GiNaC's internal choices.
+std::pair<ex, ex> canon_rational(const ex &e);
+inline ex canon(const ex &e) {
+    auto nd = canon_rational(e);
+    return nd.first / nd.second;
+}
 
 class Cse {
 public:

@@ -110,12 +110,12 @@ typedef struct ssi_model {
 
 /* Operation counts of the generated bodies (add + mul + div + call),
  * as expression trees before CSE and as emitted after CSE:
- *   describing function        98 ->     70
- *   paper                    4923 ->   1794
- *   rotary                   5346 ->   1815
- *   rigid                    2412 ->   1132
+ *   describing function       150 ->     88
+ *   paper                    5232 ->   1868
+ *   rotary                   5536 ->   1894
+ *   rigid                    2420 ->   1133
  *   duffing (test model)       77 ->     69
- *   total                   12856 ->   4880
+ *   total                   13415 ->   5052
  */
 
 #ifdef __cplusplus

@@ -23,23 +23,23 @@ void ssi_duffing_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
     const ssi_real z1 = z[1];
     /* intermediate terms (1) */
     const ssi_real t0 = omega*omega;
-    F[0] = -Fa + SSI_C(0.75)*(z0*z0*z0)*gamma - SSI_C(2.0)*omega*zeta*z1 + z0 - z0*t0 + SSI_C(0.75)*z0*gamma*(z1*z1);
-    F[1] = SSI_C(0.75)*(z0*z0)*gamma*z1 + SSI_C(2.0)*omega*zeta*z0 - z1*t0 + z1 + SSI_C(0.75)*gamma*(z1*z1*z1);
+    F[0] = SSI_C(0.75)*(z0*z0*z0)*gamma + SSI_C(0.75)*(z1*z1)*gamma*z0 + z0 - Fa - SSI_C(2.0)*omega*z1*zeta - t0*z0;
+    F[1] = SSI_C(0.75)*(z0*z0)*gamma*z1 + SSI_C(0.75)*(z1*z1*z1)*gamma + SSI_C(2.0)*omega*z0*zeta + z1 - t0*z1;
     if (J) {
         /* intermediate terms (4) */
-        const ssi_real t1 = z0*z0;
-        const ssi_real t2 = -t0;
+        const ssi_real t1 = -t0;
+        const ssi_real t2 = z0*z0;
         const ssi_real t3 = z1*z1;
-        const ssi_real t4 = SSI_C(1.5)*z0*gamma*z1;
-        J[0] = SSI_C(2.25)*t1*gamma + SSI_C(0.75)*t3*gamma + t2 + SSI_C(1.0);
-        J[1] = -SSI_C(2.0)*omega*zeta + t4;
+        const ssi_real t4 = SSI_C(1.5)*gamma*z0*z1;
+        J[0] = SSI_C(0.75)*gamma*t3 + SSI_C(1.0) + SSI_C(2.25)*gamma*t2 + t1;
+        J[1] = t4 - SSI_C(2.0)*omega*zeta;
         J[2] = SSI_C(2.0)*omega*zeta + t4;
-        J[3] = SSI_C(0.75)*t1*gamma + SSI_C(2.25)*t3*gamma + t2 + SSI_C(1.0);
+        J[3] = SSI_C(0.75)*gamma*t2 + SSI_C(1.0) + SSI_C(2.25)*gamma*t3 + t1;
     }
     if (dFdomega) {
         /* intermediate terms (0) */
-        dFdomega[0] = -SSI_C(2.0)*zeta*z1 - SSI_C(2.0)*omega*z0;
-        dFdomega[1] = -SSI_C(2.0)*omega*z1 + SSI_C(2.0)*zeta*z0;
+        dFdomega[0] = -SSI_C(2.0)*omega*z0 - SSI_C(2.0)*z1*zeta;
+        dFdomega[1] = SSI_C(2.0)*z0*zeta - SSI_C(2.0)*omega*z1;
     }
     (void)Fa;
 }

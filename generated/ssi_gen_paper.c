@@ -20,56 +20,56 @@ void ssi_paper_sigma(ssi_real omega, const ssi_real *p, ssi_real *sigma,
     const ssi_real Ktheta = p[SSI_P_KTHETA];
     const ssi_real Ctheta = p[SSI_P_CTHETA];
     /* intermediate terms (19) */
-    const ssi_real s0 = Kv*Kv;
-    const ssi_real s1 = omega*omega*omega*omega;
-    const ssi_real s2 = h1*h1;
-    const ssi_real s3 = Cv*Cv;
-    const ssi_real s4 = s2*s3;
-    const ssi_real s5 = s2*Kv;
-    const ssi_real s6 = omega*omega;
-    const ssi_real s7 = s2*s0;
-    const ssi_real s8 = s1*(s4 + Kphi + s5 + SSI_C(2.0)*Cphi*Cv) - s6*(s7 + SSI_C(2.0)*Cphi*Kv*Cv + SSI_C(2.0)*Kphi*Kv + Kphi*s3) + Kphi*s0;
-    const ssi_real s9 = omega*omega*omega;
-    const ssi_real s10 = SSI_C(2.0)*s2*Kv*Cv;
-    const ssi_real s11 = s2*Cv + Cphi;
+    const ssi_real s0 = Cv*Cv;
+    const ssi_real s1 = h1*h1;
+    const ssi_real s2 = s0*s1;
+    const ssi_real s3 = Kv*s1;
+    const ssi_real s4 = omega*omega*omega*omega;
+    const ssi_real s5 = Kv*Kv;
+    const ssi_real s6 = s1*s5;
+    const ssi_real s7 = omega*omega;
+    const ssi_real s8 = (Kphi + SSI_C(2.0)*Cphi*Cv + s2 + s3)*s4 + Kphi*s5 - (Kphi*s0 + SSI_C(2.0)*Cphi*Cv*Kv + SSI_C(2.0)*Kphi*Kv + s6)*s7;
+    const ssi_real s9 = SSI_C(2.0)*Cv*Kv*s1;
+    const ssi_real s10 = omega*omega*omega;
+    const ssi_real s11 = Cphi + Cv*s1;
     const ssi_real s12 = omega*omega*omega*omega*omega;
-    const ssi_real s13 = (SSI_C(2.0)*Cphi*Kv + Cphi*s3 + SSI_C(2.0)*Kphi*Cv + s10)*s9 - s11*s12 - omega*(SSI_C(2.0)*Kphi*Kv*Cv + Cphi*s0);
-    const ssi_real s14 = SSI_C(1.0)/(s8*s8 + s13*s13);
-    const ssi_real s15 = -(Cphi*Kv + Kphi*Cv + s10)*s9 + s11*s12;
-    const ssi_real s16 = -(s4 + Kphi + s5 + Cphi*Cv)*s1 + (s7 + Kphi*Kv)*s6;
-    const ssi_real s17 = J1*s6 - Ktheta;
-    const ssi_real s18 = SSI_C(1.0)/((Ctheta*Ctheta)*s6 + s17*s17);
-    sigma[0] = s14*(s8*s15 - s16*s13)/omega;
-    sigma[1] = -s14*(s15*s13 + s8*s16);
-    sigma[2] = J1*s1*Ctheta*s18;
-    sigma[3] = J1*s1*s17*s18;
+    const ssi_real s13 = (Cphi*Kv + Cv*Kphi + s9)*s10 - s11*s12;
+    const ssi_real s14 = (Kphi*Kv + s6)*s7 - (Cphi*Cv + Kphi + s2 + s3)*s4;
+    const ssi_real s15 = (Cphi*s5 + SSI_C(2.0)*Cv*Kphi*Kv)*omega + s11*s12 - (Cphi*s0 + SSI_C(2.0)*Cphi*Kv + SSI_C(2.0)*Cv*Kphi + s9)*s10;
+    const ssi_real s16 = SSI_C(1.0)/(s15*s15 + s8*s8);
+    const ssi_real s17 = Ktheta - J1*s7;
+    const ssi_real s18 = SSI_C(1.0)/((Ctheta*Ctheta)*s7 + s17*s17);
+    sigma[0] = -(s13*s8 - s14*s15)*s16/omega;
+    sigma[1] = -(s13*s15 + s14*s8)*s16;
+    sigma[2] = Ctheta*J1*s18*s4;
+    sigma[3] = -J1*s17*s18*s4;
     if (dsigma) {
         /* intermediate terms (21) */
-        const ssi_real s19 = Cphi*s0;
-        const ssi_real s20 = SSI_C(2.0)*Kphi*Kv*Cv;
-        const ssi_real s21 = SSI_C(2.0)*Cphi*Kv + Cphi*s3 + SSI_C(2.0)*Kphi*Cv + s10;
-        const ssi_real s22 = s20 - SSI_C(3.0)*s21*s6 + s19 + SSI_C(5.0)*s1*s11;
-        const ssi_real s23 = s4 + Kphi + s5 + SSI_C(2.0)*Cphi*Cv;
-        const ssi_real s24 = s7 + SSI_C(2.0)*Cphi*Kv*Cv + SSI_C(2.0)*Kphi*Kv + Kphi*s3;
-        const ssi_real s25 = SSI_C(2.0)*s23*s9 - s24*omega;
-        const ssi_real s26 = -SSI_C(2.0)*s8*s25 + s22*s13;
-        const ssi_real s27 = SSI_C(1.0)/omega;
-        const ssi_real s28 = s8*s8 + s13*s13;
+        const ssi_real s19 = Kphi + SSI_C(2.0)*Cphi*Cv + s2 + s3;
+        const ssi_real s20 = Kphi*s0 + SSI_C(2.0)*Cphi*Cv*Kv + SSI_C(2.0)*Kphi*Kv + s6;
+        const ssi_real s21 = omega*s20 - SSI_C(2.0)*s10*s19;
+        const ssi_real s22 = Cphi*s0 + SSI_C(2.0)*Cphi*Kv + SSI_C(2.0)*Cv*Kphi + s9;
+        const ssi_real s23 = Cphi*s5;
+        const ssi_real s24 = SSI_C(2.0)*Cv*Kphi*Kv;
+        const ssi_real s25 = SSI_C(5.0)*s11*s4 + s23 + s24 - SSI_C(3.0)*s22*s7;
+        const ssi_real s26 = s15*s25 - SSI_C(2.0)*s21*s8;
+        const ssi_real s27 = s14*s15 - s13*s8;
+        const ssi_real s28 = s15*s15 + s8*s8;
         const ssi_real s29 = SSI_C(1.0)/(s28*s28);
-        const ssi_real s30 = s8*s15 - s16*s13;
-        const ssi_real s31 = s4 + Kphi + s5 + Cphi*Cv;
-        const ssi_real s32 = s7 + Kphi*Kv;
-        const ssi_real s33 = SSI_C(2.0)*s9*s31 - omega*s32;
-        const ssi_real s34 = Cphi*Kv + Kphi*Cv + s10;
-        const ssi_real s35 = SSI_C(3.0)*s34*s6 - SSI_C(5.0)*s1*s11;
+        const ssi_real s30 = SSI_C(1.0)/omega;
+        const ssi_real s31 = Cphi*Kv + Cv*Kphi + s9;
+        const ssi_real s32 = SSI_C(3.0)*s31*s7 - SSI_C(5.0)*s11*s4;
+        const ssi_real s33 = Cphi*Cv + Kphi + s2 + s3;
+        const ssi_real s34 = Kphi*Kv + s6;
+        const ssi_real s35 = SSI_C(2.0)*s10*s33 - omega*s34;
         const ssi_real s36 = Ctheta*Ctheta;
-        const ssi_real s37 = s17*s17 + s36*s6;
-        const ssi_real s38 = SSI_C(1.0)/(s37*s37);
-        const ssi_real s39 = s36*omega + SSI_C(2.0)*J1*s17*omega;
-        dsigma[0] = SSI_C(2.0)*s29*s27*s30*s26 + s14*s27*(SSI_C(2.0)*s15*s25 - s8*s35 + SSI_C(2.0)*s33*s13 + s22*s16) - s14*s30/(omega*omega);
-        dsigma[1] = -SSI_C(2.0)*s29*(s15*s13 + s8*s16)*s26 + s14*(s35*s13 - SSI_C(2.0)*s25*s16 + SSI_C(2.0)*s33*s8 + s15*s22);
-        dsigma[2] = -SSI_C(2.0)*J1*s39*s1*Ctheta*s38 + SSI_C(4.0)*J1*Ctheta*s18*s9;
-        dsigma[3] = SSI_C(4.0)*J1*s17*s18*s9 + SSI_C(2.0)*(J1*J1)*s18*s12 - SSI_C(2.0)*J1*s39*s1*s17*s38;
+        const ssi_real s37 = omega*s36 - SSI_C(2.0)*J1*omega*s17;
+        const ssi_real s38 = s17*s17 + s36*s7;
+        const ssi_real s39 = SSI_C(1.0)/(s38*s38);
+        dsigma[0] = -(SSI_C(2.0)*s15*s35 + s32*s8 - SSI_C(2.0)*s13*s21 - s14*s25)*s16*s30 - SSI_C(2.0)*s26*s27*s29*s30 - s16*s27/(omega*omega);
+        dsigma[1] = SSI_C(2.0)*(s13*s15 + s14*s8)*s26*s29 - (s13*s25 + s15*s32 - SSI_C(2.0)*s14*s21 - SSI_C(2.0)*s35*s8)*s16;
+        dsigma[2] = SSI_C(4.0)*Ctheta*J1*s10*s18 - SSI_C(2.0)*Ctheta*J1*s37*s39*s4;
+        dsigma[3] = SSI_C(2.0)*(J1*J1)*s12*s18 + SSI_C(2.0)*J1*s17*s37*s39*s4 - SSI_C(4.0)*J1*s10*s17*s18;
     }
 }
 
@@ -90,89 +90,89 @@ void ssi_paper_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
     const ssi_real z1 = z[1];
     const ssi_real z2 = z[2];
     const ssi_real z3 = z[3];
-    const ssi_real Q3 = (z3 + z1)*(z3 + z1) + (z2 + z0)*(z2 + z0); /* A3^2, eq. (23a) */
-    const ssi_real Q4 = (z2 - z0)*(z2 - z0) + (z3 - z1)*(z3 - z1); /* A4^2, eq. (23b) */
+    const ssi_real Q3 = (z0 + z2)*(z0 + z2) + (z1 + z3)*(z1 + z3); /* A3^2, eq. (23a) */
+    const ssi_real Q4 = (z0 - z2)*(z0 - z2) + (z3 - z1)*(z3 - z1); /* A4^2, eq. (23b) */
     ssi_paper_sigma(omega, p, sg, dFdomega ? dsg : 0);
     ssi_gen_df(Q3, alpha, d3);
     ssi_gen_df(Q4, alpha, d4);
     /* intermediate terms (4) */
-    const ssi_real t0 = SSI_C(1.0)/(eta + SSI_C(2.0));
-    const ssi_real t1 = omega*omega*omega;
-    const ssi_real t2 = omega*omega;
+    const ssi_real t0 = SSI_C(1.0)/(SSI_C(2.0) + eta);
+    const ssi_real t1 = omega*omega;
+    const ssi_real t2 = omega*omega*omega;
     const ssi_real t3 = Omega_theta*Omega_theta;
-    F[0] = t0*d4[1]*z1 + d3[0]*z2*t0 - z2*d4[0]*t0 - eta*z3*t0*d4[1] + Ga - SSI_C(2.0)*omega*zeta_x*z1 + eta*t0*d4[1]*z1 - t2*z0 + d4[0]*t0*z0 - z3*t0*d4[1] + d3[1]*t0*z1 - sg[0]*t1*z1 - z2*d4[0]*eta*t0 + d3[0]*t0*z0 + d4[0]*eta*t0*z0 + d3[1]*z3*t0 + t2*z0*sg[1] - Ga*sg[1];
-    F[1] = d3[0]*t0*z1 - d3[1]*t0*z0 - d4[0]*eta*z3*t0 - Ga*omega*sg[0] + d3[0]*z3*t0 + d4[0]*eta*t0*z1 + sg[0]*z0*t1 + SSI_C(2.0)*omega*zeta_x*z0 - z2*d3[1]*t0 - t0*z0*d4[1] + z2*eta*t0*d4[1] - d4[0]*z3*t0 + t2*sg[1]*z1 + z2*t0*d4[1] - t2*z1 + d4[0]*t0*z1 - eta*t0*z0*d4[1];
-    F[2] = -t2*z2 + d3[0]*t3*t0*z0 + z2*sg[3] + t3*z3*t0*d4[1] - t3*t0*d4[1]*z1 - sg[2]*omega*z3 - SSI_C(2.0)*Omega_theta*omega*z3*zeta_theta + t3*eta*z3*t0*d4[1] + d3[1]*t3*t0*z1 + z2*d4[0]*t3*t0 + d3[0]*z2*t3*t0 - d4[0]*t3*t0*z0 + d3[1]*t3*z3*t0 + z2*d4[0]*t3*eta*t0 - t3*eta*t0*d4[1]*z1 - d4[0]*t3*eta*t0*z0;
-    F[3] = d4[0]*t3*eta*z3*t0 - z2*t3*eta*t0*d4[1] - d3[1]*t3*t0*z0 + d4[0]*t3*z3*t0 - d4[0]*t3*eta*t0*z1 + t3*eta*t0*z0*d4[1] + SSI_C(2.0)*Omega_theta*z2*omega*zeta_theta + sg[2]*z2*omega - d4[0]*t3*t0*z1 + sg[3]*z3 - t2*z3 - z2*t3*t0*d4[1] + d3[0]*t3*t0*z1 - z2*d3[1]*t3*t0 + t3*t0*z0*d4[1] + d3[0]*t3*z3*t0;
+    F[0] = Ga + d3[0]*t0*z0 + d3[0]*t0*z2 + d3[1]*t0*z1 + d3[1]*t0*z3 + d4[0]*eta*t0*z0 + d4[0]*t0*z0 + d4[1]*eta*t0*z1 + d4[1]*t0*z1 + sg[1]*t1*z0 - Ga*sg[1] - SSI_C(2.0)*omega*z1*zeta_x - d4[0]*eta*t0*z2 - d4[0]*t0*z2 - d4[1]*eta*t0*z3 - d4[1]*t0*z3 - sg[0]*t2*z1 - t1*z0;
+    F[1] = SSI_C(2.0)*omega*z0*zeta_x + d3[0]*t0*z1 + d3[0]*t0*z3 + d4[0]*eta*t0*z1 + d4[0]*t0*z1 + d4[1]*eta*t0*z2 + d4[1]*t0*z2 + sg[0]*t2*z0 + sg[1]*t1*z1 - Ga*omega*sg[0] - d3[1]*t0*z0 - d3[1]*t0*z2 - d4[0]*eta*t0*z3 - d4[0]*t0*z3 - d4[1]*eta*t0*z0 - d4[1]*t0*z0 - t1*z1;
+    F[2] = d3[0]*t0*t3*z0 + d3[0]*t0*t3*z2 + d3[1]*t0*t3*z1 + d3[1]*t0*t3*z3 + d4[0]*eta*t0*t3*z2 + d4[0]*t0*t3*z2 + d4[1]*eta*t0*t3*z3 + d4[1]*t0*t3*z3 + sg[3]*z2 - SSI_C(2.0)*Omega_theta*omega*z3*zeta_theta - d4[0]*eta*t0*t3*z0 - d4[0]*t0*t3*z0 - d4[1]*eta*t0*t3*z1 - d4[1]*t0*t3*z1 - omega*sg[2]*z3 - t1*z2;
+    F[3] = SSI_C(2.0)*Omega_theta*omega*z2*zeta_theta + d3[0]*t0*t3*z1 + d3[0]*t0*t3*z3 + d4[0]*eta*t0*t3*z3 + d4[0]*t0*t3*z3 + d4[1]*eta*t0*t3*z0 + d4[1]*t0*t3*z0 + omega*sg[2]*z2 + sg[3]*z3 - d3[1]*t0*t3*z0 - d3[1]*t0*t3*z2 - d4[0]*eta*t0*t3*z1 - d4[0]*t0*t3*z1 - d4[1]*eta*t0*t3*z2 - d4[1]*t0*t3*z2 - t1*z3;
     if (J) {
         /* intermediate terms (44) */
-        const ssi_real t4 = t2*sg[1];
-        const ssi_real t5 = -d4[3]*eta*z3*t0 - z2*eta*t0*d4[2] + t0*z0*d4[2] - d4[3]*z3*t0 - z2*t0*d4[2] + eta*t0*z0*d4[2] + d4[3]*eta*t0*z1 + d4[3]*t0*z1;
-        const ssi_real t6 = z2 - z0;
-        const ssi_real t7 = d3[0]*t0;
-        const ssi_real t8 = d4[0]*eta*t0;
-        const ssi_real t9 = d4[0]*t0;
-        const ssi_real t10 = -t2;
-        const ssi_real t11 = z2 + z0;
-        const ssi_real t12 = t0*z1*d3[3] + z3*t0*d3[3] + z2*t0*d3[2] + t0*z0*d3[2];
-        const ssi_real t13 = SSI_C(2.0)*t12*t11;
-        const ssi_real t14 = d3[1]*t0;
-        const ssi_real t15 = eta*t0*d4[1];
-        const ssi_real t16 = z3 + z1;
-        const ssi_real t17 = SSI_C(2.0)*t12*t16;
-        const ssi_real t18 = t0*d4[1];
-        const ssi_real t19 = z3 - z1;
-        const ssi_real t20 = -d4[0]*eta*t0;
-        const ssi_real t21 = -d4[0]*t0;
-        const ssi_real t22 = -eta*t0*d4[1];
-        const ssi_real t23 = -t0*d4[1];
-        const ssi_real t24 = -d3[1]*t0;
-        const ssi_real t25 = z2*t0*d3[3] - z3*t0*d3[2] + t0*z0*d3[3] - t0*d3[2]*z1;
-        const ssi_real t26 = -SSI_C(2.0)*t25*t11;
-        const ssi_real t27 = -eta*t0*z1*d4[2] - z2*d4[3]*eta*t0 - z2*d4[3]*t0 - t0*z1*d4[2] + eta*z3*t0*d4[2] + z3*t0*d4[2] + d4[3]*t0*z0 + d4[3]*eta*t0*z0;
-        const ssi_real t28 = -SSI_C(2.0)*t25*t16;
-        const ssi_real t29 = -d4[0]*t3*eta*t0;
-        const ssi_real t30 = z2*t3*t0*d4[2] + d4[3]*t3*z3*t0 - d4[3]*t3*eta*t0*z1 - t3*t0*z0*d4[2] - d4[3]*t3*t0*z1 + d4[3]*t3*eta*z3*t0 + z2*t3*eta*t0*d4[2] - t3*eta*t0*z0*d4[2];
-        const ssi_real t31 = d3[0]*t3*t0;
-        const ssi_real t32 = -d4[0]*t3*t0;
-        const ssi_real t33 = t3*t0*z1*d3[3] + t3*t0*z0*d3[2] + z2*t3*t0*d3[2] + t3*z3*t0*d3[3];
-        const ssi_real t34 = SSI_C(2.0)*t33*t11;
-        const ssi_real t35 = SSI_C(2.0)*t16*t33;
-        const ssi_real t36 = d3[1]*t3*t0;
-        const ssi_real t37 = -t3*t0*d4[1];
-        const ssi_real t38 = -t3*eta*t0*d4[1];
-        const ssi_real t39 = d4[0]*t3*eta*t0;
-        const ssi_real t40 = d4[0]*t3*t0;
-        const ssi_real t41 = t3*t0*d4[1];
-        const ssi_real t42 = t3*eta*t0*d4[1];
-        const ssi_real t43 = -t3*t0*z1*d4[2] + t3*eta*z3*t0*d4[2] - z2*d4[3]*t3*t0 + d4[3]*t3*eta*t0*z0 + t3*z3*t0*d4[2] - t3*eta*t0*z1*d4[2] + d4[3]*t3*t0*z0 - z2*d4[3]*t3*eta*t0;
-        const ssi_real t44 = -d3[1]*t3*t0;
-        const ssi_real t45 = -t3*t0*z0*d3[3] + t3*z3*t0*d3[2] - z2*t3*t0*d3[3] + t3*t0*d3[2]*z1;
-        const ssi_real t46 = SSI_C(2.0)*t45*t11;
-        const ssi_real t47 = SSI_C(2.0)*t16*t45;
-        J[0] = t8 - SSI_C(2.0)*t5*t6 + t9 + t13 + t10 + t7 + t4;
-        J[1] = -sg[0]*t1 + t18 + t15 - SSI_C(2.0)*omega*zeta_x - SSI_C(2.0)*t5*t19 + t17 + t14;
-        J[2] = t21 + SSI_C(2.0)*t5*t6 + t13 + t7 + t20;
-        J[3] = SSI_C(2.0)*t5*t19 + t22 + t23 + t17 + t14;
-        J[4] = t24 + sg[0]*t1 + SSI_C(2.0)*omega*zeta_x + t22 + t26 + t23 + SSI_C(2.0)*t27*t6;
-        J[5] = t8 + t28 + t9 + t10 + t7 + t4 + SSI_C(2.0)*t27*t19;
-        J[6] = t24 + t18 + t15 + t26 - SSI_C(2.0)*t27*t6;
-        J[7] = t21 + t28 + t7 - SSI_C(2.0)*t27*t19 + t20;
-        J[8] = -SSI_C(2.0)*t6*t30 + t34 + t31 + t32 + t29;
-        J[9] = t36 - SSI_C(2.0)*t19*t30 + t37 + t35 + t38;
-        J[10] = SSI_C(2.0)*t6*t30 + t34 + t31 + t40 + sg[3] + t10 + t39;
-        J[11] = t36 + SSI_C(2.0)*t19*t30 + t35 - SSI_C(2.0)*Omega_theta*omega*zeta_theta + t41 - sg[2]*omega + t42;
-        J[12] = -SSI_C(2.0)*t43*t6 + t46 + t44 + t41 + t42;
-        J[13] = -SSI_C(2.0)*t43*t19 + t31 + t47 + t32 + t29;
-        J[14] = SSI_C(2.0)*t43*t6 + t46 + t37 + t44 + SSI_C(2.0)*Omega_theta*omega*zeta_theta + t38 + sg[2]*omega;
-        J[15] = SSI_C(2.0)*t43*t19 + t31 + t40 + sg[3] + t47 + t10 + t39;
+        const ssi_real t4 = d4[2]*eta*t0*z0 + d4[2]*t0*z0 + d4[3]*eta*t0*z1 + d4[3]*t0*z1 - d4[2]*eta*t0*z2 - d4[2]*t0*z2 - d4[3]*eta*t0*z3 - d4[3]*t0*z3;
+        const ssi_real t5 = z0 - z2;
+        const ssi_real t6 = d3[2]*t0*z0 + d3[2]*t0*z2 + d3[3]*t0*z1 + d3[3]*t0*z3;
+        const ssi_real t7 = z0 + z2;
+        const ssi_real t8 = SSI_C(2.0)*t6*t7;
+        const ssi_real t9 = d3[0]*t0;
+        const ssi_real t10 = d4[0]*t0;
+        const ssi_real t11 = d4[0]*eta*t0;
+        const ssi_real t12 = -t1;
+        const ssi_real t13 = sg[1]*t1;
+        const ssi_real t14 = z3 - z1;
+        const ssi_real t15 = z1 + z3;
+        const ssi_real t16 = SSI_C(2.0)*t15*t6;
+        const ssi_real t17 = d3[1]*t0;
+        const ssi_real t18 = d4[1]*t0;
+        const ssi_real t19 = d4[1]*eta*t0;
+        const ssi_real t20 = -d4[0]*t0;
+        const ssi_real t21 = -d4[0]*eta*t0;
+        const ssi_real t22 = -d4[1]*t0;
+        const ssi_real t23 = -d4[1]*eta*t0;
+        const ssi_real t24 = d3[3]*t0*z0 + d3[3]*t0*z2 - d3[2]*t0*z1 - d3[2]*t0*z3;
+        const ssi_real t25 = -SSI_C(2.0)*t24*t7;
+        const ssi_real t26 = d4[2]*eta*t0*z3 + d4[2]*t0*z3 + d4[3]*eta*t0*z0 + d4[3]*t0*z0 - d4[2]*eta*t0*z1 - d4[2]*t0*z1 - d4[3]*eta*t0*z2 - d4[3]*t0*z2;
+        const ssi_real t27 = -d3[1]*t0;
+        const ssi_real t28 = -SSI_C(2.0)*t15*t24;
+        const ssi_real t29 = d4[2]*eta*t0*t3*z2 + d4[2]*t0*t3*z2 + d4[3]*eta*t0*t3*z3 + d4[3]*t0*t3*z3 - d4[2]*eta*t0*t3*z0 - d4[2]*t0*t3*z0 - d4[3]*eta*t0*t3*z1 - d4[3]*t0*t3*z1;
+        const ssi_real t30 = d3[2]*t0*t3*z0 + d3[2]*t0*t3*z2 + d3[3]*t0*t3*z1 + d3[3]*t0*t3*z3;
+        const ssi_real t31 = SSI_C(2.0)*t30*t7;
+        const ssi_real t32 = -d4[0]*t0*t3;
+        const ssi_real t33 = -d4[0]*eta*t0*t3;
+        const ssi_real t34 = d3[0]*t0*t3;
+        const ssi_real t35 = SSI_C(2.0)*t15*t30;
+        const ssi_real t36 = -d4[1]*t0*t3;
+        const ssi_real t37 = -d4[1]*eta*t0*t3;
+        const ssi_real t38 = d3[1]*t0*t3;
+        const ssi_real t39 = d4[0]*t0*t3;
+        const ssi_real t40 = d4[0]*eta*t0*t3;
+        const ssi_real t41 = d4[1]*t0*t3;
+        const ssi_real t42 = d4[1]*eta*t0*t3;
+        const ssi_real t43 = d3[3]*t0*t3*z0 + d3[3]*t0*t3*z2 - d3[2]*t0*t3*z1 - d3[2]*t0*t3*z3;
+        const ssi_real t44 = -SSI_C(2.0)*t43*t7;
+        const ssi_real t45 = d4[2]*eta*t0*t3*z1 + d4[2]*t0*t3*z1 + d4[3]*eta*t0*t3*z2 + d4[3]*t0*t3*z2 - d4[2]*eta*t0*t3*z3 - d4[2]*t0*t3*z3 - d4[3]*eta*t0*t3*z0 - d4[3]*t0*t3*z0;
+        const ssi_real t46 = -d3[1]*t0*t3;
+        const ssi_real t47 = -SSI_C(2.0)*t15*t43;
+        J[0] = SSI_C(2.0)*t4*t5 + t10 + t11 + t12 + t13 + t8 + t9;
+        J[1] = t16 + t17 + t18 + t19 - SSI_C(2.0)*omega*zeta_x - SSI_C(2.0)*t14*t4 - sg[0]*t2;
+        J[2] = t20 + t21 + t8 + t9 - SSI_C(2.0)*t4*t5;
+        J[3] = SSI_C(2.0)*t14*t4 + t16 + t17 + t22 + t23;
+        J[4] = SSI_C(2.0)*omega*zeta_x + sg[0]*t2 + t22 + t23 + t25 + t27 - SSI_C(2.0)*t26*t5;
+        J[5] = SSI_C(2.0)*t14*t26 + t10 + t11 + t12 + t13 + t28 + t9;
+        J[6] = SSI_C(2.0)*t26*t5 + t18 + t19 + t25 + t27;
+        J[7] = t20 + t21 + t28 + t9 - SSI_C(2.0)*t14*t26;
+        J[8] = SSI_C(2.0)*t29*t5 + t31 + t32 + t33 + t34;
+        J[9] = t35 + t36 + t37 + t38 - SSI_C(2.0)*t14*t29;
+        J[10] = sg[3] + t12 + t31 + t34 + t39 + t40 - SSI_C(2.0)*t29*t5;
+        J[11] = SSI_C(2.0)*t14*t29 + t35 + t38 + t41 + t42 - SSI_C(2.0)*Omega_theta*omega*zeta_theta - omega*sg[2];
+        J[12] = t41 + t42 + t44 + t46 - SSI_C(2.0)*t45*t5;
+        J[13] = SSI_C(2.0)*t14*t45 + t32 + t33 + t34 + t47;
+        J[14] = SSI_C(2.0)*Omega_theta*omega*zeta_theta + SSI_C(2.0)*t45*t5 + omega*sg[2] + t36 + t37 + t44 + t46;
+        J[15] = sg[3] + t12 + t34 + t39 + t40 + t47 - SSI_C(2.0)*t14*t45;
     }
     if (dFdomega) {
         /* intermediate terms (0) */
-        dFdomega[0] = -dsg[1]*Ga + SSI_C(2.0)*omega*z0*sg[1] - SSI_C(2.0)*zeta_x*z1 + dsg[1]*t2*z0 - SSI_C(3.0)*t2*sg[0]*z1 - SSI_C(2.0)*omega*z0 - dsg[0]*t1*z1;
-        dFdomega[1] = -SSI_C(2.0)*omega*z1 + dsg[1]*t2*z1 + SSI_C(2.0)*omega*sg[1]*z1 + SSI_C(3.0)*t2*sg[0]*z0 - Ga*omega*dsg[0] - Ga*sg[0] + z0*dsg[0]*t1 + SSI_C(2.0)*zeta_x*z0;
-        dFdomega[2] = -dsg[2]*omega*z3 - SSI_C(2.0)*z2*omega - sg[2]*z3 - SSI_C(2.0)*Omega_theta*z3*zeta_theta + z2*dsg[3];
-        dFdomega[3] = sg[2]*z2 + z2*dsg[2]*omega - SSI_C(2.0)*omega*z3 + SSI_C(2.0)*Omega_theta*z2*zeta_theta + z3*dsg[3];
+        dFdomega[0] = SSI_C(2.0)*omega*sg[1]*z0 + dsg[1]*t1*z0 - Ga*dsg[1] - SSI_C(2.0)*omega*z0 - SSI_C(2.0)*z1*zeta_x - SSI_C(3.0)*sg[0]*t1*z1 - dsg[0]*t2*z1;
+        dFdomega[1] = SSI_C(2.0)*omega*sg[1]*z1 + SSI_C(2.0)*z0*zeta_x + SSI_C(3.0)*sg[0]*t1*z0 + dsg[0]*t2*z0 + dsg[1]*t1*z1 - Ga*dsg[0]*omega - Ga*sg[0] - SSI_C(2.0)*omega*z1;
+        dFdomega[2] = dsg[3]*z2 - SSI_C(2.0)*Omega_theta*z3*zeta_theta - SSI_C(2.0)*omega*z2 - dsg[2]*omega*z3 - sg[2]*z3;
+        dFdomega[3] = SSI_C(2.0)*Omega_theta*z2*zeta_theta + dsg[2]*omega*z2 + dsg[3]*z3 + sg[2]*z2 - SSI_C(2.0)*omega*z3;
     }
     (void)dsg;
 }
@@ -192,36 +192,36 @@ void ssi_paper_residual_polar(ssi_real omega, const ssi_real *y,
     const ssi_real Phi1 = y[1];
     const ssi_real A2 = y[2];
     const ssi_real Phi2 = y[3];
-    const ssi_real Q3 = A2*A2 + SSI_C(2.0)*SSI_COS(Phi1 - Phi2)*A2*A1 + A1*A1; /* eq. (23a) */
-    const ssi_real Q4 = A2*A2 - SSI_C(2.0)*SSI_COS(Phi1 - Phi2)*A2*A1 + A1*A1; /* eq. (23b) */
+    const ssi_real Q3 = A1*A1 + A2*A2 + SSI_C(2.0)*A1*A2*SSI_COS(Phi1 - Phi2); /* eq. (23a) */
+    const ssi_real Q4 = A1*A1 + A2*A2 - SSI_C(2.0)*A1*A2*SSI_COS(Phi1 - Phi2); /* eq. (23b) */
     const ssi_real A3 = SSI_SQRT(Q3);
     const ssi_real A4 = SSI_SQRT(Q4);
-    const ssi_real Phi3 = SSI_ATAN2(SSI_SIN(Phi1)*A1 + SSI_SIN(Phi2)*A2, SSI_COS(Phi1)*A1 + A2*SSI_COS(Phi2)); /* eq. (23c) */
-    const ssi_real Phi4 = SSI_ATAN2(SSI_SIN(Phi1)*A1 - SSI_SIN(Phi2)*A2, SSI_COS(Phi1)*A1 - A2*SSI_COS(Phi2)); /* eq. (23d) */
+    const ssi_real Phi3 = SSI_ATAN2(A1*SSI_SIN(Phi1) + A2*SSI_SIN(Phi2), A1*SSI_COS(Phi1) + A2*SSI_COS(Phi2)); /* eq. (23c) */
+    const ssi_real Phi4 = SSI_ATAN2(A1*SSI_SIN(Phi1) - A2*SSI_SIN(Phi2), A1*SSI_COS(Phi1) - A2*SSI_COS(Phi2)); /* eq. (23d) */
     ssi_paper_sigma(omega, p, sg, 0);
     ssi_gen_df(Q3, alpha, d3);
     ssi_gen_df(Q4, alpha, d4);
     /* intermediate terms (16) */
-    const ssi_real t0 = SSI_C(1.0)/(eta + SSI_C(2.0));
-    const ssi_real t1 = SSI_COS(Phi4);
-    const ssi_real t2 = SSI_SIN(Phi1);
-    const ssi_real t3 = SSI_COS(Phi1);
-    const ssi_real t4 = SSI_COS(Phi3);
-    const ssi_real t5 = t3*t3;
-    const ssi_real t6 = omega*omega*omega;
-    const ssi_real t7 = SSI_SIN(Phi3);
-    const ssi_real t8 = SSI_SIN(Phi4);
-    const ssi_real t9 = t2*t2;
+    const ssi_real t0 = SSI_C(1.0)/(SSI_C(2.0) + eta);
+    const ssi_real t1 = SSI_COS(Phi1);
+    const ssi_real t2 = SSI_COS(Phi3);
+    const ssi_real t3 = SSI_COS(Phi4);
+    const ssi_real t4 = SSI_SIN(Phi3);
+    const ssi_real t5 = SSI_SIN(Phi4);
+    const ssi_real t6 = SSI_SIN(Phi1);
+    const ssi_real t7 = t1*t1;
+    const ssi_real t8 = omega*omega*omega;
+    const ssi_real t9 = t6*t6;
     const ssi_real t10 = omega*omega;
     const ssi_real t11 = Omega_theta*Omega_theta;
-    const ssi_real t12 = SSI_SIN(Phi2);
-    const ssi_real t13 = t12*t12;
-    const ssi_real t14 = SSI_COS(Phi2);
-    const ssi_real t15 = t14*t14;
-    F[0] = -t1*d4[0]*A4*t2*eta*t0 - Ga*omega*sg[0]*t3 - t1*d4[0]*A4*t2*t0 + sg[0]*t9*t6*A1 - t1*A4*eta*d4[1]*t3*t0 - t7*d3[1]*t2*A3*t0 + SSI_C(2.0)*omega*zeta_x*t9*A1 + t5*sg[0]*t6*A1 - Ga*t2 - t4*d3[1]*t3*A3*t0 + d4[0]*t8*A4*t3*t0 + Ga*t2*sg[1] - t1*A4*d4[1]*t3*t0 - t8*A4*t2*d4[1]*t0 - d3[0]*t4*t2*A3*t0 + SSI_C(2.0)*omega*t5*zeta_x*A1 + d4[0]*t8*A4*eta*t3*t0 + d3[0]*t7*t3*A3*t0 - t8*A4*t2*eta*d4[1]*t0;
-    F[1] = t9*A1*t10 + t4*d3[1]*t2*A3*t0 - t7*d3[1]*t3*A3*t0 - t1*d4[0]*A4*t3*t0 - d4[0]*t8*A4*t2*t0 - t1*d4[0]*A4*eta*t3*t0 - t8*A4*d4[1]*t3*t0 + t1*A4*t2*d4[1]*t0 + t5*A1*t10 + t1*A4*t2*eta*d4[1]*t0 - t9*sg[1]*A1*t10 + Ga*t2*omega*sg[0] - d4[0]*t8*A4*t2*eta*t0 - d3[0]*t7*t2*A3*t0 - t5*sg[1]*A1*t10 + Ga*t3*sg[1] - d3[0]*t4*t3*A3*t0 - t8*A4*eta*d4[1]*t3*t0 - Ga*t3;
-    F[2] = -t4*t14*t11*d3[1]*A3*t0 + sg[2]*omega*t15*A2 + t1*t14*t11*A4*eta*d4[1]*t0 - d3[0]*t4*t11*t12*A3*t0 - t14*d4[0]*t11*t8*A4*t0 + t1*d4[0]*t11*A4*eta*t12*t0 - t7*t11*d3[1]*t12*A3*t0 - t14*d4[0]*t11*t8*A4*eta*t0 + t1*t14*t11*A4*d4[1]*t0 + t11*t8*A4*eta*d4[1]*t12*t0 + t1*d4[0]*t11*A4*t12*t0 + d3[0]*t7*t14*t11*A3*t0 + SSI_C(2.0)*Omega_theta*omega*t15*A2*zeta_theta + sg[2]*omega*A2*t13 + SSI_C(2.0)*Omega_theta*omega*A2*zeta_theta*t13 + t11*t8*A4*d4[1]*t12*t0;
-    F[3] = A2*t13*t10 - sg[3]*A2*t13 + d4[0]*t11*t8*A4*t12*t0 + t14*t11*t8*A4*eta*d4[1]*t0 - d3[0]*t7*t11*t12*A3*t0 + t1*t14*d4[0]*t11*A4*t0 + t14*t11*t8*A4*d4[1]*t0 - sg[3]*t15*A2 + t4*t11*d3[1]*t12*A3*t0 - t7*t14*t11*d3[1]*A3*t0 - t1*t11*A4*eta*d4[1]*t12*t0 + d4[0]*t11*t8*A4*eta*t12*t0 + t15*A2*t10 - d3[0]*t4*t14*t11*A3*t0 + t1*t14*d4[0]*t11*A4*eta*t0 - t1*t11*A4*d4[1]*t12*t0;
+    const ssi_real t12 = SSI_COS(Phi2);
+    const ssi_real t13 = SSI_SIN(Phi2);
+    const ssi_real t14 = t12*t12;
+    const ssi_real t15 = t13*t13;
+    F[0] = A1*sg[0]*t7*t8 + A1*sg[0]*t8*t9 + A3*d3[0]*t0*t1*t4 + A4*d4[0]*eta*t0*t1*t5 + A4*d4[0]*t0*t1*t5 + Ga*sg[1]*t6 + SSI_C(2.0)*A1*omega*t7*zeta_x + SSI_C(2.0)*A1*omega*t9*zeta_x - A3*d3[0]*t0*t2*t6 - A3*d3[1]*t0*t1*t2 - A3*d3[1]*t0*t4*t6 - A4*d4[0]*eta*t0*t3*t6 - A4*d4[0]*t0*t3*t6 - A4*d4[1]*eta*t0*t1*t3 - A4*d4[1]*eta*t0*t5*t6 - A4*d4[1]*t0*t1*t3 - A4*d4[1]*t0*t5*t6 - Ga*omega*sg[0]*t1 - Ga*t6;
+    F[1] = A1*t10*t7 + A1*t10*t9 + A3*d3[1]*t0*t2*t6 + A4*d4[1]*eta*t0*t3*t6 + A4*d4[1]*t0*t3*t6 + Ga*omega*sg[0]*t6 + Ga*sg[1]*t1 - A1*sg[1]*t10*t7 - A1*sg[1]*t10*t9 - A3*d3[0]*t0*t1*t2 - A3*d3[0]*t0*t4*t6 - A3*d3[1]*t0*t1*t4 - A4*d4[0]*eta*t0*t1*t3 - A4*d4[0]*eta*t0*t5*t6 - A4*d4[0]*t0*t1*t3 - A4*d4[0]*t0*t5*t6 - A4*d4[1]*eta*t0*t1*t5 - A4*d4[1]*t0*t1*t5 - Ga*t1;
+    F[2] = A2*omega*sg[2]*t14 + A2*omega*sg[2]*t15 + A3*d3[0]*t0*t11*t12*t4 + A4*d4[0]*eta*t0*t11*t13*t3 + A4*d4[0]*t0*t11*t13*t3 + A4*d4[1]*eta*t0*t11*t12*t3 + A4*d4[1]*eta*t0*t11*t13*t5 + A4*d4[1]*t0*t11*t12*t3 + A4*d4[1]*t0*t11*t13*t5 + SSI_C(2.0)*A2*Omega_theta*omega*t14*zeta_theta + SSI_C(2.0)*A2*Omega_theta*omega*t15*zeta_theta - A3*d3[0]*t0*t11*t13*t2 - A3*d3[1]*t0*t11*t12*t2 - A3*d3[1]*t0*t11*t13*t4 - A4*d4[0]*eta*t0*t11*t12*t5 - A4*d4[0]*t0*t11*t12*t5;
+    F[3] = A2*t10*t14 + A2*t10*t15 + A3*d3[1]*t0*t11*t13*t2 + A4*d4[0]*eta*t0*t11*t12*t3 + A4*d4[0]*eta*t0*t11*t13*t5 + A4*d4[0]*t0*t11*t12*t3 + A4*d4[0]*t0*t11*t13*t5 + A4*d4[1]*eta*t0*t11*t12*t5 + A4*d4[1]*t0*t11*t12*t5 - A2*sg[3]*t14 - A2*sg[3]*t15 - A3*d3[0]*t0*t11*t12*t2 - A3*d3[0]*t0*t11*t13*t4 - A3*d3[1]*t0*t11*t12*t4 - A4*d4[1]*eta*t0*t11*t13*t3 - A4*d4[1]*t0*t11*t13*t3;
 }
 
 static const char *const ssi_paper_x_names[7] = {"s", "s_t", "u_b", "phi", "theta_t", "theta_t_t", "theta_0"};
@@ -247,19 +247,18 @@ void ssi_paper_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,
     const ssi_real x3 = x[3];
     const ssi_real x5 = x[5];
     const ssi_real x6 = x[6];
-    /* intermediate terms (5) */
+    /* intermediate terms (4) */
     const ssi_real t0 = h1*h1;
-    const ssi_real t1 = SSI_C(1.0)/(SSI_C(2.0)*zeta_x*t0*Cv + SSI_C(2.0)*zeta_x*Cphi + Cphi*Cv);
-    const ssi_real t2 = SSI_C(1.0)/(eta + SSI_C(2.0));
-    const ssi_real t3 = SSI_SQRT(J1);
-    const ssi_real t4 = SSI_C(1.0)/(Ctheta + SSI_C(2.0)*J1*Omega_theta*zeta_theta);
+    const ssi_real t1 = SSI_C(1.0)/(Cphi*Cv*eta + SSI_C(2.0)*Cphi*Cv + SSI_C(2.0)*Cphi*eta*zeta_x + SSI_C(2.0)*Cv*eta*t0*zeta_x + SSI_C(4.0)*Cphi*zeta_x + SSI_C(4.0)*Cv*t0*zeta_x);
+    const ssi_real t2 = SSI_SQRT(J1);
+    const ssi_real t3 = J1*SSI_SQRT(J1);
     dxdt[0] = x1;
-    dxdt[1] = -t1*t2*(SSI_C(4.0)*zeta_x*Cphi*x2*Kv + SSI_C(4.0)*Kphi*zeta_x*h1*x3*Cv + SSI_C(4.0)*x1*zeta_x*Cphi*Cv + SSI_C(2.0)*Kphi*eta*zeta_x*h1*x3*Cv + SSI_C(4.0)*zeta_x*ug_acc*t0*Cv + SSI_C(2.0)*Cphi*ug_acc*Cv + SSI_C(2.0)*eta*zeta_x*Cphi*x2*Kv + SSI_C(2.0)*x1*eta*zeta_x*Cphi*Cv + SSI_C(4.0)*zeta_x*Cphi*ug_acc + Cphi*f[0]*Cv + eta*Cphi*ug_acc*Cv + SSI_C(2.0)*eta*zeta_x*Cphi*ug_acc + SSI_C(2.0)*eta*zeta_x*ug_acc*t0*Cv + f[1]*eta*Cphi*Cv + f[1]*Cphi*Cv);
-    dxdt[2] = -t1*t2*(SSI_C(2.0)*Cphi*x2*Kv + SSI_C(2.0)*eta*zeta_x*x2*Kv*t0 - SSI_C(2.0)*Kphi*eta*zeta_x*h1*x3 + eta*Cphi*x2*Kv - SSI_C(4.0)*Kphi*zeta_x*h1*x3 - f[1]*Cphi - f[1]*eta*Cphi + SSI_C(4.0)*zeta_x*x2*Kv*t0 - SSI_C(2.0)*x1*eta*zeta_x*Cphi - Cphi*f[0] - SSI_C(4.0)*x1*zeta_x*Cphi);
-    dxdt[3] = -t1*(SSI_C(2.0)*Kphi*x3*Cv - f[1]*h1*Cv - f[1]*eta*h1*Cv - SSI_C(2.0)*x1*eta*zeta_x*h1*Cv - h1*f[0]*Cv - SSI_C(4.0)*zeta_x*x2*Kv*h1 + SSI_C(4.0)*Kphi*zeta_x*x3 + Kphi*eta*x3*Cv - SSI_C(4.0)*x1*zeta_x*h1*Cv + SSI_C(2.0)*Kphi*eta*zeta_x*x3 - SSI_C(2.0)*eta*zeta_x*x2*Kv*h1)*t2;
+    dxdt[1] = -(Cphi*Cv*eta*f[1] + Cphi*Cv*eta*ug_acc + Cphi*Cv*f[0] + Cphi*Cv*f[1] + SSI_C(2.0)*Cphi*Cv*eta*x1*zeta_x + SSI_C(2.0)*Cphi*Cv*ug_acc + SSI_C(2.0)*Cphi*Kv*eta*x2*zeta_x + SSI_C(2.0)*Cphi*eta*ug_acc*zeta_x + SSI_C(2.0)*Cv*Kphi*eta*h1*x3*zeta_x + SSI_C(2.0)*Cv*eta*t0*ug_acc*zeta_x + SSI_C(4.0)*Cphi*Cv*x1*zeta_x + SSI_C(4.0)*Cphi*Kv*x2*zeta_x + SSI_C(4.0)*Cphi*ug_acc*zeta_x + SSI_C(4.0)*Cv*Kphi*h1*x3*zeta_x + SSI_C(4.0)*Cv*t0*ug_acc*zeta_x)*t1;
+    dxdt[2] = (Cphi*eta*f[1] + Cphi*f[0] + Cphi*f[1] + SSI_C(2.0)*Cphi*eta*x1*zeta_x + SSI_C(2.0)*Kphi*eta*h1*x3*zeta_x + SSI_C(4.0)*Cphi*x1*zeta_x + SSI_C(4.0)*Kphi*h1*x3*zeta_x - Cphi*Kv*eta*x2 - SSI_C(2.0)*Cphi*Kv*x2 - SSI_C(2.0)*Kv*eta*t0*x2*zeta_x - SSI_C(4.0)*Kv*t0*x2*zeta_x)*t1;
+    dxdt[3] = (Cv*eta*f[1]*h1 + Cv*f[0]*h1 + Cv*f[1]*h1 + SSI_C(2.0)*Cv*eta*h1*x1*zeta_x + SSI_C(2.0)*Kv*eta*h1*x2*zeta_x + SSI_C(4.0)*Cv*h1*x1*zeta_x + SSI_C(4.0)*Kv*h1*x2*zeta_x - Cv*Kphi*eta*x3 - SSI_C(2.0)*Cv*Kphi*x3 - SSI_C(2.0)*Kphi*eta*x3*zeta_x - SSI_C(4.0)*Kphi*x3*zeta_x)*t1;
     dxdt[4] = x5;
-    dxdt[5] = (Omega_theta*Ctheta*f[1]*eta + Omega_theta*Ctheta*f[1] - SSI_C(4.0)*Omega_theta*t3*zeta_theta*Ktheta*x6 - SSI_C(2.0)*Omega_theta*Ctheta*eta*x5*t3*zeta_theta - Omega_theta*Ctheta*f[0] - SSI_C(2.0)*Omega_theta*eta*t3*zeta_theta*Ktheta*x6 - SSI_C(4.0)*Omega_theta*Ctheta*x5*t3*zeta_theta)*t4*t2/SSI_SQRT(J1);
-    dxdt[6] = t4*(SSI_C(2.0)*J1*Omega_theta*eta*x5*zeta_theta - Omega_theta*f[1]*t3 - eta*Ktheta*x6 - Omega_theta*f[1]*eta*t3 - SSI_C(2.0)*Ktheta*x6 + Omega_theta*t3*f[0] + SSI_C(4.0)*J1*Omega_theta*x5*zeta_theta)*t2;
+    dxdt[5] = -(Ctheta*Omega_theta*f[0] + SSI_C(2.0)*Ctheta*Omega_theta*eta*t2*x5*zeta_theta + SSI_C(2.0)*Ktheta*Omega_theta*eta*t2*x6*zeta_theta + SSI_C(4.0)*Ctheta*Omega_theta*t2*x5*zeta_theta + SSI_C(4.0)*Ktheta*Omega_theta*t2*x6*zeta_theta - Ctheta*Omega_theta*eta*f[1] - Ctheta*Omega_theta*f[1])/(Ctheta*eta*t2 + SSI_C(2.0)*Ctheta*t2 + SSI_C(2.0)*Omega_theta*eta*t3*zeta_theta + SSI_C(4.0)*Omega_theta*t3*zeta_theta);
+    dxdt[6] = (Omega_theta*f[0]*t2 + SSI_C(2.0)*J1*Omega_theta*eta*x5*zeta_theta + SSI_C(4.0)*J1*Omega_theta*x5*zeta_theta - Ktheta*eta*x6 - Omega_theta*eta*f[1]*t2 - Omega_theta*f[1]*t2 - SSI_C(2.0)*Ktheta*x6)/(Ctheta*eta + SSI_C(2.0)*Ctheta + SSI_C(2.0)*J1*Omega_theta*eta*zeta_theta + SSI_C(4.0)*J1*Omega_theta*zeta_theta);
 }
 
 /* Constant Jacobians of the time-domain form: d rhs/dx, d rhs/df, d delta/dx. */
@@ -279,15 +278,13 @@ void ssi_paper_td_jac(const ssi_real *p, ssi_real *dfdx, ssi_real *dfdf,
     const ssi_real Omega_theta = p[SSI_P_OMEGA_THETA];
     const ssi_real eta = p[SSI_P_ETA];
     if (dfdx) {
-        /* intermediate terms (8) */
+        /* intermediate terms (6) */
         const ssi_real t0 = h1*h1;
-        const ssi_real t1 = SSI_C(2.0)*zeta_x*Cphi;
-        const ssi_real t2 = SSI_C(1.0)/(SSI_C(2.0)*t0*zeta_x*Cv + t1 + Cphi*Cv);
-        const ssi_real t3 = SSI_C(1.0)/(eta + SSI_C(2.0));
-        const ssi_real t4 = SSI_C(1.0)/SSI_SQRT(J1);
-        const ssi_real t5 = SSI_C(2.0)*J1*Omega_theta*zeta_theta;
-        const ssi_real t6 = SSI_C(1.0)/(t5 + Ctheta);
-        const ssi_real t7 = SSI_SQRT(J1);
+        const ssi_real t1 = SSI_C(1.0)/(Cphi*Cv*eta + SSI_C(2.0)*Cphi*Cv + SSI_C(2.0)*Cphi*eta*zeta_x + SSI_C(2.0)*Cv*eta*t0*zeta_x + SSI_C(4.0)*Cphi*zeta_x + SSI_C(4.0)*Cv*t0*zeta_x);
+        const ssi_real t2 = SSI_SQRT(J1);
+        const ssi_real t3 = J1*SSI_SQRT(J1);
+        const ssi_real t4 = SSI_C(1.0)/(Ctheta*eta*t2 + SSI_C(2.0)*Ctheta*t2 + SSI_C(2.0)*Omega_theta*eta*t3*zeta_theta + SSI_C(4.0)*Omega_theta*t3*zeta_theta);
+        const ssi_real t5 = SSI_C(1.0)/(Ctheta*eta + SSI_C(2.0)*Ctheta + SSI_C(2.0)*J1*Omega_theta*eta*zeta_theta + SSI_C(4.0)*J1*Omega_theta*zeta_theta);
         dfdx[0] = SSI_C(0.0);
         dfdx[1] = SSI_C(1.0);
         dfdx[2] = SSI_C(0.0);
@@ -296,23 +293,23 @@ void ssi_paper_td_jac(const ssi_real *p, ssi_real *dfdx, ssi_real *dfdf,
         dfdx[5] = SSI_C(0.0);
         dfdx[6] = SSI_C(0.0);
         dfdx[7] = SSI_C(0.0);
-        dfdx[8] = -SSI_C(2.0)*t2*t3*(eta*zeta_x*Cphi*Cv + SSI_C(2.0)*zeta_x*Cphi*Cv);
-        dfdx[9] = -SSI_C(2.0)*t2*(eta*zeta_x*Cphi*Kv + SSI_C(2.0)*zeta_x*Cphi*Kv)*t3;
-        dfdx[10] = -SSI_C(2.0)*t2*t3*(SSI_C(2.0)*Kphi*zeta_x*h1*Cv + Kphi*eta*zeta_x*h1*Cv);
+        dfdx[8] = -SSI_C(2.0)*(Cphi*Cv*eta*zeta_x + SSI_C(2.0)*Cphi*Cv*zeta_x)*t1;
+        dfdx[9] = -SSI_C(2.0)*(Cphi*Kv*eta*zeta_x + SSI_C(2.0)*Cphi*Kv*zeta_x)*t1;
+        dfdx[10] = -SSI_C(2.0)*(Cv*Kphi*eta*h1*zeta_x + SSI_C(2.0)*Cv*Kphi*h1*zeta_x)*t1;
         dfdx[11] = SSI_C(0.0);
         dfdx[12] = SSI_C(0.0);
         dfdx[13] = SSI_C(0.0);
         dfdx[14] = SSI_C(0.0);
-        dfdx[15] = SSI_C(2.0)*t2*(t1 + eta*zeta_x*Cphi)*t3;
-        dfdx[16] = -t2*t3*(SSI_C(4.0)*t0*zeta_x*Kv + SSI_C(2.0)*Cphi*Kv + eta*Cphi*Kv + SSI_C(2.0)*eta*t0*zeta_x*Kv);
-        dfdx[17] = SSI_C(2.0)*t2*(Kphi*eta*zeta_x*h1 + SSI_C(2.0)*Kphi*zeta_x*h1)*t3;
+        dfdx[15] = SSI_C(2.0)*(Cphi*eta*zeta_x + SSI_C(2.0)*Cphi*zeta_x)*t1;
+        dfdx[16] = -(Cphi*Kv*eta + SSI_C(2.0)*Cphi*Kv + SSI_C(2.0)*Kv*eta*t0*zeta_x + SSI_C(4.0)*Kv*t0*zeta_x)*t1;
+        dfdx[17] = SSI_C(2.0)*(Kphi*eta*h1*zeta_x + SSI_C(2.0)*Kphi*h1*zeta_x)*t1;
         dfdx[18] = SSI_C(0.0);
         dfdx[19] = SSI_C(0.0);
         dfdx[20] = SSI_C(0.0);
         dfdx[21] = SSI_C(0.0);
-        dfdx[22] = SSI_C(2.0)*t2*t3*(SSI_C(2.0)*zeta_x*h1*Cv + eta*zeta_x*h1*Cv);
-        dfdx[23] = SSI_C(2.0)*t2*t3*(eta*zeta_x*Kv*h1 + SSI_C(2.0)*zeta_x*Kv*h1);
-        dfdx[24] = -t2*(SSI_C(2.0)*Kphi*eta*zeta_x + Kphi*eta*Cv + SSI_C(4.0)*Kphi*zeta_x + SSI_C(2.0)*Kphi*Cv)*t3;
+        dfdx[22] = SSI_C(2.0)*(Cv*eta*h1*zeta_x + SSI_C(2.0)*Cv*h1*zeta_x)*t1;
+        dfdx[23] = SSI_C(2.0)*(Kv*eta*h1*zeta_x + SSI_C(2.0)*Kv*h1*zeta_x)*t1;
+        dfdx[24] = -(Cv*Kphi*eta + SSI_C(2.0)*Cv*Kphi + SSI_C(2.0)*Kphi*eta*zeta_x + SSI_C(4.0)*Kphi*zeta_x)*t1;
         dfdx[25] = SSI_C(0.0);
         dfdx[26] = SSI_C(0.0);
         dfdx[27] = SSI_C(0.0);
@@ -328,58 +325,59 @@ void ssi_paper_td_jac(const ssi_real *p, ssi_real *dfdx, ssi_real *dfdf,
         dfdx[37] = SSI_C(0.0);
         dfdx[38] = SSI_C(0.0);
         dfdx[39] = SSI_C(0.0);
-        dfdx[40] = -SSI_C(2.0)*t6*t3*(SSI_C(2.0)*Omega_theta*Ctheta*t7*zeta_theta + Omega_theta*Ctheta*eta*t7*zeta_theta)*t4;
-        dfdx[41] = -SSI_C(2.0)*(Omega_theta*eta*t7*zeta_theta*Ktheta + SSI_C(2.0)*Omega_theta*t7*zeta_theta*Ktheta)*t6*t3*t4;
+        dfdx[40] = -SSI_C(2.0)*(Ctheta*Omega_theta*eta*t2*zeta_theta + SSI_C(2.0)*Ctheta*Omega_theta*t2*zeta_theta)*t4;
+        dfdx[41] = -SSI_C(2.0)*(Ktheta*Omega_theta*eta*t2*zeta_theta + SSI_C(2.0)*Ktheta*Omega_theta*t2*zeta_theta)*t4;
         dfdx[42] = SSI_C(0.0);
         dfdx[43] = SSI_C(0.0);
         dfdx[44] = SSI_C(0.0);
         dfdx[45] = SSI_C(0.0);
         dfdx[46] = SSI_C(0.0);
-        dfdx[47] = SSI_C(2.0)*t6*(t5 + J1*Omega_theta*eta*zeta_theta)*t3;
-        dfdx[48] = -t6*t3*(eta*Ktheta + SSI_C(2.0)*Ktheta);
+        dfdx[47] = SSI_C(2.0)*(J1*Omega_theta*eta*zeta_theta + SSI_C(2.0)*J1*Omega_theta*zeta_theta)*t5;
+        dfdx[48] = -(Ktheta*eta + SSI_C(2.0)*Ktheta)*t5;
     }
     if (dfdf) {
-        /* intermediate terms (6) */
-        const ssi_real t8 = Cphi*Cv;
-        const ssi_real t9 = SSI_C(1.0)/(SSI_C(2.0)*zeta_x*(h1*h1)*Cv + SSI_C(2.0)*zeta_x*Cphi + t8);
-        const ssi_real t10 = SSI_C(1.0)/(eta + SSI_C(2.0));
-        const ssi_real t11 = SSI_C(1.0)/SSI_SQRT(J1);
-        const ssi_real t12 = SSI_C(1.0)/(Ctheta + SSI_C(2.0)*J1*Omega_theta*zeta_theta);
-        const ssi_real t13 = SSI_SQRT(J1);
+        /* intermediate terms (7) */
+        const ssi_real t6 = h1*h1;
+        const ssi_real t7 = Cphi*Cv*eta;
+        const ssi_real t8 = SSI_C(1.0)/(SSI_C(2.0)*Cphi*Cv + SSI_C(2.0)*Cphi*eta*zeta_x + SSI_C(2.0)*Cv*eta*t6*zeta_x + SSI_C(4.0)*Cphi*zeta_x + SSI_C(4.0)*Cv*t6*zeta_x + t7);
+        const ssi_real t9 = SSI_SQRT(J1);
+        const ssi_real t10 = J1*SSI_SQRT(J1);
+        const ssi_real t11 = SSI_C(1.0)/(Ctheta*eta*t9 + SSI_C(2.0)*Ctheta*t9 + SSI_C(2.0)*Omega_theta*eta*t10*zeta_theta + SSI_C(4.0)*Omega_theta*t10*zeta_theta);
+        const ssi_real t12 = SSI_C(1.0)/(Ctheta*eta + SSI_C(2.0)*Ctheta + SSI_C(2.0)*J1*Omega_theta*eta*zeta_theta + SSI_C(4.0)*J1*Omega_theta*zeta_theta);
         dfdf[0] = SSI_C(0.0);
         dfdf[1] = SSI_C(0.0);
-        dfdf[2] = -t9*Cphi*t10*Cv;
-        dfdf[3] = -(eta*Cphi*Cv + t8)*t9*t10;
-        dfdf[4] = t9*Cphi*t10;
-        dfdf[5] = t9*t10*(eta*Cphi + Cphi);
-        dfdf[6] = t9*t10*h1*Cv;
-        dfdf[7] = t9*t10*(h1*Cv + eta*h1*Cv);
+        dfdf[2] = -Cphi*Cv*t8;
+        dfdf[3] = -(Cphi*Cv + t7)*t8;
+        dfdf[4] = Cphi*t8;
+        dfdf[5] = (Cphi + Cphi*eta)*t8;
+        dfdf[6] = Cv*h1*t8;
+        dfdf[7] = (Cv*eta*h1 + Cv*h1)*t8;
         dfdf[8] = SSI_C(0.0);
         dfdf[9] = SSI_C(0.0);
-        dfdf[10] = -Omega_theta*Ctheta*t12*t10*t11;
-        dfdf[11] = t12*(Omega_theta*Ctheta + Omega_theta*Ctheta*eta)*t10*t11;
-        dfdf[12] = Omega_theta*t12*t13*t10;
-        dfdf[13] = -t12*t10*(Omega_theta*t13 + Omega_theta*eta*t13);
+        dfdf[10] = -Ctheta*Omega_theta*t11;
+        dfdf[11] = (Ctheta*Omega_theta + Ctheta*Omega_theta*eta)*t11;
+        dfdf[12] = Omega_theta*t12*t9;
+        dfdf[13] = -(Omega_theta*eta*t9 + Omega_theta*t9)*t12;
     }
     if (ddelta) {
         /* intermediate terms (3) */
-        const ssi_real t14 = SSI_SQRT(J1);
-        const ssi_real t15 = Omega_theta*t14;
-        const ssi_real t16 = -Omega_theta*t14;
+        const ssi_real t13 = SSI_SQRT(J1);
+        const ssi_real t14 = Omega_theta*t13;
+        const ssi_real t15 = -Omega_theta*t13;
         ddelta[0] = SSI_C(1.0);
         ddelta[1] = SSI_C(0.0);
         ddelta[2] = -SSI_C(1.0);
         ddelta[3] = -h1;
-        ddelta[4] = t15;
+        ddelta[4] = t14;
         ddelta[5] = SSI_C(0.0);
-        ddelta[6] = t16;
+        ddelta[6] = t15;
         ddelta[7] = SSI_C(1.0);
         ddelta[8] = SSI_C(0.0);
         ddelta[9] = -SSI_C(1.0);
         ddelta[10] = -h1;
-        ddelta[11] = t16;
+        ddelta[11] = t15;
         ddelta[12] = SSI_C(0.0);
-        ddelta[13] = t15;
+        ddelta[13] = t14;
     }
 }
 
@@ -398,12 +396,12 @@ void ssi_paper_td_delta(const ssi_real *x, const ssi_real *p, ssi_real *delta,
     /* intermediate terms (2) */
     const ssi_real t0 = SSI_SQRT(J1);
     const ssi_real t1 = -h1*x3;
-    delta[0] = t1 - Omega_theta*t0*x6 - x2 + Omega_theta*x4*t0 + x0;
-    delta[1] = t1 + Omega_theta*t0*x6 - x2 - Omega_theta*x4*t0 + x0;
+    delta[0] = Omega_theta*t0*x4 + t1 + x0 - Omega_theta*t0*x6 - x2;
+    delta[1] = Omega_theta*t0*x6 + t1 + x0 - Omega_theta*t0*x4 - x2;
     if (gam) {
         /* intermediate terms (0) */
-        gam[0] = t1 - x2 + x0;
-        gam[1] = Omega_theta*(x4 - x6)*t0;
+        gam[0] = t1 + x0 - x2;
+        gam[1] = Omega_theta*t0*x4 - Omega_theta*t0*x6;
     }
 }
 

@@ -44,89 +44,89 @@ void ssi_rigid_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
     const ssi_real z1 = z[1];
     const ssi_real z2 = z[2];
     const ssi_real z3 = z[3];
-    const ssi_real Q3 = (z3 + z1)*(z3 + z1) + (z2 + z0)*(z2 + z0); /* A3^2, eq. (23a) */
-    const ssi_real Q4 = (z2 - z0)*(z2 - z0) + (z3 - z1)*(z3 - z1); /* A4^2, eq. (23b) */
+    const ssi_real Q3 = (z0 + z2)*(z0 + z2) + (z1 + z3)*(z1 + z3); /* A3^2, eq. (23a) */
+    const ssi_real Q4 = (z0 - z2)*(z0 - z2) + (z3 - z1)*(z3 - z1); /* A4^2, eq. (23b) */
     ssi_rigid_sigma(omega, p, sg, dFdomega ? dsg : 0);
     ssi_gen_df(Q3, alpha, d3);
     ssi_gen_df(Q4, alpha, d4);
     /* intermediate terms (4) */
-    const ssi_real t0 = SSI_C(1.0)/(eta + SSI_C(2.0));
-    const ssi_real t1 = omega*omega*omega;
-    const ssi_real t2 = omega*omega;
+    const ssi_real t0 = SSI_C(1.0)/(SSI_C(2.0) + eta);
+    const ssi_real t1 = omega*omega;
+    const ssi_real t2 = omega*omega*omega;
     const ssi_real t3 = Omega_theta*Omega_theta;
-    F[0] = Ga - t0*z3*d4[1] + t0*d3[1]*z1 - t0*eta*z3*d4[1] + t0*d4[0]*z0 - SSI_C(2.0)*omega*zeta_x*z1 + t0*d4[1]*z1 + t0*eta*d4[1]*z1 + z0*sg[1]*t2 + t0*d3[1]*z3 + d3[0]*z2*t0 - z0*t2 - sg[0]*t1*z1 + d3[0]*t0*z0 - z2*t0*d4[0]*eta - z2*t0*d4[0] - Ga*sg[1] + t0*d4[0]*eta*z0;
-    F[1] = sg[0]*t1*z0 - t0*d4[0]*eta*z3 + d3[0]*t0*z1 + z2*t0*eta*d4[1] - Ga*omega*sg[0] + sg[1]*t2*z1 - z2*t0*d3[1] + d3[0]*t0*z3 + t0*d4[0]*eta*z1 - t0*d3[1]*z0 + t0*d4[0]*z1 + SSI_C(2.0)*omega*zeta_x*z0 - t2*z1 + z2*t0*d4[1] - t0*d4[0]*z3 - t0*eta*z0*d4[1] - t0*z0*d4[1];
-    F[2] = -z2*t2 - t3*t0*d4[0]*z0 + t3*t0*d3[1]*z1 + t3*t0*z3*d4[1] + z2*sg[3] - t3*t0*eta*d4[1]*z1 + t3*t0*d3[1]*z3 + t3*t0*eta*z3*d4[1] - t3*t0*d4[1]*z1 - sg[2]*omega*z3 - SSI_C(2.0)*Omega_theta*omega*z3*zeta_theta + d3[0]*t3*t0*z0 + d3[0]*t3*z2*t0 + t3*z2*t0*d4[0] - t3*t0*d4[0]*eta*z0 + t3*z2*t0*d4[0]*eta;
-    F[3] = -t3*t0*d4[0]*eta*z1 + d3[0]*t3*t0*z1 - z3*t2 - t3*z2*t0*eta*d4[1] + t3*t0*d4[0]*eta*z3 - t3*z2*t0*d3[1] + d3[0]*t3*t0*z3 + SSI_C(2.0)*Omega_theta*z2*omega*zeta_theta + sg[2]*z2*omega + t3*t0*eta*z0*d4[1] + sg[3]*z3 - t3*t0*d4[0]*z1 - t3*t0*d3[1]*z0 + t3*t0*z0*d4[1] + t3*t0*d4[0]*z3 - t3*z2*t0*d4[1];
+    F[0] = Ga + d3[0]*t0*z0 + d3[0]*t0*z2 + d3[1]*t0*z1 + d3[1]*t0*z3 + d4[0]*eta*t0*z0 + d4[0]*t0*z0 + d4[1]*eta*t0*z1 + d4[1]*t0*z1 + sg[1]*t1*z0 - Ga*sg[1] - SSI_C(2.0)*omega*z1*zeta_x - d4[0]*eta*t0*z2 - d4[0]*t0*z2 - d4[1]*eta*t0*z3 - d4[1]*t0*z3 - sg[0]*t2*z1 - t1*z0;
+    F[1] = SSI_C(2.0)*omega*z0*zeta_x + d3[0]*t0*z1 + d3[0]*t0*z3 + d4[0]*eta*t0*z1 + d4[0]*t0*z1 + d4[1]*eta*t0*z2 + d4[1]*t0*z2 + sg[0]*t2*z0 + sg[1]*t1*z1 - Ga*omega*sg[0] - d3[1]*t0*z0 - d3[1]*t0*z2 - d4[0]*eta*t0*z3 - d4[0]*t0*z3 - d4[1]*eta*t0*z0 - d4[1]*t0*z0 - t1*z1;
+    F[2] = d3[0]*t0*t3*z0 + d3[0]*t0*t3*z2 + d3[1]*t0*t3*z1 + d3[1]*t0*t3*z3 + d4[0]*eta*t0*t3*z2 + d4[0]*t0*t3*z2 + d4[1]*eta*t0*t3*z3 + d4[1]*t0*t3*z3 + sg[3]*z2 - SSI_C(2.0)*Omega_theta*omega*z3*zeta_theta - d4[0]*eta*t0*t3*z0 - d4[0]*t0*t3*z0 - d4[1]*eta*t0*t3*z1 - d4[1]*t0*t3*z1 - omega*sg[2]*z3 - t1*z2;
+    F[3] = SSI_C(2.0)*Omega_theta*omega*z2*zeta_theta + d3[0]*t0*t3*z1 + d3[0]*t0*t3*z3 + d4[0]*eta*t0*t3*z3 + d4[0]*t0*t3*z3 + d4[1]*eta*t0*t3*z0 + d4[1]*t0*t3*z0 + omega*sg[2]*z2 + sg[3]*z3 - d3[1]*t0*t3*z0 - d3[1]*t0*t3*z2 - d4[0]*eta*t0*t3*z1 - d4[0]*t0*t3*z1 - d4[1]*eta*t0*t3*z2 - d4[1]*t0*t3*z2 - t1*z3;
     if (J) {
         /* intermediate terms (44) */
-        const ssi_real t4 = sg[1]*t2;
-        const ssi_real t5 = -d4[3]*t0*z3 + t0*eta*z0*d4[2] + d4[3]*t0*z1 + t0*z0*d4[2] - z2*t0*d4[2] - d4[3]*t0*eta*z3 - z2*t0*eta*d4[2] + d4[3]*t0*eta*z1;
-        const ssi_real t6 = z2 - z0;
-        const ssi_real t7 = d3[0]*t0;
-        const ssi_real t8 = t0*d4[0]*eta;
-        const ssi_real t9 = t0*d4[0];
-        const ssi_real t10 = -t2;
-        const ssi_real t11 = z2 + z0;
-        const ssi_real t12 = t0*z1*d3[3] + z2*t0*d3[2] + t0*z0*d3[2] + t0*z3*d3[3];
-        const ssi_real t13 = SSI_C(2.0)*t12*t11;
-        const ssi_real t14 = t0*d3[1];
-        const ssi_real t15 = t0*eta*d4[1];
-        const ssi_real t16 = z3 + z1;
-        const ssi_real t17 = SSI_C(2.0)*t12*t16;
-        const ssi_real t18 = t0*d4[1];
-        const ssi_real t19 = z3 - z1;
-        const ssi_real t20 = -t0*d4[0]*eta;
-        const ssi_real t21 = -t0*d4[0];
-        const ssi_real t22 = -t0*eta*d4[1];
-        const ssi_real t23 = -t0*d4[1];
-        const ssi_real t24 = -t0*d3[1];
-        const ssi_real t25 = z2*t0*d3[3] + t0*z0*d3[3] - t0*z3*d3[2] - t0*d3[2]*z1;
-        const ssi_real t26 = -SSI_C(2.0)*t25*t11;
-        const ssi_real t27 = -t0*z1*d4[2] - t0*eta*z1*d4[2] + d4[3]*t0*eta*z0 - z2*d4[3]*t0*eta + t0*z3*d4[2] + t0*eta*z3*d4[2] - z2*d4[3]*t0 + d4[3]*t0*z0;
-        const ssi_real t28 = -SSI_C(2.0)*t25*t16;
-        const ssi_real t29 = -t3*t0*d4[0]*eta;
-        const ssi_real t30 = -t3*t0*eta*z0*d4[2] + t3*d4[3]*t0*z3 + t3*z2*t0*d4[2] - t3*t0*z0*d4[2] - t3*d4[3]*t0*z1 - t3*d4[3]*t0*eta*z1 + t3*d4[3]*t0*eta*z3 + t3*z2*t0*eta*d4[2];
-        const ssi_real t31 = d3[0]*t3*t0;
-        const ssi_real t32 = -t3*t0*d4[0];
-        const ssi_real t33 = t3*t0*z1*d3[3] + t3*t0*z0*d3[2] + t3*z2*t0*d3[2] + t3*t0*z3*d3[3];
-        const ssi_real t34 = SSI_C(2.0)*t33*t11;
-        const ssi_real t35 = SSI_C(2.0)*t16*t33;
-        const ssi_real t36 = t3*t0*d3[1];
-        const ssi_real t37 = -t3*t0*d4[1];
-        const ssi_real t38 = -t3*t0*eta*d4[1];
-        const ssi_real t39 = t3*t0*d4[0]*eta;
-        const ssi_real t40 = t3*t0*d4[0];
-        const ssi_real t41 = t3*t0*d4[1];
-        const ssi_real t42 = t3*t0*eta*d4[1];
-        const ssi_real t43 = -t3*z2*d4[3]*t0*eta + t3*d4[3]*t0*eta*z0 - t3*t0*z1*d4[2] - t3*t0*eta*z1*d4[2] + t3*t0*z3*d4[2] + t3*d4[3]*t0*z0 + t3*t0*eta*z3*d4[2] - t3*z2*d4[3]*t0;
-        const ssi_real t44 = -t3*t0*d3[1];
-        const ssi_real t45 = -t3*t0*z0*d3[3] - t3*z2*t0*d3[3] + t3*t0*z3*d3[2] + t3*t0*d3[2]*z1;
-        const ssi_real t46 = SSI_C(2.0)*t45*t11;
-        const ssi_real t47 = SSI_C(2.0)*t16*t45;
-        J[0] = t13 + t7 + t10 - SSI_C(2.0)*t6*t5 + t4 + t8 + t9;
-        J[1] = -SSI_C(2.0)*omega*zeta_x - sg[0]*t1 + t17 + t14 + t18 + t15 - SSI_C(2.0)*t19*t5;
-        J[2] = t13 + t7 + SSI_C(2.0)*t6*t5 + t20 + t21;
-        J[3] = t22 + t23 + t17 + t14 + SSI_C(2.0)*t19*t5;
-        J[4] = t22 + SSI_C(2.0)*omega*zeta_x + t23 + t26 + sg[0]*t1 + SSI_C(2.0)*t6*t27 + t24;
-        J[5] = SSI_C(2.0)*t19*t27 + t28 + t7 + t10 + t4 + t8 + t9;
-        J[6] = t26 - SSI_C(2.0)*t6*t27 + t24 + t18 + t15;
-        J[7] = -SSI_C(2.0)*t19*t27 + t28 + t7 + t20 + t21;
-        J[8] = t32 - SSI_C(2.0)*t6*t30 + t29 + t34 + t31;
-        J[9] = t38 + t35 + t36 - SSI_C(2.0)*t19*t30 + t37;
-        J[10] = SSI_C(2.0)*t6*t30 + sg[3] + t10 + t39 + t40 + t34 + t31;
-        J[11] = t41 + t35 + t42 - SSI_C(2.0)*Omega_theta*omega*zeta_theta + t36 + SSI_C(2.0)*t19*t30 - sg[2]*omega;
-        J[12] = t41 + t44 + t42 - SSI_C(2.0)*t6*t43 + t46;
-        J[13] = t47 - SSI_C(2.0)*t19*t43 + t32 + t29 + t31;
-        J[14] = t44 + t38 + SSI_C(2.0)*Omega_theta*omega*zeta_theta + SSI_C(2.0)*t6*t43 + t46 + t37 + sg[2]*omega;
-        J[15] = t47 + SSI_C(2.0)*t19*t43 + sg[3] + t10 + t39 + t40 + t31;
+        const ssi_real t4 = d4[2]*eta*t0*z0 + d4[2]*t0*z0 + d4[3]*eta*t0*z1 + d4[3]*t0*z1 - d4[2]*eta*t0*z2 - d4[2]*t0*z2 - d4[3]*eta*t0*z3 - d4[3]*t0*z3;
+        const ssi_real t5 = z0 - z2;
+        const ssi_real t6 = d3[2]*t0*z0 + d3[2]*t0*z2 + d3[3]*t0*z1 + d3[3]*t0*z3;
+        const ssi_real t7 = z0 + z2;
+        const ssi_real t8 = SSI_C(2.0)*t6*t7;
+        const ssi_real t9 = d3[0]*t0;
+        const ssi_real t10 = d4[0]*t0;
+        const ssi_real t11 = d4[0]*eta*t0;
+        const ssi_real t12 = -t1;
+        const ssi_real t13 = sg[1]*t1;
+        const ssi_real t14 = z3 - z1;
+        const ssi_real t15 = z1 + z3;
+        const ssi_real t16 = SSI_C(2.0)*t15*t6;
+        const ssi_real t17 = d3[1]*t0;
+        const ssi_real t18 = d4[1]*t0;
+        const ssi_real t19 = d4[1]*eta*t0;
+        const ssi_real t20 = -d4[0]*t0;
+        const ssi_real t21 = -d4[0]*eta*t0;
+        const ssi_real t22 = -d4[1]*t0;
+        const ssi_real t23 = -d4[1]*eta*t0;
+        const ssi_real t24 = d3[3]*t0*z0 + d3[3]*t0*z2 - d3[2]*t0*z1 - d3[2]*t0*z3;
+        const ssi_real t25 = -SSI_C(2.0)*t24*t7;
+        const ssi_real t26 = d4[2]*eta*t0*z3 + d4[2]*t0*z3 + d4[3]*eta*t0*z0 + d4[3]*t0*z0 - d4[2]*eta*t0*z1 - d4[2]*t0*z1 - d4[3]*eta*t0*z2 - d4[3]*t0*z2;
+        const ssi_real t27 = -d3[1]*t0;
+        const ssi_real t28 = -SSI_C(2.0)*t15*t24;
+        const ssi_real t29 = d4[2]*eta*t0*t3*z2 + d4[2]*t0*t3*z2 + d4[3]*eta*t0*t3*z3 + d4[3]*t0*t3*z3 - d4[2]*eta*t0*t3*z0 - d4[2]*t0*t3*z0 - d4[3]*eta*t0*t3*z1 - d4[3]*t0*t3*z1;
+        const ssi_real t30 = d3[2]*t0*t3*z0 + d3[2]*t0*t3*z2 + d3[3]*t0*t3*z1 + d3[3]*t0*t3*z3;
+        const ssi_real t31 = SSI_C(2.0)*t30*t7;
+        const ssi_real t32 = -d4[0]*t0*t3;
+        const ssi_real t33 = -d4[0]*eta*t0*t3;
+        const ssi_real t34 = d3[0]*t0*t3;
+        const ssi_real t35 = SSI_C(2.0)*t15*t30;
+        const ssi_real t36 = -d4[1]*t0*t3;
+        const ssi_real t37 = -d4[1]*eta*t0*t3;
+        const ssi_real t38 = d3[1]*t0*t3;
+        const ssi_real t39 = d4[0]*t0*t3;
+        const ssi_real t40 = d4[0]*eta*t0*t3;
+        const ssi_real t41 = d4[1]*t0*t3;
+        const ssi_real t42 = d4[1]*eta*t0*t3;
+        const ssi_real t43 = d3[3]*t0*t3*z0 + d3[3]*t0*t3*z2 - d3[2]*t0*t3*z1 - d3[2]*t0*t3*z3;
+        const ssi_real t44 = -SSI_C(2.0)*t43*t7;
+        const ssi_real t45 = d4[2]*eta*t0*t3*z1 + d4[2]*t0*t3*z1 + d4[3]*eta*t0*t3*z2 + d4[3]*t0*t3*z2 - d4[2]*eta*t0*t3*z3 - d4[2]*t0*t3*z3 - d4[3]*eta*t0*t3*z0 - d4[3]*t0*t3*z0;
+        const ssi_real t46 = -d3[1]*t0*t3;
+        const ssi_real t47 = -SSI_C(2.0)*t15*t43;
+        J[0] = SSI_C(2.0)*t4*t5 + t10 + t11 + t12 + t13 + t8 + t9;
+        J[1] = t16 + t17 + t18 + t19 - SSI_C(2.0)*omega*zeta_x - SSI_C(2.0)*t14*t4 - sg[0]*t2;
+        J[2] = t20 + t21 + t8 + t9 - SSI_C(2.0)*t4*t5;
+        J[3] = SSI_C(2.0)*t14*t4 + t16 + t17 + t22 + t23;
+        J[4] = SSI_C(2.0)*omega*zeta_x + sg[0]*t2 + t22 + t23 + t25 + t27 - SSI_C(2.0)*t26*t5;
+        J[5] = SSI_C(2.0)*t14*t26 + t10 + t11 + t12 + t13 + t28 + t9;
+        J[6] = SSI_C(2.0)*t26*t5 + t18 + t19 + t25 + t27;
+        J[7] = t20 + t21 + t28 + t9 - SSI_C(2.0)*t14*t26;
+        J[8] = SSI_C(2.0)*t29*t5 + t31 + t32 + t33 + t34;
+        J[9] = t35 + t36 + t37 + t38 - SSI_C(2.0)*t14*t29;
+        J[10] = sg[3] + t12 + t31 + t34 + t39 + t40 - SSI_C(2.0)*t29*t5;
+        J[11] = SSI_C(2.0)*t14*t29 + t35 + t38 + t41 + t42 - SSI_C(2.0)*Omega_theta*omega*zeta_theta - omega*sg[2];
+        J[12] = t41 + t42 + t44 + t46 - SSI_C(2.0)*t45*t5;
+        J[13] = SSI_C(2.0)*t14*t45 + t32 + t33 + t34 + t47;
+        J[14] = SSI_C(2.0)*Omega_theta*omega*zeta_theta + SSI_C(2.0)*t45*t5 + omega*sg[2] + t36 + t37 + t44 + t46;
+        J[15] = sg[3] + t12 + t34 + t39 + t40 + t47 - SSI_C(2.0)*t14*t45;
     }
     if (dFdomega) {
         /* intermediate terms (0) */
-        dFdomega[0] = -dsg[1]*Ga + SSI_C(2.0)*omega*z0*sg[1] + dsg[1]*z0*t2 - SSI_C(2.0)*zeta_x*z1 - SSI_C(3.0)*sg[0]*t2*z1 - SSI_C(2.0)*omega*z0 - t1*dsg[0]*z1;
-        dFdomega[1] = -SSI_C(2.0)*omega*z1 + SSI_C(2.0)*omega*sg[1]*z1 - Ga*omega*dsg[0] + dsg[1]*t2*z1 - Ga*sg[0] + SSI_C(3.0)*sg[0]*z0*t2 + SSI_C(2.0)*zeta_x*z0 + t1*z0*dsg[0];
-        dFdomega[2] = -dsg[2]*omega*z3 - SSI_C(2.0)*z2*omega - sg[2]*z3 - SSI_C(2.0)*Omega_theta*z3*zeta_theta + z2*dsg[3];
-        dFdomega[3] = sg[2]*z2 + z2*dsg[2]*omega - SSI_C(2.0)*omega*z3 + SSI_C(2.0)*Omega_theta*z2*zeta_theta + z3*dsg[3];
+        dFdomega[0] = SSI_C(2.0)*omega*sg[1]*z0 + dsg[1]*t1*z0 - Ga*dsg[1] - SSI_C(2.0)*omega*z0 - SSI_C(2.0)*z1*zeta_x - SSI_C(3.0)*sg[0]*t1*z1 - dsg[0]*t2*z1;
+        dFdomega[1] = SSI_C(2.0)*omega*sg[1]*z1 + SSI_C(2.0)*z0*zeta_x + SSI_C(3.0)*sg[0]*t1*z0 + dsg[0]*t2*z0 + dsg[1]*t1*z1 - Ga*dsg[0]*omega - Ga*sg[0] - SSI_C(2.0)*omega*z1;
+        dFdomega[2] = dsg[3]*z2 - SSI_C(2.0)*Omega_theta*z3*zeta_theta - SSI_C(2.0)*omega*z2 - dsg[2]*omega*z3 - sg[2]*z3;
+        dFdomega[3] = SSI_C(2.0)*Omega_theta*z2*zeta_theta + dsg[2]*omega*z2 + dsg[3]*z3 + sg[2]*z2 - SSI_C(2.0)*omega*z3;
     }
     (void)dsg;
 }
@@ -146,36 +146,36 @@ void ssi_rigid_residual_polar(ssi_real omega, const ssi_real *y,
     const ssi_real Phi1 = y[1];
     const ssi_real A2 = y[2];
     const ssi_real Phi2 = y[3];
-    const ssi_real Q3 = A2*A2 + SSI_C(2.0)*SSI_COS(Phi1 - Phi2)*A2*A1 + A1*A1; /* eq. (23a) */
-    const ssi_real Q4 = A2*A2 - SSI_C(2.0)*SSI_COS(Phi1 - Phi2)*A2*A1 + A1*A1; /* eq. (23b) */
+    const ssi_real Q3 = A1*A1 + A2*A2 + SSI_C(2.0)*A1*A2*SSI_COS(Phi1 - Phi2); /* eq. (23a) */
+    const ssi_real Q4 = A1*A1 + A2*A2 - SSI_C(2.0)*A1*A2*SSI_COS(Phi1 - Phi2); /* eq. (23b) */
     const ssi_real A3 = SSI_SQRT(Q3);
     const ssi_real A4 = SSI_SQRT(Q4);
-    const ssi_real Phi3 = SSI_ATAN2(SSI_SIN(Phi1)*A1 + SSI_SIN(Phi2)*A2, SSI_COS(Phi1)*A1 + A2*SSI_COS(Phi2)); /* eq. (23c) */
-    const ssi_real Phi4 = SSI_ATAN2(SSI_SIN(Phi1)*A1 - SSI_SIN(Phi2)*A2, SSI_COS(Phi1)*A1 - A2*SSI_COS(Phi2)); /* eq. (23d) */
+    const ssi_real Phi3 = SSI_ATAN2(A1*SSI_SIN(Phi1) + A2*SSI_SIN(Phi2), A1*SSI_COS(Phi1) + A2*SSI_COS(Phi2)); /* eq. (23c) */
+    const ssi_real Phi4 = SSI_ATAN2(A1*SSI_SIN(Phi1) - A2*SSI_SIN(Phi2), A1*SSI_COS(Phi1) - A2*SSI_COS(Phi2)); /* eq. (23d) */
     ssi_rigid_sigma(omega, p, sg, 0);
     ssi_gen_df(Q3, alpha, d3);
     ssi_gen_df(Q4, alpha, d4);
     /* intermediate terms (16) */
-    const ssi_real t0 = SSI_C(1.0)/(eta + SSI_C(2.0));
-    const ssi_real t1 = SSI_COS(Phi4);
-    const ssi_real t2 = SSI_SIN(Phi1);
-    const ssi_real t3 = SSI_COS(Phi1);
-    const ssi_real t4 = SSI_COS(Phi3);
-    const ssi_real t5 = t3*t3;
-    const ssi_real t6 = omega*omega*omega;
-    const ssi_real t7 = SSI_SIN(Phi3);
-    const ssi_real t8 = SSI_SIN(Phi4);
-    const ssi_real t9 = t2*t2;
+    const ssi_real t0 = SSI_C(1.0)/(SSI_C(2.0) + eta);
+    const ssi_real t1 = SSI_COS(Phi1);
+    const ssi_real t2 = SSI_COS(Phi3);
+    const ssi_real t3 = SSI_COS(Phi4);
+    const ssi_real t4 = SSI_SIN(Phi3);
+    const ssi_real t5 = SSI_SIN(Phi4);
+    const ssi_real t6 = SSI_SIN(Phi1);
+    const ssi_real t7 = t1*t1;
+    const ssi_real t8 = omega*omega*omega;
+    const ssi_real t9 = t6*t6;
     const ssi_real t10 = omega*omega;
     const ssi_real t11 = Omega_theta*Omega_theta;
-    const ssi_real t12 = SSI_SIN(Phi2);
-    const ssi_real t13 = t12*t12;
-    const ssi_real t14 = SSI_COS(Phi2);
-    const ssi_real t15 = t14*t14;
-    F[0] = -d3[0]*t0*t4*A3*t2 - t3*t0*A4*d4[1]*t1 - d4[0]*t0*A4*eta*t1*t2 + d4[0]*t3*t0*A4*t8 + d3[0]*t3*t0*t7*A3 - t0*A4*d4[1]*t8*t2 - Ga*t2 - t0*A4*eta*d4[1]*t8*t2 + Ga*sg[1]*t2 + t9*t6*sg[0]*A1 + SSI_C(2.0)*omega*zeta_x*A1*t5 - t3*t0*A4*eta*d4[1]*t1 - d3[1]*t0*t7*A3*t2 + SSI_C(2.0)*t9*omega*zeta_x*A1 + t6*sg[0]*A1*t5 - Ga*t3*omega*sg[0] - t3*d3[1]*t0*t4*A3 - d4[0]*t0*A4*t1*t2 + d4[0]*t3*t0*A4*eta*t8;
-    F[1] = -d4[0]*t3*t0*A4*eta*t1 + Ga*t3*sg[1] - d4[0]*t0*A4*t8*t2 - d3[0]*t3*t0*t4*A3 - Ga*t3 + t10*A1*t5 - t3*t0*A4*eta*d4[1]*t8 + d3[1]*t0*t4*A3*t2 + t0*A4*eta*d4[1]*t1*t2 + Ga*omega*sg[0]*t2 + t0*A4*d4[1]*t1*t2 + t9*t10*A1 - t3*d3[1]*t0*t7*A3 - d4[0]*t3*t0*A4*t1 - d4[0]*t0*A4*eta*t8*t2 - t10*sg[1]*A1*t5 - t3*t0*A4*d4[1]*t8 - d3[0]*t0*t7*A3*t2 - t9*t10*sg[1]*A1;
-    F[2] = t0*A4*d4[1]*t1*t14*t11 + t12*t0*A4*eta*d4[1]*t8*t11 + t12*t0*A4*d4[1]*t8*t11 + t12*d4[0]*t0*A4*eta*t1*t11 + SSI_C(2.0)*Omega_theta*omega*t13*A2*zeta_theta - d3[0]*t12*t0*t4*A3*t11 + t0*A4*eta*d4[1]*t1*t14*t11 + SSI_C(2.0)*Omega_theta*t15*omega*A2*zeta_theta - d4[0]*t0*A4*eta*t14*t8*t11 + sg[2]*t15*omega*A2 - d4[0]*t0*A4*t14*t8*t11 + t12*d4[0]*t0*A4*t1*t11 + d3[0]*t0*t7*A3*t14*t11 - d3[1]*t0*t4*A3*t14*t11 - t12*d3[1]*t0*t7*A3*t11 + sg[2]*omega*t13*A2;
-    F[3] = d4[0]*t0*A4*eta*t1*t14*t11 + t0*A4*eta*d4[1]*t14*t8*t11 + t12*d3[1]*t0*t4*A3*t11 - d3[1]*t0*t7*A3*t14*t11 - d3[0]*t0*t4*A3*t14*t11 - sg[3]*t13*A2 + t12*d4[0]*t0*A4*t8*t11 + t0*A4*d4[1]*t14*t8*t11 - d3[0]*t12*t0*t7*A3*t11 + t15*A2*t10 + t13*A2*t10 + t12*d4[0]*t0*A4*eta*t8*t11 - t15*sg[3]*A2 - t12*t0*A4*eta*d4[1]*t1*t11 - t12*t0*A4*d4[1]*t1*t11 + d4[0]*t0*A4*t1*t14*t11;
+    const ssi_real t12 = SSI_COS(Phi2);
+    const ssi_real t13 = SSI_SIN(Phi2);
+    const ssi_real t14 = t12*t12;
+    const ssi_real t15 = t13*t13;
+    F[0] = A1*sg[0]*t7*t8 + A1*sg[0]*t8*t9 + A3*d3[0]*t0*t1*t4 + A4*d4[0]*eta*t0*t1*t5 + A4*d4[0]*t0*t1*t5 + Ga*sg[1]*t6 + SSI_C(2.0)*A1*omega*t7*zeta_x + SSI_C(2.0)*A1*omega*t9*zeta_x - A3*d3[0]*t0*t2*t6 - A3*d3[1]*t0*t1*t2 - A3*d3[1]*t0*t4*t6 - A4*d4[0]*eta*t0*t3*t6 - A4*d4[0]*t0*t3*t6 - A4*d4[1]*eta*t0*t1*t3 - A4*d4[1]*eta*t0*t5*t6 - A4*d4[1]*t0*t1*t3 - A4*d4[1]*t0*t5*t6 - Ga*omega*sg[0]*t1 - Ga*t6;
+    F[1] = A1*t10*t7 + A1*t10*t9 + A3*d3[1]*t0*t2*t6 + A4*d4[1]*eta*t0*t3*t6 + A4*d4[1]*t0*t3*t6 + Ga*omega*sg[0]*t6 + Ga*sg[1]*t1 - A1*sg[1]*t10*t7 - A1*sg[1]*t10*t9 - A3*d3[0]*t0*t1*t2 - A3*d3[0]*t0*t4*t6 - A3*d3[1]*t0*t1*t4 - A4*d4[0]*eta*t0*t1*t3 - A4*d4[0]*eta*t0*t5*t6 - A4*d4[0]*t0*t1*t3 - A4*d4[0]*t0*t5*t6 - A4*d4[1]*eta*t0*t1*t5 - A4*d4[1]*t0*t1*t5 - Ga*t1;
+    F[2] = A2*omega*sg[2]*t14 + A2*omega*sg[2]*t15 + A3*d3[0]*t0*t11*t12*t4 + A4*d4[0]*eta*t0*t11*t13*t3 + A4*d4[0]*t0*t11*t13*t3 + A4*d4[1]*eta*t0*t11*t12*t3 + A4*d4[1]*eta*t0*t11*t13*t5 + A4*d4[1]*t0*t11*t12*t3 + A4*d4[1]*t0*t11*t13*t5 + SSI_C(2.0)*A2*Omega_theta*omega*t14*zeta_theta + SSI_C(2.0)*A2*Omega_theta*omega*t15*zeta_theta - A3*d3[0]*t0*t11*t13*t2 - A3*d3[1]*t0*t11*t12*t2 - A3*d3[1]*t0*t11*t13*t4 - A4*d4[0]*eta*t0*t11*t12*t5 - A4*d4[0]*t0*t11*t12*t5;
+    F[3] = A2*t10*t14 + A2*t10*t15 + A3*d3[1]*t0*t11*t13*t2 + A4*d4[0]*eta*t0*t11*t12*t3 + A4*d4[0]*eta*t0*t11*t13*t5 + A4*d4[0]*t0*t11*t12*t3 + A4*d4[0]*t0*t11*t13*t5 + A4*d4[1]*eta*t0*t11*t12*t5 + A4*d4[1]*t0*t11*t12*t5 - A2*sg[3]*t14 - A2*sg[3]*t15 - A3*d3[0]*t0*t11*t12*t2 - A3*d3[0]*t0*t11*t13*t4 - A3*d3[1]*t0*t11*t12*t4 - A4*d4[1]*eta*t0*t11*t13*t3 - A4*d4[1]*t0*t11*t13*t3;
 }
 
 static const char *const ssi_rigid_x_names[4] = {"s", "s_t", "theta_t", "theta_t_t"};
@@ -191,13 +191,12 @@ void ssi_rigid_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,
     const ssi_real eta = p[SSI_P_ETA];
     const ssi_real x1 = x[1];
     const ssi_real x3 = x[3];
-    /* intermediate terms (2) */
-    const ssi_real t0 = SSI_C(1.0)/(eta + SSI_C(2.0));
-    const ssi_real t1 = SSI_SQRT(J1);
+    /* intermediate terms (1) */
+    const ssi_real t0 = SSI_SQRT(J1);
     dxdt[0] = x1;
-    dxdt[1] = -t0*(f[1] + SSI_C(2.0)*x1*eta*zeta_x + f[1]*eta + SSI_C(2.0)*ug_acc + eta*ug_acc + f[0] + SSI_C(4.0)*x1*zeta_x);
+    dxdt[1] = -(SSI_C(2.0)*eta*x1*zeta_x + SSI_C(2.0)*ug_acc + SSI_C(4.0)*x1*zeta_x + eta*f[1] + eta*ug_acc + f[0] + f[1])/(SSI_C(2.0) + eta);
     dxdt[2] = x3;
-    dxdt[3] = t0*(Omega_theta*f[1] - SSI_C(4.0)*Omega_theta*t1*zeta_theta*x3 - SSI_C(2.0)*Omega_theta*eta*t1*zeta_theta*x3 - Omega_theta*f[0] + Omega_theta*f[1]*eta)/SSI_SQRT(J1);
+    dxdt[3] = -(Omega_theta*f[0] + SSI_C(2.0)*Omega_theta*eta*t0*x3*zeta_theta + SSI_C(4.0)*Omega_theta*t0*x3*zeta_theta - Omega_theta*eta*f[1] - Omega_theta*f[1])/(SSI_C(2.0)*t0 + eta*t0);
 }
 
 /* Constant Jacobians of the time-domain form: d rhs/dx, d rhs/df, d delta/dx. */
@@ -210,15 +209,14 @@ void ssi_rigid_td_jac(const ssi_real *p, ssi_real *dfdx, ssi_real *dfdf,
     const ssi_real Omega_theta = p[SSI_P_OMEGA_THETA];
     const ssi_real eta = p[SSI_P_ETA];
     if (dfdx) {
-        /* intermediate terms (2) */
-        const ssi_real t0 = SSI_C(1.0)/(eta + SSI_C(2.0));
-        const ssi_real t1 = SSI_SQRT(J1);
+        /* intermediate terms (1) */
+        const ssi_real t0 = SSI_SQRT(J1);
         dfdx[0] = SSI_C(0.0);
         dfdx[1] = SSI_C(1.0);
         dfdx[2] = SSI_C(0.0);
         dfdx[3] = SSI_C(0.0);
         dfdx[4] = SSI_C(0.0);
-        dfdx[5] = -SSI_C(2.0)*t0*(eta*zeta_x + SSI_C(2.0)*zeta_x);
+        dfdx[5] = -SSI_C(2.0)*(SSI_C(2.0)*zeta_x + eta*zeta_x)/(SSI_C(2.0) + eta);
         dfdx[6] = SSI_C(0.0);
         dfdx[7] = SSI_C(0.0);
         dfdx[8] = SSI_C(0.0);
@@ -228,20 +226,21 @@ void ssi_rigid_td_jac(const ssi_real *p, ssi_real *dfdx, ssi_real *dfdf,
         dfdx[12] = SSI_C(0.0);
         dfdx[13] = SSI_C(0.0);
         dfdx[14] = SSI_C(0.0);
-        dfdx[15] = -SSI_C(2.0)*t0*(SSI_C(2.0)*Omega_theta*t1*zeta_theta + Omega_theta*t1*eta*zeta_theta)/SSI_SQRT(J1);
+        dfdx[15] = -SSI_C(2.0)*(Omega_theta*eta*t0*zeta_theta + SSI_C(2.0)*Omega_theta*t0*zeta_theta)/(SSI_C(2.0)*t0 + eta*t0);
     }
     if (dfdf) {
-        /* intermediate terms (2) */
-        const ssi_real t2 = SSI_C(1.0)/(eta + SSI_C(2.0));
-        const ssi_real t3 = SSI_C(1.0)/SSI_SQRT(J1);
+        /* intermediate terms (3) */
+        const ssi_real t1 = SSI_C(1.0)/(SSI_C(2.0) + eta);
+        const ssi_real t2 = SSI_SQRT(J1);
+        const ssi_real t3 = SSI_C(1.0)/(SSI_C(2.0)*t2 + eta*t2);
         dfdf[0] = SSI_C(0.0);
         dfdf[1] = SSI_C(0.0);
-        dfdf[2] = -t2;
-        dfdf[3] = -(eta + SSI_C(1.0))*t2;
+        dfdf[2] = -t1;
+        dfdf[3] = -(SSI_C(1.0) + eta)*t1;
         dfdf[4] = SSI_C(0.0);
         dfdf[5] = SSI_C(0.0);
-        dfdf[6] = -Omega_theta*t2*t3;
-        dfdf[7] = t2*(Omega_theta + Omega_theta*eta)*t3;
+        dfdf[6] = -Omega_theta*t3;
+        dfdf[7] = (Omega_theta + Omega_theta*eta)*t3;
     }
     if (ddelta) {
         /* intermediate terms (1) */
@@ -268,7 +267,7 @@ void ssi_rigid_td_delta(const ssi_real *x, const ssi_real *p, ssi_real *delta,
     /* intermediate terms (1) */
     const ssi_real t0 = SSI_SQRT(J1);
     delta[0] = Omega_theta*t0*x2 + x0;
-    delta[1] = -Omega_theta*t0*x2 + x0;
+    delta[1] = x0 - Omega_theta*t0*x2;
     if (gam) {
         /* intermediate terms (0) */
         gam[0] = x0;

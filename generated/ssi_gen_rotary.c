@@ -21,57 +21,57 @@ void ssi_rotary_sigma(ssi_real omega, const ssi_real *p, ssi_real *sigma,
     const ssi_real Ktheta = p[SSI_P_KTHETA];
     const ssi_real Ctheta = p[SSI_P_CTHETA];
     /* intermediate terms (20) */
-    const ssi_real s0 = Kv*Kv;
+    const ssi_real s0 = Cv*Cv;
     const ssi_real s1 = h1*h1;
     const ssi_real s2 = s0*s1;
-    const ssi_real s3 = omega*omega;
+    const ssi_real s3 = Kv*s1;
     const ssi_real s4 = omega*omega*omega*omega;
-    const ssi_real s5 = Cv*Cv;
+    const ssi_real s5 = Kv*Kv;
     const ssi_real s6 = s1*s5;
-    const ssi_real s7 = Kv*s1;
+    const ssi_real s7 = omega*omega;
     const ssi_real s8 = omega*omega*omega*omega*omega*omega;
-    const ssi_real s9 = s3*(s2 + Kphi*Kv) - (I1*Kv + Kphi + s6 + s7 + Cphi*Cv)*s4 + I1*s8;
-    const ssi_real s10 = SSI_C(2.0)*Kv*s1*Cv;
+    const ssi_real s9 = (I1*s0 + Kphi + SSI_C(2.0)*Cphi*Cv + SSI_C(2.0)*I1*Kv + s2 + s3)*s4 + Kphi*s5 - (I1*s5 + Kphi*s0 + SSI_C(2.0)*Cphi*Cv*Kv + SSI_C(2.0)*Kphi*Kv + s6)*s7 - I1*s8;
+    const ssi_real s10 = SSI_C(2.0)*Cv*Kv*s1;
     const ssi_real s11 = omega*omega*omega;
-    const ssi_real s12 = omega*omega*omega*omega*omega;
-    const ssi_real s13 = s1*Cv;
-    const ssi_real s14 = -(SSI_C(2.0)*Kphi*Kv*Cv + s0*Cphi)*omega - s12*(Cphi + s13 + SSI_C(2.0)*I1*Cv) + (SSI_C(2.0)*Cphi*Kv + s10 + SSI_C(2.0)*I1*Kv*Cv + SSI_C(2.0)*Kphi*Cv + Cphi*s5)*s11;
-    const ssi_real s15 = s4*(SSI_C(2.0)*I1*Kv + Kphi + s6 + I1*s5 + s7 + SSI_C(2.0)*Cphi*Cv) - s3*(s2 + SSI_C(2.0)*Cphi*Kv*Cv + SSI_C(2.0)*Kphi*Kv + I1*s0 + Kphi*s5) - I1*s8 + Kphi*s0;
-    const ssi_real s16 = s12*(Cphi + s13 + I1*Cv) - (Cphi*Kv + s10 + Kphi*Cv)*s11;
-    const ssi_real s17 = SSI_C(1.0)/(s15*s15 + s14*s14);
-    const ssi_real s18 = -Ktheta + J1*s3;
-    const ssi_real s19 = SSI_C(1.0)/(s18*s18 + (Ctheta*Ctheta)*s3);
-    sigma[0] = -(s9*s14 - s15*s16)*s17/omega;
-    sigma[1] = -(s15*s9 + s16*s14)*s17;
-    sigma[2] = J1*Ctheta*s19*s4;
-    sigma[3] = J1*s18*s19*s4;
+    const ssi_real s12 = Cv*s1;
+    const ssi_real s13 = omega*omega*omega*omega*omega;
+    const ssi_real s14 = (Cphi*Kv + Cv*Kphi + s10)*s11 - (Cphi + Cv*I1 + s12)*s13;
+    const ssi_real s15 = (Kphi*Kv + s6)*s7 + I1*s8 - (Cphi*Cv + I1*Kv + Kphi + s2 + s3)*s4;
+    const ssi_real s16 = (Cphi*s0 + SSI_C(2.0)*Cphi*Kv + SSI_C(2.0)*Cv*I1*Kv + SSI_C(2.0)*Cv*Kphi + s10)*s11 - (Cphi + SSI_C(2.0)*Cv*I1 + s12)*s13 - (Cphi*s5 + SSI_C(2.0)*Cv*Kphi*Kv)*omega;
+    const ssi_real s17 = SSI_C(1.0)/(s16*s16 + s9*s9);
+    const ssi_real s18 = Ktheta - J1*s7;
+    const ssi_real s19 = SSI_C(1.0)/((Ctheta*Ctheta)*s7 + s18*s18);
+    sigma[0] = -(s14*s9 + s15*s16)*s17/omega;
+    sigma[1] = -(s15*s9 - s14*s16)*s17;
+    sigma[2] = Ctheta*J1*s19*s4;
+    sigma[3] = -J1*s18*s19*s4;
     if (dsigma) {
         /* intermediate terms (21) */
-        const ssi_real s20 = SSI_C(2.0)*Cphi*Kv + s10 + SSI_C(2.0)*I1*Kv*Cv + SSI_C(2.0)*Kphi*Cv + Cphi*s5;
-        const ssi_real s21 = Cphi + s13 + SSI_C(2.0)*I1*Cv;
-        const ssi_real s22 = -SSI_C(2.0)*Kphi*Kv*Cv - SSI_C(5.0)*s21*s4 + SSI_C(3.0)*s3*s20 - s0*Cphi;
-        const ssi_real s23 = s2 + Kphi*Kv;
-        const ssi_real s24 = I1*Kv + Kphi + s6 + s7 + Cphi*Cv;
-        const ssi_real s25 = SSI_C(3.0)*s12*I1 - SSI_C(2.0)*s11*s24 + omega*s23;
-        const ssi_real s26 = Cphi + s13 + I1*Cv;
-        const ssi_real s27 = Cphi*Kv + s10 + Kphi*Cv;
-        const ssi_real s28 = SSI_C(5.0)*s26*s4 - SSI_C(3.0)*s3*s27;
-        const ssi_real s29 = SSI_C(2.0)*I1*Kv + Kphi + s6 + I1*s5 + s7 + SSI_C(2.0)*Cphi*Cv;
-        const ssi_real s30 = s2 + SSI_C(2.0)*Cphi*Kv*Cv + SSI_C(2.0)*Kphi*Kv + I1*s0 + Kphi*s5;
-        const ssi_real s31 = SSI_C(2.0)*s29*s11 - omega*s30 - SSI_C(3.0)*s12*I1;
-        const ssi_real s32 = SSI_C(1.0)/omega;
-        const ssi_real s33 = s9*s14 - s15*s16;
-        const ssi_real s34 = SSI_C(2.0)*s15*s31 + s22*s14;
-        const ssi_real s35 = s15*s15 + s14*s14;
-        const ssi_real s36 = SSI_C(1.0)/(s35*s35);
+        const ssi_real s20 = I1*s0 + Kphi + SSI_C(2.0)*Cphi*Cv + SSI_C(2.0)*I1*Kv + s2 + s3;
+        const ssi_real s21 = I1*s5 + Kphi*s0 + SSI_C(2.0)*Cphi*Cv*Kv + SSI_C(2.0)*Kphi*Kv + s6;
+        const ssi_real s22 = SSI_C(3.0)*I1*s13 + omega*s21 - SSI_C(2.0)*s11*s20;
+        const ssi_real s23 = Cphi*s0 + SSI_C(2.0)*Cphi*Kv + SSI_C(2.0)*Cv*I1*Kv + SSI_C(2.0)*Cv*Kphi + s10;
+        const ssi_real s24 = Cphi + SSI_C(2.0)*Cv*I1 + s12;
+        const ssi_real s25 = SSI_C(3.0)*s23*s7 - Cphi*s5 - SSI_C(2.0)*Cv*Kphi*Kv - SSI_C(5.0)*s24*s4;
+        const ssi_real s26 = s16*s25 - SSI_C(2.0)*s22*s9;
+        const ssi_real s27 = s14*s9 + s15*s16;
+        const ssi_real s28 = s16*s16 + s9*s9;
+        const ssi_real s29 = SSI_C(1.0)/(s28*s28);
+        const ssi_real s30 = SSI_C(1.0)/omega;
+        const ssi_real s31 = Cphi*Kv + Cv*Kphi + s10;
+        const ssi_real s32 = Cphi + Cv*I1 + s12;
+        const ssi_real s33 = SSI_C(3.0)*s31*s7 - SSI_C(5.0)*s32*s4;
+        const ssi_real s34 = Cphi*Cv + I1*Kv + Kphi + s2 + s3;
+        const ssi_real s35 = Kphi*Kv + s6;
+        const ssi_real s36 = SSI_C(2.0)*s11*s34 - SSI_C(3.0)*I1*s13 - omega*s35;
         const ssi_real s37 = Ctheta*Ctheta;
-        const ssi_real s38 = s18*s18 + s37*s3;
-        const ssi_real s39 = SSI_C(1.0)/(s38*s38);
-        const ssi_real s40 = SSI_C(2.0)*J1*s18*omega + s37*omega;
-        dsigma[0] = s17*s33/(omega*omega) + SSI_C(2.0)*s34*s32*s36*s33 + (SSI_C(2.0)*s31*s16 + s15*s28 - s9*s22 - SSI_C(2.0)*s25*s14)*s32*s17;
-        dsigma[1] = SSI_C(2.0)*s34*(s15*s9 + s16*s14)*s36 - s17*(s22*s16 + SSI_C(2.0)*s9*s31 + SSI_C(2.0)*s15*s25 + s28*s14);
-        dsigma[2] = -SSI_C(2.0)*J1*s40*Ctheta*s4*s39 + SSI_C(4.0)*J1*Ctheta*s19*s11;
-        dsigma[3] = SSI_C(2.0)*(J1*J1)*s12*s19 - SSI_C(2.0)*J1*s40*s18*s4*s39 + SSI_C(4.0)*J1*s18*s19*s11;
+        const ssi_real s38 = omega*s37 - SSI_C(2.0)*J1*omega*s18;
+        const ssi_real s39 = s18*s18 + s37*s7;
+        const ssi_real s40 = SSI_C(1.0)/(s39*s39);
+        dsigma[0] = (SSI_C(2.0)*s14*s22 + SSI_C(2.0)*s16*s36 - s15*s25 - s33*s9)*s17*s30 + SSI_C(2.0)*s26*s27*s29*s30 + s17*s27/(omega*omega);
+        dsigma[1] = (SSI_C(2.0)*s15*s22 + SSI_C(2.0)*s36*s9 + s14*s25 + s16*s33)*s17 + SSI_C(2.0)*(s15*s9 - s14*s16)*s26*s29;
+        dsigma[2] = SSI_C(4.0)*Ctheta*J1*s11*s19 - SSI_C(2.0)*Ctheta*J1*s38*s4*s40;
+        dsigma[3] = SSI_C(2.0)*(J1*J1)*s13*s19 + SSI_C(2.0)*J1*s18*s38*s4*s40 - SSI_C(4.0)*J1*s11*s18*s19;
     }
 }
 
@@ -92,89 +92,89 @@ void ssi_rotary_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
     const ssi_real z1 = z[1];
     const ssi_real z2 = z[2];
     const ssi_real z3 = z[3];
-    const ssi_real Q3 = (z3 + z1)*(z3 + z1) + (z2 + z0)*(z2 + z0); /* A3^2, eq. (23a) */
-    const ssi_real Q4 = (z2 - z0)*(z2 - z0) + (z3 - z1)*(z3 - z1); /* A4^2, eq. (23b) */
+    const ssi_real Q3 = (z0 + z2)*(z0 + z2) + (z1 + z3)*(z1 + z3); /* A3^2, eq. (23a) */
+    const ssi_real Q4 = (z0 - z2)*(z0 - z2) + (z3 - z1)*(z3 - z1); /* A4^2, eq. (23b) */
     ssi_rotary_sigma(omega, p, sg, dFdomega ? dsg : 0);
     ssi_gen_df(Q3, alpha, d3);
     ssi_gen_df(Q4, alpha, d4);
     /* intermediate terms (4) */
-    const ssi_real t0 = SSI_C(1.0)/(eta + SSI_C(2.0));
-    const ssi_real t1 = omega*omega*omega;
-    const ssi_real t2 = omega*omega;
+    const ssi_real t0 = SSI_C(1.0)/(SSI_C(2.0) + eta);
+    const ssi_real t1 = omega*omega;
+    const ssi_real t2 = omega*omega*omega;
     const ssi_real t3 = Omega_theta*Omega_theta;
-    F[0] = d4[0]*t0*eta*z0 + d3[1]*t0*z1 - sg[0]*t1*z1 + z0*sg[1]*t2 + t0*d4[1]*z1 + Ga + d3[0]*t0*z0 - SSI_C(2.0)*omega*zeta_x*z1 - z2*d4[0]*t0*eta + d3[1]*t0*z3 + d3[0]*z2*t0 - z2*d4[0]*t0 - t0*z3*d4[1] - t0*eta*z3*d4[1] + t0*eta*d4[1]*z1 - Ga*sg[1] + d4[0]*t0*z0 - z0*t2;
-    F[1] = -d4[0]*t0*z3 + sg[1]*z1*t2 - Ga*omega*sg[0] + sg[0]*z0*t1 + z2*t0*d4[1] - t0*eta*z0*d4[1] + z2*t0*eta*d4[1] + d4[0]*t0*z1 + d3[0]*t0*z1 + SSI_C(2.0)*omega*zeta_x*z0 - t0*z0*d4[1] + d4[0]*t0*eta*z1 - d3[1]*t0*z0 - z1*t2 + d3[0]*t0*z3 - z2*d3[1]*t0 - d4[0]*t0*eta*z3;
-    F[2] = -d4[0]*t0*t3*z0 + z2*sg[3] + d3[1]*t0*t3*z3 + d3[0]*z2*t0*t3 + z2*d4[0]*t0*t3*eta + z2*d4[0]*t0*t3 + d3[1]*t0*t3*z1 - sg[2]*omega*z3 - z2*t2 - SSI_C(2.0)*Omega_theta*omega*z3*zeta_theta - t0*t3*d4[1]*z1 + t0*t3*eta*z3*d4[1] - t0*t3*eta*d4[1]*z1 + t0*t3*z3*d4[1] - d4[0]*t0*t3*eta*z0 + d3[0]*t0*t3*z0;
-    F[3] = -z2*t0*t3*eta*d4[1] + d4[0]*t0*t3*eta*z3 + d3[0]*t0*t3*z3 - z2*d3[1]*t0*t3 + t0*t3*z0*d4[1] - z3*t2 - d4[0]*t0*t3*eta*z1 - z2*t0*t3*d4[1] + d3[0]*t0*t3*z1 + SSI_C(2.0)*Omega_theta*z2*omega*zeta_theta + t0*t3*eta*z0*d4[1] + sg[2]*z2*omega - d4[0]*t0*t3*z1 + sg[3]*z3 + d4[0]*t0*t3*z3 - d3[1]*t0*t3*z0;
+    F[0] = Ga + d3[0]*t0*z0 + d3[0]*t0*z2 + d3[1]*t0*z1 + d3[1]*t0*z3 + d4[0]*eta*t0*z0 + d4[0]*t0*z0 + d4[1]*eta*t0*z1 + d4[1]*t0*z1 + sg[1]*t1*z0 - Ga*sg[1] - SSI_C(2.0)*omega*z1*zeta_x - d4[0]*eta*t0*z2 - d4[0]*t0*z2 - d4[1]*eta*t0*z3 - d4[1]*t0*z3 - sg[0]*t2*z1 - t1*z0;
+    F[1] = SSI_C(2.0)*omega*z0*zeta_x + d3[0]*t0*z1 + d3[0]*t0*z3 + d4[0]*eta*t0*z1 + d4[0]*t0*z1 + d4[1]*eta*t0*z2 + d4[1]*t0*z2 + sg[0]*t2*z0 + sg[1]*t1*z1 - Ga*omega*sg[0] - d3[1]*t0*z0 - d3[1]*t0*z2 - d4[0]*eta*t0*z3 - d4[0]*t0*z3 - d4[1]*eta*t0*z0 - d4[1]*t0*z0 - t1*z1;
+    F[2] = d3[0]*t0*t3*z0 + d3[0]*t0*t3*z2 + d3[1]*t0*t3*z1 + d3[1]*t0*t3*z3 + d4[0]*eta*t0*t3*z2 + d4[0]*t0*t3*z2 + d4[1]*eta*t0*t3*z3 + d4[1]*t0*t3*z3 + sg[3]*z2 - SSI_C(2.0)*Omega_theta*omega*z3*zeta_theta - d4[0]*eta*t0*t3*z0 - d4[0]*t0*t3*z0 - d4[1]*eta*t0*t3*z1 - d4[1]*t0*t3*z1 - omega*sg[2]*z3 - t1*z2;
+    F[3] = SSI_C(2.0)*Omega_theta*omega*z2*zeta_theta + d3[0]*t0*t3*z1 + d3[0]*t0*t3*z3 + d4[0]*eta*t0*t3*z3 + d4[0]*t0*t3*z3 + d4[1]*eta*t0*t3*z0 + d4[1]*t0*t3*z0 + omega*sg[2]*z2 + sg[3]*z3 - d3[1]*t0*t3*z0 - d3[1]*t0*t3*z2 - d4[0]*eta*t0*t3*z1 - d4[0]*t0*t3*z1 - d4[1]*eta*t0*t3*z2 - d4[1]*t0*t3*z2 - t1*z3;
     if (J) {
         /* intermediate terms (44) */
-        const ssi_real t4 = sg[1]*t2;
-        const ssi_real t5 = t0*z0*d4[2] + d4[3]*t0*eta*z1 - d4[3]*t0*z3 - z2*t0*d4[2] + t0*eta*z0*d4[2] - d4[3]*t0*eta*z3 - z2*t0*eta*d4[2] + d4[3]*t0*z1;
-        const ssi_real t6 = z2 - z0;
-        const ssi_real t7 = d3[0]*t0;
-        const ssi_real t8 = d4[0]*t0*eta;
-        const ssi_real t9 = d4[0]*t0;
-        const ssi_real t10 = -t2;
-        const ssi_real t11 = z2 + z0;
-        const ssi_real t12 = t0*z1*d3[3] + z2*t0*d3[2] + t0*z3*d3[3] + t0*z0*d3[2];
-        const ssi_real t13 = SSI_C(2.0)*t12*t11;
-        const ssi_real t14 = d3[1]*t0;
-        const ssi_real t15 = t0*eta*d4[1];
-        const ssi_real t16 = z3 + z1;
-        const ssi_real t17 = SSI_C(2.0)*t12*t16;
-        const ssi_real t18 = t0*d4[1];
-        const ssi_real t19 = z3 - z1;
-        const ssi_real t20 = -d4[0]*t0*eta;
-        const ssi_real t21 = -d4[0]*t0;
-        const ssi_real t22 = -t0*eta*d4[1];
-        const ssi_real t23 = -t0*d4[1];
-        const ssi_real t24 = -d3[1]*t0;
-        const ssi_real t25 = -t0*z3*d3[2] + t0*z0*d3[3] - t0*d3[2]*z1 + z2*t0*d3[3];
-        const ssi_real t26 = -SSI_C(2.0)*t25*t11;
-        const ssi_real t27 = -z2*d4[3]*t0 + t0*eta*z3*d4[2] + d4[3]*t0*eta*z0 + d4[3]*t0*z0 - t0*z1*d4[2] - t0*eta*z1*d4[2] + t0*z3*d4[2] - z2*d4[3]*t0*eta;
-        const ssi_real t28 = -SSI_C(2.0)*t25*t16;
-        const ssi_real t29 = -d4[0]*t0*t3*eta;
-        const ssi_real t30 = -d4[3]*t0*t3*eta*z1 + d4[3]*t0*t3*eta*z3 - t0*t3*z0*d4[2] + z2*t0*t3*eta*d4[2] - d4[3]*t0*t3*z1 - t0*t3*eta*z0*d4[2] + d4[3]*t0*t3*z3 + z2*t0*t3*d4[2];
-        const ssi_real t31 = d3[0]*t0*t3;
+        const ssi_real t4 = d4[2]*eta*t0*z0 + d4[2]*t0*z0 + d4[3]*eta*t0*z1 + d4[3]*t0*z1 - d4[2]*eta*t0*z2 - d4[2]*t0*z2 - d4[3]*eta*t0*z3 - d4[3]*t0*z3;
+        const ssi_real t5 = z0 - z2;
+        const ssi_real t6 = d3[2]*t0*z0 + d3[2]*t0*z2 + d3[3]*t0*z1 + d3[3]*t0*z3;
+        const ssi_real t7 = z0 + z2;
+        const ssi_real t8 = SSI_C(2.0)*t6*t7;
+        const ssi_real t9 = d3[0]*t0;
+        const ssi_real t10 = d4[0]*t0;
+        const ssi_real t11 = d4[0]*eta*t0;
+        const ssi_real t12 = -t1;
+        const ssi_real t13 = sg[1]*t1;
+        const ssi_real t14 = z3 - z1;
+        const ssi_real t15 = z1 + z3;
+        const ssi_real t16 = SSI_C(2.0)*t15*t6;
+        const ssi_real t17 = d3[1]*t0;
+        const ssi_real t18 = d4[1]*t0;
+        const ssi_real t19 = d4[1]*eta*t0;
+        const ssi_real t20 = -d4[0]*t0;
+        const ssi_real t21 = -d4[0]*eta*t0;
+        const ssi_real t22 = -d4[1]*t0;
+        const ssi_real t23 = -d4[1]*eta*t0;
+        const ssi_real t24 = d3[3]*t0*z0 + d3[3]*t0*z2 - d3[2]*t0*z1 - d3[2]*t0*z3;
+        const ssi_real t25 = -SSI_C(2.0)*t24*t7;
+        const ssi_real t26 = d4[2]*eta*t0*z3 + d4[2]*t0*z3 + d4[3]*eta*t0*z0 + d4[3]*t0*z0 - d4[2]*eta*t0*z1 - d4[2]*t0*z1 - d4[3]*eta*t0*z2 - d4[3]*t0*z2;
+        const ssi_real t27 = -d3[1]*t0;
+        const ssi_real t28 = -SSI_C(2.0)*t15*t24;
+        const ssi_real t29 = d4[2]*eta*t0*t3*z2 + d4[2]*t0*t3*z2 + d4[3]*eta*t0*t3*z3 + d4[3]*t0*t3*z3 - d4[2]*eta*t0*t3*z0 - d4[2]*t0*t3*z0 - d4[3]*eta*t0*t3*z1 - d4[3]*t0*t3*z1;
+        const ssi_real t30 = d3[2]*t0*t3*z0 + d3[2]*t0*t3*z2 + d3[3]*t0*t3*z1 + d3[3]*t0*t3*z3;
+        const ssi_real t31 = SSI_C(2.0)*t30*t7;
         const ssi_real t32 = -d4[0]*t0*t3;
-        const ssi_real t33 = z2*t0*t3*d3[2] + t0*t3*z3*d3[3] + t0*t3*z0*d3[2] + t0*t3*z1*d3[3];
-        const ssi_real t34 = SSI_C(2.0)*t33*t11;
-        const ssi_real t35 = SSI_C(2.0)*t16*t33;
-        const ssi_real t36 = d3[1]*t0*t3;
-        const ssi_real t37 = -t0*t3*d4[1];
-        const ssi_real t38 = -t0*t3*eta*d4[1];
-        const ssi_real t39 = d4[0]*t0*t3*eta;
-        const ssi_real t40 = d4[0]*t0*t3;
-        const ssi_real t41 = t0*t3*d4[1];
-        const ssi_real t42 = t0*t3*eta*d4[1];
-        const ssi_real t43 = t0*t3*eta*z3*d4[2] + d4[3]*t0*t3*z0 + t0*t3*z3*d4[2] - z2*d4[3]*t0*t3*eta - t0*t3*eta*z1*d4[2] + d4[3]*t0*t3*eta*z0 - t0*t3*z1*d4[2] - z2*d4[3]*t0*t3;
-        const ssi_real t44 = -d3[1]*t0*t3;
-        const ssi_real t45 = t0*t3*d3[2]*z1 - z2*t0*t3*d3[3] + t0*t3*z3*d3[2] - t0*t3*z0*d3[3];
-        const ssi_real t46 = SSI_C(2.0)*t45*t11;
-        const ssi_real t47 = SSI_C(2.0)*t45*t16;
-        J[0] = t9 + t13 + t10 + t7 - SSI_C(2.0)*t5*t6 + t4 + t8;
-        J[1] = t18 + t15 - SSI_C(2.0)*omega*zeta_x + t17 - sg[0]*t1 + t14 - SSI_C(2.0)*t5*t19;
-        J[2] = t21 + t13 + t7 + SSI_C(2.0)*t5*t6 + t20;
-        J[3] = t22 + t23 + t17 + t14 + SSI_C(2.0)*t5*t19;
-        J[4] = SSI_C(2.0)*omega*zeta_x + t22 + t26 + t23 + sg[0]*t1 + SSI_C(2.0)*t6*t27 + t24;
-        J[5] = SSI_C(2.0)*t19*t27 + t28 + t9 + t10 + t7 + t4 + t8;
-        J[6] = t18 + t15 + t26 - SSI_C(2.0)*t6*t27 + t24;
-        J[7] = t21 - SSI_C(2.0)*t19*t27 + t28 + t7 + t20;
-        J[8] = t34 + t31 + t32 + t29 - SSI_C(2.0)*t6*t30;
-        J[9] = t38 + t35 - SSI_C(2.0)*t19*t30 + t36 + t37;
-        J[10] = t34 + t31 + sg[3] + t39 + t10 + SSI_C(2.0)*t6*t30 + t40;
-        J[11] = t41 + t35 + SSI_C(2.0)*t19*t30 + t42 + t36 - SSI_C(2.0)*Omega_theta*omega*zeta_theta - sg[2]*omega;
-        J[12] = t41 - SSI_C(2.0)*t6*t43 + t42 + t46 + t44;
-        J[13] = t31 + t32 + t29 - SSI_C(2.0)*t19*t43 + t47;
-        J[14] = t38 + SSI_C(2.0)*t6*t43 + SSI_C(2.0)*Omega_theta*omega*zeta_theta + t46 + t37 + sg[2]*omega + t44;
-        J[15] = t31 + sg[3] + t39 + t10 + SSI_C(2.0)*t19*t43 + t40 + t47;
+        const ssi_real t33 = -d4[0]*eta*t0*t3;
+        const ssi_real t34 = d3[0]*t0*t3;
+        const ssi_real t35 = SSI_C(2.0)*t15*t30;
+        const ssi_real t36 = -d4[1]*t0*t3;
+        const ssi_real t37 = -d4[1]*eta*t0*t3;
+        const ssi_real t38 = d3[1]*t0*t3;
+        const ssi_real t39 = d4[0]*t0*t3;
+        const ssi_real t40 = d4[0]*eta*t0*t3;
+        const ssi_real t41 = d4[1]*t0*t3;
+        const ssi_real t42 = d4[1]*eta*t0*t3;
+        const ssi_real t43 = d3[3]*t0*t3*z0 + d3[3]*t0*t3*z2 - d3[2]*t0*t3*z1 - d3[2]*t0*t3*z3;
+        const ssi_real t44 = -SSI_C(2.0)*t43*t7;
+        const ssi_real t45 = d4[2]*eta*t0*t3*z1 + d4[2]*t0*t3*z1 + d4[3]*eta*t0*t3*z2 + d4[3]*t0*t3*z2 - d4[2]*eta*t0*t3*z3 - d4[2]*t0*t3*z3 - d4[3]*eta*t0*t3*z0 - d4[3]*t0*t3*z0;
+        const ssi_real t46 = -d3[1]*t0*t3;
+        const ssi_real t47 = -SSI_C(2.0)*t15*t43;
+        J[0] = SSI_C(2.0)*t4*t5 + t10 + t11 + t12 + t13 + t8 + t9;
+        J[1] = t16 + t17 + t18 + t19 - SSI_C(2.0)*omega*zeta_x - SSI_C(2.0)*t14*t4 - sg[0]*t2;
+        J[2] = t20 + t21 + t8 + t9 - SSI_C(2.0)*t4*t5;
+        J[3] = SSI_C(2.0)*t14*t4 + t16 + t17 + t22 + t23;
+        J[4] = SSI_C(2.0)*omega*zeta_x + sg[0]*t2 + t22 + t23 + t25 + t27 - SSI_C(2.0)*t26*t5;
+        J[5] = SSI_C(2.0)*t14*t26 + t10 + t11 + t12 + t13 + t28 + t9;
+        J[6] = SSI_C(2.0)*t26*t5 + t18 + t19 + t25 + t27;
+        J[7] = t20 + t21 + t28 + t9 - SSI_C(2.0)*t14*t26;
+        J[8] = SSI_C(2.0)*t29*t5 + t31 + t32 + t33 + t34;
+        J[9] = t35 + t36 + t37 + t38 - SSI_C(2.0)*t14*t29;
+        J[10] = sg[3] + t12 + t31 + t34 + t39 + t40 - SSI_C(2.0)*t29*t5;
+        J[11] = SSI_C(2.0)*t14*t29 + t35 + t38 + t41 + t42 - SSI_C(2.0)*Omega_theta*omega*zeta_theta - omega*sg[2];
+        J[12] = t41 + t42 + t44 + t46 - SSI_C(2.0)*t45*t5;
+        J[13] = SSI_C(2.0)*t14*t45 + t32 + t33 + t34 + t47;
+        J[14] = SSI_C(2.0)*Omega_theta*omega*zeta_theta + SSI_C(2.0)*t45*t5 + omega*sg[2] + t36 + t37 + t44 + t46;
+        J[15] = sg[3] + t12 + t34 + t39 + t40 + t47 - SSI_C(2.0)*t14*t45;
     }
     if (dFdomega) {
         /* intermediate terms (0) */
-        dFdomega[0] = -dsg[1]*Ga + SSI_C(2.0)*omega*z0*sg[1] + dsg[1]*z0*t2 - SSI_C(2.0)*zeta_x*z1 - SSI_C(3.0)*sg[0]*z1*t2 - SSI_C(2.0)*omega*z0 - t1*dsg[0]*z1;
-        dFdomega[1] = z0*t1*dsg[0] - SSI_C(2.0)*omega*z1 + SSI_C(2.0)*omega*sg[1]*z1 - Ga*omega*dsg[0] + dsg[1]*z1*t2 - Ga*sg[0] + SSI_C(2.0)*zeta_x*z0 + SSI_C(3.0)*sg[0]*z0*t2;
-        dFdomega[2] = -dsg[2]*omega*z3 - SSI_C(2.0)*z2*omega - sg[2]*z3 - SSI_C(2.0)*Omega_theta*z3*zeta_theta + z2*dsg[3];
-        dFdomega[3] = sg[2]*z2 + z2*dsg[2]*omega - SSI_C(2.0)*omega*z3 + SSI_C(2.0)*Omega_theta*z2*zeta_theta + z3*dsg[3];
+        dFdomega[0] = SSI_C(2.0)*omega*sg[1]*z0 + dsg[1]*t1*z0 - Ga*dsg[1] - SSI_C(2.0)*omega*z0 - SSI_C(2.0)*z1*zeta_x - SSI_C(3.0)*sg[0]*t1*z1 - dsg[0]*t2*z1;
+        dFdomega[1] = SSI_C(2.0)*omega*sg[1]*z1 + SSI_C(2.0)*z0*zeta_x + SSI_C(3.0)*sg[0]*t1*z0 + dsg[0]*t2*z0 + dsg[1]*t1*z1 - Ga*dsg[0]*omega - Ga*sg[0] - SSI_C(2.0)*omega*z1;
+        dFdomega[2] = dsg[3]*z2 - SSI_C(2.0)*Omega_theta*z3*zeta_theta - SSI_C(2.0)*omega*z2 - dsg[2]*omega*z3 - sg[2]*z3;
+        dFdomega[3] = SSI_C(2.0)*Omega_theta*z2*zeta_theta + dsg[2]*omega*z2 + dsg[3]*z3 + sg[2]*z2 - SSI_C(2.0)*omega*z3;
     }
     (void)dsg;
 }
@@ -194,36 +194,36 @@ void ssi_rotary_residual_polar(ssi_real omega, const ssi_real *y,
     const ssi_real Phi1 = y[1];
     const ssi_real A2 = y[2];
     const ssi_real Phi2 = y[3];
-    const ssi_real Q3 = A2*A2 + SSI_C(2.0)*SSI_COS(Phi1 - Phi2)*A2*A1 + A1*A1; /* eq. (23a) */
-    const ssi_real Q4 = A2*A2 - SSI_C(2.0)*SSI_COS(Phi1 - Phi2)*A2*A1 + A1*A1; /* eq. (23b) */
+    const ssi_real Q3 = A1*A1 + A2*A2 + SSI_C(2.0)*A1*A2*SSI_COS(Phi1 - Phi2); /* eq. (23a) */
+    const ssi_real Q4 = A1*A1 + A2*A2 - SSI_C(2.0)*A1*A2*SSI_COS(Phi1 - Phi2); /* eq. (23b) */
     const ssi_real A3 = SSI_SQRT(Q3);
     const ssi_real A4 = SSI_SQRT(Q4);
-    const ssi_real Phi3 = SSI_ATAN2(SSI_SIN(Phi1)*A1 + SSI_SIN(Phi2)*A2, SSI_COS(Phi1)*A1 + A2*SSI_COS(Phi2)); /* eq. (23c) */
-    const ssi_real Phi4 = SSI_ATAN2(SSI_SIN(Phi1)*A1 - SSI_SIN(Phi2)*A2, SSI_COS(Phi1)*A1 - A2*SSI_COS(Phi2)); /* eq. (23d) */
+    const ssi_real Phi3 = SSI_ATAN2(A1*SSI_SIN(Phi1) + A2*SSI_SIN(Phi2), A1*SSI_COS(Phi1) + A2*SSI_COS(Phi2)); /* eq. (23c) */
+    const ssi_real Phi4 = SSI_ATAN2(A1*SSI_SIN(Phi1) - A2*SSI_SIN(Phi2), A1*SSI_COS(Phi1) - A2*SSI_COS(Phi2)); /* eq. (23d) */
     ssi_rotary_sigma(omega, p, sg, 0);
     ssi_gen_df(Q3, alpha, d3);
     ssi_gen_df(Q4, alpha, d4);
     /* intermediate terms (16) */
-    const ssi_real t0 = SSI_C(1.0)/(eta + SSI_C(2.0));
-    const ssi_real t1 = SSI_COS(Phi4);
-    const ssi_real t2 = SSI_SIN(Phi1);
-    const ssi_real t3 = SSI_COS(Phi1);
-    const ssi_real t4 = SSI_COS(Phi3);
-    const ssi_real t5 = t3*t3;
-    const ssi_real t6 = omega*omega*omega;
-    const ssi_real t7 = SSI_SIN(Phi3);
-    const ssi_real t8 = SSI_SIN(Phi4);
-    const ssi_real t9 = t2*t2;
+    const ssi_real t0 = SSI_C(1.0)/(SSI_C(2.0) + eta);
+    const ssi_real t1 = SSI_COS(Phi1);
+    const ssi_real t2 = SSI_COS(Phi3);
+    const ssi_real t3 = SSI_COS(Phi4);
+    const ssi_real t4 = SSI_SIN(Phi3);
+    const ssi_real t5 = SSI_SIN(Phi4);
+    const ssi_real t6 = SSI_SIN(Phi1);
+    const ssi_real t7 = t1*t1;
+    const ssi_real t8 = omega*omega*omega;
+    const ssi_real t9 = t6*t6;
     const ssi_real t10 = omega*omega;
     const ssi_real t11 = Omega_theta*Omega_theta;
-    const ssi_real t12 = SSI_SIN(Phi2);
-    const ssi_real t13 = t12*t12;
-    const ssi_real t14 = SSI_COS(Phi2);
-    const ssi_real t15 = t14*t14;
-    F[0] = -t0*A4*d4[1]*t8*t2 + d3[0]*t0*t3*t7*A3 - t0*t3*A4*eta*t1*d4[1] + Ga*sg[1]*t2 - Ga*t2 + t6*sg[0]*t5*A1 - d3[0]*t0*t4*A3*t2 - Ga*t3*omega*sg[0] - t0*d4[0]*A4*t1*t2 + t0*t3*d4[0]*A4*eta*t8 - t0*d4[0]*A4*eta*t1*t2 - t0*t3*d3[1]*t4*A3 + t9*t6*sg[0]*A1 + SSI_C(2.0)*omega*zeta_x*t5*A1 - t0*t3*A4*t1*d4[1] + t0*t3*d4[0]*A4*t8 - t0*A4*eta*d4[1]*t8*t2 + SSI_C(2.0)*t9*omega*zeta_x*A1 - t0*d3[1]*t7*A3*t2;
-    F[1] = t0*d3[1]*t4*A3*t2 + t0*A4*eta*t1*d4[1]*t2 - t0*t3*d4[0]*A4*eta*t1 - t0*t3*A4*eta*d4[1]*t8 - t0*t3*d3[1]*t7*A3 - t0*d4[0]*A4*eta*t8*t2 + t0*A4*t1*d4[1]*t2 - t0*d4[0]*A4*t8*t2 - d3[0]*t0*t7*A3*t2 + t9*t10*A1 + Ga*omega*sg[0]*t2 - t0*t3*d4[0]*A4*t1 - Ga*t3 + t10*t5*A1 + Ga*t3*sg[1] - t9*t10*sg[1]*A1 - d3[0]*t0*t3*t4*A3 - t10*sg[1]*t5*A1 - t0*t3*A4*d4[1]*t8;
-    F[2] = -t12*t0*d3[1]*t7*t11*A3 - t0*d4[0]*A4*t14*t11*t8 + sg[2]*t13*omega*A2 - t0*d4[0]*A4*eta*t14*t11*t8 + d3[0]*t0*t7*t14*t11*A3 - t0*d3[1]*t4*t14*t11*A3 + t12*t0*A4*eta*d4[1]*t11*t8 - t12*d3[0]*t0*t4*t11*A3 + t12*t0*d4[0]*A4*eta*t1*t11 + t12*t0*d4[0]*A4*t1*t11 + t0*A4*t1*d4[1]*t14*t11 + t0*A4*eta*t1*d4[1]*t14*t11 + t12*t0*A4*d4[1]*t11*t8 + sg[2]*omega*A2*t15 + SSI_C(2.0)*Omega_theta*omega*A2*zeta_theta*t15 + SSI_C(2.0)*Omega_theta*t13*omega*A2*zeta_theta;
-    F[3] = t0*A4*eta*d4[1]*t14*t11*t8 - t12*t0*A4*t1*d4[1]*t11 - sg[3]*A2*t15 + t13*t10*A2 - t12*d3[0]*t0*t7*t11*A3 + t0*d4[0]*A4*eta*t1*t14*t11 + t12*t0*d4[0]*A4*t11*t8 + t12*t0*d4[0]*A4*eta*t11*t8 + t0*A4*d4[1]*t14*t11*t8 + t0*d4[0]*A4*t1*t14*t11 + t10*A2*t15 - t0*d3[1]*t7*t14*t11*A3 - t13*sg[3]*A2 + t12*t0*d3[1]*t4*t11*A3 - d3[0]*t0*t4*t14*t11*A3 - t12*t0*A4*eta*t1*d4[1]*t11;
+    const ssi_real t12 = SSI_COS(Phi2);
+    const ssi_real t13 = SSI_SIN(Phi2);
+    const ssi_real t14 = t12*t12;
+    const ssi_real t15 = t13*t13;
+    F[0] = A1*sg[0]*t7*t8 + A1*sg[0]*t8*t9 + A3*d3[0]*t0*t1*t4 + A4*d4[0]*eta*t0*t1*t5 + A4*d4[0]*t0*t1*t5 + Ga*sg[1]*t6 + SSI_C(2.0)*A1*omega*t7*zeta_x + SSI_C(2.0)*A1*omega*t9*zeta_x - A3*d3[0]*t0*t2*t6 - A3*d3[1]*t0*t1*t2 - A3*d3[1]*t0*t4*t6 - A4*d4[0]*eta*t0*t3*t6 - A4*d4[0]*t0*t3*t6 - A4*d4[1]*eta*t0*t1*t3 - A4*d4[1]*eta*t0*t5*t6 - A4*d4[1]*t0*t1*t3 - A4*d4[1]*t0*t5*t6 - Ga*omega*sg[0]*t1 - Ga*t6;
+    F[1] = A1*t10*t7 + A1*t10*t9 + A3*d3[1]*t0*t2*t6 + A4*d4[1]*eta*t0*t3*t6 + A4*d4[1]*t0*t3*t6 + Ga*omega*sg[0]*t6 + Ga*sg[1]*t1 - A1*sg[1]*t10*t7 - A1*sg[1]*t10*t9 - A3*d3[0]*t0*t1*t2 - A3*d3[0]*t0*t4*t6 - A3*d3[1]*t0*t1*t4 - A4*d4[0]*eta*t0*t1*t3 - A4*d4[0]*eta*t0*t5*t6 - A4*d4[0]*t0*t1*t3 - A4*d4[0]*t0*t5*t6 - A4*d4[1]*eta*t0*t1*t5 - A4*d4[1]*t0*t1*t5 - Ga*t1;
+    F[2] = A2*omega*sg[2]*t14 + A2*omega*sg[2]*t15 + A3*d3[0]*t0*t11*t12*t4 + A4*d4[0]*eta*t0*t11*t13*t3 + A4*d4[0]*t0*t11*t13*t3 + A4*d4[1]*eta*t0*t11*t12*t3 + A4*d4[1]*eta*t0*t11*t13*t5 + A4*d4[1]*t0*t11*t12*t3 + A4*d4[1]*t0*t11*t13*t5 + SSI_C(2.0)*A2*Omega_theta*omega*t14*zeta_theta + SSI_C(2.0)*A2*Omega_theta*omega*t15*zeta_theta - A3*d3[0]*t0*t11*t13*t2 - A3*d3[1]*t0*t11*t12*t2 - A3*d3[1]*t0*t11*t13*t4 - A4*d4[0]*eta*t0*t11*t12*t5 - A4*d4[0]*t0*t11*t12*t5;
+    F[3] = A2*t10*t14 + A2*t10*t15 + A3*d3[1]*t0*t11*t13*t2 + A4*d4[0]*eta*t0*t11*t12*t3 + A4*d4[0]*eta*t0*t11*t13*t5 + A4*d4[0]*t0*t11*t12*t3 + A4*d4[0]*t0*t11*t13*t5 + A4*d4[1]*eta*t0*t11*t12*t5 + A4*d4[1]*t0*t11*t12*t5 - A2*sg[3]*t14 - A2*sg[3]*t15 - A3*d3[0]*t0*t11*t12*t2 - A3*d3[0]*t0*t11*t13*t4 - A3*d3[1]*t0*t11*t12*t4 - A4*d4[1]*eta*t0*t11*t13*t3 - A4*d4[1]*t0*t11*t13*t3;
 }
 
 static const char *const ssi_rotary_x_names[8] = {"s", "s_t", "u_b", "phi", "phi_t", "theta_t", "theta_t_t", "theta_0"};
@@ -251,20 +251,19 @@ void ssi_rotary_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,
     const ssi_real x4 = x[4];
     const ssi_real x6 = x[6];
     const ssi_real x7 = x[7];
-    /* intermediate terms (5) */
-    const ssi_real t0 = SSI_C(1.0)/(SSI_C(2.0)*zeta_x + Cv);
-    const ssi_real t1 = SSI_C(1.0)/(eta + SSI_C(2.0));
-    const ssi_real t2 = h1*h1;
-    const ssi_real t3 = SSI_C(1.0)/(Ctheta + SSI_C(2.0)*J1*Omega_theta*zeta_theta);
-    const ssi_real t4 = SSI_SQRT(J1);
+    /* intermediate terms (4) */
+    const ssi_real t0 = SSI_C(1.0)/(Cv*eta + SSI_C(2.0)*Cv + SSI_C(2.0)*eta*zeta_x + SSI_C(4.0)*zeta_x);
+    const ssi_real t1 = h1*h1;
+    const ssi_real t2 = SSI_SQRT(J1);
+    const ssi_real t3 = J1*SSI_SQRT(J1);
     dxdt[0] = x1;
-    dxdt[1] = -t0*t1*(SSI_C(4.0)*x1*zeta_x*Cv - SSI_C(4.0)*x4*zeta_x*h1*Cv + SSI_C(2.0)*x1*eta*zeta_x*Cv + f[1]*eta*Cv + f[1]*Cv + SSI_C(4.0)*zeta_x*x2*Kv - SSI_C(2.0)*x4*eta*zeta_x*h1*Cv + SSI_C(2.0)*ug_acc*Cv + f[0]*Cv + eta*ug_acc*Cv + SSI_C(2.0)*eta*zeta_x*ug_acc + SSI_C(2.0)*eta*zeta_x*x2*Kv + SSI_C(4.0)*zeta_x*ug_acc);
-    dxdt[2] = -(SSI_C(2.0)*x2*Kv + SSI_C(2.0)*x4*eta*zeta_x*h1 - f[1] + eta*x2*Kv - SSI_C(2.0)*x1*eta*zeta_x - f[1]*eta + SSI_C(4.0)*x4*zeta_x*h1 - f[0] - SSI_C(4.0)*x1*zeta_x)*t0*t1;
+    dxdt[1] = -(Cv*eta*f[1] + Cv*eta*ug_acc + Cv*f[0] + Cv*f[1] + SSI_C(2.0)*Cv*eta*x1*zeta_x + SSI_C(2.0)*Cv*ug_acc + SSI_C(2.0)*Kv*eta*x2*zeta_x + SSI_C(2.0)*eta*ug_acc*zeta_x + SSI_C(4.0)*Cv*x1*zeta_x + SSI_C(4.0)*Kv*x2*zeta_x + SSI_C(4.0)*ug_acc*zeta_x - SSI_C(2.0)*Cv*eta*h1*x4*zeta_x - SSI_C(4.0)*Cv*h1*x4*zeta_x)*t0;
+    dxdt[2] = -(Kv*eta*x2 + SSI_C(2.0)*Kv*x2 + SSI_C(2.0)*eta*h1*x4*zeta_x + SSI_C(4.0)*h1*x4*zeta_x - SSI_C(2.0)*eta*x1*zeta_x - SSI_C(4.0)*x1*zeta_x - eta*f[1] - f[0] - f[1])*t0;
     dxdt[3] = x4;
-    dxdt[4] = -(SSI_C(4.0)*x4*zeta_x*Cphi + SSI_C(2.0)*Kphi*x3*Cv - f[1]*h1*Cv - f[1]*eta*h1*Cv + SSI_C(2.0)*x4*Cphi*Cv + SSI_C(2.0)*x4*eta*zeta_x*t2*Cv - SSI_C(2.0)*x1*eta*zeta_x*h1*Cv + SSI_C(2.0)*x4*eta*zeta_x*Cphi - h1*f[0]*Cv + x4*eta*Cphi*Cv - SSI_C(4.0)*zeta_x*x2*Kv*h1 + SSI_C(4.0)*Kphi*zeta_x*x3 + Kphi*eta*x3*Cv + SSI_C(4.0)*x4*zeta_x*t2*Cv - SSI_C(4.0)*x1*zeta_x*h1*Cv + SSI_C(2.0)*Kphi*eta*zeta_x*x3 - SSI_C(2.0)*eta*zeta_x*x2*Kv*h1)*t0*t1/I1;
+    dxdt[4] = -(Cphi*Cv*eta*x4 + Cv*Kphi*eta*x3 + SSI_C(2.0)*Cphi*Cv*x4 + SSI_C(2.0)*Cphi*eta*x4*zeta_x + SSI_C(2.0)*Cv*Kphi*x3 + SSI_C(2.0)*Cv*eta*t1*x4*zeta_x + SSI_C(2.0)*Kphi*eta*x3*zeta_x + SSI_C(4.0)*Cphi*x4*zeta_x + SSI_C(4.0)*Cv*t1*x4*zeta_x + SSI_C(4.0)*Kphi*x3*zeta_x - Cv*eta*f[1]*h1 - Cv*f[0]*h1 - Cv*f[1]*h1 - SSI_C(2.0)*Cv*eta*h1*x1*zeta_x - SSI_C(2.0)*Kv*eta*h1*x2*zeta_x - SSI_C(4.0)*Cv*h1*x1*zeta_x - SSI_C(4.0)*Kv*h1*x2*zeta_x)/(Cv*I1*eta + SSI_C(2.0)*Cv*I1 + SSI_C(2.0)*I1*eta*zeta_x + SSI_C(4.0)*I1*zeta_x);
     dxdt[5] = x6;
-    dxdt[6] = t3*t1*(Omega_theta*Ctheta*f[1]*eta - SSI_C(4.0)*Omega_theta*x7*t4*zeta_theta*Ktheta + Omega_theta*Ctheta*f[1] - SSI_C(2.0)*Omega_theta*x7*eta*t4*zeta_theta*Ktheta - Omega_theta*Ctheta*f[0] - SSI_C(2.0)*Omega_theta*Ctheta*eta*t4*zeta_theta*x6 - SSI_C(4.0)*Omega_theta*Ctheta*t4*zeta_theta*x6)/SSI_SQRT(J1);
-    dxdt[7] = -t3*t1*(Omega_theta*f[1]*t4 + x7*eta*Ktheta - Omega_theta*t4*f[0] - SSI_C(2.0)*J1*Omega_theta*eta*zeta_theta*x6 + SSI_C(2.0)*x7*Ktheta - SSI_C(4.0)*J1*Omega_theta*zeta_theta*x6 + Omega_theta*f[1]*eta*t4);
+    dxdt[6] = -(Ctheta*Omega_theta*f[0] + SSI_C(2.0)*Ctheta*Omega_theta*eta*t2*x6*zeta_theta + SSI_C(2.0)*Ktheta*Omega_theta*eta*t2*x7*zeta_theta + SSI_C(4.0)*Ctheta*Omega_theta*t2*x6*zeta_theta + SSI_C(4.0)*Ktheta*Omega_theta*t2*x7*zeta_theta - Ctheta*Omega_theta*eta*f[1] - Ctheta*Omega_theta*f[1])/(Ctheta*eta*t2 + SSI_C(2.0)*Ctheta*t2 + SSI_C(2.0)*Omega_theta*eta*t3*zeta_theta + SSI_C(4.0)*Omega_theta*t3*zeta_theta);
+    dxdt[7] = -(Ktheta*eta*x7 + Omega_theta*eta*f[1]*t2 + Omega_theta*f[1]*t2 + SSI_C(2.0)*Ktheta*x7 - Omega_theta*f[0]*t2 - SSI_C(2.0)*J1*Omega_theta*eta*x6*zeta_theta - SSI_C(4.0)*J1*Omega_theta*x6*zeta_theta)/(Ctheta*eta + SSI_C(2.0)*Ctheta + SSI_C(2.0)*J1*Omega_theta*eta*zeta_theta + SSI_C(4.0)*J1*Omega_theta*zeta_theta);
 }
 
 /* Constant Jacobians of the time-domain form: d rhs/dx, d rhs/df, d delta/dx. */
@@ -285,16 +284,15 @@ void ssi_rotary_td_jac(const ssi_real *p, ssi_real *dfdx, ssi_real *dfdf,
     const ssi_real Omega_theta = p[SSI_P_OMEGA_THETA];
     const ssi_real eta = p[SSI_P_ETA];
     if (dfdx) {
-        /* intermediate terms (9) */
-        const ssi_real t0 = SSI_C(1.0)/(SSI_C(2.0)*zeta_x + Cv);
-        const ssi_real t1 = SSI_C(1.0)/(eta + SSI_C(2.0));
-        const ssi_real t2 = SSI_C(2.0)*zeta_x*h1*Cv + eta*zeta_x*h1*Cv;
-        const ssi_real t3 = SSI_C(1.0)/I1;
-        const ssi_real t4 = h1*h1;
-        const ssi_real t5 = SSI_C(1.0)/SSI_SQRT(J1);
-        const ssi_real t6 = SSI_C(2.0)*J1*Omega_theta*zeta_theta;
-        const ssi_real t7 = SSI_C(1.0)/(Ctheta + t6);
-        const ssi_real t8 = SSI_SQRT(J1);
+        /* intermediate terms (8) */
+        const ssi_real t0 = SSI_C(1.0)/(Cv*eta + SSI_C(2.0)*Cv + SSI_C(2.0)*eta*zeta_x + SSI_C(4.0)*zeta_x);
+        const ssi_real t1 = Cv*eta*h1*zeta_x + SSI_C(2.0)*Cv*h1*zeta_x;
+        const ssi_real t2 = SSI_C(1.0)/(Cv*I1*eta + SSI_C(2.0)*Cv*I1 + SSI_C(2.0)*I1*eta*zeta_x + SSI_C(4.0)*I1*zeta_x);
+        const ssi_real t3 = h1*h1;
+        const ssi_real t4 = SSI_SQRT(J1);
+        const ssi_real t5 = J1*SSI_SQRT(J1);
+        const ssi_real t6 = SSI_C(1.0)/(Ctheta*eta*t4 + SSI_C(2.0)*Ctheta*t4 + SSI_C(2.0)*Omega_theta*eta*t5*zeta_theta + SSI_C(4.0)*Omega_theta*t5*zeta_theta);
+        const ssi_real t7 = SSI_C(1.0)/(Ctheta*eta + SSI_C(2.0)*Ctheta + SSI_C(2.0)*J1*Omega_theta*eta*zeta_theta + SSI_C(4.0)*J1*Omega_theta*zeta_theta);
         dfdx[0] = SSI_C(0.0);
         dfdx[1] = SSI_C(1.0);
         dfdx[2] = SSI_C(0.0);
@@ -304,18 +302,18 @@ void ssi_rotary_td_jac(const ssi_real *p, ssi_real *dfdx, ssi_real *dfdf,
         dfdx[6] = SSI_C(0.0);
         dfdx[7] = SSI_C(0.0);
         dfdx[8] = SSI_C(0.0);
-        dfdx[9] = -SSI_C(2.0)*t1*(eta*zeta_x*Cv + SSI_C(2.0)*zeta_x*Cv)*t0;
-        dfdx[10] = -SSI_C(2.0)*t1*(SSI_C(2.0)*zeta_x*Kv + eta*zeta_x*Kv)*t0;
+        dfdx[9] = -SSI_C(2.0)*(Cv*eta*zeta_x + SSI_C(2.0)*Cv*zeta_x)*t0;
+        dfdx[10] = -SSI_C(2.0)*(Kv*eta*zeta_x + SSI_C(2.0)*Kv*zeta_x)*t0;
         dfdx[11] = SSI_C(0.0);
-        dfdx[12] = SSI_C(2.0)*t1*t2*t0;
+        dfdx[12] = SSI_C(2.0)*t0*t1;
         dfdx[13] = SSI_C(0.0);
         dfdx[14] = SSI_C(0.0);
         dfdx[15] = SSI_C(0.0);
         dfdx[16] = SSI_C(0.0);
-        dfdx[17] = SSI_C(2.0)*t1*(eta*zeta_x + SSI_C(2.0)*zeta_x)*t0;
-        dfdx[18] = -(SSI_C(2.0)*Kv + eta*Kv)*t1*t0;
+        dfdx[17] = SSI_C(2.0)*(SSI_C(2.0)*zeta_x + eta*zeta_x)*t0;
+        dfdx[18] = -(Kv*eta + SSI_C(2.0)*Kv)*t0;
         dfdx[19] = SSI_C(0.0);
-        dfdx[20] = -SSI_C(2.0)*t1*t0*(eta*zeta_x*h1 + SSI_C(2.0)*zeta_x*h1);
+        dfdx[20] = -SSI_C(2.0)*(SSI_C(2.0)*h1*zeta_x + eta*h1*zeta_x)*t0;
         dfdx[21] = SSI_C(0.0);
         dfdx[22] = SSI_C(0.0);
         dfdx[23] = SSI_C(0.0);
@@ -328,10 +326,10 @@ void ssi_rotary_td_jac(const ssi_real *p, ssi_real *dfdx, ssi_real *dfdf,
         dfdx[30] = SSI_C(0.0);
         dfdx[31] = SSI_C(0.0);
         dfdx[32] = SSI_C(0.0);
-        dfdx[33] = SSI_C(2.0)*t1*t2*t3*t0;
-        dfdx[34] = SSI_C(2.0)*t1*(eta*zeta_x*Kv*h1 + SSI_C(2.0)*zeta_x*Kv*h1)*t3*t0;
-        dfdx[35] = -t1*(SSI_C(2.0)*Kphi*eta*zeta_x + Kphi*eta*Cv + SSI_C(4.0)*Kphi*zeta_x + SSI_C(2.0)*Kphi*Cv)*t3*t0;
-        dfdx[36] = -t1*(SSI_C(4.0)*t4*zeta_x*Cv + eta*Cphi*Cv + SSI_C(4.0)*zeta_x*Cphi + SSI_C(2.0)*Cphi*Cv + SSI_C(2.0)*eta*zeta_x*Cphi + SSI_C(2.0)*t4*eta*zeta_x*Cv)*t3*t0;
+        dfdx[33] = SSI_C(2.0)*t1*t2;
+        dfdx[34] = SSI_C(2.0)*(Kv*eta*h1*zeta_x + SSI_C(2.0)*Kv*h1*zeta_x)*t2;
+        dfdx[35] = -(Cv*Kphi*eta + SSI_C(2.0)*Cv*Kphi + SSI_C(2.0)*Kphi*eta*zeta_x + SSI_C(4.0)*Kphi*zeta_x)*t2;
+        dfdx[36] = -(Cphi*Cv*eta + SSI_C(2.0)*Cphi*Cv + SSI_C(2.0)*Cphi*eta*zeta_x + SSI_C(2.0)*Cv*eta*t3*zeta_x + SSI_C(4.0)*Cphi*zeta_x + SSI_C(4.0)*Cv*t3*zeta_x)*t2;
         dfdx[37] = SSI_C(0.0);
         dfdx[38] = SSI_C(0.0);
         dfdx[39] = SSI_C(0.0);
@@ -349,41 +347,42 @@ void ssi_rotary_td_jac(const ssi_real *p, ssi_real *dfdx, ssi_real *dfdf,
         dfdx[51] = SSI_C(0.0);
         dfdx[52] = SSI_C(0.0);
         dfdx[53] = SSI_C(0.0);
-        dfdx[54] = -SSI_C(2.0)*t7*(Omega_theta*Ctheta*t8*eta*zeta_theta + SSI_C(2.0)*Omega_theta*Ctheta*t8*zeta_theta)*t1*t5;
-        dfdx[55] = -SSI_C(2.0)*(Omega_theta*t8*eta*zeta_theta*Ktheta + SSI_C(2.0)*Omega_theta*t8*zeta_theta*Ktheta)*t7*t1*t5;
+        dfdx[54] = -SSI_C(2.0)*(Ctheta*Omega_theta*eta*t4*zeta_theta + SSI_C(2.0)*Ctheta*Omega_theta*t4*zeta_theta)*t6;
+        dfdx[55] = -SSI_C(2.0)*(Ktheta*Omega_theta*eta*t4*zeta_theta + SSI_C(2.0)*Ktheta*Omega_theta*t4*zeta_theta)*t6;
         dfdx[56] = SSI_C(0.0);
         dfdx[57] = SSI_C(0.0);
         dfdx[58] = SSI_C(0.0);
         dfdx[59] = SSI_C(0.0);
         dfdx[60] = SSI_C(0.0);
         dfdx[61] = SSI_C(0.0);
-        dfdx[62] = SSI_C(2.0)*(J1*Omega_theta*eta*zeta_theta + t6)*t7*t1;
-        dfdx[63] = -t7*t1*(eta*Ktheta + SSI_C(2.0)*Ktheta);
+        dfdx[62] = SSI_C(2.0)*(J1*Omega_theta*eta*zeta_theta + SSI_C(2.0)*J1*Omega_theta*zeta_theta)*t7;
+        dfdx[63] = -(Ktheta*eta + SSI_C(2.0)*Ktheta)*t7;
     }
     if (dfdf) {
-        /* intermediate terms (6) */
-        const ssi_real t9 = SSI_C(1.0)/(SSI_C(2.0)*zeta_x + Cv);
-        const ssi_real t10 = SSI_C(1.0)/(eta + SSI_C(2.0));
-        const ssi_real t11 = SSI_C(1.0)/I1;
-        const ssi_real t12 = SSI_C(1.0)/SSI_SQRT(J1);
-        const ssi_real t13 = SSI_C(1.0)/(Ctheta + SSI_C(2.0)*J1*Omega_theta*zeta_theta);
-        const ssi_real t14 = SSI_SQRT(J1);
+        /* intermediate terms (7) */
+        const ssi_real t8 = Cv*eta;
+        const ssi_real t9 = SSI_C(1.0)/(SSI_C(2.0)*Cv + SSI_C(2.0)*eta*zeta_x + SSI_C(4.0)*zeta_x + t8);
+        const ssi_real t10 = SSI_C(1.0)/(Cv*I1*eta + SSI_C(2.0)*Cv*I1 + SSI_C(2.0)*I1*eta*zeta_x + SSI_C(4.0)*I1*zeta_x);
+        const ssi_real t11 = SSI_SQRT(J1);
+        const ssi_real t12 = J1*SSI_SQRT(J1);
+        const ssi_real t13 = SSI_C(1.0)/(Ctheta*eta*t11 + SSI_C(2.0)*Ctheta*t11 + SSI_C(2.0)*Omega_theta*eta*t12*zeta_theta + SSI_C(4.0)*Omega_theta*t12*zeta_theta);
+        const ssi_real t14 = SSI_C(1.0)/(Ctheta*eta + SSI_C(2.0)*Ctheta + SSI_C(2.0)*J1*Omega_theta*eta*zeta_theta + SSI_C(4.0)*J1*Omega_theta*zeta_theta);
         dfdf[0] = SSI_C(0.0);
         dfdf[1] = SSI_C(0.0);
-        dfdf[2] = -t9*Cv*t10;
-        dfdf[3] = -t9*(eta*Cv + Cv)*t10;
-        dfdf[4] = t9*t10;
-        dfdf[5] = (eta + SSI_C(1.0))*t9*t10;
+        dfdf[2] = -Cv*t9;
+        dfdf[3] = -(Cv + t8)*t9;
+        dfdf[4] = t9;
+        dfdf[5] = (SSI_C(1.0) + eta)*t9;
         dfdf[6] = SSI_C(0.0);
         dfdf[7] = SSI_C(0.0);
-        dfdf[8] = t11*t9*h1*Cv*t10;
-        dfdf[9] = t11*(h1*Cv + eta*h1*Cv)*t9*t10;
+        dfdf[8] = Cv*h1*t10;
+        dfdf[9] = (Cv*eta*h1 + Cv*h1)*t10;
         dfdf[10] = SSI_C(0.0);
         dfdf[11] = SSI_C(0.0);
-        dfdf[12] = -Omega_theta*Ctheta*t12*t13*t10;
-        dfdf[13] = (Omega_theta*Ctheta + Omega_theta*Ctheta*eta)*t12*t13*t10;
-        dfdf[14] = Omega_theta*t14*t13*t10;
-        dfdf[15] = -(Omega_theta*t14*eta + Omega_theta*t14)*t13*t10;
+        dfdf[12] = -Ctheta*Omega_theta*t13;
+        dfdf[13] = (Ctheta*Omega_theta + Ctheta*Omega_theta*eta)*t13;
+        dfdf[14] = Omega_theta*t11*t14;
+        dfdf[15] = -(Omega_theta*eta*t11 + Omega_theta*t11)*t14;
     }
     if (ddelta) {
         /* intermediate terms (3) */
@@ -422,14 +421,14 @@ void ssi_rotary_td_delta(const ssi_real *x, const ssi_real *p, ssi_real *delta,
     const ssi_real x5 = x[5];
     const ssi_real x7 = x[7];
     /* intermediate terms (2) */
-    const ssi_real t0 = -h1*x3;
-    const ssi_real t1 = SSI_SQRT(J1);
-    delta[0] = -Omega_theta*x7*t1 + Omega_theta*x5*t1 + t0 - x2 + x0;
-    delta[1] = Omega_theta*x7*t1 - Omega_theta*x5*t1 + t0 - x2 + x0;
+    const ssi_real t0 = SSI_SQRT(J1);
+    const ssi_real t1 = -h1*x3;
+    delta[0] = Omega_theta*t0*x5 + t1 + x0 - Omega_theta*t0*x7 - x2;
+    delta[1] = Omega_theta*t0*x7 + t1 + x0 - Omega_theta*t0*x5 - x2;
     if (gam) {
         /* intermediate terms (0) */
-        gam[0] = t0 - x2 + x0;
-        gam[1] = -(x7 - x5)*Omega_theta*t1;
+        gam[0] = t1 + x0 - x2;
+        gam[1] = Omega_theta*t0*x5 - Omega_theta*t0*x7;
     }
 }
 

@@ -20,7 +20,7 @@ int ssi_lu_solve(int n, ssi_real *a, ssi_real *b)
     ssi_real amax = SSI_C(0.0), tol, t;
     int i, j, k, piv;
 
-    if (n < 1 || n > SSI_NZ_MAX || a == 0 || b == 0)
+    if (n < 1 || n > SSI_NZ_MAX + 1 || a == 0 || b == 0)
         return SSI_EBADPARAM;
     for (i = 0; i < n * n; i++) {
         if (!isfinite(a[i]))

@@ -127,7 +127,8 @@ int ssi_newton_test(const ssi_newton *s, ssi_real ftol);
 int ssi_newton_solve(const ssi_model *m, const ssi_real *p, ssi_real omega,
                      ssi_real *z, ssi_real ftol, int max_iter, int *iters);
 
-/* LU with partial pivoting of an n x n row-major matrix (n <= SSI_NZ_MAX),
+/* LU with partial pivoting of an n x n row-major matrix (n <= SSI_NZ_MAX + 1,
+ * so continuation can solve its bordered systems),
  * in place; solves A x = b overwriting b.  SSI_ESINGULAR when a pivot is
  * <= n eps max|a_ij|; SSI_EBADPARAM for n out of range or NULL arguments;
  * SSI_ENONFINITE for non-finite entries. */

@@ -1,0 +1,31 @@
+# Figures feature: `ssi figures` (Figures 4-8 of the paper plus the G_a,
+# alpha and short-structure figures of its conclusions; gnuplot PNG + SVG,
+# CSV, index.html) and `ssi findings` (the paper's findings as checks),
+# with their tests under tests/figures/.  Needs the spectrum feature.
+if(NOT EXISTS ${CMAKE_SOURCE_DIR}/runtime/host/spectrum.c)
+  message(STATUS "figures: runtime/host/spectrum.c missing; ssi figures/findings not built")
+  return()
+endif()
+
+target_sources(ssi PRIVATE runtime/host/figures.c runtime/host/findings.c
+                           runtime/host/cmd_figures.c)
+target_compile_definitions(ssi PRIVATE SSI_HAVE_CMD_FIGURES=1
+                                       SSI_HAVE_CMD_FINDINGS=1)
+
+set(SSI_FIG_TESTS ${CMAKE_SOURCE_DIR}/tests/figures)
+add_test(NAME figures_bad_input
+  COMMAND bash ${SSI_FIG_TESTS}/bad_input.sh $<TARGET_FILE:ssi>)
+add_test(NAME findings_verdicts
+  COMMAND bash ${SSI_FIG_TESTS}/check_findings.sh $<TARGET_FILE:ssi>
+               ${SSI_FIG_TESTS}/expected_verdicts.csv)
+
+# Drawing needs gnuplot (Debian gnuplot-nox, scripts/deps.sh); without it
+# the test is reported as skipped rather than passing silently.
+find_program(SSI_GNUPLOT_EXE gnuplot)
+add_test(NAME figures_output
+  COMMAND bash ${SSI_FIG_TESTS}/check_figures.sh $<TARGET_FILE:ssi>
+               ${SSI_FIG_TESTS}/expected_panels.txt)
+if(NOT SSI_GNUPLOT_EXE)
+  message(STATUS "figures: gnuplot not found; test figures_output will be skipped")
+  set_tests_properties(figures_output PROPERTIES DISABLED TRUE)
+endif()

@@ -1,0 +1,31 @@
+# Verification feature: `ssi verify` (KB steady state against time histories
+# of the generated time-domain equations with exact hysteretic elements),
+# the library behind it (ssi_th) and its tests under tests/verify/.
+add_library(ssi_th STATIC runtime/host/timehistory.c runtime/host/hysteresis.c)
+target_include_directories(ssi_th PUBLIC runtime/host)
+target_link_libraries(ssi_th PUBLIC ssi_core PkgConfig::GSL m)
+target_compile_options(ssi_th PRIVATE ${SSI_WARN})
+
+target_sources(ssi PRIVATE runtime/host/cmd_verify.c)
+target_link_libraries(ssi PRIVATE ssi_th)
+target_compile_definitions(ssi PRIVATE SSI_HAVE_CMD_VERIFY=1)
+
+# ssi_verify_test(name): tests/verify/test_<name>.c against ssi_th, as
+# ctest test verify_<name>.
+function(ssi_verify_test name)
+  add_executable(test_verify_${name} tests/verify/test_${name}.c)
+  target_link_libraries(test_verify_${name} PRIVATE ssi_th)
+  target_compile_options(test_verify_${name} PRIVATE ${SSI_WARN} -Werror)
+  add_test(NAME verify_${name} COMMAND test_verify_${name})
+endfunction()
+
+foreach(t hysteresis harmonic linear bilinear)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/tests/verify/test_${t}.c)
+    ssi_verify_test(${t})
+  endif()
+endforeach()
+
+if(EXISTS ${CMAKE_SOURCE_DIR}/tests/verify/cli_verify.sh)
+  add_test(NAME verify_cli
+    COMMAND bash ${CMAKE_SOURCE_DIR}/tests/verify/cli_verify.sh $<TARGET_FILE:ssi>)
+endif()

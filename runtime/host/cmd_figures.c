@@ -1,0 +1,485 @@
+/*
+ * ssi host: the `ssi figures` and `ssi findings` subcommands (commands.h):
+ * option parsing and validation, the output directory check, and the
+ * findings CSV.  The work is in figures.c and findings.c (findings.h).
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "commands.h"
+#include "findings.h"
+#include "options.h"
+#include "output.h"
+
+enum {
+    OPT_OUT = SSI_OPT_USER,
+    OPT_OMIN,
+    OPT_OMAX,
+    OPT_OT_POINTS,
+    OPT_GNUPLOT,
+    OPT_PARTIAL,
+    OPT_QUIET,
+    OPT_OUTPUT,
+    OPT_CHECK,
+    OPT_LIST,
+    OPT_HELP = 'h'
+};
+
+#define OT_POINTS_DEFAULT 16
+#define OT_POINTS_MAX 1000
+
+static int flush_stdout(int status)
+{
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        ssi_opt_error("error writing standard output");
+        return SSI_EXIT_FAILURE;
+    }
+    return status;
+}
+
+/* The getopt loop shared by both commands: model options go to mo, the
+ * rest to handle (returns 0 to go on, else the exit status + 1). */
+typedef int (*opt_handler)(int code, const char *arg, void *user);
+
+static int parse(const char *cmd, int argc, char **argv,
+                 const struct option *extra, int nextra, opt_handler handle,
+                 void *user, ssi_cli_model *mo)
+{
+    struct option longopts[SSI_OPT_MODEL_COUNT + 16];
+    int c, r;
+
+    if (nextra + 1 > 16 ||
+        ssi_opt_longopts(longopts, sizeof longopts / sizeof longopts[0],
+                         extra) < 0) {
+        ssi_opt_error("%s: internal error: option table too small", cmd);
+        return SSI_EXIT_FAILURE;
+    }
+    ssi_opt_model_init(mo);
+    opterr = 0;
+    optind = 1;
+    while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
+        if (c == '?' || c == ':')
+            return ssi_opt_bad_getopt(cmd, c, argv, longopts);
+        r = handle(c, optarg, user);
+        if (r > 0)
+            return r - 1;
+        if (r == 0)
+            continue;
+        switch (ssi_opt_model(c, optarg, mo)) {
+        case 1:
+            break;
+        case 0:
+            ssi_opt_error("%s: internal error: unhandled option code %d", cmd,
+                          c);
+            return SSI_EXIT_FAILURE;
+        default:
+            return SSI_EXIT_USAGE;
+        }
+    }
+    if (optind < argc) {
+        ssi_opt_error("%s: unexpected argument '%s'", cmd, argv[optind]);
+        return SSI_EXIT_USAGE;
+    }
+    if (ssi_opt_model_finish(mo) != 0)
+        return SSI_EXIT_USAGE;
+    if (mo->model->nz != 4 || mo->model->nsigma != 4) {
+        ssi_opt_error("--variant: '%s' is not a building model (nz=%d)",
+                      mo->model->name, mo->model->nz);
+        return SSI_EXIT_USAGE;
+    }
+    return -1;
+}
+
+/* ---- ssi figures -------------------------------------------------------- */
+
+struct fig_args {
+    ssi_figures_opts o;
+    const char *out, *omin_arg, *omax_arg;
+    int have_out, partial;
+};
+
+static void usage_figures(FILE *fp)
+{
+    fputs("Usage: ssi figures --out DIR [options] [model options]\n"
+          "Reproduce Figures 4-8 of the paper and the G_a, alpha and "
+          "short-structure\nfigures of its conclusions: per panel DIR/ID.csv, "
+          "ID.gp, ID.png, ID.svg, and\nDIR/index.html with all of them and "
+          "their captions.  The model options set\nthe parameters a figure "
+          "does not vary.\n\nOptions:\n"
+          "  --out DIR                   output directory (created if "
+          "missing); required\n"
+          "  --omega-min A               spectra from Omega = A, in (0, B); "
+          "default 0.05\n"
+          "  --omega-max B               spectra up to Omega = B, in (A, 100]; "
+          "default 3\n"
+          "  --ot-points N               Omega_theta points of Figs 5, 8 in "
+          "[0.5, 2],\n"
+          "                              integer in [2, 1000]; default 16\n"
+          "  --gnuplot PROG              gnuplot program; default gnuplot\n"
+          "  --allow-partial             exit 0 even if some points did not "
+          "converge\n"
+          "  --quiet                     no per-failure lines on stderr\n"
+          "  -h, --help                  print this help and exit\n", fp);
+    ssi_opt_model_usage(fp);
+    fputs("\nExit status: 0 success, 1 a file or gnuplot failed, 2 bad input, "
+          "3 a point did\nnot converge (without --allow-partial).\n", fp);
+}
+
+static int fig_handle(int code, const char *arg, void *user)
+{
+    struct fig_args *a = user;
+    double v;
+
+    switch (code) {
+    case OPT_HELP:
+        usage_figures(stdout);
+        return flush_stdout(SSI_EXIT_OK) + 1;
+    case OPT_OUT:
+        if (arg[0] == '\0') {
+            ssi_opt_error("--out: invalid value '': expected a directory "
+                          "path");
+            return SSI_EXIT_USAGE + 1;
+        }
+        a->out = arg;
+        a->have_out = 1;
+        return 0;
+    case OPT_OMIN:
+        if (ssi_opt_number("omega-min", arg, 0.0, 0, 100.0, 0, &v) != 0)
+            return SSI_EXIT_USAGE + 1;
+        a->o.omega_min = v;
+        a->omin_arg = arg;
+        return 0;
+    case OPT_OMAX:
+        if (ssi_opt_number("omega-max", arg, 0.0, 0, 100.0, 1, &v) != 0)
+            return SSI_EXIT_USAGE + 1;
+        a->o.omega_max = v;
+        a->omax_arg = arg;
+        return 0;
+    case OPT_OT_POINTS:
+        if (ssi_opt_number("ot-points", arg, 2.0, 1, OT_POINTS_MAX, 1, &v) !=
+                0)
+            return SSI_EXIT_USAGE + 1;
+        if (v != floor(v)) {
+            ssi_opt_error("--ot-points: invalid value '%s': expected an "
+                          "integer in [2, %d]", arg, OT_POINTS_MAX);
+            return SSI_EXIT_USAGE + 1;
+        }
+        a->o.ot_points = (int)v;
+        return 0;
+    case OPT_GNUPLOT:
+        if (arg[0] == '\0') {
+            ssi_opt_error("--gnuplot: invalid value '': expected a program "
+                          "name or path");
+            return SSI_EXIT_USAGE + 1;
+        }
+        a->o.gnuplot = arg;
+        return 0;
+    case OPT_PARTIAL:
+        a->partial = 1;
+        return 0;
+    case OPT_QUIET:
+        a->o.quiet = 1;
+        return 0;
+    default:
+        return -1;
+    }
+}
+
+/* mkdir -p; 0 or -1 with errno set. */
+static int make_dirs(const char *path)
+{
+    char buf[4096];
+    size_t i, n = strlen(path);
+    struct stat sb;
+
+    if (n + 1 > sizeof buf) {
+        errno = ENAMETOOLONG;
+        return -1;
+    }
+    memcpy(buf, path, n + 1);
+    for (i = 1; i <= n; ++i) {
+        if (buf[i] != '/' && buf[i] != '\0')
+            continue;
+        buf[i] = '\0';
+        if (stat(buf, &sb) != 0) {
+            if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+                return -1;
+        } else if (!S_ISDIR(sb.st_mode)) {
+            errno = ENOTDIR;
+            return -1;
+        }
+        if (i < n)
+            buf[i] = '/';
+    }
+    return 0;
+}
+
+/* --out must be (or become) a directory we can create files in: try it
+ * with a probe file rather than trusting access(2), which root passes. */
+static int check_outdir(const char *dir)
+{
+    char probe[4096];
+    FILE *fp;
+    struct stat sb;
+    int n;
+
+    if (make_dirs(dir) != 0 || stat(dir, &sb) != 0) {
+        ssi_opt_error("--out: invalid value '%s': expected a writable "
+                      "directory (%s)", dir, strerror(errno));
+        return -1;
+    }
+    if (!S_ISDIR(sb.st_mode)) {
+        ssi_opt_error("--out: invalid value '%s': expected a writable "
+                      "directory (%s)", dir, strerror(ENOTDIR));
+        return -1;
+    }
+    n = snprintf(probe, sizeof probe, "%s/.ssi-probe.%ld", dir,
+                 (long)getpid());
+    if (n < 0 || (size_t)n >= sizeof probe - 64) {
+        ssi_opt_error("--out: invalid value '%s': expected a writable "
+                      "directory (%s)", dir, strerror(ENAMETOOLONG));
+        return -1;
+    }
+    fp = fopen(probe, "w");
+    if (fp == NULL) {
+        ssi_opt_error("--out: invalid value '%s': expected a writable "
+                      "directory (%s)", dir, strerror(errno));
+        return -1;
+    }
+    fclose(fp);
+    remove(probe);
+    return 0;
+}
+
+int ssi_cmd_figures(int argc, char **argv)
+{
+    static const struct option extra[] = {
+        {"out", required_argument, NULL, OPT_OUT},
+        {"omega-min", required_argument, NULL, OPT_OMIN},
+        {"omega-max", required_argument, NULL, OPT_OMAX},
+        {"ot-points", required_argument, NULL, OPT_OT_POINTS},
+        {"gnuplot", required_argument, NULL, OPT_GNUPLOT},
+        {"allow-partial", no_argument, NULL, OPT_PARTIAL},
+        {"quiet", no_argument, NULL, OPT_QUIET},
+        {"help", no_argument, NULL, OPT_HELP},
+        {NULL, 0, NULL, 0}
+    };
+    struct fig_args a;
+    ssi_figures_stats st;
+    ssi_cli_model mo;
+    struct timespec t0, t1;
+    int rc;
+
+    memset(&a, 0, sizeof a);
+    a.o.gnuplot = "gnuplot";
+    a.o.omega_min = SSI_FIG_OMEGA_MIN;
+    a.o.omega_max = SSI_FIG_OMEGA_MAX;
+    a.o.ot_points = OT_POINTS_DEFAULT;
+    rc = parse("figures", argc, argv, extra, 8, fig_handle, &a, &mo);
+    if (rc >= 0)
+        return rc;
+    if (!(a.o.omega_min < a.o.omega_max)) {
+        ssi_opt_error("--omega-min: invalid value '%s': expected a number "
+                      "below --omega-max=%g", a.omin_arg ? a.omin_arg : "0.05",
+                      a.o.omega_max);
+        return SSI_EXIT_USAGE;
+    }
+    if (!a.have_out) {
+        ssi_opt_error("figures: missing required option --out DIR");
+        return SSI_EXIT_USAGE;
+    }
+    if (check_outdir(a.out) != 0)
+        return SSI_EXIT_USAGE;
+    a.o.outdir = a.out;
+
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    rc = ssi_figures_run(mo.model, &mo.in, &a.o, &st);
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    if (rc != SSI_EXIT_OK)
+        return rc;
+    printf("figures: %d panels (PNG + SVG + CSV + gnuplot script) in %s, "
+           "index %s/index.html; %d spectra, %ld continuation points, %ld "
+           "failures; %.1f s\n", st.panels, a.out, a.out, st.spectra,
+           st.points, st.failures,
+           (double)(t1.tv_sec - t0.tv_sec) +
+               1e-9 * (double)(t1.tv_nsec - t0.tv_nsec));
+    rc = flush_stdout(SSI_EXIT_OK);
+    if (rc == SSI_EXIT_OK && st.failures > 0 && !a.partial) {
+        ssi_opt_error("figures: %ld points did not converge (pass "
+                      "--allow-partial to accept)", st.failures);
+        return SSI_EXIT_NOCONV;
+    }
+    return rc;
+}
+
+/* ---- ssi findings ------------------------------------------------------- */
+
+struct find_args {
+    const char *output;
+    const char *check;
+    int list, partial;
+};
+
+static void usage_findings(FILE *fp)
+{
+    fputs("Usage: ssi findings [--output FILE] [--check NAME] [--list] "
+          "[model options]\n"
+          "Evaluate the paper's findings (Sections 5 and 6) as named checks "
+          "and print\nCSV: name,verdict,numbers (verdict \"holds\", \"does "
+          "not hold\" or \"not computed\").\nThe model options set the "
+          "parameters a check does not vary; the verdicts\nrecorded in "
+          "docs/findings.md are for the defaults.\n\nOptions:\n"
+          "  --output FILE               write the CSV to FILE (default "
+          "stdout)\n"
+          "  --check NAME                run only the check NAME\n"
+          "  --list                      print name,claim,criterion of every "
+          "check and exit\n"
+          "  --allow-partial             exit 0 even if a check could not be "
+          "computed\n"
+          "  -h, --help                  print this help and exit\n", fp);
+    ssi_opt_model_usage(fp);
+    fputs("\nExit status: 0 success, 1 output failed, 2 bad input, 3 a check "
+          "could not be\ncomputed (without --allow-partial).\n", fp);
+}
+
+static int find_handle(int code, const char *arg, void *user)
+{
+    struct find_args *a = user;
+
+    switch (code) {
+    case OPT_HELP:
+        usage_findings(stdout);
+        return flush_stdout(SSI_EXIT_OK) + 1;
+    case OPT_OUTPUT:
+        if (arg[0] == '\0') {
+            ssi_opt_error("--output: invalid value '': expected a file path "
+                          "or -");
+            return SSI_EXIT_USAGE + 1;
+        }
+        a->output = arg;
+        return 0;
+    case OPT_CHECK:
+        a->check = arg;
+        return 0;
+    case OPT_LIST:
+        a->list = 1;
+        return 0;
+    case OPT_PARTIAL:
+        a->partial = 1;
+        return 0;
+    default:
+        return -1;
+    }
+}
+
+/* One CSV field, quoted when it holds a comma, quote or newline. */
+static void csv_field(FILE *fp, const char *s)
+{
+    const char *c;
+
+    if (strpbrk(s, ",\"\n") == NULL) {
+        fputs(s, fp);
+        return;
+    }
+    fputc('"', fp);
+    for (c = s; *c; ++c) {
+        if (*c == '"')
+            fputc('"', fp);
+        fputc(*c, fp);
+    }
+    fputc('"', fp);
+}
+
+int ssi_cmd_findings(int argc, char **argv)
+{
+    static const struct option extra[] = {
+        {"output", required_argument, NULL, OPT_OUTPUT},
+        {"check", required_argument, NULL, OPT_CHECK},
+        {"list", no_argument, NULL, OPT_LIST},
+        {"allow-partial", no_argument, NULL, OPT_PARTIAL},
+        {"help", no_argument, NULL, OPT_HELP},
+        {NULL, 0, NULL, 0}
+    };
+    struct find_args a;
+    ssi_cli_model mo;
+    ssi_finding *f;
+    ssi_out out;
+    int rc, i, n = ssi_findings_count(), only = -1, missing = 0;
+
+    memset(&a, 0, sizeof a);
+    rc = parse("findings", argc, argv, extra, 5, find_handle, &a, &mo);
+    if (rc >= 0)
+        return rc;
+    f = calloc((size_t)n, sizeof *f);
+    if (f == NULL) {
+        ssi_opt_error("findings: out of memory");
+        return SSI_EXIT_FAILURE;
+    }
+    /* names, claims and criteria are static: fill them without computing */
+    for (i = 0; i < n; ++i)
+        ssi_findings_check(i, NULL, NULL, &f[i]);
+    if (a.check != NULL) {
+        for (i = 0; i < n; ++i)
+            if (strcmp(a.check, f[i].name) == 0)
+                only = i;
+        if (only < 0) {
+            fprintf(stderr, "ssi: --check: invalid value '%s': expected one "
+                    "of", a.check);
+            for (i = 0; i < n; ++i)
+                fprintf(stderr, "%s %s", i ? "," : "", f[i].name);
+            fputc('\n', stderr);
+            free(f);
+            return SSI_EXIT_USAGE;
+        }
+    }
+    if (ssi_out_open(&out, a.output) != 0) {
+        free(f);
+        return SSI_EXIT_FAILURE;
+    }
+    if (a.list) {
+        fputs("name,claim,criterion\n", out.fp);
+        for (i = 0; i < n; ++i) {
+            if (only >= 0 && i != only)
+                continue;
+            csv_field(out.fp, f[i].name);
+            fputc(',', out.fp);
+            csv_field(out.fp, f[i].claim);
+            fputc(',', out.fp);
+            csv_field(out.fp, f[i].criterion);
+            fputc('\n', out.fp);
+        }
+    } else {
+        fputs("name,verdict,numbers\n", out.fp);
+        for (i = 0; i < n; ++i) {
+            if (only >= 0 && i != only)
+                continue;
+            if (ssi_findings_check(i, mo.model, &mo.in, &f[i]) !=
+                SSI_SUCCESS)
+                ++missing;
+            csv_field(out.fp, f[i].name);
+            fputc(',', out.fp);
+            csv_field(out.fp, ssi_verdict_name(f[i].verdict));
+            fputc(',', out.fp);
+            csv_field(out.fp, f[i].numbers);
+            fputc('\n', out.fp);
+        }
+    }
+    free(f);
+    if (ssi_out_commit(&out) != 0)
+        return SSI_EXIT_FAILURE;
+    if (missing > 0 && !a.partial) {
+        ssi_opt_error("findings: %d checks could not be computed (pass "
+                      "--allow-partial to accept)", missing);
+        return SSI_EXIT_NOCONV;
+    }
+    return SSI_EXIT_OK;
+}

@@ -1,0 +1,542 @@
+/*
+ * ssi host: `ssi study` (commands.h): peak ductilities or spectra for every
+ * combination of several --vary grids, on all cores, streamed in case order
+ * (byte-identical for any thread count), optionally one --shard k/N slice.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "commands.h"
+#include "options.h"
+#include "output.h"
+#include "spectrum.h"
+#include "study.h"
+
+enum {
+    OPT_VARY = SSI_OPT_USER,
+    OPT_WHAT,
+    OPT_GRID,
+    OPT_OMEGA_MIN,
+    OPT_OMEGA_MAX,
+    OPT_SHARD,
+    OPT_OUTPUT,
+    OPT_ALLOW_PARTIAL,
+    OPT_THREADS,
+    OPT_WINDOW,
+    OPT_HELP = 'h'
+};
+
+enum { WHAT_PEAK, WHAT_SPECTRUM };
+
+/* Default reorder window, in cases per thread. */
+#define WINDOW_PER_THREAD 16
+
+static void usage(FILE *fp)
+{
+    fputs("Usage: ssi study --vary NAME=a:b:n|NAME=v1,v2,... [--vary ...]\n"
+          "                 [--what peak|spectrum] [--grid a:b:n]\n"
+          "                 [--omega-min a] [--omega-max b] [--shard k/N]\n"
+          "                 [--output FILE] [--allow-partial] [model options]\n"
+          "Parameter study: every combination of the --vary values (the last\n"
+          "--vary varies fastest), computed on all cores (OMP_NUM_THREADS or\n"
+          "--threads), written in case order, so the output does not depend\n"
+          "on the thread count.  CSV columns: case,<varied names>, then for\n"
+          "peak: mu1,omega_mu1,mu2,omega_mu2,status; for spectrum: the\n"
+          "columns of `ssi spectrum` (one row per point and branch).\n\n"
+          "Options:\n"
+          "  --vary NAME=a:b:n           vary model option NAME over n >= 2\n"
+          "                              values in [a, b] (up to 8 --vary)\n"
+          "  --vary NAME=v1,v2,...       ... or over the listed values\n"
+          "  --what peak|spectrum        peak ductilities (default) or spectra\n"
+          "  --grid a:b:n                spectrum at n evenly spaced Omega in\n"
+          "                              [a, b] (default: continuation points)\n"
+          "  --omega-min a, --omega-max b  Omega range; default 0.05 and 3\n"
+          "  --shard k/N                 only cases c with c mod N = k-1\n"
+          "                              (1 <= k <= N); merge shards with\n"
+          "                              sort -s -t, -k1,1n (docs/performance.md)\n"
+          "  --threads N                 threads, 1..1024 (default: all cores)\n"
+          "  --window W                  cases computed ahead of the output,\n"
+          "                              1..1000000 (default 16 per thread)\n"
+          "  --output FILE               CSV to FILE (default stdout '-')\n"
+          "  --allow-partial             exit 0 even if some cases failed\n"
+          "  -h, --help                  print this help and exit\n"
+          "A progress bar goes to stderr when it is a terminal.\n"
+          "Exit status: 0 ok, 1 output error, 2 bad input, 3 a case did not\n"
+          "converge (its status column says why).\n", fp);
+    ssi_opt_model_usage(fp);
+}
+
+typedef struct study_args {
+    ssi_cli_model mo;        /* base model, not finished                  */
+    ssi_study st;
+    int what;
+    int have_grid;
+    const char *grid_arg;
+    ssi_grid grid;
+    double omega_min, omega_max;
+    const char *omin_arg, *omax_arg;
+    int have_shard;
+    ssi_shard shard;
+    const char *output;
+    int allow_partial;
+    long threads, window;
+} study_args;
+
+static int parse_long_opt(const char *name, const char *arg, long lo, long hi,
+                          long *out)
+{
+    double x;
+
+    if (ssi_opt_number(name, arg, (double)lo, 1, (double)hi, 1, &x) != 0)
+        return -1;
+    if (x != floor(x)) {
+        ssi_opt_error("--%s: invalid value '%s': expected an integer in "
+                      "[%ld, %ld]", name, arg, lo, hi);
+        return -1;
+    }
+    *out = (long)x;
+    return 0;
+}
+
+/* Returns -1 to go on, else the exit status. */
+static int parse_args(int argc, char **argv, study_args *a)
+{
+    static const struct option extra[] = {
+        {"vary", required_argument, NULL, OPT_VARY},
+        {"what", required_argument, NULL, OPT_WHAT},
+        {"grid", required_argument, NULL, OPT_GRID},
+        {"omega-min", required_argument, NULL, OPT_OMEGA_MIN},
+        {"omega-max", required_argument, NULL, OPT_OMEGA_MAX},
+        {"shard", required_argument, NULL, OPT_SHARD},
+        {"output", required_argument, NULL, OPT_OUTPUT},
+        {"allow-partial", no_argument, NULL, OPT_ALLOW_PARTIAL},
+        {"threads", required_argument, NULL, OPT_THREADS},
+        {"window", required_argument, NULL, OPT_WINDOW},
+        {"help", no_argument, NULL, OPT_HELP},
+        {NULL, 0, NULL, 0}
+    };
+    struct option longopts[SSI_OPT_MODEL_COUNT + 12];
+    /* --vary texts are checked against the model options only after the
+     * loop (a --chi may follow a --vary chi=...). */
+    const char *vary_arg[SSI_STUDY_MAX_VARY + 1];
+    ssi_vary *vary;
+    int nvary = 0, c, i;
+    ssi_cli_model check;
+
+    memset(a, 0, sizeof *a);
+    a->what = WHAT_PEAK;
+    a->omega_min = SSI_SPEC_OMEGA_MIN;
+    a->omega_max = SSI_SPEC_OMEGA_MAX;
+    a->output = "-";
+    ssi_study_init(&a->st);
+    if (ssi_opt_longopts(longopts, sizeof longopts / sizeof longopts[0],
+                         extra) < 0) {
+        ssi_opt_error("study: internal error: option table too small");
+        return SSI_EXIT_FAILURE;
+    }
+    vary = malloc((SSI_STUDY_MAX_VARY + 1) * sizeof *vary);
+    if (vary == NULL) {
+        ssi_opt_error("study: out of memory");
+        return SSI_EXIT_FAILURE;
+    }
+    ssi_opt_model_init(&a->mo);
+    opterr = 0;
+    optind = 1;
+    while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
+        switch (c) {
+        case OPT_HELP:
+            free(vary);
+            usage(stdout);
+            if (fflush(stdout) != 0 || ferror(stdout)) {
+                ssi_opt_error("error writing standard output");
+                return SSI_EXIT_FAILURE;
+            }
+            return SSI_EXIT_OK;
+        case OPT_VARY:
+            if (nvary >= SSI_STUDY_MAX_VARY) {
+                ssi_opt_error("--vary: invalid value '%s': at most %d --vary "
+                              "options", optarg, SSI_STUDY_MAX_VARY);
+                free(vary);
+                return SSI_EXIT_USAGE;
+            }
+            if (ssi_parse_vary("vary", optarg, &vary[nvary]) != 0) {
+                free(vary);
+                return SSI_EXIT_USAGE;
+            }
+            vary_arg[nvary++] = optarg;
+            break;
+        case OPT_WHAT:
+            if (strcmp(optarg, "peak") == 0) {
+                a->what = WHAT_PEAK;
+            } else if (strcmp(optarg, "spectrum") == 0) {
+                a->what = WHAT_SPECTRUM;
+            } else {
+                ssi_opt_error("--what: invalid value '%s': expected peak or "
+                              "spectrum", optarg);
+                free(vary);
+                return SSI_EXIT_USAGE;
+            }
+            break;
+        case OPT_GRID:
+            if (ssi_parse_grid("grid", optarg, &a->grid) != 0) {
+                free(vary);
+                return SSI_EXIT_USAGE;
+            }
+            a->have_grid = 1;
+            a->grid_arg = optarg;
+            break;
+        case OPT_OMEGA_MIN:
+            if (ssi_opt_number("omega-min", optarg, 0.0, 0, INFINITY, 0,
+                               &a->omega_min) != 0) {
+                free(vary);
+                return SSI_EXIT_USAGE;
+            }
+            a->omin_arg = optarg;
+            break;
+        case OPT_OMEGA_MAX:
+            if (ssi_opt_number("omega-max", optarg, 0.0, 0, INFINITY, 0,
+                               &a->omega_max) != 0) {
+                free(vary);
+                return SSI_EXIT_USAGE;
+            }
+            a->omax_arg = optarg;
+            break;
+        case OPT_SHARD:
+            if (ssi_parse_shard("shard", optarg, &a->shard) != 0) {
+                free(vary);
+                return SSI_EXIT_USAGE;
+            }
+            a->have_shard = 1;
+            break;
+        case OPT_THREADS:
+            if (parse_long_opt("threads", optarg, 1, 1024, &a->threads) != 0) {
+                free(vary);
+                return SSI_EXIT_USAGE;
+            }
+            break;
+        case OPT_WINDOW:
+            if (parse_long_opt("window", optarg, 1, 1000000L, &a->window) != 0) {
+                free(vary);
+                return SSI_EXIT_USAGE;
+            }
+            break;
+        case OPT_OUTPUT:
+            if (optarg[0] == '\0') {
+                ssi_opt_error("--output: invalid value '': expected a file "
+                              "name or '-'");
+                free(vary);
+                return SSI_EXIT_USAGE;
+            }
+            a->output = optarg;
+            break;
+        case OPT_ALLOW_PARTIAL:
+            a->allow_partial = 1;
+            break;
+        case '?':
+        case ':':
+            free(vary);
+            return ssi_opt_bad_getopt("study", c, argv, longopts);
+        default:
+            switch (ssi_opt_model(c, optarg, &a->mo)) {
+            case 1:
+                break;
+            case 0:
+                ssi_opt_error("study: internal error: unhandled option code "
+                              "%d", c);
+                free(vary);
+                return SSI_EXIT_FAILURE;
+            default:
+                free(vary);
+                return SSI_EXIT_USAGE;
+            }
+            break;
+        }
+    }
+    if (optind < argc) {
+        ssi_opt_error("study: unexpected argument '%s'", argv[optind]);
+        free(vary);
+        return SSI_EXIT_USAGE;
+    }
+    for (i = 0; i < nvary; i++)
+        if (ssi_study_add(&a->st, &vary[i], vary_arg[i], &a->mo) != 0) {
+            free(vary);
+            return SSI_EXIT_USAGE;
+        }
+    free(vary);
+    if (a->have_grid && a->what != WHAT_SPECTRUM) {
+        ssi_opt_error("--grid: invalid value '%s': only with --what spectrum",
+                      a->grid_arg);
+        return SSI_EXIT_USAGE;
+    }
+    if (a->have_grid && (a->omin_arg != NULL || a->omax_arg != NULL)) {
+        ssi_opt_error("--grid: invalid value '%s': cannot be combined with "
+                      "--omega-min/--omega-max (the grid sets the range)",
+                      a->grid_arg);
+        return SSI_EXIT_USAGE;
+    }
+    if (!(a->omega_max > a->omega_min)) {
+        char lo[40];
+        ssi_opt_format_double(lo, sizeof lo, a->omega_min);
+        ssi_opt_error("--omega-max: invalid value '%s': expected a number in "
+                      "(omega-min=%s, inf)",
+                      a->omax_arg != NULL ? a->omax_arg : "3 (default)", lo);
+        return SSI_EXIT_USAGE;
+    }
+    /* The fixed options on their own (a bad --nu is reported as such)... */
+    check = a->mo;
+    if (ssi_opt_model_finish(&check) != 0)
+        return SSI_EXIT_USAGE;
+    if (check.model->nz != 4) {
+        ssi_opt_error("--variant: invalid value '%s': not a building model "
+                      "(nz=%d)", check.model->name, check.model->nz);
+        return SSI_EXIT_USAGE;
+    }
+    return -1;
+}
+
+/* ---- the work of one case ------------------------------------------------ */
+
+typedef struct study_ctx {
+    const study_args *a;
+    ssi_spec_opts so;
+    int csv_flags;
+    /* emission */
+    FILE *fp;
+    long done, total, failures;
+    int first_fail;
+    int progress;
+    double last_progress, t_start;
+} study_ctx;
+
+static void put_num(FILE *fp, double x)
+{
+    char buf[40];
+
+    if (isfinite(x)) {
+        ssi_opt_format_double(buf, sizeof buf, x);
+        fputs(buf, fp);
+    }
+}
+
+/* "c,v1,...,vk," : the key columns of every row of case c. */
+static void put_key(FILE *fp, const ssi_study *st, long c)
+{
+    double v[SSI_STUDY_MAX_VARY];
+    int i;
+
+    ssi_study_values(st, c, v);
+    fprintf(fp, "%ld,", c);
+    for (i = 0; i < st->nvary; i++) {
+        put_num(fp, v[i]);
+        fputc(',', fp);
+    }
+}
+
+struct spec_row_ctx {
+    FILE *fp;
+    const ssi_study *st;
+    long c;
+    int flags;
+};
+
+static int spec_row_cb(const ssi_spec_row *r, void *user)
+{
+    struct spec_row_ctx *x = (struct spec_row_ctx *)user;
+
+    put_key(x->fp, x->st, x->c);
+    ssi_spec_write_row(x->fp, r, x->flags);
+    return ferror(x->fp) ? 1 : 0;
+}
+
+/* Case status: SSI_SUCCESS, or why it failed (its rows say so too). */
+static int work_case(long j, char **buf, size_t *len, void *user)
+{
+    const study_ctx *x = (const study_ctx *)user;
+    const study_args *a = x->a;
+    const long c = a->have_shard ? ssi_shard_case(&a->shard, j) : j;
+    ssi_cli_model mk;
+    ssi_study_text text;
+    FILE *fp;
+    int rc;
+
+    *buf = NULL;
+    *len = 0;
+    fp = open_memstream(buf, len);
+    if (fp == NULL)
+        return SSI_ENONFINITE;
+    /* Validated up front, so this cannot fail (or print) here. */
+    if (ssi_study_case_model(&a->st, c, &a->mo, &mk, &text) != 0) {
+        fclose(fp);
+        return SSI_EBADPARAM;
+    }
+    if (a->what == WHAT_PEAK) {
+        ssi_peak pk;
+        int ok;
+
+        rc = ssi_peak_ductility(mk.model, mk.p, &x->so, &pk);
+        ok = rc == SSI_SUCCESS && isfinite(pk.mu[0]) && isfinite(pk.mu[1]) &&
+             isfinite(pk.omega[0]) && isfinite(pk.omega[1]);
+        if (rc == SSI_SUCCESS && !ok)
+            rc = SSI_ENONFINITE;
+        put_key(fp, &a->st, c);
+        if (ok) {
+            put_num(fp, pk.mu[0]);
+            fputc(',', fp);
+            put_num(fp, pk.omega[0]);
+            fputc(',', fp);
+            put_num(fp, pk.mu[1]);
+            fputc(',', fp);
+            put_num(fp, pk.omega[1]);
+        } else {
+            fputs(",,,", fp);
+        }
+        fprintf(fp, ",%s\n", ssi_spec_status_name(rc));
+    } else {
+        struct spec_row_ctx rx;
+        ssi_spec_summary sum;
+
+        rx.fp = fp;
+        rx.st = &a->st;
+        rx.c = c;
+        rx.flags = x->csv_flags;
+        if (a->have_grid)
+            rc = ssi_spectrum_grid(mk.model, mk.p, &x->so, NULL, &a->grid,
+                                   spec_row_cb, &rx, &sum);
+        else
+            rc = ssi_spectrum_cont(mk.model, mk.p, &x->so, NULL, spec_row_cb,
+                                   &rx, &sum);
+        if (rc == SSI_SUCCESS && sum.failures > 0)
+            rc = sum.status != SSI_SUCCESS ? sum.status : SSI_ENONFINITE;
+    }
+    if (ferror(fp))
+        rc = SSI_ENONFINITE;
+    fclose(fp);
+    return rc;
+}
+
+static double now_wall(void)
+{
+    struct timespec ts;
+
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void draw_progress(study_ctx *x, int final)
+{
+    const int width = 30;
+    double frac = x->total > 0 ? (double)x->done / (double)x->total : 1.0;
+    int fill = (int)(frac * width + 0.5), i;
+    double el = now_wall() - x->t_start;
+
+    fputs("\rssi study: [", stderr);
+    for (i = 0; i < width; i++)
+        fputc(i < fill ? '#' : ' ', stderr);
+    fprintf(stderr, "] %ld/%ld cases, %.0f s", x->done, x->total, el);
+    if (x->done > 0 && !final)
+        fprintf(stderr, ", ~%.0f s left  ",
+                el / (double)x->done * (double)(x->total - x->done));
+    else
+        fputs("            ", stderr);
+    if (final)
+        fputc('\n', stderr);
+    fflush(stderr);
+}
+
+static int sink_case(long j, int status, const char *buf, size_t len,
+                     void *user)
+{
+    study_ctx *x = (study_ctx *)user;
+    double t;
+
+    (void)j;
+    if (len > 0 && fwrite(buf, 1, len, x->fp) != len)
+        return 1;
+    if (status != SSI_SUCCESS) {
+        if (x->failures++ == 0)
+            x->first_fail = status;
+    }
+    x->done++;
+    if (x->progress) {
+        t = now_wall();
+        if (t - x->last_progress >= 0.1) {
+            x->last_progress = t;
+            draw_progress(x, 0);
+        }
+    }
+    return ferror(x->fp) ? 1 : 0;
+}
+
+int ssi_cmd_study(int argc, char **argv)
+{
+    study_args a;
+    study_ctx x;
+    ssi_out out;
+    long c, count;
+    int rc, threads, i;
+
+    rc = parse_args(argc, argv, &a);
+    if (rc >= 0)
+        return rc;
+    /* Every combination is checked before anything is written (also the
+     * ones of other shards, so that all shards agree on bad input): a
+     * combination outside the model's range is bad input, not a failure. */
+    for (c = 0; c < a.st.ncases; c++) {
+        ssi_cli_model mk;
+        ssi_study_text text;
+        if (ssi_study_case_model(&a.st, c, &a.mo, &mk, &text) != 0)
+            return SSI_EXIT_USAGE;
+    }
+    count = a.have_shard ? ssi_shard_size(&a.shard, a.st.ncases)
+                         : a.st.ncases;
+
+    memset(&x, 0, sizeof x);
+    x.a = &a;
+    ssi_spec_opts_default(&x.so);
+    x.so.omega_min = a.omega_min;
+    x.so.omega_max = a.omega_max;
+    x.csv_flags = a.have_grid ? SSI_CSV_BRANCH
+                              : (SSI_CSV_BRANCH | SSI_CSV_KIND);
+    x.total = count;
+    x.first_fail = SSI_SUCCESS;
+    x.progress = isatty(STDERR_FILENO);
+    x.t_start = x.last_progress = now_wall();
+    threads = a.threads > 0 ? (int)a.threads : ssi_study_default_threads();
+
+    if (ssi_out_open(&out, a.output) != 0)
+        return SSI_EXIT_FAILURE;
+    x.fp = out.fp;
+    fputs("case,", x.fp);
+    for (i = 0; i < a.st.nvary; i++)
+        fprintf(x.fp, "%s,", a.st.vary[i].name);
+    if (a.what == WHAT_PEAK)
+        fputs("mu1,omega_mu1,mu2,omega_mu2,status\n", x.fp);
+    else
+        ssi_spec_write_header(x.fp, a.mo.model, x.csv_flags);
+
+    rc = ssi_study_run(count, a.window > 0 ? (int)a.window
+                                           : WINDOW_PER_THREAD * threads,
+                       threads, work_case, sink_case, &x);
+    if (x.progress)
+        draw_progress(&x, 1);
+    if (rc != 0 || ferror(x.fp)) {
+        ssi_opt_error("study: error writing '%s'", a.output);
+        ssi_out_abort(&out);
+        return SSI_EXIT_FAILURE;
+    }
+    if (ssi_out_commit(&out) != 0)
+        return SSI_EXIT_FAILURE;
+    if (x.failures > 0) {
+        ssi_opt_error("study: %ld of %ld cases did not converge (first: %s)%s",
+                      x.failures, count, ssi_spec_status_name(x.first_fail),
+                      a.allow_partial ? "" : "; see the status column");
+        return a.allow_partial ? SSI_EXIT_OK : SSI_EXIT_NOCONV;
+    }
+    return SSI_EXIT_OK;
+}

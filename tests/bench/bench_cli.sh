@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# ssi-bench end to end on a short sweep: the JSON has exactly the documented
+# shape, ssi-derive's output and the ssi_gen.h banner are parsed (with a
+# stand-in derive and header, so the numbers are known), and bad options
+# exit 2 with one stderr line.  Times are printed, never asserted.
+# Usage: tests/bench/bench_cli.sh PATH/TO/ssi-bench
+set -u
+bench=${1:?usage: $0 PATH/TO/ssi-bench}
+tmp=$(mktemp -d) || exit 2
+trap 'rm -rf "$tmp"' EXIT
+nfail=0
+fail() { echo "FAIL: $*"; nfail=$((nfail + 1)); }
+
+# Stand-in ssi-derive: checks its arguments, writes into --out, records it.
+cat >"$tmp/derive" <<EOS
+#!/usr/bin/env bash
+[ "\$1" = --out ] && [ -d "\$2" ] && [ "\$3" = --preamble ] && [ -n "\$4" ] || exit 9
+echo "\$2" >>"$tmp/outdirs"
+echo x >"\$2/ssi_gen.h"
+echo "ssi-derive: derivation 0.25 s, CSE + emission 0.0625 s; operations 12345 -> 678 after CSE"
+echo "ssi-derive: audit 0.125 s"
+EOS
+chmod +x "$tmp/derive"
+printf '/* Operation counts of the generated bodies\n *   paper  1 -> 1\n *   total                   12345 ->    678\n */\n' >"$tmp/gen.h"
+printf '#!/bin/sh\nexit 1\n' >"$tmp/bad-derive"
+chmod +x "$tmp/bad-derive"
+
+common=(--points 300 --repeats 2 --derive-repeats 2 --gen-header "$tmp/gen.h"
+        --preamble /dev/null)
+"$bench" "${common[@]}" --json --derive "$tmp/derive" >"$tmp/json" 2>"$tmp/err" \
+    || fail "--json exit $? ($(cat "$tmp/err"))"
+cat "$tmp/json"
+[ "$(wc -l <"$tmp/outdirs" 2>/dev/null)" = 2 ] || fail "derive not run twice"
+while read -r d; do [ -e "$d" ] && fail "derive output dir $d left behind"; done <"$tmp/outdirs"
+
+if command -v python3 >/dev/null; then
+    python3 - "$tmp/json" <<'EOP' || fail "JSON shape"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert set(d) == {"points", "contenders", "derive_seconds", "ops"}, d.keys()
+assert d["points"] == 300
+names = [c["name"] for c in d["contenders"]]
+assert names == ["ssi-newton", "ssi-continuation", "gsl-hybrids",
+                 "gsl-hybrid", "gsl-hybridsj", "gsl-newton"], names
+for c in d["contenders"]:
+    assert set(c) == {"name", "us_per_point", "iterations_per_point",
+                      "failures"}, c
+    if c["name"] == "ssi-continuation" and c["us_per_point"] is None:
+        continue          # reported missing, never invented
+    assert c["us_per_point"] > 0, c
+    assert 0 < c["iterations_per_point"] < 50, c
+    assert c["failures"] == 0, c
+# Newton from the previous point: warm starts need few iterations.
+assert d["contenders"][0]["iterations_per_point"] < 4
+assert d["ops"] == {"with_cse": 678, "without_cse": 12345}, d["ops"]
+assert d["derive_seconds"] > 0 and d["derive_seconds"] < 60
+EOP
+else
+    for n in ssi-newton ssi-continuation gsl-hybrids gsl-hybrid gsl-hybridsj gsl-newton; do
+        grep -q "\"name\": \"$n\"" "$tmp/json" || fail "JSON lacks $n"
+    done
+    grep -q '"ops": {"with_cse": 678, "without_cse": 12345}' "$tmp/json" || fail "JSON ops"
+fi
+
+# Table: ssi-newton is the baseline (ratio 1.00), derive components parsed.
+"$bench" "${common[@]}" --derive "$tmp/derive" >"$tmp/table" 2>"$tmp/err" || fail "table exit $?"
+cat "$tmp/table"
+grep -Eq '^ssi-newton +300 +[0-9.]+ +1\.00 ' "$tmp/table" || fail "table baseline row"
+grep -Eq '^gsl-hybrids +300 +[0-9.]+ +[0-9.]+ ' "$tmp/table" || fail "table gsl-hybrids row"
+grep -q 'derivation 0.250 s, CSE + emission 0.062 s, audit 0.125 s' "$tmp/table" || fail "derive breakdown"
+grep -q '12345 without CSE -> 678 with CSE' "$tmp/table" || fail "op counts"
+
+# A failing derive is reported, not fatal; JSON gets null.
+"$bench" "${common[@]}" --only gsl-newton --json --derive "$tmp/bad-derive" >"$tmp/j2" 2>/dev/null \
+    || fail "bad derive exit $?"
+grep -q '"derive_seconds": null' "$tmp/j2" || fail "bad derive: derive_seconds not null"
+
+expect_bad() {
+    local needle=$1; shift
+    "$bench" "$@" >"$tmp/out" 2>"$tmp/err"
+    local rc=$?
+    if [ $rc -ne 2 ] || [ -s "$tmp/out" ] || [ "$(wc -l <"$tmp/err")" -ne 1 ] ||
+       ! grep -q -- "$needle" "$tmp/err"; then
+        fail "ssi-bench $*: rc=$rc, stderr: $(cat "$tmp/err")"
+    fi
+}
+expect_bad --points --points 1
+expect_bad --points --points 2.5
+expect_bad --repeats --repeats 0
+expect_bad --omega-max --omega-min 1 --omega-max 0.5
+expect_bad --only --only gsl-bogus
+expect_bad --clock --clock sometimes
+expect_bad --chi --chi -3
+expect_bad --bogus --bogus
+
+if [ $nfail -ne 0 ]; then echo "bench_cli: $nfail failure(s)"; exit 1; fi
+echo "bench_cli: all checks passed"
