@@ -15,13 +15,14 @@
 #define SSI_ARMIJO SSI_C(1e-4)
 #define SSI_MAX_HALVINGS 40
 
-int ssi_lu_solve(int n, ssi_real *a, ssi_real *b)
+/* The elimination for a given n.  static inline so that the call with the
+ * constant n = SSI_NZ_MAX below is specialised and unrolled by the
+ * compiler (the building models all have n = 4). */
+static inline int ssi_lu_solve_n(int n, ssi_real *a, ssi_real *b)
 {
-    ssi_real amax = SSI_C(0.0), tol, t;
+    ssi_real amax = SSI_C(0.0), tol, t, r, rdiag[SSI_NZ_MAX + 1];
     int i, j, k, piv;
 
-    if (n < 1 || n > SSI_NZ_MAX + 1 || a == 0 || b == 0)
-        return SSI_EBADPARAM;
     for (i = 0; i < n * n; i++) {
         if (!isfinite(a[i]))
             return SSI_ENONFINITE;
@@ -53,8 +54,11 @@ int ssi_lu_solve(int n, ssi_real *a, ssi_real *b)
             b[k] = b[piv];
             b[piv] = t;
         }
+        /* One division per pivot, not one per eliminated entry. */
+        r = SSI_C(1.0) / a[k * n + k];
+        rdiag[k] = r;
         for (i = k + 1; i < n; i++) {
-            ssi_real l = a[i * n + k] / a[k * n + k];
+            ssi_real l = a[i * n + k] * r;
             a[i * n + k] = l;
             for (j = k + 1; j < n; j++)
                 a[i * n + j] -= l * a[k * n + j];
@@ -65,9 +69,18 @@ int ssi_lu_solve(int n, ssi_real *a, ssi_real *b)
         t = b[i];
         for (j = i + 1; j < n; j++)
             t -= a[i * n + j] * b[j];
-        b[i] = t / a[i * n + i];
+        b[i] = t * rdiag[i];
     }
     return SSI_SUCCESS;
+}
+
+int ssi_lu_solve(int n, ssi_real *a, ssi_real *b)
+{
+    if (n < 1 || n > SSI_NZ_MAX + 1 || a == 0 || b == 0)
+        return SSI_EBADPARAM;
+    if (n == SSI_NZ_MAX)
+        return ssi_lu_solve_n(SSI_NZ_MAX, a, b);
+    return ssi_lu_solve_n(n, a, b);
 }
 
 static int ssi_all_finite(int n, const ssi_real *v)
@@ -143,6 +156,7 @@ int ssi_newton_iterate(ssi_newton *s)
 {
     ssi_real a[SSI_NZ_MAX * SSI_NZ_MAX];
     ssi_real dz[SSI_NZ_MAX], zt[SSI_NZ_MAX], Ft[SSI_NZ_MAX];
+    ssi_real Jt[SSI_NZ_MAX * SSI_NZ_MAX];
     ssi_real scale, phi0, phit, lambda = SSI_C(1.0);
     int i, k, n, rc;
 
@@ -172,7 +186,11 @@ int ssi_newton_iterate(ssi_newton *s)
     for (k = 0; k <= SSI_MAX_HALVINGS; k++) {
         for (i = 0; i < n; i++)
             zt[i] = s->z[i] + lambda * dz[i];
-        s->m->residual(s->omega, zt, s->p, Ft, 0, 0);
+        /* The full step is nearly always accepted, and F with J costs
+         * little more than F alone (they share sigma and the describing
+         * function), so the first trial takes J too; backtracked trials
+         * evaluate F only. */
+        s->m->residual(s->omega, zt, s->p, Ft, k == 0 ? Jt : 0, 0);
         /* A non-finite trial value just means the step was too long. */
         if (ssi_all_finite(n, Ft)) {
             phit = ssi_merit(n, Ft, scale);
@@ -184,13 +202,20 @@ int ssi_newton_iterate(ssi_newton *s)
     if (k > SSI_MAX_HALVINGS)
         return SSI_ENOPROG;
 
-    /* Only the accepted point pays for the Jacobian. */
+    /* A backtracked point pays for its Jacobian only once accepted. */
     for (i = 0; i < n; i++) {
         ssi_real step = zt[i] - s->z[i];
         s->z[i] = zt[i];
         s->dz[i] = step;
     }
-    s->m->residual(s->omega, s->z, s->p, s->F, s->J, 0);
+    if (k == 0) {
+        for (i = 0; i < n; i++)
+            s->F[i] = Ft[i];
+        for (i = 0; i < n * n; i++)
+            s->J[i] = Jt[i];
+    } else {
+        s->m->residual(s->omega, s->z, s->p, s->F, s->J, 0);
+    }
     if (!ssi_all_finite(n, s->F) || !ssi_all_finite(n * n, s->J))
         return SSI_ENONFINITE;
     s->fnorm = ssi_maxabs(n, s->F);
