@@ -53,21 +53,21 @@ static const subcommand subcommands[] = {
      NULL, ssi_cmd_spectrum},
 #endif
 #ifdef SSI_HAVE_CMD_PEAK
-    {"peak", "peak response and ductility over a frequency range", NULL,
+    {"peak", "peak ductility of both elements (mu1, mu2), optionally vs one parameter", NULL,
      ssi_cmd_peak},
 #endif
 #ifdef SSI_HAVE_CMD_FIGURES
-    {"figures", "data of the paper's figures", NULL, ssi_cmd_figures},
+    {"figures", "the paper's Figures 4-8 (+ G_a, alpha effects) as PNG/SVG/CSV + index.html", NULL, ssi_cmd_figures},
 #endif
 #ifdef SSI_HAVE_CMD_FINDINGS
-    {"findings", "check the paper's findings", NULL, ssi_cmd_findings},
+    {"findings", "the paper's findings as executable checks (holds / does not hold)", NULL, ssi_cmd_findings},
 #endif
 #ifdef SSI_HAVE_CMD_VERIFY
-    {"verify", "verify the solver against independent solutions", NULL,
+    {"verify", "KB solution against time integration of eqs. (1)-(5)", NULL,
      ssi_cmd_verify},
 #endif
 #ifdef SSI_HAVE_CMD_STUDY
-    {"study", "parameter study", NULL, ssi_cmd_study},
+    {"study", "parameter grid over any model option (OpenMP, shardable)", NULL, ssi_cmd_study},
 #endif
 };
 #define N_SUBCOMMANDS (sizeof subcommands / sizeof subcommands[0])
