@@ -840,7 +840,7 @@ std::string describe(const Node &orig, const Edit &e) {
     case Edit::BRACKET: {
         Node pre; pre.k = Node::MUL;
         for (int i = 0; i < e.prefix; ++i) { pre.kids.push_back(t->kids[0].kids[i]); pre.flag.push_back(t->kids[0].flag[i]); }
-        if (pre.kids.size() == 1) pre = pre.kids[0];
+        if (pre.kids.size() == 1) { Node child = pre.kids[0]; pre = std::move(child); }
         return "the bracket opened by " + text(pre, 2) + " extends over the whole sum";
     }
     }

@@ -490,7 +490,46 @@ Derived derive_variant(const Variant &v) {
             throw std::logic_error("sigma depends on structural parameters");
         if (!v.rotary && out.sigma[k].has(S.I1))
             throw std::logic_error("I1 left in a variant without it");
-        out.dsigma[k] = out.sigma[k].diff(W);
+    }
+    // d sigma/d Omega through the quotient rule in complex form,
+    // Q' = (N' - Q D')/D, so no |D|^4 appears: the plain derivative of the
+    // real quotient has one, which overflows in a float build.
+    auto dquot = [&](const ex &nr, const ex &ni, const ex &dr, const ex &di,
+                     const ex &qr, const ex &qi, ex &dqr, ex &dqi) {
+        ex ddr = dr.diff(W), ddi = di.diff(W);
+        ex a = nr.diff(W) - (qr * ddr - qi * ddi);
+        ex b = ni.diff(W) - (qr * ddi + qi * ddr);
+        ex den = pow(dr, 2) + pow(di, 2);
+        dqr = (a * dr + b * di) / den;
+        dqi = (b * dr - a * di) / den;
+    };
+    if (H.is_zero()) {
+        out.dsigma[0] = out.dsigma[1] = 0;
+    } else {
+        ex Hr = -out.sigma[1], Hi = -W * out.sigma[0], dHr, dHi;
+        dquot(Nr, Ni, Dr, Di, Hr, Hi, dHr, dHi);
+        out.dsigma[1] = -dHr;
+        out.dsigma[0] = -dHi / W + Hi / pow(W, 2);
+    }
+    if (K.is_zero()) {
+        out.dsigma[2] = out.dsigma[3] = 0;
+    } else {
+        ex Kr = out.sigma[3], Ki = W * out.sigma[2], dKr, dKi;
+        dquot(Mr, Mi, Er, Ei, Kr, Ki, dKr, dKi);
+        out.dsigma[3] = dKr;
+        out.dsigma[2] = dKi / W - Ki / pow(W, 2);
+    }
+    // Exact check against plain differentiation at random rational points.
+    for (int k = 0; k < 4; ++k) {
+        ex diffd = out.dsigma[k] - out.sigma[k].diff(W);
+        for (int trial = 0; trial < 3; ++trial) {
+            lst pt;
+            int q = 3;
+            for (const auto &pr : S.params()) pt.append(pr.first == numeric(q++ * 7 + trial, 11 + trial));
+            pt.append(W == numeric(5 + trial, 7));
+            if (!diffd.subs(pt).eval().is_zero() && !normal(diffd.subs(pt)).is_zero())
+                throw std::logic_error("derivation check failed: d sigma/d Omega");
+        }
     }
     // The paper's structure of (9)-(10), checked exactly against the
     // elimination: forcing G_a [(1 - sigma2) - i W sigma1], no torsional

@@ -111,11 +111,11 @@ typedef struct ssi_model {
 /* Operation counts of the generated bodies (add + mul + div + call),
  * as expression trees before CSE and as emitted after CSE:
  *   describing function       150 ->     88
- *   paper                    5232 ->   1868
- *   rotary                   5536 ->   1894
+ *   paper                    6191 ->   1859
+ *   rotary                   6769 ->   1880
  *   rigid                    2420 ->   1133
  *   duffing (test model)       77 ->     69
- *   total                   13415 ->   5052
+ *   total                   15607 ->   5029
  */
 
 #ifdef __cplusplus

@@ -44,32 +44,30 @@ void ssi_paper_sigma(ssi_real omega, const ssi_real *p, ssi_real *sigma,
     sigma[2] = Ctheta*J1*s18*s4;
     sigma[3] = -J1*s17*s18*s4;
     if (dsigma) {
-        /* intermediate terms (21) */
-        const ssi_real s19 = Kphi + SSI_C(2.0)*Cphi*Cv + s2 + s3;
-        const ssi_real s20 = Kphi*s0 + SSI_C(2.0)*Cphi*Cv*Kv + SSI_C(2.0)*Kphi*Kv + s6;
-        const ssi_real s21 = omega*s20 - SSI_C(2.0)*s10*s19;
-        const ssi_real s22 = Cphi*s0 + SSI_C(2.0)*Cphi*Kv + SSI_C(2.0)*Cv*Kphi + s9;
-        const ssi_real s23 = Cphi*s5;
-        const ssi_real s24 = SSI_C(2.0)*Cv*Kphi*Kv;
-        const ssi_real s25 = SSI_C(5.0)*s11*s4 + s23 + s24 - SSI_C(3.0)*s22*s7;
-        const ssi_real s26 = s15*s25 - SSI_C(2.0)*s21*s8;
-        const ssi_real s27 = s14*s15 - s13*s8;
-        const ssi_real s28 = s15*s15 + s8*s8;
-        const ssi_real s29 = SSI_C(1.0)/(s28*s28);
-        const ssi_real s30 = SSI_C(1.0)/omega;
+        /* intermediate terms (19) */
+        const ssi_real s19 = s13*s15 + s14*s8;
+        const ssi_real s20 = Kphi + SSI_C(2.0)*Cphi*Cv + s2 + s3;
+        const ssi_real s21 = Kphi*s0 + SSI_C(2.0)*Cphi*Cv*Kv + SSI_C(2.0)*Kphi*Kv + s6;
+        const ssi_real s22 = omega*s21 - SSI_C(2.0)*s10*s20;
+        const ssi_real s23 = s14*s15 - s13*s8;
+        const ssi_real s24 = Cphi*s0 + SSI_C(2.0)*Cphi*Kv + SSI_C(2.0)*Cv*Kphi + s9;
+        const ssi_real s25 = Cphi*s5;
+        const ssi_real s26 = SSI_C(2.0)*Cv*Kphi*Kv;
+        const ssi_real s27 = SSI_C(5.0)*s11*s4 + s25 + s26 - SSI_C(3.0)*s24*s7;
+        const ssi_real s28 = Cphi*Cv + Kphi + s2 + s3;
+        const ssi_real s29 = Kphi*Kv + s6;
+        const ssi_real s30 = SSI_C(2.0)*omega*s29 + SSI_C(2.0)*s16*s19*s22 - SSI_C(4.0)*s10*s28 - s16*s23*s27;
         const ssi_real s31 = Cphi*Kv + Cv*Kphi + s9;
-        const ssi_real s32 = SSI_C(3.0)*s31*s7 - SSI_C(5.0)*s11*s4;
-        const ssi_real s33 = Cphi*Cv + Kphi + s2 + s3;
-        const ssi_real s34 = Kphi*Kv + s6;
-        const ssi_real s35 = SSI_C(2.0)*s10*s33 - omega*s34;
-        const ssi_real s36 = Ctheta*Ctheta;
-        const ssi_real s37 = omega*s36 - SSI_C(2.0)*J1*omega*s17;
-        const ssi_real s38 = s17*s17 + s36*s7;
-        const ssi_real s39 = SSI_C(1.0)/(s38*s38);
-        dsigma[0] = -(SSI_C(2.0)*s15*s35 + s32*s8 - SSI_C(2.0)*s13*s21 - s14*s25)*s16*s30 - SSI_C(2.0)*s26*s27*s29*s30 - s16*s27/(omega*omega);
-        dsigma[1] = SSI_C(2.0)*(s13*s15 + s14*s8)*s26*s29 - (s13*s25 + s15*s32 - SSI_C(2.0)*s14*s21 - SSI_C(2.0)*s35*s8)*s16;
-        dsigma[2] = SSI_C(4.0)*Ctheta*J1*s10*s18 - SSI_C(2.0)*Ctheta*J1*s37*s39*s4;
-        dsigma[3] = SSI_C(2.0)*(J1*J1)*s12*s18 + SSI_C(2.0)*J1*s17*s37*s39*s4 - SSI_C(4.0)*J1*s10*s17*s18;
+        const ssi_real s32 = SSI_C(3.0)*s31*s7 - SSI_C(2.0)*s16*s22*s23 - SSI_C(5.0)*s11*s4 - s16*s19*s27;
+        const ssi_real s33 = SSI_C(1.0)/omega;
+        const ssi_real s34 = J1*J1;
+        const ssi_real s35 = Ctheta*Ctheta;
+        const ssi_real s36 = SSI_C(2.0)*s12*s17*s18*s34 + SSI_C(4.0)*J1*s10 - J1*s12*s18*s35;
+        const ssi_real s37 = Ctheta*J1*s17*s18*s4 + SSI_C(2.0)*(omega*omega*omega*omega*omega*omega)*Ctheta*s18*s34;
+        dsigma[0] = -(s32*s8 - s15*s30)*s16*s33 - s16*s23/(omega*omega);
+        dsigma[1] = -(s15*s32 + s30*s8)*s16;
+        dsigma[2] = (Ctheta*omega*s36 + s17*s37)*s18*s33 - Ctheta*J1*s10*s18;
+        dsigma[3] = (Ctheta*omega*s37 - s17*s36)*s18;
     }
 }
 
@@ -106,7 +104,7 @@ void ssi_paper_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
     F[3] = SSI_C(2.0)*Omega_theta*omega*z2*zeta_theta + d3[0]*t0*t3*z1 + d3[0]*t0*t3*z3 + d4[0]*eta*t0*t3*z3 + d4[0]*t0*t3*z3 + d4[1]*eta*t0*t3*z0 + d4[1]*t0*t3*z0 + omega*sg[2]*z2 + sg[3]*z3 - d3[1]*t0*t3*z0 - d3[1]*t0*t3*z2 - d4[0]*eta*t0*t3*z1 - d4[0]*t0*t3*z1 - d4[1]*eta*t0*t3*z2 - d4[1]*t0*t3*z2 - t1*z3;
     if (J) {
         /* intermediate terms (44) */
-        const ssi_real t4 = d4[2]*eta*t0*z0 + d4[2]*t0*z0 + d4[3]*eta*t0*z1 + d4[3]*t0*z1 - d4[2]*eta*t0*z2 - d4[2]*t0*z2 - d4[3]*eta*t0*z3 - d4[3]*t0*z3;
+        const ssi_real t4 = d4[2]*eta*t0*z2 + d4[2]*t0*z2 + d4[3]*eta*t0*z3 + d4[3]*t0*z3 - d4[2]*eta*t0*z0 - d4[2]*t0*z0 - d4[3]*eta*t0*z1 - d4[3]*t0*z1;
         const ssi_real t5 = z0 - z2;
         const ssi_real t6 = d3[2]*t0*z0 + d3[2]*t0*z2 + d3[3]*t0*z1 + d3[3]*t0*z3;
         const ssi_real t7 = z0 + z2;
@@ -126,11 +124,11 @@ void ssi_paper_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
         const ssi_real t21 = -d4[0]*eta*t0;
         const ssi_real t22 = -d4[1]*t0;
         const ssi_real t23 = -d4[1]*eta*t0;
-        const ssi_real t24 = d3[3]*t0*z0 + d3[3]*t0*z2 - d3[2]*t0*z1 - d3[2]*t0*z3;
-        const ssi_real t25 = -SSI_C(2.0)*t24*t7;
+        const ssi_real t24 = d3[2]*t0*z1 + d3[2]*t0*z3 - d3[3]*t0*z0 - d3[3]*t0*z2;
+        const ssi_real t25 = SSI_C(2.0)*t24*t7;
         const ssi_real t26 = d4[2]*eta*t0*z3 + d4[2]*t0*z3 + d4[3]*eta*t0*z0 + d4[3]*t0*z0 - d4[2]*eta*t0*z1 - d4[2]*t0*z1 - d4[3]*eta*t0*z2 - d4[3]*t0*z2;
         const ssi_real t27 = -d3[1]*t0;
-        const ssi_real t28 = -SSI_C(2.0)*t15*t24;
+        const ssi_real t28 = SSI_C(2.0)*t15*t24;
         const ssi_real t29 = d4[2]*eta*t0*t3*z2 + d4[2]*t0*t3*z2 + d4[3]*eta*t0*t3*z3 + d4[3]*t0*t3*z3 - d4[2]*eta*t0*t3*z0 - d4[2]*t0*t3*z0 - d4[3]*eta*t0*t3*z1 - d4[3]*t0*t3*z1;
         const ssi_real t30 = d3[2]*t0*t3*z0 + d3[2]*t0*t3*z2 + d3[3]*t0*t3*z1 + d3[3]*t0*t3*z3;
         const ssi_real t31 = SSI_C(2.0)*t30*t7;
@@ -150,10 +148,10 @@ void ssi_paper_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
         const ssi_real t45 = d4[2]*eta*t0*t3*z1 + d4[2]*t0*t3*z1 + d4[3]*eta*t0*t3*z2 + d4[3]*t0*t3*z2 - d4[2]*eta*t0*t3*z3 - d4[2]*t0*t3*z3 - d4[3]*eta*t0*t3*z0 - d4[3]*t0*t3*z0;
         const ssi_real t46 = -d3[1]*t0*t3;
         const ssi_real t47 = -SSI_C(2.0)*t15*t43;
-        J[0] = SSI_C(2.0)*t4*t5 + t10 + t11 + t12 + t13 + t8 + t9;
-        J[1] = t16 + t17 + t18 + t19 - SSI_C(2.0)*omega*zeta_x - SSI_C(2.0)*t14*t4 - sg[0]*t2;
-        J[2] = t20 + t21 + t8 + t9 - SSI_C(2.0)*t4*t5;
-        J[3] = SSI_C(2.0)*t14*t4 + t16 + t17 + t22 + t23;
+        J[0] = t10 + t11 + t12 + t13 + t8 + t9 - SSI_C(2.0)*t4*t5;
+        J[1] = SSI_C(2.0)*t14*t4 + t16 + t17 + t18 + t19 - SSI_C(2.0)*omega*zeta_x - sg[0]*t2;
+        J[2] = SSI_C(2.0)*t4*t5 + t20 + t21 + t8 + t9;
+        J[3] = t16 + t17 + t22 + t23 - SSI_C(2.0)*t14*t4;
         J[4] = SSI_C(2.0)*omega*zeta_x + sg[0]*t2 + t22 + t23 + t25 + t27 - SSI_C(2.0)*t26*t5;
         J[5] = SSI_C(2.0)*t14*t26 + t10 + t11 + t12 + t13 + t28 + t9;
         J[6] = SSI_C(2.0)*t26*t5 + t18 + t19 + t25 + t27;
@@ -258,7 +256,7 @@ void ssi_paper_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,
     dxdt[3] = (Cv*eta*f[1]*h1 + Cv*f[0]*h1 + Cv*f[1]*h1 + SSI_C(2.0)*Cv*eta*h1*x1*zeta_x + SSI_C(2.0)*Kv*eta*h1*x2*zeta_x + SSI_C(4.0)*Cv*h1*x1*zeta_x + SSI_C(4.0)*Kv*h1*x2*zeta_x - Cv*Kphi*eta*x3 - SSI_C(2.0)*Cv*Kphi*x3 - SSI_C(2.0)*Kphi*eta*x3*zeta_x - SSI_C(4.0)*Kphi*x3*zeta_x)*t1;
     dxdt[4] = x5;
     dxdt[5] = -(Ctheta*Omega_theta*f[0] + SSI_C(2.0)*Ctheta*Omega_theta*eta*t2*x5*zeta_theta + SSI_C(2.0)*Ktheta*Omega_theta*eta*t2*x6*zeta_theta + SSI_C(4.0)*Ctheta*Omega_theta*t2*x5*zeta_theta + SSI_C(4.0)*Ktheta*Omega_theta*t2*x6*zeta_theta - Ctheta*Omega_theta*eta*f[1] - Ctheta*Omega_theta*f[1])/(Ctheta*eta*t2 + SSI_C(2.0)*Ctheta*t2 + SSI_C(2.0)*Omega_theta*eta*t3*zeta_theta + SSI_C(4.0)*Omega_theta*t3*zeta_theta);
-    dxdt[6] = (Omega_theta*f[0]*t2 + SSI_C(2.0)*J1*Omega_theta*eta*x5*zeta_theta + SSI_C(4.0)*J1*Omega_theta*x5*zeta_theta - Ktheta*eta*x6 - Omega_theta*eta*f[1]*t2 - Omega_theta*f[1]*t2 - SSI_C(2.0)*Ktheta*x6)/(Ctheta*eta + SSI_C(2.0)*Ctheta + SSI_C(2.0)*J1*Omega_theta*eta*zeta_theta + SSI_C(4.0)*J1*Omega_theta*zeta_theta);
+    dxdt[6] = -(Ktheta*eta*x6 + Omega_theta*eta*f[1]*t2 + Omega_theta*f[1]*t2 + SSI_C(2.0)*Ktheta*x6 - Omega_theta*f[0]*t2 - SSI_C(2.0)*J1*Omega_theta*eta*x5*zeta_theta - SSI_C(4.0)*J1*Omega_theta*x5*zeta_theta)/(Ctheta*eta + SSI_C(2.0)*Ctheta + SSI_C(2.0)*J1*Omega_theta*eta*zeta_theta + SSI_C(4.0)*J1*Omega_theta*zeta_theta);
 }
 
 /* Constant Jacobians of the time-domain form: d rhs/dx, d rhs/df, d delta/dx. */

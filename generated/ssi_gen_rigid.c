@@ -60,7 +60,7 @@ void ssi_rigid_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
     F[3] = SSI_C(2.0)*Omega_theta*omega*z2*zeta_theta + d3[0]*t0*t3*z1 + d3[0]*t0*t3*z3 + d4[0]*eta*t0*t3*z3 + d4[0]*t0*t3*z3 + d4[1]*eta*t0*t3*z0 + d4[1]*t0*t3*z0 + omega*sg[2]*z2 + sg[3]*z3 - d3[1]*t0*t3*z0 - d3[1]*t0*t3*z2 - d4[0]*eta*t0*t3*z1 - d4[0]*t0*t3*z1 - d4[1]*eta*t0*t3*z2 - d4[1]*t0*t3*z2 - t1*z3;
     if (J) {
         /* intermediate terms (44) */
-        const ssi_real t4 = d4[2]*eta*t0*z0 + d4[2]*t0*z0 + d4[3]*eta*t0*z1 + d4[3]*t0*z1 - d4[2]*eta*t0*z2 - d4[2]*t0*z2 - d4[3]*eta*t0*z3 - d4[3]*t0*z3;
+        const ssi_real t4 = d4[2]*eta*t0*z2 + d4[2]*t0*z2 + d4[3]*eta*t0*z3 + d4[3]*t0*z3 - d4[2]*eta*t0*z0 - d4[2]*t0*z0 - d4[3]*eta*t0*z1 - d4[3]*t0*z1;
         const ssi_real t5 = z0 - z2;
         const ssi_real t6 = d3[2]*t0*z0 + d3[2]*t0*z2 + d3[3]*t0*z1 + d3[3]*t0*z3;
         const ssi_real t7 = z0 + z2;
@@ -80,11 +80,11 @@ void ssi_rigid_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
         const ssi_real t21 = -d4[0]*eta*t0;
         const ssi_real t22 = -d4[1]*t0;
         const ssi_real t23 = -d4[1]*eta*t0;
-        const ssi_real t24 = d3[3]*t0*z0 + d3[3]*t0*z2 - d3[2]*t0*z1 - d3[2]*t0*z3;
-        const ssi_real t25 = -SSI_C(2.0)*t24*t7;
+        const ssi_real t24 = d3[2]*t0*z1 + d3[2]*t0*z3 - d3[3]*t0*z0 - d3[3]*t0*z2;
+        const ssi_real t25 = SSI_C(2.0)*t24*t7;
         const ssi_real t26 = d4[2]*eta*t0*z3 + d4[2]*t0*z3 + d4[3]*eta*t0*z0 + d4[3]*t0*z0 - d4[2]*eta*t0*z1 - d4[2]*t0*z1 - d4[3]*eta*t0*z2 - d4[3]*t0*z2;
         const ssi_real t27 = -d3[1]*t0;
-        const ssi_real t28 = -SSI_C(2.0)*t15*t24;
+        const ssi_real t28 = SSI_C(2.0)*t15*t24;
         const ssi_real t29 = d4[2]*eta*t0*t3*z2 + d4[2]*t0*t3*z2 + d4[3]*eta*t0*t3*z3 + d4[3]*t0*t3*z3 - d4[2]*eta*t0*t3*z0 - d4[2]*t0*t3*z0 - d4[3]*eta*t0*t3*z1 - d4[3]*t0*t3*z1;
         const ssi_real t30 = d3[2]*t0*t3*z0 + d3[2]*t0*t3*z2 + d3[3]*t0*t3*z1 + d3[3]*t0*t3*z3;
         const ssi_real t31 = SSI_C(2.0)*t30*t7;
@@ -104,10 +104,10 @@ void ssi_rigid_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
         const ssi_real t45 = d4[2]*eta*t0*t3*z1 + d4[2]*t0*t3*z1 + d4[3]*eta*t0*t3*z2 + d4[3]*t0*t3*z2 - d4[2]*eta*t0*t3*z3 - d4[2]*t0*t3*z3 - d4[3]*eta*t0*t3*z0 - d4[3]*t0*t3*z0;
         const ssi_real t46 = -d3[1]*t0*t3;
         const ssi_real t47 = -SSI_C(2.0)*t15*t43;
-        J[0] = SSI_C(2.0)*t4*t5 + t10 + t11 + t12 + t13 + t8 + t9;
-        J[1] = t16 + t17 + t18 + t19 - SSI_C(2.0)*omega*zeta_x - SSI_C(2.0)*t14*t4 - sg[0]*t2;
-        J[2] = t20 + t21 + t8 + t9 - SSI_C(2.0)*t4*t5;
-        J[3] = SSI_C(2.0)*t14*t4 + t16 + t17 + t22 + t23;
+        J[0] = t10 + t11 + t12 + t13 + t8 + t9 - SSI_C(2.0)*t4*t5;
+        J[1] = SSI_C(2.0)*t14*t4 + t16 + t17 + t18 + t19 - SSI_C(2.0)*omega*zeta_x - sg[0]*t2;
+        J[2] = SSI_C(2.0)*t4*t5 + t20 + t21 + t8 + t9;
+        J[3] = t16 + t17 + t22 + t23 - SSI_C(2.0)*t14*t4;
         J[4] = SSI_C(2.0)*omega*zeta_x + sg[0]*t2 + t22 + t23 + t25 + t27 - SSI_C(2.0)*t26*t5;
         J[5] = SSI_C(2.0)*t14*t26 + t10 + t11 + t12 + t13 + t28 + t9;
         J[6] = SSI_C(2.0)*t26*t5 + t18 + t19 + t25 + t27;
@@ -196,7 +196,7 @@ void ssi_rigid_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,
     dxdt[0] = x1;
     dxdt[1] = -(SSI_C(2.0)*eta*x1*zeta_x + SSI_C(2.0)*ug_acc + SSI_C(4.0)*x1*zeta_x + eta*f[1] + eta*ug_acc + f[0] + f[1])/(SSI_C(2.0) + eta);
     dxdt[2] = x3;
-    dxdt[3] = -(Omega_theta*f[0] + SSI_C(2.0)*Omega_theta*eta*t0*x3*zeta_theta + SSI_C(4.0)*Omega_theta*t0*x3*zeta_theta - Omega_theta*eta*f[1] - Omega_theta*f[1])/(SSI_C(2.0)*t0 + eta*t0);
+    dxdt[3] = (Omega_theta*eta*f[1] + Omega_theta*f[1] - Omega_theta*f[0] - SSI_C(2.0)*Omega_theta*eta*t0*x3*zeta_theta - SSI_C(4.0)*Omega_theta*t0*x3*zeta_theta)/(SSI_C(2.0)*t0 + eta*t0);
 }
 
 /* Constant Jacobians of the time-domain form: d rhs/dx, d rhs/df, d delta/dx. */

@@ -42,36 +42,34 @@ void ssi_rotary_sigma(ssi_real omega, const ssi_real *p, ssi_real *sigma,
     const ssi_real s18 = Ktheta - J1*s7;
     const ssi_real s19 = SSI_C(1.0)/((Ctheta*Ctheta)*s7 + s18*s18);
     sigma[0] = -(s14*s9 + s15*s16)*s17/omega;
-    sigma[1] = -(s15*s9 - s14*s16)*s17;
+    sigma[1] = (s14*s16 - s15*s9)*s17;
     sigma[2] = Ctheta*J1*s19*s4;
     sigma[3] = -J1*s18*s19*s4;
     if (dsigma) {
-        /* intermediate terms (21) */
-        const ssi_real s20 = I1*s0 + Kphi + SSI_C(2.0)*Cphi*Cv + SSI_C(2.0)*I1*Kv + s2 + s3;
-        const ssi_real s21 = I1*s5 + Kphi*s0 + SSI_C(2.0)*Cphi*Cv*Kv + SSI_C(2.0)*Kphi*Kv + s6;
-        const ssi_real s22 = SSI_C(3.0)*I1*s13 + omega*s21 - SSI_C(2.0)*s11*s20;
-        const ssi_real s23 = Cphi*s0 + SSI_C(2.0)*Cphi*Kv + SSI_C(2.0)*Cv*I1*Kv + SSI_C(2.0)*Cv*Kphi + s10;
-        const ssi_real s24 = Cphi + SSI_C(2.0)*Cv*I1 + s12;
-        const ssi_real s25 = SSI_C(3.0)*s23*s7 - Cphi*s5 - SSI_C(2.0)*Cv*Kphi*Kv - SSI_C(5.0)*s24*s4;
-        const ssi_real s26 = s16*s25 - SSI_C(2.0)*s22*s9;
-        const ssi_real s27 = s14*s9 + s15*s16;
-        const ssi_real s28 = s16*s16 + s9*s9;
-        const ssi_real s29 = SSI_C(1.0)/(s28*s28);
-        const ssi_real s30 = SSI_C(1.0)/omega;
+        /* intermediate terms (19) */
+        const ssi_real s20 = s14*s16 - s15*s9;
+        const ssi_real s21 = I1*s0 + Kphi + SSI_C(2.0)*Cphi*Cv + SSI_C(2.0)*I1*Kv + s2 + s3;
+        const ssi_real s22 = I1*s5 + Kphi*s0 + SSI_C(2.0)*Cphi*Cv*Kv + SSI_C(2.0)*Kphi*Kv + s6;
+        const ssi_real s23 = SSI_C(3.0)*I1*s13 + omega*s22 - SSI_C(2.0)*s11*s21;
+        const ssi_real s24 = s14*s9 + s15*s16;
+        const ssi_real s25 = Cphi*s0 + SSI_C(2.0)*Cphi*Kv + SSI_C(2.0)*Cv*I1*Kv + SSI_C(2.0)*Cv*Kphi + s10;
+        const ssi_real s26 = Cphi + SSI_C(2.0)*Cv*I1 + s12;
+        const ssi_real s27 = SSI_C(3.0)*s25*s7 - Cphi*s5 - SSI_C(2.0)*Cv*Kphi*Kv - SSI_C(5.0)*s26*s4;
+        const ssi_real s28 = Cphi*Cv + I1*Kv + Kphi + s2 + s3;
+        const ssi_real s29 = Kphi*Kv + s6;
+        const ssi_real s30 = SSI_C(2.0)*s17*s20*s23 + SSI_C(4.0)*s11*s28 + s17*s24*s27 - SSI_C(2.0)*omega*s29 - SSI_C(6.0)*I1*s13;
         const ssi_real s31 = Cphi*Kv + Cv*Kphi + s10;
         const ssi_real s32 = Cphi + Cv*I1 + s12;
-        const ssi_real s33 = SSI_C(3.0)*s31*s7 - SSI_C(5.0)*s32*s4;
-        const ssi_real s34 = Cphi*Cv + I1*Kv + Kphi + s2 + s3;
-        const ssi_real s35 = Kphi*Kv + s6;
-        const ssi_real s36 = SSI_C(2.0)*s11*s34 - SSI_C(3.0)*I1*s13 - omega*s35;
-        const ssi_real s37 = Ctheta*Ctheta;
-        const ssi_real s38 = omega*s37 - SSI_C(2.0)*J1*omega*s18;
-        const ssi_real s39 = s18*s18 + s37*s7;
-        const ssi_real s40 = SSI_C(1.0)/(s39*s39);
-        dsigma[0] = (SSI_C(2.0)*s14*s22 + SSI_C(2.0)*s16*s36 - s15*s25 - s33*s9)*s17*s30 + SSI_C(2.0)*s26*s27*s29*s30 + s17*s27/(omega*omega);
-        dsigma[1] = (SSI_C(2.0)*s15*s22 + SSI_C(2.0)*s36*s9 + s14*s25 + s16*s33)*s17 + SSI_C(2.0)*(s15*s9 - s14*s16)*s26*s29;
-        dsigma[2] = SSI_C(4.0)*Ctheta*J1*s11*s19 - SSI_C(2.0)*Ctheta*J1*s38*s4*s40;
-        dsigma[3] = SSI_C(2.0)*(J1*J1)*s13*s19 + SSI_C(2.0)*J1*s18*s38*s4*s40 - SSI_C(4.0)*J1*s11*s18*s19;
+        const ssi_real s33 = SSI_C(2.0)*s17*s23*s24 + SSI_C(3.0)*s31*s7 - SSI_C(5.0)*s32*s4 - s17*s20*s27;
+        const ssi_real s34 = SSI_C(1.0)/omega;
+        const ssi_real s35 = J1*J1;
+        const ssi_real s36 = Ctheta*Ctheta;
+        const ssi_real s37 = SSI_C(2.0)*s13*s18*s19*s35 + SSI_C(4.0)*J1*s11 - J1*s13*s19*s36;
+        const ssi_real s38 = Ctheta*J1*s18*s19*s4 + SSI_C(2.0)*Ctheta*s19*s35*s8;
+        dsigma[0] = s17*s24/(omega*omega) - (s33*s9 - s16*s30)*s17*s34;
+        dsigma[1] = (s16*s33 + s30*s9)*s17;
+        dsigma[2] = (Ctheta*omega*s37 + s18*s38)*s19*s34 - Ctheta*J1*s11*s19;
+        dsigma[3] = -(s18*s37 - Ctheta*omega*s38)*s19;
     }
 }
 
@@ -108,7 +106,7 @@ void ssi_rotary_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
     F[3] = SSI_C(2.0)*Omega_theta*omega*z2*zeta_theta + d3[0]*t0*t3*z1 + d3[0]*t0*t3*z3 + d4[0]*eta*t0*t3*z3 + d4[0]*t0*t3*z3 + d4[1]*eta*t0*t3*z0 + d4[1]*t0*t3*z0 + omega*sg[2]*z2 + sg[3]*z3 - d3[1]*t0*t3*z0 - d3[1]*t0*t3*z2 - d4[0]*eta*t0*t3*z1 - d4[0]*t0*t3*z1 - d4[1]*eta*t0*t3*z2 - d4[1]*t0*t3*z2 - t1*z3;
     if (J) {
         /* intermediate terms (44) */
-        const ssi_real t4 = d4[2]*eta*t0*z0 + d4[2]*t0*z0 + d4[3]*eta*t0*z1 + d4[3]*t0*z1 - d4[2]*eta*t0*z2 - d4[2]*t0*z2 - d4[3]*eta*t0*z3 - d4[3]*t0*z3;
+        const ssi_real t4 = d4[2]*eta*t0*z2 + d4[2]*t0*z2 + d4[3]*eta*t0*z3 + d4[3]*t0*z3 - d4[2]*eta*t0*z0 - d4[2]*t0*z0 - d4[3]*eta*t0*z1 - d4[3]*t0*z1;
         const ssi_real t5 = z0 - z2;
         const ssi_real t6 = d3[2]*t0*z0 + d3[2]*t0*z2 + d3[3]*t0*z1 + d3[3]*t0*z3;
         const ssi_real t7 = z0 + z2;
@@ -128,11 +126,11 @@ void ssi_rotary_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
         const ssi_real t21 = -d4[0]*eta*t0;
         const ssi_real t22 = -d4[1]*t0;
         const ssi_real t23 = -d4[1]*eta*t0;
-        const ssi_real t24 = d3[3]*t0*z0 + d3[3]*t0*z2 - d3[2]*t0*z1 - d3[2]*t0*z3;
-        const ssi_real t25 = -SSI_C(2.0)*t24*t7;
+        const ssi_real t24 = d3[2]*t0*z1 + d3[2]*t0*z3 - d3[3]*t0*z0 - d3[3]*t0*z2;
+        const ssi_real t25 = SSI_C(2.0)*t24*t7;
         const ssi_real t26 = d4[2]*eta*t0*z3 + d4[2]*t0*z3 + d4[3]*eta*t0*z0 + d4[3]*t0*z0 - d4[2]*eta*t0*z1 - d4[2]*t0*z1 - d4[3]*eta*t0*z2 - d4[3]*t0*z2;
         const ssi_real t27 = -d3[1]*t0;
-        const ssi_real t28 = -SSI_C(2.0)*t15*t24;
+        const ssi_real t28 = SSI_C(2.0)*t15*t24;
         const ssi_real t29 = d4[2]*eta*t0*t3*z2 + d4[2]*t0*t3*z2 + d4[3]*eta*t0*t3*z3 + d4[3]*t0*t3*z3 - d4[2]*eta*t0*t3*z0 - d4[2]*t0*t3*z0 - d4[3]*eta*t0*t3*z1 - d4[3]*t0*t3*z1;
         const ssi_real t30 = d3[2]*t0*t3*z0 + d3[2]*t0*t3*z2 + d3[3]*t0*t3*z1 + d3[3]*t0*t3*z3;
         const ssi_real t31 = SSI_C(2.0)*t30*t7;
@@ -152,10 +150,10 @@ void ssi_rotary_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
         const ssi_real t45 = d4[2]*eta*t0*t3*z1 + d4[2]*t0*t3*z1 + d4[3]*eta*t0*t3*z2 + d4[3]*t0*t3*z2 - d4[2]*eta*t0*t3*z3 - d4[2]*t0*t3*z3 - d4[3]*eta*t0*t3*z0 - d4[3]*t0*t3*z0;
         const ssi_real t46 = -d3[1]*t0*t3;
         const ssi_real t47 = -SSI_C(2.0)*t15*t43;
-        J[0] = SSI_C(2.0)*t4*t5 + t10 + t11 + t12 + t13 + t8 + t9;
-        J[1] = t16 + t17 + t18 + t19 - SSI_C(2.0)*omega*zeta_x - SSI_C(2.0)*t14*t4 - sg[0]*t2;
-        J[2] = t20 + t21 + t8 + t9 - SSI_C(2.0)*t4*t5;
-        J[3] = SSI_C(2.0)*t14*t4 + t16 + t17 + t22 + t23;
+        J[0] = t10 + t11 + t12 + t13 + t8 + t9 - SSI_C(2.0)*t4*t5;
+        J[1] = SSI_C(2.0)*t14*t4 + t16 + t17 + t18 + t19 - SSI_C(2.0)*omega*zeta_x - sg[0]*t2;
+        J[2] = SSI_C(2.0)*t4*t5 + t20 + t21 + t8 + t9;
+        J[3] = t16 + t17 + t22 + t23 - SSI_C(2.0)*t14*t4;
         J[4] = SSI_C(2.0)*omega*zeta_x + sg[0]*t2 + t22 + t23 + t25 + t27 - SSI_C(2.0)*t26*t5;
         J[5] = SSI_C(2.0)*t14*t26 + t10 + t11 + t12 + t13 + t28 + t9;
         J[6] = SSI_C(2.0)*t26*t5 + t18 + t19 + t25 + t27;
@@ -262,7 +260,7 @@ void ssi_rotary_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,
     dxdt[3] = x4;
     dxdt[4] = -(Cphi*Cv*eta*x4 + Cv*Kphi*eta*x3 + SSI_C(2.0)*Cphi*Cv*x4 + SSI_C(2.0)*Cphi*eta*x4*zeta_x + SSI_C(2.0)*Cv*Kphi*x3 + SSI_C(2.0)*Cv*eta*t1*x4*zeta_x + SSI_C(2.0)*Kphi*eta*x3*zeta_x + SSI_C(4.0)*Cphi*x4*zeta_x + SSI_C(4.0)*Cv*t1*x4*zeta_x + SSI_C(4.0)*Kphi*x3*zeta_x - Cv*eta*f[1]*h1 - Cv*f[0]*h1 - Cv*f[1]*h1 - SSI_C(2.0)*Cv*eta*h1*x1*zeta_x - SSI_C(2.0)*Kv*eta*h1*x2*zeta_x - SSI_C(4.0)*Cv*h1*x1*zeta_x - SSI_C(4.0)*Kv*h1*x2*zeta_x)/(Cv*I1*eta + SSI_C(2.0)*Cv*I1 + SSI_C(2.0)*I1*eta*zeta_x + SSI_C(4.0)*I1*zeta_x);
     dxdt[5] = x6;
-    dxdt[6] = -(Ctheta*Omega_theta*f[0] + SSI_C(2.0)*Ctheta*Omega_theta*eta*t2*x6*zeta_theta + SSI_C(2.0)*Ktheta*Omega_theta*eta*t2*x7*zeta_theta + SSI_C(4.0)*Ctheta*Omega_theta*t2*x6*zeta_theta + SSI_C(4.0)*Ktheta*Omega_theta*t2*x7*zeta_theta - Ctheta*Omega_theta*eta*f[1] - Ctheta*Omega_theta*f[1])/(Ctheta*eta*t2 + SSI_C(2.0)*Ctheta*t2 + SSI_C(2.0)*Omega_theta*eta*t3*zeta_theta + SSI_C(4.0)*Omega_theta*t3*zeta_theta);
+    dxdt[6] = (Ctheta*Omega_theta*eta*f[1] + Ctheta*Omega_theta*f[1] - Ctheta*Omega_theta*f[0] - SSI_C(2.0)*Ctheta*Omega_theta*eta*t2*x6*zeta_theta - SSI_C(2.0)*Ktheta*Omega_theta*eta*t2*x7*zeta_theta - SSI_C(4.0)*Ctheta*Omega_theta*t2*x6*zeta_theta - SSI_C(4.0)*Ktheta*Omega_theta*t2*x7*zeta_theta)/(Ctheta*eta*t2 + SSI_C(2.0)*Ctheta*t2 + SSI_C(2.0)*Omega_theta*eta*t3*zeta_theta + SSI_C(4.0)*Omega_theta*t3*zeta_theta);
     dxdt[7] = -(Ktheta*eta*x7 + Omega_theta*eta*f[1]*t2 + Omega_theta*f[1]*t2 + SSI_C(2.0)*Ktheta*x7 - Omega_theta*f[0]*t2 - SSI_C(2.0)*J1*Omega_theta*eta*x6*zeta_theta - SSI_C(4.0)*J1*Omega_theta*x6*zeta_theta)/(Ctheta*eta + SSI_C(2.0)*Ctheta + SSI_C(2.0)*J1*Omega_theta*eta*zeta_theta + SSI_C(4.0)*J1*Omega_theta*zeta_theta);
 }
 

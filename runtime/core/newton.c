@@ -70,6 +70,9 @@ static inline int ssi_lu_solve_n(int n, ssi_real *a, ssi_real *b)
         for (j = i + 1; j < n; j++)
             t -= a[i * n + j] * b[j];
         b[i] = t * rdiag[i];
+        /* a finite but badly scaled matrix can still overflow here */
+        if (!isfinite(b[i]))
+            return SSI_ENONFINITE;
     }
     return SSI_SUCCESS;
 }
@@ -171,9 +174,10 @@ int ssi_newton_iterate(ssi_newton *s)
         s->iter++;
         return SSI_SUCCESS;
     }
-    for (i = 0; i < n * n; i++)
+    /* Whole arrays (init fills them), so static analysis sees them set. */
+    for (i = 0; i < SSI_NZ_MAX * SSI_NZ_MAX; i++)
         a[i] = s->J[i];
-    for (i = 0; i < n; i++)
+    for (i = 0; i < SSI_NZ_MAX; i++)
         dz[i] = -s->F[i];
     rc = ssi_lu_solve(n, a, dz);
     if (rc != SSI_SUCCESS)
@@ -190,6 +194,7 @@ int ssi_newton_iterate(ssi_newton *s)
          * little more than F alone (they share sigma and the describing
          * function), so the first trial takes J too; backtracked trials
          * evaluate F only. */
+        /* cppcheck-suppress legacyUninitvar ; Jt is an output buffer */
         s->m->residual(s->omega, zt, s->p, Ft, k == 0 ? Jt : 0, 0);
         /* A non-finite trial value just means the step was too long. */
         if (ssi_all_finite(n, Ft)) {
@@ -240,7 +245,7 @@ int ssi_newton_solve(const ssi_model *m, const ssi_real *p, ssi_real omega,
 
     if (iters != 0)
         *iters = 0;
-    if (z == 0)
+    if (z == 0 || !(ftol >= SSI_C(0.0)))
         return SSI_EBADPARAM;
     rc = ssi_newton_init(&s, m, p, omega, z);
     if (rc != SSI_SUCCESS)

@@ -592,6 +592,8 @@ static int job_path(const fig_ctx *x, const gp_job *j, int k, char *buf,
     static const char *const ext[5] = {"png", "svg", "gp.err", "png", "svg"};
     char name[128];
 
+    if (k < 0 || k > 4)
+        return -1;
     if (k < 3)
         snprintf(name, sizeof name, "%s.%s.tmp.%ld", j->id, ext[k],
                  (long)getpid());

@@ -588,13 +588,12 @@ static int chk_far_ebar(const ssi_model *m, const ssi_inputs *base,
                 if (rel_spread(v, 3) < sp_min)
                     sp_min = rel_spread(v, 3);
             }
-            if (bad)
+            if (bad) {
                 ok = 0;
-            if (bad)
                 addf(f, "h=%g chi=%g: mu1 not increasing in ebar at %d of %d "
                      "Omega_theta (first %.1f); smallest spread %.1f%%",
                      heights[h], eb_chi[c], bad, OT_N, badot, 100.0 * sp_min);
-            else
+            } else
                 addf(f, "h=%g chi=%g: mu1 increasing in ebar at all %d "
                      "Omega_theta; smallest spread %.1f%%", heights[h],
                      eb_chi[c], OT_N, 100.0 * sp_min);

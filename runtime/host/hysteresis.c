@@ -48,7 +48,7 @@ static double work_plastic(double alpha, double s, double x0, double x1)
 
 double ssi_hyst_commit(ssi_hyst *h, double d_old, double d, double *work)
 {
-    double xp_new, f, w = 0.0, dy;
+    double xp_new, f, w, dy;
 
     f = ssi_hyst_force(h, d, 0, &xp_new);
     if (work != 0) {

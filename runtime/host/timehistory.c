@@ -686,7 +686,7 @@ int ssi_th_kb_advance(ssi_th_kb *k, double omega, int *jumped)
 {
     double cur = k->omega, hstep = KB_MAX_STEP;
     ssi_real z[SSI_NZ_MAX], trial[SSI_NZ_MAX];
-    int halvings = 0, st = SSI_SUCCESS, jumps = 0;
+    int halvings = 0, st, jumps = 0;
 
     if (jumped != 0)
         *jumped = 0;

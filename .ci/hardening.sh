@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# .ci/hardening.sh: the hardening stage of CI (issue 6), run after the main
+# tests.  Installs nothing.  (1) a second build of the whole project with
+# AddressSanitizer + UndefinedBehaviorSanitizer and its ctest suite;
+# (2) bounded libFuzzer runs (~20 s per harness) with Debian clang.
+# Exits non-zero on any build failure, test failure, sanitizer report or
+# fuzzer crash.  Build trees: build-asan/ and build-fuzz/ (override with
+# SSI_ASAN_DIR / SSI_FUZZ_DIR); SSI_FUZZ_SECONDS sets the time per harness.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+asan_dir=${SSI_ASAN_DIR:-$root/build-asan}
+fuzz_dir=${SSI_FUZZ_DIR:-$root/build-fuzz}
+seconds=${SSI_FUZZ_SECONDS:-20}
+jobs=${SSI_JOBS:-2}
+
+# Set before the build: ssi-derive runs under the sanitizers at build time.
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export LSAN_OPTIONS=suppressions=$root/.ci/lsan.supp:print_suppressions=0
+
+echo "== hardening 1/2: ASan + UBSan build and ctest ($asan_dir)"
+san="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+status=0
+cmake -S "$root" -B "$asan_dir" -DCMAKE_BUILD_TYPE=Debug \
+    -DCMAKE_C_FLAGS="$san" -DCMAKE_CXX_FLAGS="$san" \
+    -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
+# A failure in one stage is reported and the next stage still runs, so one
+# CI run shows every finding; the exit status is non-zero if any failed.
+if cmake --build "$asan_dir" -j"$jobs"; then
+    # The cross/QEMU tests and the static analysis run no host code under
+    # the sanitizers and already ran in the main build: excluded here.
+    ctest --test-dir "$asan_dir" -j"$jobs" --output-on-failure \
+          -LE 'cross|analysis' --timeout 900 || { echo "FAIL: sanitizer ctest"; status=1; }
+else
+    echo "FAIL: sanitizer build (a sanitizer report while ssi-derive ran fails it too)"
+    status=1
+fi
+
+echo "== hardening 2/2: libFuzzer, ${seconds} s per harness ($fuzz_dir)"
+command -v clang >/dev/null || { echo "FAIL: clang not installed"; exit 1; }
+cmake -S "$root/fuzz" -B "$fuzz_dir" -DCMAKE_C_COMPILER=clang >/dev/null
+cmake --build "$fuzz_dir" -j"$jobs"
+for h in options params solver; do
+    work=$fuzz_dir/corpus-$h
+    mkdir -p "$work" "$fuzz_dir/artifacts"
+    # New inputs go to the build tree; the committed corpus only seeds.
+    if ! "$fuzz_dir/fuzz_$h" -max_total_time="$seconds" -timeout=10 \
+            -rss_limit_mb=2048 -print_final_stats=1 -close_fd_mask=2 \
+            -artifact_prefix="$fuzz_dir/artifacts/$h-" \
+            "$work" "$root/fuzz/corpus/$h" >"$fuzz_dir/fuzz_$h.log" 2>&1; then
+        echo "FAIL: fuzz_$h found a crash; reproducer in $fuzz_dir/artifacts/"
+        echo "      (add it to fuzz/regressions/$h/ so ctest keeps checking it)"
+        grep -E 'CHECK failed|ERROR|runtime error' "$fuzz_dir/fuzz_$h.log" | head -5
+        status=1
+    fi
+    echo "fuzz_$h: $(grep -E '^stat::number_of_executed_units' "$fuzz_dir/fuzz_$h.log" | awk '{print $2}') executions in ${seconds} s"
+done
+exit $status

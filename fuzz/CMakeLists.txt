@@ -1,0 +1,28 @@
+# fuzz: libFuzzer harnesses (Debian clang) for the CLI option parser, the
+# core's parameter validation and the solver entry points, built with
+# ASan + UBSan.  .ci/hardening.sh configures this with CC=clang and runs each.
+cmake_minimum_required(VERSION 3.25)
+project(ssi_fuzz LANGUAGES C)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_EXTENSIONS ON)   # getopt_long, freopen in the harnesses
+
+get_filename_component(SSI_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
+file(GLOB SSI_CORE_SRCS CONFIGURE_DEPENDS ${SSI_ROOT}/runtime/core/*.c
+     ${SSI_ROOT}/generated/*.c)
+set(SSI_FUZZ_FLAGS -g -O1 -fno-omit-frame-pointer
+    -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
+
+add_library(ssi_fuzz_core STATIC ${SSI_CORE_SRCS}
+            ${SSI_ROOT}/runtime/host/options.c)
+target_include_directories(ssi_fuzz_core PUBLIC ${SSI_ROOT}/generated
+                           ${SSI_ROOT}/runtime/core ${SSI_ROOT}/runtime/host)
+# The library is instrumented for coverage but has no main.
+target_compile_options(ssi_fuzz_core PRIVATE -g -O1 -fno-omit-frame-pointer
+    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+
+foreach(h options params solver)
+  add_executable(fuzz_${h} fuzz_${h}.c)
+  target_compile_options(fuzz_${h} PRIVATE ${SSI_FUZZ_FLAGS})
+  target_link_options(fuzz_${h} PRIVATE ${SSI_FUZZ_FLAGS})
+  target_link_libraries(fuzz_${h} PRIVATE ssi_fuzz_core m)
+endforeach()

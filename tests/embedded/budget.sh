@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# budget.sh SRC ARMBIN TARGET TEXT_MAX STACK_MAX: the embedded budgets of
+# docs/embedded.md for one target (m4f or m7): flash of the core +
+# generated code, zero .data/.bss and no heap, and the static worst-case
+# stack of one Newton solve (tests/embedded/stack_usage.awk).  Exit 77
+# (ctest SKIP) only when the cross toolchain is not installed.
+set -euo pipefail
+src=$1
+bin=$2
+t=$3
+text_max=$4
+stack_max=$5
+here=$src/tests/embedded
+if ! command -v arm-none-eabi-gcc >/dev/null 2>&1; then
+    echo "SKIP: arm-none-eabi-gcc not found (apt-get install gcc-arm-none-eabi libnewlib-arm-none-eabi)"
+    exit 77
+fi
+lib=$bin/libssi_core_$t.a
+[[ -f $lib ]] || { echo "FAIL: $lib missing (did embedded_cross_build fail?)"; exit 1; }
+fail=0
+
+echo "== sizes (arm-none-eabi-size, bytes; text includes .rodata)"
+arm-none-eabi-size -t "$lib" | sed "s|($lib)||; s|ex $lib||"
+read -r lt ld lb < <(arm-none-eabi-size -t "$lib" | awk '/TOTALS/ { print $1, $2, $3 }')
+# The deployable solver: every core object plus the describing function
+# and the largest single building model (a firmware links one variant).
+read -r st < <(arm-none-eabi-size "$lib" | awk '
+    NR > 1 { n = $6; sub(/\.c\.obj.*/, "", n); sz[n] = $1 }
+    END {
+        core = 0
+        for (k in sz)
+            if (k !~ /^ssi_gen_/) core += sz[k]
+        best = 0
+        split("paper rotary rigid", v, " ")
+        for (i in v) if (sz["ssi_gen_" v[i]] > best) best = sz["ssi_gen_" v[i]]
+        print core + sz["ssi_gen_df"] + best
+    }')
+read -r _ et _ ed _ eb < <(awk -v archive="libssi_core_$t.a" -f "$here/map_sizes.awk" "$bin/ssi_example_$t.map")
+echo "SIZE $t library(all variants) text=$lt data=$ld bss=$lb"
+echo "SIZE $t core+df+one-model text=$st (budget $text_max)"
+echo "SIZE $t linked-in-example text=$et data=$ed bss=$eb"
+if (( st > text_max )); then
+    echo "FAIL: core + one model .text $st > $text_max"
+    fail=1
+fi
+if (( ld != 0 || lb != 0 )); then
+    echo "FAIL: core has .data=$ld .bss=$lb (expected none: no mutable state)"
+    fail=1
+fi
+for elf in "$bin/ssi_sweep_$t.elf" "$bin/ssi_example_$t.elf"; do
+    if arm-none-eabi-nm "$elf" | grep -Eq ' (malloc|_malloc_r|free|_free_r|_sbrk|_sbrk_r|calloc|realloc)$'; then
+        echo "FAIL: $elf links an allocator"
+        fail=1
+    fi
+done
+echo "HEAP $t: no allocator linked into the firmware images"
+
+echo "== static stack (-fstack-usage call graph + library frames from the ELF)"
+libs=$(mktemp)
+trap 'rm -f "$libs"' EXIT
+arm-none-eabi-objdump -d --no-show-raw-insn "$bin/ssi_sweep_$t.elf" |
+    awk -v roots='sin cos atan2 sinf cosf atan2f sqrt sqrtf memcpy memset __aeabi_dadd __aeabi_dsub __aeabi_dmul __aeabi_ddiv __aeabi_d2f __aeabi_dcmplt __aeabi_dcmple __aeabi_dcmpgt __aeabi_dcmpge __aeabi_dcmpun' \
+        -f "$here/elf_stack.awk" >"$libs"
+cat "$libs"
+out=$(awk -v lib="$libs" -v roots='ssi_newton_solve ssi_cont_step ssi_cont_init ssi_constants ssi_linear_guess' \
+    -v indirect='^ssi_[a-z0-9_]+_(residual|sigma)$' \
+    -f "$here/stack_usage.awk" $(find "$bin/CMakeFiles/ssi_core_$t.dir" -name '*.ci')) || fail=1
+echo "$out"
+newton=$(echo "$out" | awk '$1 == "STACK" && $2 == "ssi_newton_solve" { print $3 }')
+if [[ -z $newton ]] || (( newton > stack_max )); then
+    echo "FAIL: Newton solve stack ${newton:-unknown} > $stack_max"
+    fail=1
+fi
+(( fail == 0 )) && echo "PASS: $t within budget (text $st <= $text_max, Newton stack $newton <= $stack_max, no heap)"
+exit $fail
