@@ -27,10 +27,17 @@ cmake -S "$root" -B "$asan_dir" -DCMAKE_BUILD_TYPE=Debug \
 # A failure in one stage is reported and the next stage still runs, so one
 # CI run shows every finding; the exit status is non-zero if any failed.
 if cmake --build "$asan_dir" -j"$jobs"; then
-    # The cross/QEMU tests and the static analysis run no host code under
-    # the sanitizers and already ran in the main build: excluded here.
+    # Excluded here, all checked by the main build:
+    # - the cross/QEMU tests and the static analysis (no host code);
+    # - core_symbols, which forbids exactly the __asan/__ubsan references
+    #   that instrumentation adds;
+    # - the byte comparisons of generated/ and docs/audit.md: libasan is
+    #   loaded first and moves libginac, whose type-info addresses seed
+    #   GiNaC's term order (docs/derivation.md), so the instrumented
+    #   ssi-derive orders terms differently (same values).
     ctest --test-dir "$asan_dir" -j"$jobs" --output-on-failure \
-          -LE 'cross|analysis' --timeout 900 || { echo "FAIL: sanitizer ctest"; status=1; }
+          -LE 'cross|analysis' -E '^(core_symbols|generated_up_to_date|audit_doc_up_to_date)$' \
+          --timeout 900 || { echo "FAIL: sanitizer ctest"; status=1; }
 else
     echo "FAIL: sanitizer build (a sanitizer report while ssi-derive ran fails it too)"
     status=1
