@@ -835,7 +835,7 @@ static int spec_panel(fig_ctx *x, const char *id, const char *title, int q,
         l[i].series = i;
         l[i].col_x = SPEC_COL_OMEGA;
         l[i].col_y = SPEC_COL_A1 + q;
-        snprintf(l[i].key, sizeof l[i].key, "%s", s[i].key);
+        snprintf(l[i].key, sizeof l[i].key, "%.150s", s[i].key);
         l[i].color = s[i].color;
         l[i].dash = s[i].dash;
         l[i].points = 0;
@@ -870,10 +870,10 @@ static int duct_panel(fig_ctx *x, const char *id, const char *title,
             l[nl].col_x = DUCT_COL_OT;
             l[nl].col_y = e == 1 ? DUCT_COL_MU1 : DUCT_COL_MU2;
             if (elements == 3)
-                snprintf(l[nl].key, sizeof l[nl].key, "element %d, %s", e,
+                snprintf(l[nl].key, sizeof l[nl].key, "element %d, %.140s", e,
                          s[i].key);
             else
-                snprintf(l[nl].key, sizeof l[nl].key, "%s", s[i].key);
+                snprintf(l[nl].key, sizeof l[nl].key, "%.150s", s[i].key);
             l[nl].color = s[i].color;
             l[nl].dash = elements == 3 ? e - 1 : s[i].dash;
             l[nl].points = 1;

@@ -118,7 +118,7 @@ int ssi_th_harmonic(const ssi_model *m, const ssi_real *p, double omega,
     gsl_matrix_complex *a;
     gsl_vector_complex *b, *x;
     gsl_permutation *perm;
-    ssi_real xs[NY], dl[2], gm[2];
+    ssi_real xs[NY] = {0}, dl[2], gm[2];
     int i, j, k, n, sig, rc = SSI_TH_OK;
 
     if (!model_ok(m))
@@ -250,7 +250,7 @@ typedef struct th_ctx {
 static void th_delta(const th_ctx *c, const double *y, double *delta,
                      double *gam)
 {
-    ssi_real xs[NY], dl[2], gm[2];
+    ssi_real xs[NY] = {0}, dl[2], gm[2];
     int i;
 
     for (i = 0; i < c->M.ny; ++i)
