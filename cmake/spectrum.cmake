@@ -42,3 +42,10 @@ add_test(NAME spectrum_fold_search COMMAND ssi_fold_search --cases 24 --check)
 
 add_test(NAME spectrum_cli
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/spectrum/cli_spectrum.sh $<TARGET_FILE:ssi>)
+
+# Regression: this elasto-plastic case once stopped with step_underflow on
+# the yield kink at Omega = 0.99547 (A3 = 1 + 9e-11); ssi exits 3 if any
+# point fails, so the test fails if the kink hop in continuation.c regresses.
+add_test(NAME spectrum_kink_regression
+  COMMAND ssi spectrum --chi 4.227848101265823 --ebar 0.04615384615384615
+          --alpha 0 --output ${CMAKE_BINARY_DIR}/kink_regression.csv)

@@ -369,16 +369,17 @@ std::string emit_variant(const Derived &d, EmitStats &st) {
         collect_symbols(d.Q4, used);
         used.insert(S.alpha);
         os << "/* Averaged equations (9)-(10) in Cartesian amplitudes\n"
-              " * z = (A1 cos Phi1, A1 sin Phi1, A2 cos Phi2, A2 sin Phi2):\n"
+              " * z = (A1 cos Phi1, A1 sin Phi1, A2 cos Phi2, A2 sin Phi2), with sigma and\n"
+              " * d sigma/d Omega given (sg, dsg; dsg read only for dFdomega):\n"
               " * F = (Re E1, Im E1, Re E2, Im E2); J = dF/dz row-major; dFdomega = dF/dOmega. */\n"
-           << "void ssi_" << v << "_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,\n"
-           << "    ssi_real *F, ssi_real *J, ssi_real *dFdomega)\n{\n"
-           << "    ssi_real sg[4], dsg[4], d3[4], d4[4];\n"
+           << "void ssi_" << v << "_residual_sg(ssi_real omega, const ssi_real *sg,\n"
+           << "    const ssi_real *dsg, const ssi_real *z, const ssi_real *p, ssi_real *F,\n"
+           << "    ssi_real *J, ssi_real *dFdomega)\n{\n"
+           << "    ssi_real d3[4], d4[4];\n"
            << declare_inputs(used, true, false);
         CPrinter pr(names);
         os << "    const ssi_real Q3 = " << pr(d.Q3) << "; /* A3^2, eq. (23a) */\n"
            << "    const ssi_real Q4 = " << pr(d.Q4) << "; /* A4^2, eq. (23b) */\n"
-           << "    ssi_" << v << "_sigma(omega, p, sg, dFdomega ? dsg : 0);\n"
            << "    ssi_gen_df(Q3, alpha, d3);\n"
            << "    ssi_gen_df(Q4, alpha, d4);\n";
         if (!used.count(S.Omega)) os << "    (void)omega;\n";
@@ -391,6 +392,13 @@ std::string emit_variant(const Derived &d, EmitStats &st) {
         os << "    }\n    if (dFdomega) {\n";
         fw.block({{"dFdomega[0]", "dFdomega[1]", "dFdomega[2]", "dFdomega[3]"}, dF}, "        ");
         os << "    }\n    (void)dsg;\n}\n\n";
+        os << "/* The same with sigma computed here. */\n"
+           << "void ssi_" << v << "_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,\n"
+           << "    ssi_real *F, ssi_real *J, ssi_real *dFdomega)\n{\n"
+           << "    ssi_real sg[4], dsg[4];\n"
+           << "    ssi_" << v << "_sigma(omega, p, sg, dFdomega ? dsg : 0);\n"
+           << "    ssi_" << v << "_residual_sg(omega, sg, dsg, z, p, F, J, dFdomega);\n"
+           << "}\n\n";
     }
 
     // Polar form (24a-d) with (23).
@@ -509,7 +517,7 @@ std::string emit_variant(const Derived &d, EmitStats &st) {
        << "    4, SSI_NP, 4, ssi_building_z_names, ssi_building_param_names,\n"
        << "    ssi_" << v << "_sigma, ssi_" << v << "_residual, ssi_" << v << "_residual_polar,\n"
        << "    " << ny << ", ssi_" << v << "_x_names, ssi_" << v << "_td_rhs, ssi_" << v
-       << "_td_jac, ssi_" << v << "_td_delta};\n";
+       << "_td_jac, ssi_" << v << "_td_delta,\n    ssi_" << v << "_residual_sg};\n";
     return os.str();
 }
 
@@ -548,7 +556,7 @@ std::string emit_duffing(const DerivedDuffing &d, EmitStats &st) {
           "    \"duffing\",\n"
           "    \"test model: Duffing oscillator in first-harmonic balance (folds)\",\n"
           "    2, SSI_DUFFING_NP, 0, ssi_duffing_z_names, ssi_duffing_param_names,\n"
-          "    0, ssi_duffing_residual, 0, 0, 0, 0, 0, 0};\n";
+          "    0, ssi_duffing_residual, 0, 0, 0, 0, 0, 0, 0};\n";
     return os.str();
 }
 
@@ -609,6 +617,9 @@ EmitStats emit_all(const std::string &dir, const std::vector<Derived> &ds,
           << "    ssi_real *dsigma);\n"
           << "void ssi_" << v << "_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,\n"
           << "    ssi_real *F, ssi_real *J, ssi_real *dFdomega);\n"
+          << "void ssi_" << v << "_residual_sg(ssi_real omega, const ssi_real *sg,\n"
+          << "    const ssi_real *dsg, const ssi_real *z, const ssi_real *p, ssi_real *F,\n"
+          << "    ssi_real *J, ssi_real *dFdomega);\n"
           << "void ssi_" << v << "_residual_polar(ssi_real omega, const ssi_real *y,\n"
           << "    const ssi_real *p, ssi_real *F);\n"
           << "void ssi_" << v << "_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,\n"

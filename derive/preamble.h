@@ -97,4 +97,11 @@ typedef struct ssi_model {
      * gam[2] = (Gamma_x, Gamma_theta), eq. (14); gam nullable. */
     void (*td_delta)(const ssi_real *x, const ssi_real *p, ssi_real *delta,
                      ssi_real *gam);
+    /* The production residual with sigma[nsigma] (and dsigma, read only
+     * when dFdomega is non-NULL) supplied by the caller, so a solve at
+     * fixed omega evaluates sigma once; residual == sigma + residual_sg.
+     * NULL where the model has no sigma. */
+    void (*residual_sg)(ssi_real omega, const ssi_real *sg, const ssi_real *dsg,
+                        const ssi_real *z, const ssi_real *p, ssi_real *F,
+                        ssi_real *J, ssi_real *dFdomega);
 } ssi_model;

@@ -106,6 +106,13 @@ typedef struct ssi_model {
      * gam[2] = (Gamma_x, Gamma_theta), eq. (14); gam nullable. */
     void (*td_delta)(const ssi_real *x, const ssi_real *p, ssi_real *delta,
                      ssi_real *gam);
+    /* The production residual with sigma[nsigma] (and dsigma, read only
+     * when dFdomega is non-NULL) supplied by the caller, so a solve at
+     * fixed omega evaluates sigma once; residual == sigma + residual_sg.
+     * NULL where the model has no sigma. */
+    void (*residual_sg)(ssi_real omega, const ssi_real *sg, const ssi_real *dsg,
+                        const ssi_real *z, const ssi_real *p, ssi_real *F,
+                        ssi_real *J, ssi_real *dFdomega);
 } ssi_model;
 
 /* Operation counts of the generated bodies (add + mul + div + call),
@@ -132,6 +139,9 @@ void ssi_paper_sigma(ssi_real omega, const ssi_real *p, ssi_real *sigma,
     ssi_real *dsigma);
 void ssi_paper_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
     ssi_real *F, ssi_real *J, ssi_real *dFdomega);
+void ssi_paper_residual_sg(ssi_real omega, const ssi_real *sg,
+    const ssi_real *dsg, const ssi_real *z, const ssi_real *p, ssi_real *F,
+    ssi_real *J, ssi_real *dFdomega);
 void ssi_paper_residual_polar(ssi_real omega, const ssi_real *y,
     const ssi_real *p, ssi_real *F);
 void ssi_paper_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,
@@ -147,6 +157,9 @@ void ssi_rotary_sigma(ssi_real omega, const ssi_real *p, ssi_real *sigma,
     ssi_real *dsigma);
 void ssi_rotary_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
     ssi_real *F, ssi_real *J, ssi_real *dFdomega);
+void ssi_rotary_residual_sg(ssi_real omega, const ssi_real *sg,
+    const ssi_real *dsg, const ssi_real *z, const ssi_real *p, ssi_real *F,
+    ssi_real *J, ssi_real *dFdomega);
 void ssi_rotary_residual_polar(ssi_real omega, const ssi_real *y,
     const ssi_real *p, ssi_real *F);
 void ssi_rotary_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,
@@ -162,6 +175,9 @@ void ssi_rigid_sigma(ssi_real omega, const ssi_real *p, ssi_real *sigma,
     ssi_real *dsigma);
 void ssi_rigid_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
     ssi_real *F, ssi_real *J, ssi_real *dFdomega);
+void ssi_rigid_residual_sg(ssi_real omega, const ssi_real *sg,
+    const ssi_real *dsg, const ssi_real *z, const ssi_real *p, ssi_real *F,
+    ssi_real *J, ssi_real *dFdomega);
 void ssi_rigid_residual_polar(ssi_real omega, const ssi_real *y,
     const ssi_real *p, ssi_real *F);
 void ssi_rigid_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,

@@ -28,12 +28,14 @@ void ssi_rigid_sigma(ssi_real omega, const ssi_real *p, ssi_real *sigma,
 }
 
 /* Averaged equations (9)-(10) in Cartesian amplitudes
- * z = (A1 cos Phi1, A1 sin Phi1, A2 cos Phi2, A2 sin Phi2):
+ * z = (A1 cos Phi1, A1 sin Phi1, A2 cos Phi2, A2 sin Phi2), with sigma and
+ * d sigma/d Omega given (sg, dsg; dsg read only for dFdomega):
  * F = (Re E1, Im E1, Re E2, Im E2); J = dF/dz row-major; dFdomega = dF/dOmega. */
-void ssi_rigid_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
-    ssi_real *F, ssi_real *J, ssi_real *dFdomega)
+void ssi_rigid_residual_sg(ssi_real omega, const ssi_real *sg,
+    const ssi_real *dsg, const ssi_real *z, const ssi_real *p, ssi_real *F,
+    ssi_real *J, ssi_real *dFdomega)
 {
-    ssi_real sg[4], dsg[4], d3[4], d4[4];
+    ssi_real d3[4], d4[4];
     const ssi_real zeta_x = p[SSI_P_ZETA_X];
     const ssi_real zeta_theta = p[SSI_P_ZETA_THETA];
     const ssi_real Omega_theta = p[SSI_P_OMEGA_THETA];
@@ -46,7 +48,6 @@ void ssi_rigid_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
     const ssi_real z3 = z[3];
     const ssi_real Q3 = (z0 + z2)*(z0 + z2) + (z1 + z3)*(z1 + z3); /* A3^2, eq. (23a) */
     const ssi_real Q4 = (z0 - z2)*(z0 - z2) + (z3 - z1)*(z3 - z1); /* A4^2, eq. (23b) */
-    ssi_rigid_sigma(omega, p, sg, dFdomega ? dsg : 0);
     ssi_gen_df(Q3, alpha, d3);
     ssi_gen_df(Q4, alpha, d4);
     /* intermediate terms (4) */
@@ -129,6 +130,15 @@ void ssi_rigid_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
         dFdomega[3] = SSI_C(2.0)*Omega_theta*z2*zeta_theta + dsg[2]*omega*z2 + dsg[3]*z3 + sg[2]*z2 - SSI_C(2.0)*omega*z3;
     }
     (void)dsg;
+}
+
+/* The same with sigma computed here. */
+void ssi_rigid_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
+    ssi_real *F, ssi_real *J, ssi_real *dFdomega)
+{
+    ssi_real sg[4], dsg[4];
+    ssi_rigid_sigma(omega, p, sg, dFdomega ? dsg : 0);
+    ssi_rigid_residual_sg(omega, sg, dsg, z, p, F, J, dFdomega);
 }
 
 /* The paper's polar form, eqs. (24a-d) with (23), y = (A1, Phi1, A2, Phi2). */
@@ -280,4 +290,5 @@ const ssi_model ssi_model_rigid = {
     "rigid base: no soil-structure interaction (sigma = 0)",
     4, SSI_NP, 4, ssi_building_z_names, ssi_building_param_names,
     ssi_rigid_sigma, ssi_rigid_residual, ssi_rigid_residual_polar,
-    4, ssi_rigid_x_names, ssi_rigid_td_rhs, ssi_rigid_td_jac, ssi_rigid_td_delta};
+    4, ssi_rigid_x_names, ssi_rigid_td_rhs, ssi_rigid_td_jac, ssi_rigid_td_delta,
+    ssi_rigid_residual_sg};

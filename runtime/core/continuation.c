@@ -548,6 +548,48 @@ static int end_point(ssi_cont *c, const ssi_cont_point *a,
     return SSI_SUCCESS;
 }
 
+/* Across the yield kink (|delta| = 1, where the quadrature part of the
+ * describing function has a corner) the arclength corrector can fail at
+ * every step size: the tangent of one piece points off the other.  A
+ * fixed-Omega Newton solve just beyond the corner, started from the
+ * tangent's prediction, still converges (the residual is piecewise smooth,
+ * so Newton is semismooth there).  Tries a few small Omega steps; accepts a
+ * point only if it lies close to the prediction, so that it cannot jump to
+ * another branch.  *dist receives the arclength covered. */
+static int kink_hop(const ssi_cont *c, const ssi_cont_point *a,
+                    ssi_cont_point *b, ssi_real *dist)
+{
+    static const ssi_real hs[4] = {SSI_C(1e-7), SSI_C(1e-6), SSI_C(1e-5),
+                                   SSI_C(1e-4)};
+    ssi_real zp[SSI_NZ_MAX] = {SSI_C(0.0)}, d[NU], scale;
+    int i, k, n = c->n, rc;
+
+    if (SSI_FABS(a->t[n]) < SSI_C(1e-3))
+        return SSI_ENOPROG;   /* near a fold: not a kink crossing */
+    scale = SSI_C(1.0) + maxabs(n, a->z);
+    for (k = 0; k < 4; k++) {
+        ssi_real h = hs[k] * (SSI_C(1.0) + SSI_FABS(a->omega));
+        ssi_real dw = (ssi_real)c->omega_dir * h, dsp = dw / a->t[n];
+        for (i = 0; i < n; i++)
+            zp[i] = a->z[i] + dsp * a->t[i];
+        rc = ssi_cont_point_fixed(c->m, c->p, &c->o, a->omega + dw, zp,
+                                  c->omega_dir, b);
+        if (rc != SSI_SUCCESS)
+            continue;
+        for (i = 0; i < n; i++)
+            d[i] = b->z[i] - zp[i];
+        /* the corner bends the curve by O(h): allow 10 h relative */
+        if (norm2(n, d) > SSI_C(10.0) * h * scale)
+            continue;
+        for (i = 0; i < n; i++)
+            d[i] = b->z[i] - a->z[i];
+        d[n] = b->omega - a->omega;
+        *dist = norm2(n + 1, d);
+        return SSI_SUCCESS;
+    }
+    return SSI_ESTEP;
+}
+
 int ssi_cont_step(ssi_cont *c, ssi_cont_point *out)
 {
     const ssi_cont_point *a;
@@ -594,8 +636,13 @@ int ssi_cont_step(ssi_cont *c, ssi_cont_point *out)
             break;
         c->nretries++;
         ds *= c->o.shrink;
-        if (ds < c->o.ds_min || tries >= c->o.max_retries)
-            return SSI_ESTEP;
+        if (ds < c->o.ds_min || tries >= c->o.max_retries) {
+            if (kink_hop(c, a, &b, &ds) != SSI_SUCCESS)
+                return SSI_ESTEP;
+            cosang = dot(n + 1, a->t, b.t);
+            iters = c->o.fast_iter + 1;   /* keep the next step cautious */
+            break;
+        }
     }
     b.s = a->s + ds;
     b.kind = SSI_CONT_REGULAR;

@@ -123,6 +123,16 @@ static ssi_real ssi_merit(int n, const ssi_real *F, ssi_real scale)
     return s;
 }
 
+/* F (and J when non-NULL) at z for the solve's fixed omega. */
+static void ssi_newton_eval(const ssi_newton *s, const ssi_real *z,
+                            ssi_real *F, ssi_real *J)
+{
+    if (s->have_sg)
+        s->m->residual_sg(s->omega, s->sg, 0, z, s->p, F, J, 0);
+    else
+        s->m->residual(s->omega, z, s->p, F, J, 0);
+}
+
 int ssi_newton_init(ssi_newton *s, const ssi_model *m, const ssi_real *p,
                     ssi_real omega, const ssi_real *z0)
 {
@@ -148,7 +158,14 @@ int ssi_newton_init(ssi_newton *s, const ssi_model *m, const ssi_real *p,
         s->J[i] = SSI_C(0.0);
     if (!isfinite(omega) || !ssi_all_finite(n, s->z))
         return SSI_ENONFINITE;
-    m->residual(omega, s->z, p, s->F, s->J, 0);
+    for (i = 0; i < SSI_NSIGMA_MAX; i++)
+        s->sg[i] = SSI_C(0.0);
+    /* omega is fixed for the whole solve: evaluate sigma once. */
+    s->have_sg = m->residual_sg != 0 && m->sigma != 0 && m->nsigma > 0 &&
+                 m->nsigma <= SSI_NSIGMA_MAX;
+    if (s->have_sg)
+        m->sigma(omega, p, s->sg, 0);
+    ssi_newton_eval(s, s->z, s->F, s->J);
     if (!ssi_all_finite(n, s->F) || !ssi_all_finite(n * n, s->J))
         return SSI_ENONFINITE;
     s->fnorm = ssi_maxabs(n, s->F);
@@ -195,7 +212,7 @@ int ssi_newton_iterate(ssi_newton *s)
          * function), so the first trial takes J too; backtracked trials
          * evaluate F only. */
         /* cppcheck-suppress legacyUninitvar ; Jt is an output buffer */
-        s->m->residual(s->omega, zt, s->p, Ft, k == 0 ? Jt : 0, 0);
+        ssi_newton_eval(s, zt, Ft, k == 0 ? Jt : 0);
         /* A non-finite trial value just means the step was too long. */
         if (ssi_all_finite(n, Ft)) {
             phit = ssi_merit(n, Ft, scale);
@@ -219,7 +236,7 @@ int ssi_newton_iterate(ssi_newton *s)
         for (i = 0; i < n * n; i++)
             s->J[i] = Jt[i];
     } else {
-        s->m->residual(s->omega, s->z, s->p, s->F, s->J, 0);
+        ssi_newton_eval(s, s->z, s->F, s->J);
     }
     if (!ssi_all_finite(n, s->F) || !ssi_all_finite(n * n, s->J))
         return SSI_ENONFINITE;

@@ -113,6 +113,8 @@ typedef struct ssi_newton {
     ssi_real J[SSI_NZ_MAX * SSI_NZ_MAX];
     ssi_real dz[SSI_NZ_MAX];           /* last step taken                   */
     ssi_real fnorm;                    /* max |F_i| at z                    */
+    int have_sg;                       /* sg holds sigma(omega)             */
+    ssi_real sg[SSI_NSIGMA_MAX];       /* sigma at omega, computed once     */
 } ssi_newton;
 
 int ssi_newton_init(ssi_newton *s, const ssi_model *m, const ssi_real *p,

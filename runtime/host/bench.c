@@ -425,6 +425,7 @@ static void run_sweep(bench *b, int c, double *sol, sweep_result *r)
          * copy of the model, so the timed pass runs the real code path. */
         counted = *b->m;
         counted.residual = counting_residual;
+        counted.residual_sg = 0;   /* route every evaluation through the counter */
         count_inner = b->m;
         count_fev = count_jev = 0;
         {
