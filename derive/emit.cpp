@@ -324,7 +324,9 @@ std::string emit_df(EmitStats &st) {
     return os.str();
 }
 
-std::string emit_variant(const Derived &d, EmitStats &st) {
+std::string emit_variant(const Derived &d, EmitStats &st,
+                         std::map<std::string, std::string> &shared_rsg,
+                         std::string &rsg_name) {
     const Symbols &S = syms();
     const std::string v = d.v.name;
     std::ostringstream os;
@@ -368,36 +370,51 @@ std::string emit_variant(const Derived &d, EmitStats &st) {
         collect_symbols(d.Q3, used);
         collect_symbols(d.Q4, used);
         used.insert(S.alpha);
-        os << "/* Averaged equations (9)-(10) in Cartesian amplitudes\n"
-              " * z = (A1 cos Phi1, A1 sin Phi1, A2 cos Phi2, A2 sin Phi2), with sigma and\n"
-              " * d sigma/d Omega given (sg, dsg; dsg read only for dFdomega):\n"
-              " * F = (Re E1, Im E1, Re E2, Im E2); J = dF/dz row-major; dFdomega = dF/dOmega. */\n"
-           << "void ssi_" << v << "_residual_sg(ssi_real omega, const ssi_real *sg,\n"
-           << "    const ssi_real *dsg, const ssi_real *z, const ssi_real *p, ssi_real *F,\n"
-           << "    ssi_real *J, ssi_real *dFdomega)\n{\n"
-           << "    ssi_real d3[4], d4[4];\n"
-           << declare_inputs(used, true, false);
+        // The body depends on the variant only through sigma, so variants
+        // usually share it: it is emitted once, by the first variant that
+        // has it, and the others point to that function.
+        std::ostringstream body;
+        EmitStats st_saved = st;
+        body << "    ssi_real d3[4], d4[4];\n"
+             << declare_inputs(used, true, false);
         CPrinter pr(names);
-        os << "    const ssi_real Q3 = " << pr(d.Q3) << "; /* A3^2, eq. (23a) */\n"
+        body << "    const ssi_real Q3 = " << pr(d.Q3) << "; /* A3^2, eq. (23a) */\n"
            << "    const ssi_real Q4 = " << pr(d.Q4) << "; /* A4^2, eq. (23b) */\n"
            << "    ssi_gen_df(Q3, alpha, d3);\n"
            << "    ssi_gen_df(Q4, alpha, d4);\n";
-        if (!used.count(S.Omega)) os << "    (void)omega;\n";
-        FunctionWriter fw(os, names, "t", st);
+        if (!used.count(S.Omega)) body << "    (void)omega;\n";
+        FunctionWriter fw(body, names, "t", st);
         fw.block({{"F[0]", "F[1]", "F[2]", "F[3]"}, F}, "    ");
-        os << "    if (J) {\n";
+        body << "    if (J) {\n";
         std::vector<std::string> jt;
         for (int k = 0; k < 16; ++k) jt.push_back("J[" + std::to_string(k) + "]");
         fw.block({jt, J}, "        ");
-        os << "    }\n    if (dFdomega) {\n";
+        body << "    }\n    if (dFdomega) {\n";
         fw.block({{"dFdomega[0]", "dFdomega[1]", "dFdomega[2]", "dFdomega[3]"}, dF}, "        ");
-        os << "    }\n    (void)dsg;\n}\n\n";
-        os << "/* The same with sigma computed here. */\n"
+        body << "    }\n    (void)dsg;\n}\n\n";
+        auto own = shared_rsg.find(body.str());
+        if (own == shared_rsg.end()) {
+            rsg_name = "ssi_" + v + "_residual_sg";
+            shared_rsg.emplace(body.str(), rsg_name);
+            os << "/* Averaged equations (9)-(10) in Cartesian amplitudes\n"
+                  " * z = (A1 cos Phi1, A1 sin Phi1, A2 cos Phi2, A2 sin Phi2), with sigma and\n"
+                  " * d sigma/d Omega given (sg, dsg; dsg read only for dFdomega):\n"
+                  " * F = (Re E1, Im E1, Re E2, Im E2); J = dF/dz row-major; dFdomega = dF/dOmega.\n"
+                  " * Shared by every variant whose averaged equations have this form. */\n"
+               << "void " << rsg_name << "(ssi_real omega, const ssi_real *sg,\n"
+               << "    const ssi_real *dsg, const ssi_real *z, const ssi_real *p, ssi_real *F,\n"
+               << "    ssi_real *J, ssi_real *dFdomega)\n{\n"
+               << body.str();
+        } else {
+            rsg_name = own->second;
+            st.after = st_saved.after;   // emitted once: counted once after CSE
+        }
+        os << "/* Averaged equations (9)-(10) with this variant's sigma. */\n"
            << "void ssi_" << v << "_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,\n"
            << "    ssi_real *F, ssi_real *J, ssi_real *dFdomega)\n{\n"
            << "    ssi_real sg[4], dsg[4];\n"
            << "    ssi_" << v << "_sigma(omega, p, sg, dFdomega ? dsg : 0);\n"
-           << "    ssi_" << v << "_residual_sg(omega, sg, dsg, z, p, F, J, dFdomega);\n"
+           << "    " << rsg_name << "(omega, sg, dsg, z, p, F, J, dFdomega);\n"
            << "}\n\n";
     }
 
@@ -517,7 +534,7 @@ std::string emit_variant(const Derived &d, EmitStats &st) {
        << "    4, SSI_NP, 4, ssi_building_z_names, ssi_building_param_names,\n"
        << "    ssi_" << v << "_sigma, ssi_" << v << "_residual, ssi_" << v << "_residual_polar,\n"
        << "    " << ny << ", ssi_" << v << "_x_names, ssi_" << v << "_td_rhs, ssi_" << v
-       << "_td_jac, ssi_" << v << "_td_delta,\n    ssi_" << v << "_residual_sg};\n";
+       << "_td_jac, ssi_" << v << "_td_delta,\n    " << rsg_name << "};\n";
     return os.str();
 }
 
@@ -577,9 +594,13 @@ EmitStats emit_all(const std::string &dir, const std::vector<Derived> &ds,
     EmitStats st_df;
     files.emplace_back("ssi_gen_df.c", emit_df(st_df));
     per.emplace_back("describing function", st_df);
+    std::map<std::string, std::string> shared_rsg;
+    std::map<std::string, std::string> rsg_of;   // variant -> its residual_sg
     for (const Derived &d : ds) {
         EmitStats st;
-        files.emplace_back("ssi_gen_" + d.v.name + ".c", emit_variant(d, st));
+        std::string rsg;
+        files.emplace_back("ssi_gen_" + d.v.name + ".c", emit_variant(d, st, shared_rsg, rsg));
+        rsg_of[d.v.name] = rsg;
         per.emplace_back(d.v.name, st);
     }
     {
@@ -617,9 +638,12 @@ EmitStats emit_all(const std::string &dir, const std::vector<Derived> &ds,
           << "    ssi_real *dsigma);\n"
           << "void ssi_" << v << "_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,\n"
           << "    ssi_real *F, ssi_real *J, ssi_real *dFdomega);\n"
-          << "void ssi_" << v << "_residual_sg(ssi_real omega, const ssi_real *sg,\n"
-          << "    const ssi_real *dsg, const ssi_real *z, const ssi_real *p, ssi_real *F,\n"
-          << "    ssi_real *J, ssi_real *dFdomega);\n"
+          ;
+        if (rsg_of[v] == "ssi_" + v + "_residual_sg")
+            h << "void ssi_" << v << "_residual_sg(ssi_real omega, const ssi_real *sg,\n"
+              << "    const ssi_real *dsg, const ssi_real *z, const ssi_real *p, ssi_real *F,\n"
+              << "    ssi_real *J, ssi_real *dFdomega);\n";
+        h
           << "void ssi_" << v << "_residual_polar(ssi_real omega, const ssi_real *y,\n"
           << "    const ssi_real *p, ssi_real *F);\n"
           << "void ssi_" << v << "_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,\n"

@@ -119,10 +119,10 @@ typedef struct ssi_model {
  * as expression trees before CSE and as emitted after CSE:
  *   describing function       150 ->     88
  *   paper                    6191 ->   1859
- *   rotary                   6769 ->   1880
- *   rigid                    2420 ->   1133
+ *   rotary                   6769 ->   1205
+ *   rigid                    2420 ->    458
  *   duffing (test model)       77 ->     69
- *   total                   15607 ->   5029
+ *   total                   15607 ->   3679
  */
 
 #ifdef __cplusplus
@@ -157,9 +157,6 @@ void ssi_rotary_sigma(ssi_real omega, const ssi_real *p, ssi_real *sigma,
     ssi_real *dsigma);
 void ssi_rotary_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
     ssi_real *F, ssi_real *J, ssi_real *dFdomega);
-void ssi_rotary_residual_sg(ssi_real omega, const ssi_real *sg,
-    const ssi_real *dsg, const ssi_real *z, const ssi_real *p, ssi_real *F,
-    ssi_real *J, ssi_real *dFdomega);
 void ssi_rotary_residual_polar(ssi_real omega, const ssi_real *y,
     const ssi_real *p, ssi_real *F);
 void ssi_rotary_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,
@@ -175,9 +172,6 @@ void ssi_rigid_sigma(ssi_real omega, const ssi_real *p, ssi_real *sigma,
     ssi_real *dsigma);
 void ssi_rigid_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
     ssi_real *F, ssi_real *J, ssi_real *dFdomega);
-void ssi_rigid_residual_sg(ssi_real omega, const ssi_real *sg,
-    const ssi_real *dsg, const ssi_real *z, const ssi_real *p, ssi_real *F,
-    ssi_real *J, ssi_real *dFdomega);
 void ssi_rigid_residual_polar(ssi_real omega, const ssi_real *y,
     const ssi_real *p, ssi_real *F);
 void ssi_rigid_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,

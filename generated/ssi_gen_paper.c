@@ -74,7 +74,8 @@ void ssi_paper_sigma(ssi_real omega, const ssi_real *p, ssi_real *sigma,
 /* Averaged equations (9)-(10) in Cartesian amplitudes
  * z = (A1 cos Phi1, A1 sin Phi1, A2 cos Phi2, A2 sin Phi2), with sigma and
  * d sigma/d Omega given (sg, dsg; dsg read only for dFdomega):
- * F = (Re E1, Im E1, Re E2, Im E2); J = dF/dz row-major; dFdomega = dF/dOmega. */
+ * F = (Re E1, Im E1, Re E2, Im E2); J = dF/dz row-major; dFdomega = dF/dOmega.
+ * Shared by every variant whose averaged equations have this form. */
 void ssi_paper_residual_sg(ssi_real omega, const ssi_real *sg,
     const ssi_real *dsg, const ssi_real *z, const ssi_real *p, ssi_real *F,
     ssi_real *J, ssi_real *dFdomega)
@@ -176,7 +177,7 @@ void ssi_paper_residual_sg(ssi_real omega, const ssi_real *sg,
     (void)dsg;
 }
 
-/* The same with sigma computed here. */
+/* Averaged equations (9)-(10) with this variant's sigma. */
 void ssi_paper_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
     ssi_real *F, ssi_real *J, ssi_real *dFdomega)
 {

@@ -73,118 +73,13 @@ void ssi_rotary_sigma(ssi_real omega, const ssi_real *p, ssi_real *sigma,
     }
 }
 
-/* Averaged equations (9)-(10) in Cartesian amplitudes
- * z = (A1 cos Phi1, A1 sin Phi1, A2 cos Phi2, A2 sin Phi2), with sigma and
- * d sigma/d Omega given (sg, dsg; dsg read only for dFdomega):
- * F = (Re E1, Im E1, Re E2, Im E2); J = dF/dz row-major; dFdomega = dF/dOmega. */
-void ssi_rotary_residual_sg(ssi_real omega, const ssi_real *sg,
-    const ssi_real *dsg, const ssi_real *z, const ssi_real *p, ssi_real *F,
-    ssi_real *J, ssi_real *dFdomega)
-{
-    ssi_real d3[4], d4[4];
-    const ssi_real zeta_x = p[SSI_P_ZETA_X];
-    const ssi_real zeta_theta = p[SSI_P_ZETA_THETA];
-    const ssi_real Omega_theta = p[SSI_P_OMEGA_THETA];
-    const ssi_real eta = p[SSI_P_ETA];
-    const ssi_real alpha = p[SSI_P_ALPHA];
-    const ssi_real Ga = p[SSI_P_GA];
-    const ssi_real z0 = z[0];
-    const ssi_real z1 = z[1];
-    const ssi_real z2 = z[2];
-    const ssi_real z3 = z[3];
-    const ssi_real Q3 = (z0 + z2)*(z0 + z2) + (z1 + z3)*(z1 + z3); /* A3^2, eq. (23a) */
-    const ssi_real Q4 = (z0 - z2)*(z0 - z2) + (z3 - z1)*(z3 - z1); /* A4^2, eq. (23b) */
-    ssi_gen_df(Q3, alpha, d3);
-    ssi_gen_df(Q4, alpha, d4);
-    /* intermediate terms (4) */
-    const ssi_real t0 = SSI_C(1.0)/(SSI_C(2.0) + eta);
-    const ssi_real t1 = omega*omega;
-    const ssi_real t2 = omega*omega*omega;
-    const ssi_real t3 = Omega_theta*Omega_theta;
-    F[0] = Ga + d3[0]*t0*z0 + d3[0]*t0*z2 + d3[1]*t0*z1 + d3[1]*t0*z3 + d4[0]*eta*t0*z0 + d4[0]*t0*z0 + d4[1]*eta*t0*z1 + d4[1]*t0*z1 + sg[1]*t1*z0 - Ga*sg[1] - SSI_C(2.0)*omega*z1*zeta_x - d4[0]*eta*t0*z2 - d4[0]*t0*z2 - d4[1]*eta*t0*z3 - d4[1]*t0*z3 - sg[0]*t2*z1 - t1*z0;
-    F[1] = SSI_C(2.0)*omega*z0*zeta_x + d3[0]*t0*z1 + d3[0]*t0*z3 + d4[0]*eta*t0*z1 + d4[0]*t0*z1 + d4[1]*eta*t0*z2 + d4[1]*t0*z2 + sg[0]*t2*z0 + sg[1]*t1*z1 - Ga*omega*sg[0] - d3[1]*t0*z0 - d3[1]*t0*z2 - d4[0]*eta*t0*z3 - d4[0]*t0*z3 - d4[1]*eta*t0*z0 - d4[1]*t0*z0 - t1*z1;
-    F[2] = d3[0]*t0*t3*z0 + d3[0]*t0*t3*z2 + d3[1]*t0*t3*z1 + d3[1]*t0*t3*z3 + d4[0]*eta*t0*t3*z2 + d4[0]*t0*t3*z2 + d4[1]*eta*t0*t3*z3 + d4[1]*t0*t3*z3 + sg[3]*z2 - SSI_C(2.0)*Omega_theta*omega*z3*zeta_theta - d4[0]*eta*t0*t3*z0 - d4[0]*t0*t3*z0 - d4[1]*eta*t0*t3*z1 - d4[1]*t0*t3*z1 - omega*sg[2]*z3 - t1*z2;
-    F[3] = SSI_C(2.0)*Omega_theta*omega*z2*zeta_theta + d3[0]*t0*t3*z1 + d3[0]*t0*t3*z3 + d4[0]*eta*t0*t3*z3 + d4[0]*t0*t3*z3 + d4[1]*eta*t0*t3*z0 + d4[1]*t0*t3*z0 + omega*sg[2]*z2 + sg[3]*z3 - d3[1]*t0*t3*z0 - d3[1]*t0*t3*z2 - d4[0]*eta*t0*t3*z1 - d4[0]*t0*t3*z1 - d4[1]*eta*t0*t3*z2 - d4[1]*t0*t3*z2 - t1*z3;
-    if (J) {
-        /* intermediate terms (44) */
-        const ssi_real t4 = d4[2]*eta*t0*z2 + d4[2]*t0*z2 + d4[3]*eta*t0*z3 + d4[3]*t0*z3 - d4[2]*eta*t0*z0 - d4[2]*t0*z0 - d4[3]*eta*t0*z1 - d4[3]*t0*z1;
-        const ssi_real t5 = z0 - z2;
-        const ssi_real t6 = d3[2]*t0*z0 + d3[2]*t0*z2 + d3[3]*t0*z1 + d3[3]*t0*z3;
-        const ssi_real t7 = z0 + z2;
-        const ssi_real t8 = SSI_C(2.0)*t6*t7;
-        const ssi_real t9 = d3[0]*t0;
-        const ssi_real t10 = d4[0]*t0;
-        const ssi_real t11 = d4[0]*eta*t0;
-        const ssi_real t12 = -t1;
-        const ssi_real t13 = sg[1]*t1;
-        const ssi_real t14 = z3 - z1;
-        const ssi_real t15 = z1 + z3;
-        const ssi_real t16 = SSI_C(2.0)*t15*t6;
-        const ssi_real t17 = d3[1]*t0;
-        const ssi_real t18 = d4[1]*t0;
-        const ssi_real t19 = d4[1]*eta*t0;
-        const ssi_real t20 = -d4[0]*t0;
-        const ssi_real t21 = -d4[0]*eta*t0;
-        const ssi_real t22 = -d4[1]*t0;
-        const ssi_real t23 = -d4[1]*eta*t0;
-        const ssi_real t24 = d3[2]*t0*z1 + d3[2]*t0*z3 - d3[3]*t0*z0 - d3[3]*t0*z2;
-        const ssi_real t25 = SSI_C(2.0)*t24*t7;
-        const ssi_real t26 = d4[2]*eta*t0*z3 + d4[2]*t0*z3 + d4[3]*eta*t0*z0 + d4[3]*t0*z0 - d4[2]*eta*t0*z1 - d4[2]*t0*z1 - d4[3]*eta*t0*z2 - d4[3]*t0*z2;
-        const ssi_real t27 = -d3[1]*t0;
-        const ssi_real t28 = SSI_C(2.0)*t15*t24;
-        const ssi_real t29 = d4[2]*eta*t0*t3*z2 + d4[2]*t0*t3*z2 + d4[3]*eta*t0*t3*z3 + d4[3]*t0*t3*z3 - d4[2]*eta*t0*t3*z0 - d4[2]*t0*t3*z0 - d4[3]*eta*t0*t3*z1 - d4[3]*t0*t3*z1;
-        const ssi_real t30 = d3[2]*t0*t3*z0 + d3[2]*t0*t3*z2 + d3[3]*t0*t3*z1 + d3[3]*t0*t3*z3;
-        const ssi_real t31 = SSI_C(2.0)*t30*t7;
-        const ssi_real t32 = -d4[0]*t0*t3;
-        const ssi_real t33 = -d4[0]*eta*t0*t3;
-        const ssi_real t34 = d3[0]*t0*t3;
-        const ssi_real t35 = SSI_C(2.0)*t15*t30;
-        const ssi_real t36 = -d4[1]*t0*t3;
-        const ssi_real t37 = -d4[1]*eta*t0*t3;
-        const ssi_real t38 = d3[1]*t0*t3;
-        const ssi_real t39 = d4[0]*t0*t3;
-        const ssi_real t40 = d4[0]*eta*t0*t3;
-        const ssi_real t41 = d4[1]*t0*t3;
-        const ssi_real t42 = d4[1]*eta*t0*t3;
-        const ssi_real t43 = d3[3]*t0*t3*z0 + d3[3]*t0*t3*z2 - d3[2]*t0*t3*z1 - d3[2]*t0*t3*z3;
-        const ssi_real t44 = -SSI_C(2.0)*t43*t7;
-        const ssi_real t45 = d4[2]*eta*t0*t3*z1 + d4[2]*t0*t3*z1 + d4[3]*eta*t0*t3*z2 + d4[3]*t0*t3*z2 - d4[2]*eta*t0*t3*z3 - d4[2]*t0*t3*z3 - d4[3]*eta*t0*t3*z0 - d4[3]*t0*t3*z0;
-        const ssi_real t46 = -d3[1]*t0*t3;
-        const ssi_real t47 = -SSI_C(2.0)*t15*t43;
-        J[0] = t10 + t11 + t12 + t13 + t8 + t9 - SSI_C(2.0)*t4*t5;
-        J[1] = SSI_C(2.0)*t14*t4 + t16 + t17 + t18 + t19 - SSI_C(2.0)*omega*zeta_x - sg[0]*t2;
-        J[2] = SSI_C(2.0)*t4*t5 + t20 + t21 + t8 + t9;
-        J[3] = t16 + t17 + t22 + t23 - SSI_C(2.0)*t14*t4;
-        J[4] = SSI_C(2.0)*omega*zeta_x + sg[0]*t2 + t22 + t23 + t25 + t27 - SSI_C(2.0)*t26*t5;
-        J[5] = SSI_C(2.0)*t14*t26 + t10 + t11 + t12 + t13 + t28 + t9;
-        J[6] = SSI_C(2.0)*t26*t5 + t18 + t19 + t25 + t27;
-        J[7] = t20 + t21 + t28 + t9 - SSI_C(2.0)*t14*t26;
-        J[8] = SSI_C(2.0)*t29*t5 + t31 + t32 + t33 + t34;
-        J[9] = t35 + t36 + t37 + t38 - SSI_C(2.0)*t14*t29;
-        J[10] = sg[3] + t12 + t31 + t34 + t39 + t40 - SSI_C(2.0)*t29*t5;
-        J[11] = SSI_C(2.0)*t14*t29 + t35 + t38 + t41 + t42 - SSI_C(2.0)*Omega_theta*omega*zeta_theta - omega*sg[2];
-        J[12] = t41 + t42 + t44 + t46 - SSI_C(2.0)*t45*t5;
-        J[13] = SSI_C(2.0)*t14*t45 + t32 + t33 + t34 + t47;
-        J[14] = SSI_C(2.0)*Omega_theta*omega*zeta_theta + SSI_C(2.0)*t45*t5 + omega*sg[2] + t36 + t37 + t44 + t46;
-        J[15] = sg[3] + t12 + t34 + t39 + t40 + t47 - SSI_C(2.0)*t14*t45;
-    }
-    if (dFdomega) {
-        /* intermediate terms (0) */
-        dFdomega[0] = SSI_C(2.0)*omega*sg[1]*z0 + dsg[1]*t1*z0 - Ga*dsg[1] - SSI_C(2.0)*omega*z0 - SSI_C(2.0)*z1*zeta_x - SSI_C(3.0)*sg[0]*t1*z1 - dsg[0]*t2*z1;
-        dFdomega[1] = SSI_C(2.0)*omega*sg[1]*z1 + SSI_C(2.0)*z0*zeta_x + SSI_C(3.0)*sg[0]*t1*z0 + dsg[0]*t2*z0 + dsg[1]*t1*z1 - Ga*dsg[0]*omega - Ga*sg[0] - SSI_C(2.0)*omega*z1;
-        dFdomega[2] = dsg[3]*z2 - SSI_C(2.0)*Omega_theta*z3*zeta_theta - SSI_C(2.0)*omega*z2 - dsg[2]*omega*z3 - sg[2]*z3;
-        dFdomega[3] = SSI_C(2.0)*Omega_theta*z2*zeta_theta + dsg[2]*omega*z2 + dsg[3]*z3 + sg[2]*z2 - SSI_C(2.0)*omega*z3;
-    }
-    (void)dsg;
-}
-
-/* The same with sigma computed here. */
+/* Averaged equations (9)-(10) with this variant's sigma. */
 void ssi_rotary_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
     ssi_real *F, ssi_real *J, ssi_real *dFdomega)
 {
     ssi_real sg[4], dsg[4];
     ssi_rotary_sigma(omega, p, sg, dFdomega ? dsg : 0);
-    ssi_rotary_residual_sg(omega, sg, dsg, z, p, F, J, dFdomega);
+    ssi_paper_residual_sg(omega, sg, dsg, z, p, F, J, dFdomega);
 }
 
 /* The paper's polar form, eqs. (24a-d) with (23), y = (A1, Phi1, A2, Phi2). */
@@ -446,4 +341,4 @@ const ssi_model ssi_model_rotary = {
     4, SSI_NP, 4, ssi_building_z_names, ssi_building_param_names,
     ssi_rotary_sigma, ssi_rotary_residual, ssi_rotary_residual_polar,
     8, ssi_rotary_x_names, ssi_rotary_td_rhs, ssi_rotary_td_jac, ssi_rotary_td_delta,
-    ssi_rotary_residual_sg};
+    ssi_paper_residual_sg};
