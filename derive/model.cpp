@@ -414,10 +414,35 @@ Derived derive_variant(const Variant &v) {
         unknowns.append(foundation_amps[k]);
     }
     ex E4 = eq4.subs(harm), E5 = eq5.subs(harm);
+    // The same elimination once more with every entry of the foundation
+    // matrix replaced by an opaque complex symbol ar + i ai: sigma built on
+    // that form evaluates like Cramer's rule on the matrix (well conditioned),
+    // where the fully expanded polynomial in Omega and the soil constants
+    // loses up to ~1e-11 relative near the foundation's resonances.
+    ex E4a = E4, E5a = E5;
+    std::vector<std::pair<ex, ex>> adefs;   // entry symbol -> its value
     if (v.foundation) {
         ex sol = lsolve(eqs, unknowns);   // u_b, phi, theta_0 in u_1, theta, u_g
         E4 = E4.subs(ex_to<lst>(sol));
         E5 = E5.subs(ex_to<lst>(sol));
+        lst eqs_a;
+        for (size_t i = 0; i < eqs.nops(); ++i) {
+            ex lhs = expand(eqs.op(i).lhs()), row = 0, rest = lhs;
+            for (size_t j = 0; j < unknowns.nops(); ++j) {
+                ex c = lhs.coeff(unknowns.op(j), 1);
+                if (c.is_zero()) continue;
+                std::string ij = std::to_string(i) + std::to_string(j);
+                symbol ar("ar" + ij), ai("ai" + ij);
+                adefs.emplace_back(ar, re_part(c));
+                adefs.emplace_back(ai, im_part(c));
+                row += (ar + I * ai) * unknowns.op(j);
+                rest -= c * unknowns.op(j);
+            }
+            eqs_a.append(row + expand(rest) == 0);
+        }
+        ex sola = lsolve(eqs_a, unknowns);
+        E4a = E4a.subs(ex_to<lst>(sola));
+        E5a = E5a.subs(ex_to<lst>(sola));
     }
 
     // Nondimensional form (eqs. (11)-(20)): Gamma_x = u1/delta_y,
@@ -452,6 +477,12 @@ Derived derive_variant(const Variant &v) {
     // eq. (4)/(M1 w_x^2 delta_y) and eq. (5) p/(J1 w_x^2 delta_y).
     ex E1 = nondim(E4, S.M1 * pow(S.w_x, 2) * S.delta_y);
     ex E2 = nondim(E5, S.J1 * pow(S.w_x, 2) * S.delta_y / S.pe);
+    ex E1a = nondim(E4a, S.M1 * pow(S.w_x, 2) * S.delta_y);
+    ex E2a = nondim(E5a, S.J1 * pow(S.w_x, 2) * S.delta_y / S.pe);
+    lst adef;   // entry symbols in the nondimensional units
+    for (const auto &d : adefs)
+        adef.append(d.first == d.second.subs(nd2).subs(S.pe == pe)
+                                   .subs(lst{S.M1 == 1, S.w_x == 1, S.delta_y == 1}));
 
     // Coefficients of the complex averaged equations.
     ex aX = normal(E1.diff(X).subs(lst{N3 == 0, N4 == 0}));
@@ -469,6 +500,12 @@ Derived derive_variant(const Variant &v) {
     // resonances).
     ex H = normal(-(aX + pow(W, 2) - 2 * I * S.zeta_x * W) / pow(W, 2));
     ex K = normal(aT + pow(W, 2) - 2 * I * S.zeta_theta * S.Omega_theta * W);
+    // The same on the matrix-entry form (see above); entries substituted
+    // back below, unexpanded.
+    ex aXa = normal(E1a.diff(X).subs(lst{N3 == 0, N4 == 0}));
+    ex aTa = normal(E2a.diff(TH).subs(lst{N3 == 0, N4 == 0}));
+    ex Ha = normal(-(aXa + pow(W, 2) - 2 * I * S.zeta_x * W) / pow(W, 2));
+    ex Ka = normal(aTa + pow(W, 2) - 2 * I * S.zeta_theta * S.Omega_theta * W);
     auto parts = [&](const ex &q, ex &nr, ex &ni, ex &dr, ex &di) {
         auto nd = canon_rational(q);
         ex n = nd.first, dd = nd.second;
@@ -476,14 +513,23 @@ Derived derive_variant(const Variant &v) {
         dr = collect(re(dd), W); di = collect(im(dd), W);
     };
     ex Nr, Ni, Dr, Di, Mr, Mi, Er, Ei;
-    parts(H, Nr, Ni, Dr, Di);
-    parts(K, Mr, Mi, Er, Ei);
+    parts(Ha, Nr, Ni, Dr, Di);
+    parts(Ka, Mr, Mi, Er, Ei);
+    for (ex *q : {&Nr, &Ni, &Dr, &Di, &Mr, &Mi, &Er, &Ei}) *q = q->subs(adef);
     out.sigma[1] = H.is_zero() ? ex(0) : -(Nr * Dr + Ni * Di) / (pow(Dr, 2) + pow(Di, 2));
     out.sigma[0] = H.is_zero() ? ex(0) : -(Ni * Dr - Nr * Di) / ((pow(Dr, 2) + pow(Di, 2)) * W);
     out.sigma[3] = K.is_zero() ? ex(0) : (Mr * Er + Mi * Ei) / (pow(Er, 2) + pow(Ei, 2));
     out.sigma[2] = K.is_zero() ? ex(0) : (Mi * Er - Mr * Ei) / ((pow(Er, 2) + pow(Ei, 2)) * W);
-    require_zero(out.sigma[1] + I * W * out.sigma[0] + H, "sigma1, sigma2 from H");
-    require_zero(out.sigma[3] + I * W * out.sigma[2] - K, "sigma3, sigma4 from K");
+    // Exact checks at random rational points: the structured sigma equals
+    // the one read off the fully eliminated equations.
+    for (int trial = 0; trial < 4; ++trial) {
+        lst pt;
+        int q = 5;
+        for (const auto &pr : S.params()) pt.append(pr.first == numeric(q++ * 3 + trial, 7 + trial));
+        pt.append(W == numeric(3 + 2 * trial, 5));
+        require_zero((out.sigma[1] + I * W * out.sigma[0] + H).subs(pt), "sigma1, sigma2 from H");
+        require_zero((out.sigma[3] + I * W * out.sigma[2] - K).subs(pt), "sigma3, sigma4 from K");
+    }
     for (int k = 0; k < 4; ++k) {
         if (out.sigma[k].has(S.zeta_x) || out.sigma[k].has(S.zeta_theta)
             || out.sigma[k].has(S.eta) || out.sigma[k].has(S.Ga))

@@ -118,11 +118,11 @@ typedef struct ssi_model {
 /* Operation counts of the generated bodies (add + mul + div + call),
  * as expression trees before CSE and as emitted after CSE:
  *   describing function       150 ->     88
- *   paper                    6191 ->   1859
- *   rotary                   6769 ->   1205
+ *   paper                    6711 ->   1893
+ *   rotary                   6884 ->   1201
  *   rigid                    2420 ->    458
  *   duffing (test model)       77 ->     69
- *   total                   15607 ->   3679
+ *   total                   16242 ->   3709
  */
 
 #ifdef __cplusplus

@@ -42,17 +42,18 @@ void ssi_gen_df(ssi_real Q, ssi_real alpha, ssi_real *out)
     }
     {
         const ssi_real w = SSI_SQRT(SSI_SQRT(Q) - SSI_C(1.0)); /* sqrt(A - 1) */
-        /* intermediate terms (7) */
+        /* intermediate terms (8) */
         const ssi_real t0 = w*w;
         const ssi_real t1 = SSI_ATAN2(SSI_C(1.0), w);
         const ssi_real t2 = w*w*w;
         const ssi_real t3 = w*w*w*w;
         const ssi_real t4 = SSI_C(1.0)/(SSI_C(2.0)*SSI_PI*t0 + SSI_PI + SSI_PI*t3);
-        const ssi_real t5 = -alpha*t0;
-        const ssi_real t6 = SSI_C(1.0)/((w*w*w*w*w*w*w*w)*SSI_PI + SSI_C(4.0)*(w*w*w*w*w*w)*SSI_PI + SSI_C(4.0)*SSI_PI*t0 + SSI_C(6.0)*SSI_PI*t3 + SSI_PI);
-        out[0] = (SSI_C(2.0)*SSI_PI*alpha*t0 + SSI_C(2.0)*alpha*t2 + SSI_C(2.0)*t1 + SSI_C(2.0)*t1*t3 + SSI_C(2.0)*w + SSI_C(4.0)*t0*t1 + SSI_PI*alpha + SSI_PI*alpha*t3 - SSI_C(2.0)*alpha*t1 - SSI_C(2.0)*alpha*t1*t3 - SSI_C(2.0)*alpha*w - SSI_C(2.0)*t2 - SSI_C(4.0)*alpha*t0*t1)*t4;
-        out[1] = -SSI_C(4.0)*(t0 + t5)*t4;
-        out[2] = -SSI_C(4.0)*(w - alpha*w)*t6;
-        out[3] = SSI_C(2.0)*(alpha + t0 + t5 - SSI_C(1.0))*t6;
+        const ssi_real t5 = -t0;
+        const ssi_real t6 = alpha*t0;
+        const ssi_real t7 = SSI_C(1.0)/((w*w*w*w*w*w*w*w)*SSI_PI + SSI_C(4.0)*(w*w*w*w*w*w)*SSI_PI + SSI_C(4.0)*SSI_PI*t0 + SSI_C(6.0)*SSI_PI*t3 + SSI_PI);
+        out[0] = -(SSI_C(2.0)*alpha*t1 + SSI_C(2.0)*alpha*t1*t3 + SSI_C(2.0)*alpha*w + SSI_C(2.0)*t2 + SSI_C(4.0)*alpha*t0*t1 - SSI_C(2.0)*SSI_PI*alpha*t0 - SSI_C(2.0)*alpha*t2 - SSI_C(2.0)*t1 - SSI_C(2.0)*t1*t3 - SSI_C(2.0)*w - SSI_C(4.0)*t0*t1 - SSI_PI*alpha - SSI_PI*alpha*t3)*t4;
+        out[1] = SSI_C(4.0)*(t5 + t6)*t4;
+        out[2] = -SSI_C(4.0)*(w - alpha*w)*t7;
+        out[3] = SSI_C(2.0)*(alpha - SSI_C(1.0) - t5 - t6)*t7;
     }
 }

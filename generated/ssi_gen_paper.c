@@ -19,55 +19,44 @@ void ssi_paper_sigma(ssi_real omega, const ssi_real *p, ssi_real *sigma,
     const ssi_real Cphi = p[SSI_P_CPHI];
     const ssi_real Ktheta = p[SSI_P_KTHETA];
     const ssi_real Ctheta = p[SSI_P_CTHETA];
-    /* intermediate terms (19) */
-    const ssi_real s0 = Cv*Cv;
+    /* intermediate terms (15) */
+    const ssi_real s0 = omega*omega;
     const ssi_real s1 = h1*h1;
-    const ssi_real s2 = s0*s1;
-    const ssi_real s3 = Kv*s1;
-    const ssi_real s4 = omega*omega*omega*omega;
-    const ssi_real s5 = Kv*Kv;
-    const ssi_real s6 = s1*s5;
-    const ssi_real s7 = omega*omega;
-    const ssi_real s8 = (Kphi + SSI_C(2.0)*Cphi*Cv + s2 + s3)*s4 + Kphi*s5 - (Kphi*s0 + SSI_C(2.0)*Cphi*Cv*Kv + SSI_C(2.0)*Kphi*Kv + s6)*s7;
-    const ssi_real s9 = SSI_C(2.0)*Cv*Kv*s1;
-    const ssi_real s10 = omega*omega*omega;
-    const ssi_real s11 = Cphi + Cv*s1;
-    const ssi_real s12 = omega*omega*omega*omega*omega;
-    const ssi_real s13 = (Cphi*Kv + Cv*Kphi + s9)*s10 - s11*s12;
-    const ssi_real s14 = (Kphi*Kv + s6)*s7 - (Cphi*Cv + Kphi + s2 + s3)*s4;
-    const ssi_real s15 = (Cphi*s5 + SSI_C(2.0)*Cv*Kphi*Kv)*omega + s11*s12 - (Cphi*s0 + SSI_C(2.0)*Cphi*Kv + SSI_C(2.0)*Cv*Kphi + s9)*s10;
-    const ssi_real s16 = SSI_C(1.0)/(s15*s15 + s8*s8);
-    const ssi_real s17 = Ktheta - J1*s7;
-    const ssi_real s18 = SSI_C(1.0)/((Ctheta*Ctheta)*s7 + s17*s17);
-    sigma[0] = -(s13*s8 - s14*s15)*s16/omega;
-    sigma[1] = -(s13*s15 + s14*s8)*s16;
-    sigma[2] = Ctheta*J1*s18*s4;
-    sigma[3] = -J1*s17*s18*s4;
+    const ssi_real s2 = s0*s1 - Kphi;
+    const ssi_real s3 = s0 - Kv;
+    const ssi_real s4 = s3*s3;
+    const ssi_real s5 = Cv*Cv;
+    const ssi_real s6 = s1*s4 + s2*s3 - Cphi*Cv*s0 - SSI_C(2.0)*s0*s1*s3 - s0*s1*s5;
+    const ssi_real s7 = omega*omega*omega;
+    const ssi_real s8 = (omega*omega*omega*omega*omega)*Cv*s1 + Cphi*s5*s7 - Cphi*omega*s4 - SSI_C(2.0)*Cv*omega*s2*s3;
+    const ssi_real s9 = omega*omega*omega*omega;
+    const ssi_real s10 = s2*s4 - SSI_C(2.0)*Cphi*Cv*s0*s3 - s0*s2*s5 - s1*s3*s9;
+    const ssi_real s11 = Cphi*omega*s3 + Cv*omega*s2 + SSI_C(2.0)*Cv*omega*s1*s3 - SSI_C(2.0)*Cv*s1*s7;
+    const ssi_real s12 = SSI_C(1.0)/(s10*s10 + s8*s8);
+    const ssi_real s13 = Ktheta - J1*s0;
+    const ssi_real s14 = SSI_C(1.0)/((Ctheta*Ctheta)*s0 + s13*s13);
+    sigma[0] = -(s0*s10*s11 + s0*s6*s8)*s12/omega;
+    sigma[1] = -(s0*s11*s8 - s0*s10*s6)*s12;
+    sigma[2] = Ctheta*J1*s14*s9;
+    sigma[3] = -J1*s13*s14*s9;
     if (dsigma) {
-        /* intermediate terms (19) */
-        const ssi_real s19 = s13*s15 + s14*s8;
-        const ssi_real s20 = Kphi + SSI_C(2.0)*Cphi*Cv + s2 + s3;
-        const ssi_real s21 = Kphi*s0 + SSI_C(2.0)*Cphi*Cv*Kv + SSI_C(2.0)*Kphi*Kv + s6;
-        const ssi_real s22 = omega*s21 - SSI_C(2.0)*s10*s20;
-        const ssi_real s23 = s14*s15 - s13*s8;
-        const ssi_real s24 = Cphi*s0 + SSI_C(2.0)*Cphi*Kv + SSI_C(2.0)*Cv*Kphi + s9;
-        const ssi_real s25 = Cphi*s5;
-        const ssi_real s26 = SSI_C(2.0)*Cv*Kphi*Kv;
-        const ssi_real s27 = SSI_C(5.0)*s11*s4 + s25 + s26 - SSI_C(3.0)*s24*s7;
-        const ssi_real s28 = Cphi*Cv + Kphi + s2 + s3;
-        const ssi_real s29 = Kphi*Kv + s6;
-        const ssi_real s30 = SSI_C(2.0)*omega*s29 + SSI_C(2.0)*s16*s19*s22 - SSI_C(4.0)*s10*s28 - s16*s23*s27;
-        const ssi_real s31 = Cphi*Kv + Cv*Kphi + s9;
-        const ssi_real s32 = SSI_C(3.0)*s31*s7 - SSI_C(2.0)*s16*s22*s23 - SSI_C(5.0)*s11*s4 - s16*s19*s27;
-        const ssi_real s33 = SSI_C(1.0)/omega;
-        const ssi_real s34 = J1*J1;
-        const ssi_real s35 = Ctheta*Ctheta;
-        const ssi_real s36 = SSI_C(2.0)*s12*s17*s18*s34 + SSI_C(4.0)*J1*s10 - J1*s12*s18*s35;
-        const ssi_real s37 = Ctheta*J1*s17*s18*s4 + SSI_C(2.0)*(omega*omega*omega*omega*omega*omega)*Ctheta*s18*s34;
-        dsigma[0] = -(s32*s8 - s15*s30)*s16*s33 - s16*s23/(omega*omega);
-        dsigma[1] = -(s15*s32 + s30*s8)*s16;
-        dsigma[2] = (Ctheta*omega*s36 + s17*s37)*s18*s33 - Ctheta*J1*s10*s18;
-        dsigma[3] = (Ctheta*omega*s37 - s17*s36)*s18;
+        /* intermediate terms (12) */
+        const ssi_real s15 = s0*s10*s11 + s0*s6*s8;
+        const ssi_real s16 = omega*omega*omega*omega*omega;
+        const ssi_real s17 = SSI_C(2.0)*Cphi*Cv*omega*s3 + SSI_C(2.0)*Cphi*Cv*s7 + SSI_C(2.0)*s1*s3*s7 + omega*s2*s5 + s1*s16 + s1*s5*s7 - SSI_C(2.0)*omega*s2*s3 - omega*s1*s4;
+        const ssi_real s18 = s0*s11*s8 - s0*s10*s6;
+        const ssi_real s19 = Cphi*s4 + SSI_C(2.0)*Cv*s2*s3 + SSI_C(4.0)*Cphi*s0*s3 + SSI_C(4.0)*Cv*s0*s1*s3 + SSI_C(4.0)*Cv*s0*s2 - SSI_C(3.0)*Cphi*s0*s5 - SSI_C(5.0)*Cv*s1*s9;
+        const ssi_real s20 = (Cphi*s3 + Cv*s2 + SSI_C(2.0)*Cphi*s0 + SSI_C(2.0)*Cv*s1*s3)*s0 + SSI_C(2.0)*omega*s11 + SSI_C(2.0)*s12*s15*s17 + s12*s18*s19;
+        const ssi_real s21 = SSI_C(2.0)*(omega*s1*s3 + omega*s2 - Cphi*Cv*omega - SSI_C(2.0)*s1*s7 - omega*s1*s5)*s0 + SSI_C(2.0)*omega*s6 + s12*s15*s19 - SSI_C(2.0)*s12*s17*s18;
+        const ssi_real s22 = SSI_C(1.0)/omega;
+        const ssi_real s23 = J1*J1;
+        const ssi_real s24 = Ctheta*Ctheta;
+        const ssi_real s25 = SSI_C(2.0)*s13*s14*s16*s23 + SSI_C(4.0)*J1*s7 - J1*s14*s16*s24;
+        const ssi_real s26 = Ctheta*J1*s13*s14*s9 + SSI_C(2.0)*(omega*omega*omega*omega*omega*omega)*Ctheta*s14*s23;
+        dsigma[0] = s12*s15/(omega*omega) - (s10*s20 + s21*s8)*s12*s22;
+        dsigma[1] = -(s20*s8 - s10*s21)*s12;
+        dsigma[2] = (Ctheta*omega*s25 + s13*s26)*s14*s22 - Ctheta*J1*s14*s7;
+        dsigma[3] = -(s13*s25 - Ctheta*omega*s26)*s14;
     }
 }
 
@@ -106,7 +95,7 @@ void ssi_paper_residual_sg(ssi_real omega, const ssi_real *sg,
     F[3] = SSI_C(2.0)*Omega_theta*omega*z2*zeta_theta + d3[0]*t0*t3*z1 + d3[0]*t0*t3*z3 + d4[0]*eta*t0*t3*z3 + d4[0]*t0*t3*z3 + d4[1]*eta*t0*t3*z0 + d4[1]*t0*t3*z0 + omega*sg[2]*z2 + sg[3]*z3 - d3[1]*t0*t3*z0 - d3[1]*t0*t3*z2 - d4[0]*eta*t0*t3*z1 - d4[0]*t0*t3*z1 - d4[1]*eta*t0*t3*z2 - d4[1]*t0*t3*z2 - t1*z3;
     if (J) {
         /* intermediate terms (44) */
-        const ssi_real t4 = d4[2]*eta*t0*z2 + d4[2]*t0*z2 + d4[3]*eta*t0*z3 + d4[3]*t0*z3 - d4[2]*eta*t0*z0 - d4[2]*t0*z0 - d4[3]*eta*t0*z1 - d4[3]*t0*z1;
+        const ssi_real t4 = d4[2]*eta*t0*z0 + d4[2]*t0*z0 + d4[3]*eta*t0*z1 + d4[3]*t0*z1 - d4[2]*eta*t0*z2 - d4[2]*t0*z2 - d4[3]*eta*t0*z3 - d4[3]*t0*z3;
         const ssi_real t5 = z0 - z2;
         const ssi_real t6 = d3[2]*t0*z0 + d3[2]*t0*z2 + d3[3]*t0*z1 + d3[3]*t0*z3;
         const ssi_real t7 = z0 + z2;
@@ -131,7 +120,7 @@ void ssi_paper_residual_sg(ssi_real omega, const ssi_real *sg,
         const ssi_real t26 = d4[2]*eta*t0*z3 + d4[2]*t0*z3 + d4[3]*eta*t0*z0 + d4[3]*t0*z0 - d4[2]*eta*t0*z1 - d4[2]*t0*z1 - d4[3]*eta*t0*z2 - d4[3]*t0*z2;
         const ssi_real t27 = -d3[1]*t0;
         const ssi_real t28 = SSI_C(2.0)*t15*t24;
-        const ssi_real t29 = d4[2]*eta*t0*t3*z2 + d4[2]*t0*t3*z2 + d4[3]*eta*t0*t3*z3 + d4[3]*t0*t3*z3 - d4[2]*eta*t0*t3*z0 - d4[2]*t0*t3*z0 - d4[3]*eta*t0*t3*z1 - d4[3]*t0*t3*z1;
+        const ssi_real t29 = d4[2]*eta*t0*t3*z0 + d4[2]*t0*t3*z0 + d4[3]*eta*t0*t3*z1 + d4[3]*t0*t3*z1 - d4[2]*eta*t0*t3*z2 - d4[2]*t0*t3*z2 - d4[3]*eta*t0*t3*z3 - d4[3]*t0*t3*z3;
         const ssi_real t30 = d3[2]*t0*t3*z0 + d3[2]*t0*t3*z2 + d3[3]*t0*t3*z1 + d3[3]*t0*t3*z3;
         const ssi_real t31 = SSI_C(2.0)*t30*t7;
         const ssi_real t32 = -d4[0]*t0*t3;
@@ -147,25 +136,25 @@ void ssi_paper_residual_sg(ssi_real omega, const ssi_real *sg,
         const ssi_real t42 = d4[1]*eta*t0*t3;
         const ssi_real t43 = d3[3]*t0*t3*z0 + d3[3]*t0*t3*z2 - d3[2]*t0*t3*z1 - d3[2]*t0*t3*z3;
         const ssi_real t44 = -SSI_C(2.0)*t43*t7;
-        const ssi_real t45 = d4[2]*eta*t0*t3*z1 + d4[2]*t0*t3*z1 + d4[3]*eta*t0*t3*z2 + d4[3]*t0*t3*z2 - d4[2]*eta*t0*t3*z3 - d4[2]*t0*t3*z3 - d4[3]*eta*t0*t3*z0 - d4[3]*t0*t3*z0;
+        const ssi_real t45 = d4[2]*eta*t0*t3*z3 + d4[2]*t0*t3*z3 + d4[3]*eta*t0*t3*z0 + d4[3]*t0*t3*z0 - d4[2]*eta*t0*t3*z1 - d4[2]*t0*t3*z1 - d4[3]*eta*t0*t3*z2 - d4[3]*t0*t3*z2;
         const ssi_real t46 = -d3[1]*t0*t3;
         const ssi_real t47 = -SSI_C(2.0)*t15*t43;
-        J[0] = t10 + t11 + t12 + t13 + t8 + t9 - SSI_C(2.0)*t4*t5;
-        J[1] = SSI_C(2.0)*t14*t4 + t16 + t17 + t18 + t19 - SSI_C(2.0)*omega*zeta_x - sg[0]*t2;
-        J[2] = SSI_C(2.0)*t4*t5 + t20 + t21 + t8 + t9;
-        J[3] = t16 + t17 + t22 + t23 - SSI_C(2.0)*t14*t4;
+        J[0] = SSI_C(2.0)*t4*t5 + t10 + t11 + t12 + t13 + t8 + t9;
+        J[1] = t16 + t17 + t18 + t19 - SSI_C(2.0)*omega*zeta_x - SSI_C(2.0)*t14*t4 - sg[0]*t2;
+        J[2] = t20 + t21 + t8 + t9 - SSI_C(2.0)*t4*t5;
+        J[3] = SSI_C(2.0)*t14*t4 + t16 + t17 + t22 + t23;
         J[4] = SSI_C(2.0)*omega*zeta_x + sg[0]*t2 + t22 + t23 + t25 + t27 - SSI_C(2.0)*t26*t5;
         J[5] = SSI_C(2.0)*t14*t26 + t10 + t11 + t12 + t13 + t28 + t9;
         J[6] = SSI_C(2.0)*t26*t5 + t18 + t19 + t25 + t27;
         J[7] = t20 + t21 + t28 + t9 - SSI_C(2.0)*t14*t26;
-        J[8] = SSI_C(2.0)*t29*t5 + t31 + t32 + t33 + t34;
-        J[9] = t35 + t36 + t37 + t38 - SSI_C(2.0)*t14*t29;
-        J[10] = sg[3] + t12 + t31 + t34 + t39 + t40 - SSI_C(2.0)*t29*t5;
-        J[11] = SSI_C(2.0)*t14*t29 + t35 + t38 + t41 + t42 - SSI_C(2.0)*Omega_theta*omega*zeta_theta - omega*sg[2];
-        J[12] = t41 + t42 + t44 + t46 - SSI_C(2.0)*t45*t5;
-        J[13] = SSI_C(2.0)*t14*t45 + t32 + t33 + t34 + t47;
-        J[14] = SSI_C(2.0)*Omega_theta*omega*zeta_theta + SSI_C(2.0)*t45*t5 + omega*sg[2] + t36 + t37 + t44 + t46;
-        J[15] = sg[3] + t12 + t34 + t39 + t40 + t47 - SSI_C(2.0)*t14*t45;
+        J[8] = t31 + t32 + t33 + t34 - SSI_C(2.0)*t29*t5;
+        J[9] = SSI_C(2.0)*t14*t29 + t35 + t36 + t37 + t38;
+        J[10] = SSI_C(2.0)*t29*t5 + sg[3] + t12 + t31 + t34 + t39 + t40;
+        J[11] = t35 + t38 + t41 + t42 - SSI_C(2.0)*Omega_theta*omega*zeta_theta - SSI_C(2.0)*t14*t29 - omega*sg[2];
+        J[12] = SSI_C(2.0)*t45*t5 + t41 + t42 + t44 + t46;
+        J[13] = t32 + t33 + t34 + t47 - SSI_C(2.0)*t14*t45;
+        J[14] = SSI_C(2.0)*Omega_theta*omega*zeta_theta + omega*sg[2] + t36 + t37 + t44 + t46 - SSI_C(2.0)*t45*t5;
+        J[15] = SSI_C(2.0)*t14*t45 + sg[3] + t12 + t34 + t39 + t40 + t47;
     }
     if (dFdomega) {
         /* intermediate terms (0) */
@@ -266,7 +255,7 @@ void ssi_paper_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,
     dxdt[2] = (Cphi*eta*f[1] + Cphi*f[0] + Cphi*f[1] + SSI_C(2.0)*Cphi*eta*x1*zeta_x + SSI_C(2.0)*Kphi*eta*h1*x3*zeta_x + SSI_C(4.0)*Cphi*x1*zeta_x + SSI_C(4.0)*Kphi*h1*x3*zeta_x - Cphi*Kv*eta*x2 - SSI_C(2.0)*Cphi*Kv*x2 - SSI_C(2.0)*Kv*eta*t0*x2*zeta_x - SSI_C(4.0)*Kv*t0*x2*zeta_x)*t1;
     dxdt[3] = (Cv*eta*f[1]*h1 + Cv*f[0]*h1 + Cv*f[1]*h1 + SSI_C(2.0)*Cv*eta*h1*x1*zeta_x + SSI_C(2.0)*Kv*eta*h1*x2*zeta_x + SSI_C(4.0)*Cv*h1*x1*zeta_x + SSI_C(4.0)*Kv*h1*x2*zeta_x - Cv*Kphi*eta*x3 - SSI_C(2.0)*Cv*Kphi*x3 - SSI_C(2.0)*Kphi*eta*x3*zeta_x - SSI_C(4.0)*Kphi*x3*zeta_x)*t1;
     dxdt[4] = x5;
-    dxdt[5] = -(Ctheta*Omega_theta*f[0] + SSI_C(2.0)*Ctheta*Omega_theta*eta*t2*x5*zeta_theta + SSI_C(2.0)*Ktheta*Omega_theta*eta*t2*x6*zeta_theta + SSI_C(4.0)*Ctheta*Omega_theta*t2*x5*zeta_theta + SSI_C(4.0)*Ktheta*Omega_theta*t2*x6*zeta_theta - Ctheta*Omega_theta*eta*f[1] - Ctheta*Omega_theta*f[1])/(Ctheta*eta*t2 + SSI_C(2.0)*Ctheta*t2 + SSI_C(2.0)*Omega_theta*eta*t3*zeta_theta + SSI_C(4.0)*Omega_theta*t3*zeta_theta);
+    dxdt[5] = (Ctheta*Omega_theta*eta*f[1] + Ctheta*Omega_theta*f[1] - Ctheta*Omega_theta*f[0] - SSI_C(2.0)*Ctheta*Omega_theta*eta*t2*x5*zeta_theta - SSI_C(2.0)*Ktheta*Omega_theta*eta*t2*x6*zeta_theta - SSI_C(4.0)*Ctheta*Omega_theta*t2*x5*zeta_theta - SSI_C(4.0)*Ktheta*Omega_theta*t2*x6*zeta_theta)/(Ctheta*eta*t2 + SSI_C(2.0)*Ctheta*t2 + SSI_C(2.0)*Omega_theta*eta*t3*zeta_theta + SSI_C(4.0)*Omega_theta*t3*zeta_theta);
     dxdt[6] = -(Ktheta*eta*x6 + Omega_theta*eta*f[1]*t2 + Omega_theta*f[1]*t2 + SSI_C(2.0)*Ktheta*x6 - Omega_theta*f[0]*t2 - SSI_C(2.0)*J1*Omega_theta*eta*x5*zeta_theta - SSI_C(4.0)*J1*Omega_theta*x5*zeta_theta)/(Ctheta*eta + SSI_C(2.0)*Ctheta + SSI_C(2.0)*J1*Omega_theta*eta*zeta_theta + SSI_C(4.0)*J1*Omega_theta*zeta_theta);
 }
 

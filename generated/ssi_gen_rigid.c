@@ -101,7 +101,7 @@ void ssi_rigid_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,
     dxdt[0] = x1;
     dxdt[1] = -(SSI_C(2.0)*eta*x1*zeta_x + SSI_C(2.0)*ug_acc + SSI_C(4.0)*x1*zeta_x + eta*f[1] + eta*ug_acc + f[0] + f[1])/(SSI_C(2.0) + eta);
     dxdt[2] = x3;
-    dxdt[3] = (Omega_theta*eta*f[1] + Omega_theta*f[1] - Omega_theta*f[0] - SSI_C(2.0)*Omega_theta*eta*t0*x3*zeta_theta - SSI_C(4.0)*Omega_theta*t0*x3*zeta_theta)/(SSI_C(2.0)*t0 + eta*t0);
+    dxdt[3] = -(Omega_theta*f[0] + SSI_C(2.0)*Omega_theta*eta*t0*x3*zeta_theta + SSI_C(4.0)*Omega_theta*t0*x3*zeta_theta - Omega_theta*eta*f[1] - Omega_theta*f[1])/(SSI_C(2.0)*t0 + eta*t0);
 }
 
 /* Constant Jacobians of the time-domain form: d rhs/dx, d rhs/df, d delta/dx. */

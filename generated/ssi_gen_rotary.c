@@ -20,56 +20,45 @@ void ssi_rotary_sigma(ssi_real omega, const ssi_real *p, ssi_real *sigma,
     const ssi_real Cphi = p[SSI_P_CPHI];
     const ssi_real Ktheta = p[SSI_P_KTHETA];
     const ssi_real Ctheta = p[SSI_P_CTHETA];
-    /* intermediate terms (20) */
-    const ssi_real s0 = Cv*Cv;
+    /* intermediate terms (15) */
+    const ssi_real s0 = omega*omega;
     const ssi_real s1 = h1*h1;
-    const ssi_real s2 = s0*s1;
-    const ssi_real s3 = Kv*s1;
-    const ssi_real s4 = omega*omega*omega*omega;
-    const ssi_real s5 = Kv*Kv;
-    const ssi_real s6 = s1*s5;
-    const ssi_real s7 = omega*omega;
-    const ssi_real s8 = omega*omega*omega*omega*omega*omega;
-    const ssi_real s9 = (I1*s0 + Kphi + SSI_C(2.0)*Cphi*Cv + SSI_C(2.0)*I1*Kv + s2 + s3)*s4 + Kphi*s5 - (I1*s5 + Kphi*s0 + SSI_C(2.0)*Cphi*Cv*Kv + SSI_C(2.0)*Kphi*Kv + s6)*s7 - I1*s8;
-    const ssi_real s10 = SSI_C(2.0)*Cv*Kv*s1;
-    const ssi_real s11 = omega*omega*omega;
-    const ssi_real s12 = Cv*s1;
-    const ssi_real s13 = omega*omega*omega*omega*omega;
-    const ssi_real s14 = (Cphi*Kv + Cv*Kphi + s10)*s11 - (Cphi + Cv*I1 + s12)*s13;
-    const ssi_real s15 = (Kphi*Kv + s6)*s7 + I1*s8 - (Cphi*Cv + I1*Kv + Kphi + s2 + s3)*s4;
-    const ssi_real s16 = (Cphi*s0 + SSI_C(2.0)*Cphi*Kv + SSI_C(2.0)*Cv*I1*Kv + SSI_C(2.0)*Cv*Kphi + s10)*s11 - (Cphi + SSI_C(2.0)*Cv*I1 + s12)*s13 - (Cphi*s5 + SSI_C(2.0)*Cv*Kphi*Kv)*omega;
-    const ssi_real s17 = SSI_C(1.0)/(s16*s16 + s9*s9);
-    const ssi_real s18 = Ktheta - J1*s7;
-    const ssi_real s19 = SSI_C(1.0)/((Ctheta*Ctheta)*s7 + s18*s18);
-    sigma[0] = -(s14*s9 + s15*s16)*s17/omega;
-    sigma[1] = (s14*s16 - s15*s9)*s17;
-    sigma[2] = Ctheta*J1*s19*s4;
-    sigma[3] = -J1*s18*s19*s4;
+    const ssi_real s2 = I1*s0 + s0*s1 - Kphi;
+    const ssi_real s3 = s0 - Kv;
+    const ssi_real s4 = s3*s3;
+    const ssi_real s5 = Cv*Cv;
+    const ssi_real s6 = s1*s4 + s2*s3 - Cphi*Cv*s0 - SSI_C(2.0)*s0*s1*s3 - s0*s1*s5;
+    const ssi_real s7 = omega*omega*omega;
+    const ssi_real s8 = (omega*omega*omega*omega*omega)*Cv*s1 + Cphi*s5*s7 - Cphi*omega*s4 - SSI_C(2.0)*Cv*omega*s2*s3;
+    const ssi_real s9 = omega*omega*omega*omega;
+    const ssi_real s10 = SSI_C(2.0)*Cphi*Cv*s0*s3 + s0*s2*s5 + s1*s3*s9 - s2*s4;
+    const ssi_real s11 = Cphi*omega*s3 + Cv*omega*s2 + SSI_C(2.0)*Cv*omega*s1*s3 - SSI_C(2.0)*Cv*s1*s7;
+    const ssi_real s12 = SSI_C(1.0)/(s10*s10 + s8*s8);
+    const ssi_real s13 = Ktheta - J1*s0;
+    const ssi_real s14 = SSI_C(1.0)/((Ctheta*Ctheta)*s0 + s13*s13);
+    sigma[0] = -(s0*s6*s8 - s0*s10*s11)*s12/omega;
+    sigma[1] = -(s0*s10*s6 + s0*s11*s8)*s12;
+    sigma[2] = Ctheta*J1*s14*s9;
+    sigma[3] = -J1*s13*s14*s9;
     if (dsigma) {
-        /* intermediate terms (19) */
-        const ssi_real s20 = s14*s16 - s15*s9;
-        const ssi_real s21 = I1*s0 + Kphi + SSI_C(2.0)*Cphi*Cv + SSI_C(2.0)*I1*Kv + s2 + s3;
-        const ssi_real s22 = I1*s5 + Kphi*s0 + SSI_C(2.0)*Cphi*Cv*Kv + SSI_C(2.0)*Kphi*Kv + s6;
-        const ssi_real s23 = SSI_C(3.0)*I1*s13 + omega*s22 - SSI_C(2.0)*s11*s21;
-        const ssi_real s24 = s14*s9 + s15*s16;
-        const ssi_real s25 = Cphi*s0 + SSI_C(2.0)*Cphi*Kv + SSI_C(2.0)*Cv*I1*Kv + SSI_C(2.0)*Cv*Kphi + s10;
-        const ssi_real s26 = Cphi + SSI_C(2.0)*Cv*I1 + s12;
-        const ssi_real s27 = SSI_C(3.0)*s25*s7 - Cphi*s5 - SSI_C(2.0)*Cv*Kphi*Kv - SSI_C(5.0)*s26*s4;
-        const ssi_real s28 = Cphi*Cv + I1*Kv + Kphi + s2 + s3;
-        const ssi_real s29 = Kphi*Kv + s6;
-        const ssi_real s30 = SSI_C(2.0)*s17*s20*s23 + SSI_C(4.0)*s11*s28 + s17*s24*s27 - SSI_C(2.0)*omega*s29 - SSI_C(6.0)*I1*s13;
-        const ssi_real s31 = Cphi*Kv + Cv*Kphi + s10;
-        const ssi_real s32 = Cphi + Cv*I1 + s12;
-        const ssi_real s33 = SSI_C(2.0)*s17*s23*s24 + SSI_C(3.0)*s31*s7 - SSI_C(5.0)*s32*s4 - s17*s20*s27;
-        const ssi_real s34 = SSI_C(1.0)/omega;
-        const ssi_real s35 = J1*J1;
-        const ssi_real s36 = Ctheta*Ctheta;
-        const ssi_real s37 = SSI_C(2.0)*s13*s18*s19*s35 + SSI_C(4.0)*J1*s11 - J1*s13*s19*s36;
-        const ssi_real s38 = Ctheta*J1*s18*s19*s4 + SSI_C(2.0)*Ctheta*s19*s35*s8;
-        dsigma[0] = s17*s24/(omega*omega) - (s33*s9 - s16*s30)*s17*s34;
-        dsigma[1] = (s16*s33 + s30*s9)*s17;
-        dsigma[2] = (Ctheta*omega*s37 + s18*s38)*s19*s34 - Ctheta*J1*s11*s19;
-        dsigma[3] = -(s18*s37 - Ctheta*omega*s38)*s19;
+        /* intermediate terms (13) */
+        const ssi_real s15 = s0*s10*s11 - s0*s6*s8;
+        const ssi_real s16 = I1*omega + omega*s1;
+        const ssi_real s17 = omega*omega*omega*omega*omega;
+        const ssi_real s18 = SSI_C(2.0)*Cphi*Cv*omega*s3 + SSI_C(2.0)*Cphi*Cv*s7 + SSI_C(2.0)*s1*s3*s7 + omega*s2*s5 + s0*s16*s5 + s1*s17 - SSI_C(2.0)*omega*s2*s3 - s16*s4;
+        const ssi_real s19 = s0*s10*s6 + s0*s11*s8;
+        const ssi_real s20 = Cphi*s4 + SSI_C(2.0)*Cv*s2*s3 + SSI_C(4.0)*Cphi*s0*s3 + SSI_C(4.0)*Cv*omega*s16*s3 + SSI_C(4.0)*Cv*s0*s2 - SSI_C(3.0)*Cphi*s0*s5 - SSI_C(5.0)*Cv*s1*s9;
+        const ssi_real s21 = (Cphi*s3 + Cv*s2 + SSI_C(2.0)*Cphi*s0 + SSI_C(2.0)*Cv*omega*s16 + SSI_C(2.0)*Cv*s1*s3 - SSI_C(2.0)*Cv*s0*s1)*s0 + SSI_C(2.0)*omega*s11 + s12*s19*s20 - SSI_C(2.0)*s12*s15*s18;
+        const ssi_real s22 = SSI_C(2.0)*s12*s18*s19 + s12*s15*s20 - SSI_C(2.0)*(omega*s2 + s16*s3 - Cphi*Cv*omega - SSI_C(2.0)*s1*s7 - omega*s1*s5)*s0 - SSI_C(2.0)*omega*s6;
+        const ssi_real s23 = SSI_C(1.0)/omega;
+        const ssi_real s24 = J1*J1;
+        const ssi_real s25 = Ctheta*Ctheta;
+        const ssi_real s26 = SSI_C(2.0)*s13*s14*s17*s24 + SSI_C(4.0)*J1*s7 - J1*s14*s17*s25;
+        const ssi_real s27 = Ctheta*J1*s13*s14*s9 + SSI_C(2.0)*(omega*omega*omega*omega*omega*omega)*Ctheta*s14*s24;
+        dsigma[0] = (s10*s21 + s22*s8)*s12*s23 - s12*s15/(omega*omega);
+        dsigma[1] = -(s21*s8 - s10*s22)*s12;
+        dsigma[2] = (Ctheta*omega*s26 + s13*s27)*s14*s23 - Ctheta*J1*s14*s7;
+        dsigma[3] = -(s13*s26 - Ctheta*omega*s27)*s14;
     }
 }
 
@@ -165,7 +154,7 @@ void ssi_rotary_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,
     dxdt[3] = x4;
     dxdt[4] = -(Cphi*Cv*eta*x4 + Cv*Kphi*eta*x3 + SSI_C(2.0)*Cphi*Cv*x4 + SSI_C(2.0)*Cphi*eta*x4*zeta_x + SSI_C(2.0)*Cv*Kphi*x3 + SSI_C(2.0)*Cv*eta*t1*x4*zeta_x + SSI_C(2.0)*Kphi*eta*x3*zeta_x + SSI_C(4.0)*Cphi*x4*zeta_x + SSI_C(4.0)*Cv*t1*x4*zeta_x + SSI_C(4.0)*Kphi*x3*zeta_x - Cv*eta*f[1]*h1 - Cv*f[0]*h1 - Cv*f[1]*h1 - SSI_C(2.0)*Cv*eta*h1*x1*zeta_x - SSI_C(2.0)*Kv*eta*h1*x2*zeta_x - SSI_C(4.0)*Cv*h1*x1*zeta_x - SSI_C(4.0)*Kv*h1*x2*zeta_x)/(Cv*I1*eta + SSI_C(2.0)*Cv*I1 + SSI_C(2.0)*I1*eta*zeta_x + SSI_C(4.0)*I1*zeta_x);
     dxdt[5] = x6;
-    dxdt[6] = (Ctheta*Omega_theta*eta*f[1] + Ctheta*Omega_theta*f[1] - Ctheta*Omega_theta*f[0] - SSI_C(2.0)*Ctheta*Omega_theta*eta*t2*x6*zeta_theta - SSI_C(2.0)*Ktheta*Omega_theta*eta*t2*x7*zeta_theta - SSI_C(4.0)*Ctheta*Omega_theta*t2*x6*zeta_theta - SSI_C(4.0)*Ktheta*Omega_theta*t2*x7*zeta_theta)/(Ctheta*eta*t2 + SSI_C(2.0)*Ctheta*t2 + SSI_C(2.0)*Omega_theta*eta*t3*zeta_theta + SSI_C(4.0)*Omega_theta*t3*zeta_theta);
+    dxdt[6] = -(Ctheta*Omega_theta*f[0] + SSI_C(2.0)*Ctheta*Omega_theta*eta*t2*x6*zeta_theta + SSI_C(2.0)*Ktheta*Omega_theta*eta*t2*x7*zeta_theta + SSI_C(4.0)*Ctheta*Omega_theta*t2*x6*zeta_theta + SSI_C(4.0)*Ktheta*Omega_theta*t2*x7*zeta_theta - Ctheta*Omega_theta*eta*f[1] - Ctheta*Omega_theta*f[1])/(Ctheta*eta*t2 + SSI_C(2.0)*Ctheta*t2 + SSI_C(2.0)*Omega_theta*eta*t3*zeta_theta + SSI_C(4.0)*Omega_theta*t3*zeta_theta);
     dxdt[7] = -(Ktheta*eta*x7 + Omega_theta*eta*f[1]*t2 + Omega_theta*f[1]*t2 + SSI_C(2.0)*Ktheta*x7 - Omega_theta*f[0]*t2 - SSI_C(2.0)*J1*Omega_theta*eta*x6*zeta_theta - SSI_C(4.0)*J1*Omega_theta*x6*zeta_theta)/(Ctheta*eta + SSI_C(2.0)*Ctheta + SSI_C(2.0)*J1*Omega_theta*eta*zeta_theta + SSI_C(4.0)*J1*Omega_theta*zeta_theta);
 }
 

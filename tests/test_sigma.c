@@ -3,6 +3,9 @@
  * model against an independent numerical path: eqs. (1)-(3) solved with GSL
  * complex LU at random Omega and random Table 1 inputs.
  */
+#include <complex.h>
+#include <float.h>
+
 #include "testutil.h"
 
 #ifndef NPOINTS
@@ -133,6 +136,72 @@ static void conds(const ssi_model *m, const double *p, double w, double *kh,
           gsl_complex_abs(tu_c(-w2 * j1 + p[SSI_P_KTHETA], w * p[SSI_P_CTHETA]));
 }
 
+/* The same elimination of eqs. (1)-(3) in long double (64-bit mantissa):
+ * Cramer's rule on the 2x2 translation-rocking block and the scalar
+ * torsion equation.  Its own rounding error is about kappa * 1e-19, four
+ * orders below the 1e-12 the generated sigma must meet, so unlike the
+ * double-precision GSL path it can referee the plain relative criterion
+ * even on the foundation-mode peaks (kappa up to ~1e3). */
+static void ld_sigma(const ssi_model *m, const long double *p, long double w,
+                     long double *s)
+{
+    typedef long double complex lc;
+    const long double W = w, w2 = W * W, h1 = p[SSI_P_H1], j1 = p[SSI_P_J1];
+    const long double i1 = tu_is(m, "rotary") ? p[SSI_P_I1] : 0.0L;
+    lc a0 = (-w2 + (long double)p[SSI_P_KV]) + I * (W * (long double)p[SSI_P_CV]);
+    lc a1 = -w2 * h1, a2 = -w2 * h1;
+    lc a3 = (-w2 * (i1 + h1 * h1) + (long double)p[SSI_P_KPHI]) +
+            I * (W * (long double)p[SSI_P_CPHI]);
+    lc b0 = w2, b1 = w2 * h1;
+    lc det = a0 * a3 - a1 * a2;
+    lc ub = (b0 * a3 - a1 * b1) / det, ph = (a0 * b1 - a2 * b0) / det;
+    lc hh = ub + h1 * ph;
+    lc ag = (-w2 * j1 + (long double)p[SSI_P_KTHETA]) + I * (W * (long double)p[SSI_P_CTHETA]);
+    lc gg = w2 * j1 / ag;
+    s[0] = -cimagl(hh) / W;
+    s[1] = -creall(hh);
+    s[2] = -W * cimagl(gg);
+    s[3] = -w2 * creall(gg);
+}
+
+/* Relative condition number of sigma_k with respect to the inputs that a
+ * double evaluation must round (Omega and the model constants): the sum of
+ * |d log sigma_k / d log x_j|, by central differences in long double.
+ * Near a lightly damped rocking resonance Kphi - Omega^2 h1^2 nearly
+ * cancels and this reaches ~1e5: no double-precision algorithm (GSL's LU
+ * included) can then be better than about eps * kappa. */
+static void ld_kappa(const ssi_model *m, const double *p, double w, double *kap)
+{
+    static const int idx[] = {SSI_P_H1, SSI_P_J1, SSI_P_I1, SSI_P_KV, SSI_P_CV,
+                              SSI_P_KPHI, SSI_P_CPHI, SSI_P_KTHETA, SSI_P_CTHETA};
+    long double pl[SSI_NP], s0[4], sp[4], sm[4], hstep = 1e-7L;
+    size_t j;
+    int k, q;
+    for (q = 0; q < SSI_NP; ++q)
+        pl[q] = p[q];
+    ld_sigma(m, pl, w, s0);
+    for (k = 0; k < 4; ++k)
+        kap[k] = 0.0;
+    for (j = 0; j <= sizeof idx / sizeof *idx; ++j) {
+        long double wp = w, wm = w;
+        for (q = 0; q < SSI_NP; ++q)
+            pl[q] = p[q];
+        if (j == sizeof idx / sizeof *idx) {
+            wp = w * (1 + hstep);
+            wm = w * (1 - hstep);
+        } else {
+            pl[idx[j]] = p[idx[j]] * (1 + hstep);
+        }
+        ld_sigma(m, pl, wp, sp);
+        if (j < sizeof idx / sizeof *idx)
+            pl[idx[j]] = p[idx[j]] * (1 - hstep);
+        ld_sigma(m, pl, wm, sm);
+        for (k = 0; k < 4; ++k)
+            if (s0[k] != 0.0L)
+                kap[k] += (double)fabsl((sp[k] - sm[k]) / (2 * hstep * s0[k]));
+    }
+}
+
 int main(void)
 {
     const ssi_model *models[3];
@@ -148,13 +217,15 @@ int main(void)
     for (im = 0; im < 3; ++im) {
         const ssi_model *m = models[im];
         const int rigid = tu_is(m, "rigid");
-        tu_worst wv, wd, wf, wplain;
+        tu_worst wv, wd, wf, wplain, wld;
+        int n_above_1e12 = 0;
         int i, nfail_model = 0;
 
         tu_worst_init(&wv);
         tu_worst_init(&wd);
         tu_worst_init(&wf);
         tu_worst_init(&wplain);
+        tu_worst_init(&wld);
         if (m->sigma == NULL || m->nsigma != 4) {
             printf("FAIL %s: sigma %s, nsigma = %d (expected a sigma "
                    "function with nsigma = 4)\n", m->name,
@@ -211,6 +282,45 @@ int main(void)
             }
             tu_sigma_from_hg(w, hh, gg, ref);
             tu_dsigma_from_hg(w, hh, gg, dh, dg, dref);
+            {
+                /* Plain criterion of the issue: |gen - ref| <= 1e-12 of
+                 * max(|ref|, 1e-3 x natural size) against the long-double
+                 * elimination (the floor keeps a sigma that crosses zero
+                 * from demanding an absolute error below rounding). */
+                long double lds[4], pl[SSI_NP];
+                double scl[4], kin[4];
+                for (k = 0; k < SSI_NP; ++k)
+                    pl[k] = p[k];
+                ld_sigma(m, pl, w, lds);
+                ld_kappa(m, p, w, kin);
+                scl[0] = gsl_complex_abs(hh) / w;
+                scl[1] = gsl_complex_abs(hh);
+                scl[2] = w * gsl_complex_abs(gg);
+                scl[3] = w * w * gsl_complex_abs(gg);
+                for (k = 0; k < 4; ++k) {
+                    long double den = fabsl(lds[k]) > 1e-3L * scl[k] ? fabsl(lds[k])
+                                                                     : 1e-3L * scl[k];
+                    double e = (double)(fabsl((long double)s[k] - lds[k]) / den);
+                    /* 1e-12, or what rounding the inputs to double allows
+                     * (4 eps kappa_in) where the problem is that sensitive */
+                    double tol = 1e-12 > 4 * DBL_EPSILON * kin[k] ? 1e-12
+                                                                  : 4 * DBL_EPSILON * kin[k];
+                    tu_worst_update(&wld, e / tol, "sigma%d W=%.17g: rel err %.3g, tol %.3g, kappa_in %.3g",
+                                    k + 1, w, e, tol, kin[k]);
+                    if (e > 1e-12) {
+                        ++n_above_1e12;
+                        /* the plain 1e-12 may only be missed where the
+                         * inputs' rounding alone costs more (kappa_in > 1e3) */
+                        if (!(kin[k] > 1e3)) {
+                            printf("FAIL %s: sigma%d rel err %.3g > 1e-12 at W = %.17g "
+                                   "with kappa_in only %.3g\n", m->name, k + 1, e, w, kin[k]);
+                            ++nfail_model;
+                        }
+                    }
+                    if (!(e <= tol))
+                        ++nfail_model;
+                }
+            }
             conds(m, p, w, &kh, &kg);
             ell = fmin(gsl_complex_abs(hh) / gsl_complex_abs(dh),
                        gsl_complex_abs(gg) / gsl_complex_abs(dg));
@@ -284,8 +394,11 @@ int main(void)
             printf("%-6s dsigma vs implicit derivative: worst err/tol %.3g (tol %.0e rel + "
                    "%g eps kappa) at %s\n",
                    m->name, wd.err, TOL_DSIGMA_EXACT, KAPPA_ULPS, wd.where);
-            printf("%-6s sigma : worst plain rel err %.3g (|a-b|/max(|a|,|b|,1e-3 scale))\n",
+            printf("%-6s sigma : worst plain rel err %.3g vs GSL (|a-b|/max(|a|,|b|,1e-3 scale))\n",
                    m->name, wplain.err);
+            printf("%-6s sigma : vs long-double elimination, worst err/tol %.3g at %s; "
+                   "%d of %d values above 1e-12 (all where kappa_in > 1e3)\n",
+                   m->name, wld.err, wld.where, n_above_1e12, 4 * NPOINTS);
             printf("%-6s dsigma vs central difference : worst rel err %.3g (tol %.0e) at %s\n",
                    m->name, wf.err, TOL_DSIGMA_FD, wf.where);
         }
