@@ -259,7 +259,7 @@ int ssi_cmd_spectrum(int argc, char **argv)
     if (sum.failures > 0) {
         ssi_opt_error("spectrum: %d of %d points did not converge (first: %s, "
                       "last omega solved %.10g)%s", sum.failures, sum.points,
-                      ssi_spec_status_name(sum.status), sum.omega_reached,
+                      ssi_status_name(sum.status), sum.omega_reached,
                       a.allow_partial ? "" : "; see the status column");
         return a.allow_partial ? SSI_EXIT_OK : SSI_EXIT_NOCONV;
     }
@@ -335,7 +335,7 @@ int ssi_cmd_peak(int argc, char **argv)
             if (nfail++ == 0)
                 first_fail = rc;
         }
-        fprintf(out.fp, ",%s\n", ssi_spec_status_name(ok ? SSI_SUCCESS : rc));
+        fprintf(out.fp, ",%s\n", ssi_status_name(ok ? SSI_SUCCESS : rc));
     }
     if (ferror(out.fp)) {
         ssi_opt_error("peak: error writing '%s'", a.output);
@@ -346,7 +346,7 @@ int ssi_cmd_peak(int argc, char **argv)
         return SSI_EXIT_FAILURE;
     if (nfail > 0) {
         ssi_opt_error("peak: %d of %ld values did not converge (first: %s)",
-                      nfail, nval, ssi_spec_status_name(first_fail));
+                      nfail, nval, ssi_status_name(first_fail));
         return a.allow_partial ? SSI_EXIT_OK : SSI_EXIT_NOCONV;
     }
     return SSI_EXIT_OK;

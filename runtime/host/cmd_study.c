@@ -396,7 +396,7 @@ static int work_case(long j, char **buf, size_t *len, void *user)
         } else {
             fputs(",,,", fp);
         }
-        fprintf(fp, ",%s\n", ssi_spec_status_name(rc));
+        fprintf(fp, ",%s\n", ssi_status_name(rc));
     } else {
         struct spec_row_ctx rx;
         ssi_spec_summary sum;
@@ -534,7 +534,7 @@ int ssi_cmd_study(int argc, char **argv)
         return SSI_EXIT_FAILURE;
     if (x.failures > 0) {
         ssi_opt_error("study: %ld of %ld cases did not converge (first: %s)%s",
-                      x.failures, count, ssi_spec_status_name(x.first_fail),
+                      x.failures, count, ssi_status_name(x.first_fail),
                       a.allow_partial ? "" : "; see the status column");
         return a.allow_partial ? SSI_EXIT_OK : SSI_EXIT_NOCONV;
     }

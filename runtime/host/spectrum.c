@@ -28,11 +28,6 @@ void ssi_spec_opts_default(ssi_spec_opts *o)
     o->polish_max_iter = 50;
 }
 
-const char *ssi_spec_status_name(int status)
-{
-    return ssi_status_name(status);
-}
-
 static void summary_init(ssi_spec_summary *s)
 {
     memset(s, 0, sizeof *s);
@@ -649,7 +644,7 @@ void ssi_spec_write_row(FILE *fp, const ssi_spec_row *r, int flags)
         fprintf(fp, ",%d", r->stable);
     else
         fputc(',', fp);
-    fprintf(fp, ",%s", ssi_spec_status_name(r->status));
+    fprintf(fp, ",%s", ssi_status_name(r->status));
     if (flags & SSI_CSV_BRANCH)
         fprintf(fp, ",%d", r->branch);
     if (flags & SSI_CSV_KIND)

@@ -65,10 +65,6 @@ typedef struct ssi_spec_summary {
     double omega_reached; /* last omega solved (NAN if none)              */
 } ssi_spec_summary;
 
-/* Short machine-readable status names for CSV ("ok", "no_convergence",
- * "step_underflow", ...); never NULL.  Same names as `ssi solve`. */
-const char *ssi_spec_status_name(int status);
-
 /*
  * Spectrum over [o->omega_min, o->omega_max] by continuation upwards from
  * omega_min.  z0 (nz values) is the Newton start at omega_min; NULL uses

@@ -203,7 +203,7 @@ int main(int argc, char **argv)
             printf(", %d unstable points", c.unstable_points);
             if (rc != SSI_SUCCESS)
                 printf(", FAILED: %s after Omega = %.10g",
-                       ssi_spec_status_name(rc), sum.omega_reached);
+                       ssi_status_name(rc), sum.omega_reached);
             printf("\n");
         }
     }
