@@ -326,7 +326,7 @@ std::string emit_df(EmitStats &st) {
 
 std::string emit_variant(const Derived &d, EmitStats &st,
                          std::map<std::string, std::string> &shared_rsg,
-                         std::string &rsg_name) {
+                         std::string &rsg_name, std::string &polar_name) {
     const Symbols &S = syms();
     const std::string v = d.v.name;
     std::ostringstream os;
@@ -430,25 +430,46 @@ std::string emit_variant(const Derived &d, EmitStats &st,
         collect_symbols(d.Q3p, used);
         collect_symbols(d.Phi3p, used);
         used.insert(S.alpha);
-        os << "/* The paper's polar form, eqs. (24a-d) with (23), y = (A1, Phi1, A2, Phi2). */\n"
+        // Like the residual, the body depends on the variant only through
+        // sigma: emitted once, shared by the variants that have it.
+        std::ostringstream body;
+        EmitStats st_saved = st;
+        body << "    ssi_real d3[4], d4[4];\n"
+             << declare_inputs(used, false, true);
+        CPrinter pr(names);
+        body << "    const ssi_real Q3 = " << pr(d.Q3p) << "; /* eq. (23a) */\n"
+             << "    const ssi_real Q4 = " << pr(d.Q4p) << "; /* eq. (23b) */\n"
+             << "    const ssi_real A3 = SSI_SQRT(Q3);\n"
+             << "    const ssi_real A4 = SSI_SQRT(Q4);\n"
+             << "    const ssi_real Phi3 = " << pr(d.Phi3p) << "; /* eq. (23c) */\n"
+             << "    const ssi_real Phi4 = " << pr(d.Phi4p) << "; /* eq. (23d) */\n"
+             << "    ssi_gen_df(Q3, alpha, d3);\n"
+             << "    ssi_gen_df(Q4, alpha, d4);\n";
+        if (!used.count(S.Omega)) body << "    (void)omega;\n";
+        FunctionWriter fw(body, names, "t", st);
+        fw.block({{"F[0]", "F[1]", "F[2]", "F[3]"}, P}, "    ");
+        body << "}\n\n";
+        std::string key = "polar:" + body.str();
+        auto own = shared_rsg.find(key);
+        if (own == shared_rsg.end()) {
+            polar_name = "ssi_" + v + "_residual_polar_sg";
+            shared_rsg.emplace(key, polar_name);
+            os << "/* The paper's polar form, eqs. (24a-d) with (23), y = (A1, Phi1, A2, Phi2),\n"
+                  " * with sigma given.  Shared by every variant whose equations have this form. */\n"
+               << "void " << polar_name << "(ssi_real omega, const ssi_real *sg,\n"
+               << "    const ssi_real *y, const ssi_real *p, ssi_real *F)\n{\n"
+               << body.str();
+        } else {
+            polar_name = own->second;
+            st.after = st_saved.after;
+        }
+        os << "/* The paper's polar form with this variant's sigma. */\n"
            << "void ssi_" << v << "_residual_polar(ssi_real omega, const ssi_real *y,\n"
            << "    const ssi_real *p, ssi_real *F)\n{\n"
-           << "    ssi_real sg[4], d3[4], d4[4];\n"
-           << declare_inputs(used, false, true);
-        CPrinter pr(names);
-        os << "    const ssi_real Q3 = " << pr(d.Q3p) << "; /* eq. (23a) */\n"
-           << "    const ssi_real Q4 = " << pr(d.Q4p) << "; /* eq. (23b) */\n"
-           << "    const ssi_real A3 = SSI_SQRT(Q3);\n"
-           << "    const ssi_real A4 = SSI_SQRT(Q4);\n"
-           << "    const ssi_real Phi3 = " << pr(d.Phi3p) << "; /* eq. (23c) */\n"
-           << "    const ssi_real Phi4 = " << pr(d.Phi4p) << "; /* eq. (23d) */\n"
+           << "    ssi_real sg[4];\n"
            << "    ssi_" << v << "_sigma(omega, p, sg, 0);\n"
-           << "    ssi_gen_df(Q3, alpha, d3);\n"
-           << "    ssi_gen_df(Q4, alpha, d4);\n";
-        if (!used.count(S.Omega)) os << "    (void)omega;\n";
-        FunctionWriter fw(os, names, "t", st);
-        fw.block({{"F[0]", "F[1]", "F[2]", "F[3]"}, P}, "    ");
-        os << "}\n\n";
+           << "    " << polar_name << "(omega, sg, y, p, F);\n"
+           << "}\n\n";
     }
 
     // Time domain, eqs. (1)-(7) without the frequency-domain elimination.
@@ -596,11 +617,14 @@ EmitStats emit_all(const std::string &dir, const std::vector<Derived> &ds,
     per.emplace_back("describing function", st_df);
     std::map<std::string, std::string> shared_rsg;
     std::map<std::string, std::string> rsg_of;   // variant -> its residual_sg
+    std::map<std::string, std::string> polar_of; // variant -> its polar body
     for (const Derived &d : ds) {
         EmitStats st;
-        std::string rsg;
-        files.emplace_back("ssi_gen_" + d.v.name + ".c", emit_variant(d, st, shared_rsg, rsg));
+        std::string rsg, pol;
+        files.emplace_back("ssi_gen_" + d.v.name + ".c",
+                           emit_variant(d, st, shared_rsg, rsg, pol));
         rsg_of[d.v.name] = rsg;
+        polar_of[d.v.name] = pol;
         per.emplace_back(d.v.name, st);
     }
     {
@@ -643,6 +667,9 @@ EmitStats emit_all(const std::string &dir, const std::vector<Derived> &ds,
             h << "void ssi_" << v << "_residual_sg(ssi_real omega, const ssi_real *sg,\n"
               << "    const ssi_real *dsg, const ssi_real *z, const ssi_real *p, ssi_real *F,\n"
               << "    ssi_real *J, ssi_real *dFdomega);\n";
+        if (polar_of[v] == "ssi_" + v + "_residual_polar_sg")
+            h << "void ssi_" << v << "_residual_polar_sg(ssi_real omega, const ssi_real *sg,\n"
+              << "    const ssi_real *y, const ssi_real *p, ssi_real *F);\n";
         h
           << "void ssi_" << v << "_residual_polar(ssi_real omega, const ssi_real *y,\n"
           << "    const ssi_real *p, ssi_real *F);\n"

@@ -119,10 +119,10 @@ typedef struct ssi_model {
  * as expression trees before CSE and as emitted after CSE:
  *   describing function       150 ->     88
  *   paper                    6711 ->   1893
- *   rotary                   6884 ->   1201
- *   rigid                    2420 ->    458
+ *   rotary                   6884 ->    825
+ *   rigid                    2420 ->     82
  *   duffing (test model)       77 ->     69
- *   total                   16242 ->   3709
+ *   total                   16242 ->   2957
  */
 
 #ifdef __cplusplus
@@ -142,6 +142,8 @@ void ssi_paper_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
 void ssi_paper_residual_sg(ssi_real omega, const ssi_real *sg,
     const ssi_real *dsg, const ssi_real *z, const ssi_real *p, ssi_real *F,
     ssi_real *J, ssi_real *dFdomega);
+void ssi_paper_residual_polar_sg(ssi_real omega, const ssi_real *sg,
+    const ssi_real *y, const ssi_real *p, ssi_real *F);
 void ssi_paper_residual_polar(ssi_real omega, const ssi_real *y,
     const ssi_real *p, ssi_real *F);
 void ssi_paper_td_rhs(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,

@@ -36,51 +36,13 @@ void ssi_rigid_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
     ssi_paper_residual_sg(omega, sg, dsg, z, p, F, J, dFdomega);
 }
 
-/* The paper's polar form, eqs. (24a-d) with (23), y = (A1, Phi1, A2, Phi2). */
+/* The paper's polar form with this variant's sigma. */
 void ssi_rigid_residual_polar(ssi_real omega, const ssi_real *y,
     const ssi_real *p, ssi_real *F)
 {
-    ssi_real sg[4], d3[4], d4[4];
-    const ssi_real zeta_x = p[SSI_P_ZETA_X];
-    const ssi_real zeta_theta = p[SSI_P_ZETA_THETA];
-    const ssi_real Omega_theta = p[SSI_P_OMEGA_THETA];
-    const ssi_real eta = p[SSI_P_ETA];
-    const ssi_real alpha = p[SSI_P_ALPHA];
-    const ssi_real Ga = p[SSI_P_GA];
-    const ssi_real A1 = y[0];
-    const ssi_real Phi1 = y[1];
-    const ssi_real A2 = y[2];
-    const ssi_real Phi2 = y[3];
-    const ssi_real Q3 = A1*A1 + A2*A2 + SSI_C(2.0)*A1*A2*SSI_COS(Phi1 - Phi2); /* eq. (23a) */
-    const ssi_real Q4 = A1*A1 + A2*A2 - SSI_C(2.0)*A1*A2*SSI_COS(Phi1 - Phi2); /* eq. (23b) */
-    const ssi_real A3 = SSI_SQRT(Q3);
-    const ssi_real A4 = SSI_SQRT(Q4);
-    const ssi_real Phi3 = SSI_ATAN2(A1*SSI_SIN(Phi1) + A2*SSI_SIN(Phi2), A1*SSI_COS(Phi1) + A2*SSI_COS(Phi2)); /* eq. (23c) */
-    const ssi_real Phi4 = SSI_ATAN2(A1*SSI_SIN(Phi1) - A2*SSI_SIN(Phi2), A1*SSI_COS(Phi1) - A2*SSI_COS(Phi2)); /* eq. (23d) */
+    ssi_real sg[4];
     ssi_rigid_sigma(omega, p, sg, 0);
-    ssi_gen_df(Q3, alpha, d3);
-    ssi_gen_df(Q4, alpha, d4);
-    /* intermediate terms (16) */
-    const ssi_real t0 = SSI_C(1.0)/(SSI_C(2.0) + eta);
-    const ssi_real t1 = SSI_COS(Phi1);
-    const ssi_real t2 = SSI_COS(Phi3);
-    const ssi_real t3 = SSI_COS(Phi4);
-    const ssi_real t4 = SSI_SIN(Phi3);
-    const ssi_real t5 = SSI_SIN(Phi4);
-    const ssi_real t6 = SSI_SIN(Phi1);
-    const ssi_real t7 = t1*t1;
-    const ssi_real t8 = omega*omega*omega;
-    const ssi_real t9 = t6*t6;
-    const ssi_real t10 = omega*omega;
-    const ssi_real t11 = Omega_theta*Omega_theta;
-    const ssi_real t12 = SSI_COS(Phi2);
-    const ssi_real t13 = SSI_SIN(Phi2);
-    const ssi_real t14 = t12*t12;
-    const ssi_real t15 = t13*t13;
-    F[0] = A1*sg[0]*t7*t8 + A1*sg[0]*t8*t9 + A3*d3[0]*t0*t1*t4 + A4*d4[0]*eta*t0*t1*t5 + A4*d4[0]*t0*t1*t5 + Ga*sg[1]*t6 + SSI_C(2.0)*A1*omega*t7*zeta_x + SSI_C(2.0)*A1*omega*t9*zeta_x - A3*d3[0]*t0*t2*t6 - A3*d3[1]*t0*t1*t2 - A3*d3[1]*t0*t4*t6 - A4*d4[0]*eta*t0*t3*t6 - A4*d4[0]*t0*t3*t6 - A4*d4[1]*eta*t0*t1*t3 - A4*d4[1]*eta*t0*t5*t6 - A4*d4[1]*t0*t1*t3 - A4*d4[1]*t0*t5*t6 - Ga*omega*sg[0]*t1 - Ga*t6;
-    F[1] = A1*t10*t7 + A1*t10*t9 + A3*d3[1]*t0*t2*t6 + A4*d4[1]*eta*t0*t3*t6 + A4*d4[1]*t0*t3*t6 + Ga*omega*sg[0]*t6 + Ga*sg[1]*t1 - A1*sg[1]*t10*t7 - A1*sg[1]*t10*t9 - A3*d3[0]*t0*t1*t2 - A3*d3[0]*t0*t4*t6 - A3*d3[1]*t0*t1*t4 - A4*d4[0]*eta*t0*t1*t3 - A4*d4[0]*eta*t0*t5*t6 - A4*d4[0]*t0*t1*t3 - A4*d4[0]*t0*t5*t6 - A4*d4[1]*eta*t0*t1*t5 - A4*d4[1]*t0*t1*t5 - Ga*t1;
-    F[2] = A2*omega*sg[2]*t14 + A2*omega*sg[2]*t15 + A3*d3[0]*t0*t11*t12*t4 + A4*d4[0]*eta*t0*t11*t13*t3 + A4*d4[0]*t0*t11*t13*t3 + A4*d4[1]*eta*t0*t11*t12*t3 + A4*d4[1]*eta*t0*t11*t13*t5 + A4*d4[1]*t0*t11*t12*t3 + A4*d4[1]*t0*t11*t13*t5 + SSI_C(2.0)*A2*Omega_theta*omega*t14*zeta_theta + SSI_C(2.0)*A2*Omega_theta*omega*t15*zeta_theta - A3*d3[0]*t0*t11*t13*t2 - A3*d3[1]*t0*t11*t12*t2 - A3*d3[1]*t0*t11*t13*t4 - A4*d4[0]*eta*t0*t11*t12*t5 - A4*d4[0]*t0*t11*t12*t5;
-    F[3] = A2*t10*t14 + A2*t10*t15 + A3*d3[1]*t0*t11*t13*t2 + A4*d4[0]*eta*t0*t11*t12*t3 + A4*d4[0]*eta*t0*t11*t13*t5 + A4*d4[0]*t0*t11*t12*t3 + A4*d4[0]*t0*t11*t13*t5 + A4*d4[1]*eta*t0*t11*t12*t5 + A4*d4[1]*t0*t11*t12*t5 - A2*sg[3]*t14 - A2*sg[3]*t15 - A3*d3[0]*t0*t11*t12*t2 - A3*d3[0]*t0*t11*t13*t4 - A3*d3[1]*t0*t11*t12*t4 - A4*d4[1]*eta*t0*t11*t13*t3 - A4*d4[1]*t0*t11*t13*t3;
+    ssi_paper_residual_polar_sg(omega, sg, y, p, F);
 }
 
 static const char *const ssi_rigid_x_names[4] = {"s", "s_t", "theta_t", "theta_t_t"};
