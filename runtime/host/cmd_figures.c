@@ -308,8 +308,10 @@ int ssi_cmd_figures(int argc, char **argv)
         return rc;
     printf("figures: %d panels (PNG + SVG + CSV + gnuplot script) in %s, "
            "index %s/index.html; %d spectra, %ld continuation points, %ld "
-           "failures; %.1f s\n", st.panels, a.out, a.out, st.spectra,
-           st.points, st.failures,
+           "failures (Figures 4-8 alone: %d spectra, %ld points, %ld "
+           "failures); %.1f s\n", st.panels, a.out, a.out, st.spectra,
+           st.points, st.failures, st.paper_spectra, st.paper_points,
+           st.paper_failures,
            (double)(t1.tv_sec - t0.tv_sec) +
                1e-9 * (double)(t1.tv_nsec - t0.tv_nsec));
     rc = flush_stdout(SSI_EXIT_OK);

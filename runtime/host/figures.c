@@ -1257,6 +1257,9 @@ int ssi_figures_run(const ssi_model *m, const ssi_inputs *base,
                 "(colour) on stiff (&chi; = 100, solid) and soft (&chi; = "
                 "5, dashed) soil: (a) tall and (b) short structures.");
     fig8(x);
+    x->st->paper_points = x->st->points;
+    x->st->paper_failures = x->st->failures;
+    x->st->paper_spectra = x->st->spectra;
 
     snprintf(cap, sizeof cap,
              "Not a figure of the paper: the effect of the ground "

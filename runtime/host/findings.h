@@ -91,6 +91,9 @@ typedef struct ssi_figures_stats {
     long points;             /* continuation points over all spectra      */
     long failures;           /* points or peak searches that failed       */
     int spectra;             /* spectra computed                          */
+    /* The same counts over the paper's own Figures 4-8 only. */
+    long paper_points, paper_failures;
+    int paper_spectra;
 } ssi_figures_stats;
 
 /*
