@@ -5,6 +5,7 @@
  */
 #include <float.h>
 #include "ssi_continuation.h"
+#include "ssi_internal.h"
 
 #ifdef SSI_SINGLE
 #define SSI_EPS FLT_EPSILON
@@ -47,33 +48,10 @@ void ssi_cont_opts_default(ssi_cont_opts *o)
 
 /* ---- small dense linear algebra ----------------------------------------- */
 
-static int all_finite(int n, const ssi_real *v)
-{
-    int i;
-
-    for (i = 0; i < n; i++)
-        if (!isfinite(v[i]))
-            return 0;
-    return 1;
-}
-
-static ssi_real maxabs(int n, const ssi_real *v)
-{
-    ssi_real m = SSI_C(0.0), t;
-    int i;
-
-    for (i = 0; i < n; i++) {
-        t = SSI_FABS(v[i]);
-        if (t > m)
-            m = t;
-    }
-    return m;
-}
-
 /* Euclidean norm, scaled so float builds do not overflow. */
 static ssi_real norm2(int n, const ssi_real *v)
 {
-    ssi_real m = maxabs(n, v), s = SSI_C(0.0), t;
+    ssi_real m = ssi_maxabs(n, v), s = SSI_C(0.0), t;
     int i;
 
     if (m == SSI_C(0.0))
@@ -156,7 +134,7 @@ int ssi_hurwitz_stable(int n, const ssi_real *c)
             else
                 H[i * n + j] = c[idx - 1];
         }
-    if (!all_finite(n * n, H))
+    if (!ssi_all_finite(n * n, H))
         return 0;
     for (k = 0; k < n; k++) {
         ssi_real piv = H[k * n + k];
@@ -178,7 +156,7 @@ int ssi_slow_flow_stable(int nz, ssi_real omega, const ssi_real *J)
     int k, j;
 
     if (J == 0 || nz < 2 || nz > SSI_NZ_MAX || (nz % 2) != 0 ||
-        !(omega > SSI_C(0.0)) || !all_finite(nz * nz, J))
+        !(omega > SSI_C(0.0)) || !ssi_all_finite(nz * nz, J))
         return -1;
     f = SSI_C(1.0) / (SSI_C(2.0) * omega);
     /* S = (1/(2 Omega)) R J, R = blockdiag([[0,-1],[1,0]]): from
@@ -188,7 +166,7 @@ int ssi_slow_flow_stable(int nz, ssi_real omega, const ssi_real *J)
             S[k * nz + j] = -f * J[(k + 1) * nz + j];
             S[(k + 1) * nz + j] = f * J[k * nz + j];
         }
-    if (ssi_charpoly(nz, S, c) != SSI_SUCCESS || !all_finite(nz, c))
+    if (ssi_charpoly(nz, S, c) != SSI_SUCCESS || !ssi_all_finite(nz, c))
         return -1;
     return ssi_hurwitz_stable(nz, c);
 }
@@ -199,11 +177,11 @@ int ssi_slow_flow_stable(int nz, ssi_real omega, const ssi_real *J)
 static int eval(const ssi_model *m, const ssi_real *p, int n,
                 const ssi_real *u, ssi_real *F, ssi_real *J, ssi_real *dF)
 {
-    if (!(u[n] > SSI_C(0.0)) || !all_finite(n + 1, u))
+    if (!(u[n] > SSI_C(0.0)) || !ssi_all_finite(n + 1, u))
         return SSI_ENONFINITE;
     m->residual(u[n], u, p, F, J, dF);
-    if (!all_finite(n, F) || (J != 0 && !all_finite(n * n, J)) ||
-        (dF != 0 && !all_finite(n, dF)))
+    if (!ssi_all_finite(n, F) || (J != 0 && !ssi_all_finite(n * n, J)) ||
+        (dF != 0 && !ssi_all_finite(n, dF)))
         return SSI_ENONFINITE;
     return SSI_SUCCESS;
 }
@@ -258,7 +236,7 @@ static int corrector(const ssi_model *m, const ssi_real *p,
         rc = eval(m, p, n, u, F, J, dF);
         if (rc != SSI_SUCCESS)
             return rc;
-        *fnorm = maxabs(n, F);
+        *fnorm = ssi_maxabs(n, F);
         if (*fnorm <= o->ftol)
             return SSI_SUCCESS;
         if (k == o->max_iter)
@@ -281,7 +259,7 @@ static int corrector(const ssi_model *m, const ssi_real *p,
             u[i] += b[i];
             d[i] = u[i] - up[i];
         }
-        if (!all_finite(N, u))
+        if (!ssi_all_finite(N, u))
             return SSI_ENONFINITE;
         if (norm2(N, d) > maxdist)
             return SSI_ENOPROG;
@@ -566,7 +544,7 @@ static int kink_hop(const ssi_cont *c, const ssi_cont_point *a,
 
     if (SSI_FABS(a->t[n]) < SSI_C(1e-3))
         return SSI_ENOPROG;   /* near a fold: not a kink crossing */
-    scale = SSI_C(1.0) + maxabs(n, a->z);
+    scale = SSI_C(1.0) + ssi_maxabs(n, a->z);
     for (k = 0; k < 4; k++) {
         ssi_real h = hs[k] * (SSI_C(1.0) + SSI_FABS(a->omega));
         ssi_real dw = (ssi_real)c->omega_dir * h, dsp = dw / a->t[n];
@@ -661,7 +639,7 @@ int ssi_cont_step(ssi_cont *c, ssi_cont_point *out)
         /* ds_max is relative to the solution's size: the arclength is
          * measured in z, whose scale grows with the amplitude (A ~ 1e2 at
          * alpha = 0, large G_a), while domega_max keeps Omega resolved. */
-        ssi_real zs = maxabs(n, b.z), cap = c->o.ds_max;
+        ssi_real zs = ssi_maxabs(n, b.z), cap = c->o.ds_max;
         if (zs > SSI_C(1.0))
             cap *= zs;
         if (c->ds > cap)

@@ -4,6 +4,7 @@
  */
 #include <float.h>
 #include "ssi_core.h"
+#include "ssi_internal.h"
 
 #ifdef SSI_SINGLE
 #define SSI_EPS FLT_EPSILON
@@ -86,7 +87,7 @@ int ssi_lu_solve(int n, ssi_real *a, ssi_real *b)
     return ssi_lu_solve_n(n, a, b);
 }
 
-static int ssi_all_finite(int n, const ssi_real *v)
+int ssi_all_finite(int n, const ssi_real *v)
 {
     int i;
 
@@ -96,7 +97,7 @@ static int ssi_all_finite(int n, const ssi_real *v)
     return 1;
 }
 
-static ssi_real ssi_maxabs(int n, const ssi_real *v)
+ssi_real ssi_maxabs(int n, const ssi_real *v)
 {
     ssi_real m = SSI_C(0.0), t;
     int i;

@@ -274,20 +274,9 @@ static int parse_args(int argc, char **argv, study_args *a)
                       a->grid_arg);
         return SSI_EXIT_USAGE;
     }
-    if (a->have_grid && (a->omin_arg != NULL || a->omax_arg != NULL)) {
-        ssi_opt_error("--grid: invalid value '%s': cannot be combined with "
-                      "--omega-min/--omega-max (the grid sets the range)",
-                      a->grid_arg);
+    if (ssi_spec_check_range(a->have_grid, a->grid_arg, a->omin_arg, a->omax_arg,
+                             a->omega_min, a->omega_max) != SSI_EXIT_OK)
         return SSI_EXIT_USAGE;
-    }
-    if (!(a->omega_max > a->omega_min)) {
-        char lo[40];
-        ssi_opt_format_double(lo, sizeof lo, a->omega_min);
-        ssi_opt_error("--omega-max: invalid value '%s': expected a number in "
-                      "(omega-min=%s, inf)",
-                      a->omax_arg != NULL ? a->omax_arg : "3 (default)", lo);
-        return SSI_EXIT_USAGE;
-    }
     /* The fixed options on their own (a bad --nu is reported as such)... */
     check = a->mo;
     if (ssi_opt_model_finish(&check) != 0)

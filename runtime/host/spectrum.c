@@ -671,8 +671,7 @@ static int parse_real(const char *s, size_t len, double *out)
     return 0;
 }
 
-static int parse_count(const char *s, size_t len, long lo, long hi,
-                       long *out)
+int ssi_parse_count(const char *s, size_t len, long lo, long hi, long *out)
 {
     char buf[32], *end;
     long v;
@@ -706,7 +705,7 @@ static int split_grid(const char *arg, double *a, double *b, long *n,
         return -1;
     if (parse_real(arg, (size_t)(c1 - arg), a) != 0 ||
         parse_real(c1 + 1, (size_t)(c2 - c1 - 1), b) != 0 ||
-        parse_count(c2 + 1, strlen(c2 + 1), 2, nmax, n) != 0)
+        ssi_parse_count(c2 + 1, strlen(c2 + 1), 2, nmax, n) != 0)
         return -1;
     return 0;
 }
@@ -860,4 +859,25 @@ int ssi_vary_apply(ssi_vary *v, long k, const ssi_cli_model *base,
     ssi_opt_format_double(v->text, sizeof v->text, ssi_vary_value(v, k));
     out->arg[v->input] = v->text;
     return ssi_opt_model_finish(out);
+}
+
+int ssi_spec_check_range(int have_grid, const char *grid_arg,
+                         const char *omin_arg, const char *omax_arg,
+                         double omega_min, double omega_max)
+{
+    if (have_grid && (omin_arg != NULL || omax_arg != NULL)) {
+        ssi_opt_error("--grid: invalid value '%s': cannot be combined with "
+                      "--omega-min/--omega-max (the grid sets the range)",
+                      grid_arg);
+        return SSI_EXIT_USAGE;
+    }
+    if (!(omega_max > omega_min)) {
+        char lo[40];
+        ssi_opt_format_double(lo, sizeof lo, omega_min);
+        ssi_opt_error("--omega-max: invalid value '%s': expected a number in "
+                      "(omega-min=%s, inf)",
+                      omax_arg != NULL ? omax_arg : "3 (default)", lo);
+        return SSI_EXIT_USAGE;
+    }
+    return SSI_EXIT_OK;
 }

@@ -135,6 +135,15 @@ void ssi_spec_write_header(FILE *fp, const ssi_model *m, int flags);
 void ssi_spec_write_row(FILE *fp, const ssi_spec_row *r, int flags);
 
 /* ---- argument parsers (one stderr line and -1 on error) ----------------- */
+/* s[0..len) as digits only (no sign, no blanks) with value in [lo, hi];
+ * 0, or -1 without a message. */
+int ssi_parse_count(const char *s, size_t len, long lo, long hi, long *out);
+/* The Omega-range rules shared by spectrum, peak and study: --grid excludes
+ * --omega-min/--omega-max, and omega_max > omega_min.  SSI_EXIT_OK, or
+ * SSI_EXIT_USAGE with one line on stderr. */
+int ssi_spec_check_range(int have_grid, const char *grid_arg,
+                         const char *omin_arg, const char *omax_arg,
+                         double omega_min, double omega_max);
 /* "a:b:n" with finite 0 < a < b and integer 2 <= n <= SSI_GRID_MAX_N.
  * opt is the option name without "--" (for the message). */
 int ssi_parse_grid(const char *opt, const char *arg, ssi_grid *g);

@@ -96,27 +96,6 @@ int ssi_study_case_model(const ssi_study *s, long c,
     return ssi_opt_model_finish(out);
 }
 
-/* Digits only, no sign, no blanks; value in [lo, hi]. */
-static int parse_int(const char *s, size_t len, long lo, long hi, long *out)
-{
-    char buf[24], *end;
-    long v;
-    size_t i;
-
-    if (len == 0 || len >= sizeof buf)
-        return -1;
-    for (i = 0; i < len; i++)
-        if (!isdigit((unsigned char)s[i]))
-            return -1;
-    memcpy(buf, s, len);
-    buf[len] = '\0';
-    errno = 0;
-    v = strtol(buf, &end, 10);
-    if (*end != '\0' || errno == ERANGE || v < lo || v > hi)
-        return -1;
-    *out = v;
-    return 0;
-}
 
 int ssi_parse_shard(const char *opt, const char *arg, ssi_shard *sh)
 {
@@ -124,8 +103,8 @@ int ssi_parse_shard(const char *opt, const char *arg, ssi_shard *sh)
     long k, n;
 
     if (slash == NULL ||
-        parse_int(slash + 1, strlen(slash + 1), 1, 1000000L, &n) != 0 ||
-        parse_int(arg, (size_t)(slash - arg), 1, n, &k) != 0) {
+        ssi_parse_count(slash + 1, strlen(slash + 1), 1, 1000000L, &n) != 0 ||
+        ssi_parse_count(arg, (size_t)(slash - arg), 1, n, &k) != 0) {
         ssi_opt_error("--%s: invalid value '%s': expected k/N with integers "
                       "1 <= k <= N <= 1000000", opt, arg != NULL ? arg : "");
         return -1;
