@@ -30,10 +30,27 @@ set(SSI_GENERATED_FILES
   ssi_gen.h ssi_gen_df.c ssi_gen_paper.c ssi_gen_rotary.c ssi_gen_rigid.c
   ssi_gen_registry.c ssi_gen_duffing.c sigma.md)
 
+# Declared models: every derive/models/*.model is a model; its generated
+# source is generated/ssi_dm_<name>.c with '-' in the file name as '_'.
+# Adding a model file needs no edit here (CONFIGURE_DEPENDS re-globs).
+file(GLOB SSI_MODEL_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_SOURCE_DIR}
+     ${CMAKE_SOURCE_DIR}/derive/models/*.model)
+list(SORT SSI_MODEL_FILES)
+file(GLOB SSI_MODEL_INCLUDES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/derive/models/*.inc)
+set(SSI_MODEL_GENERATED ssi_models.h ssi_models_registry.c)
+set(SSI_MODEL_ARGS)
+foreach(mf ${SSI_MODEL_FILES})
+  get_filename_component(stem ${mf} NAME_WE)
+  string(REPLACE "-" "_" stem ${stem})
+  list(APPEND SSI_MODEL_GENERATED ssi_dm_${stem}.c)
+  list(APPEND SSI_MODEL_ARGS --model ${mf})
+endforeach()
+
 # ---- derive/: ssi-derive, run at build time when GiNaC is present --------
 if(GINAC_FOUND AND CLN_FOUND)
   add_executable(ssi-derive derive/main.cpp derive/model.cpp derive/cse.cpp
-                            derive/emit.cpp)
+                            derive/emit.cpp derive/modelfile.cpp derive/reduce.cpp
+                            derive/emit_model.cpp)
   target_include_directories(ssi-derive PRIVATE derive)
   target_link_libraries(ssi-derive PRIVATE PkgConfig::GINAC PkgConfig::CLN)
   target_compile_options(ssi-derive PRIVATE ${SSI_WARN})
@@ -48,20 +65,30 @@ if(GINAC_FOUND AND CLN_FOUND)
     DEPENDS ssi-derive derive/preamble.h
     COMMENT "ssi-derive: deriving sigma, residuals and Jacobians"
     VERBATIM)
-  add_custom_target(ssi-generate ALL DEPENDS ${SSI_GEN_OUTPUTS})
+  list(TRANSFORM SSI_MODEL_GENERATED PREPEND ${SSI_GEN_DIR}/
+       OUTPUT_VARIABLE SSI_MODEL_OUTPUTS)
+  add_custom_command(
+    OUTPUT ${SSI_MODEL_OUTPUTS}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${SSI_GEN_DIR}
+    COMMAND ssi-derive --out ${SSI_GEN_DIR} ${SSI_MODEL_ARGS}
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+    DEPENDS ssi-derive ${SSI_MODEL_FILES} ${SSI_MODEL_INCLUDES}
+    COMMENT "ssi-derive: deriving the declared models in derive/models/"
+    VERBATIM)
+  add_custom_target(ssi-generate ALL DEPENDS ${SSI_GEN_OUTPUTS} ${SSI_MODEL_OUTPUTS})
 
   # `cmake --build build --target update-generated` refreshes generated/.
   add_custom_target(update-generated
     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${SSI_GEN_OUTPUTS}
-            ${CMAKE_SOURCE_DIR}/generated
-    DEPENDS ${SSI_GEN_OUTPUTS}
+            ${SSI_MODEL_OUTPUTS} ${CMAKE_SOURCE_DIR}/generated
+    DEPENDS ${SSI_GEN_OUTPUTS} ${SSI_MODEL_OUTPUTS}
     COMMENT "Copying regenerated sources into generated/"
     VERBATIM)
 
   add_test(NAME generated_up_to_date
     COMMAND ${CMAKE_COMMAND} -DGEN=${SSI_GEN_DIR}
             -DSRC=${CMAKE_SOURCE_DIR}/generated
-            "-DFILES=${SSI_GENERATED_FILES}"
+            "-DFILES=${SSI_GENERATED_FILES};${SSI_MODEL_GENERATED}"
             -P ${CMAKE_SOURCE_DIR}/tests/compare_generated.cmake)
 else()
   message(STATUS "GiNaC/CLN not found: building runtime from committed generated/")
@@ -75,6 +102,13 @@ add_library(ssi_core STATIC
   generated/ssi_gen_rigid.c generated/ssi_gen_registry.c generated/ssi_gen_duffing.c
   runtime/core/status.c runtime/core/params.c runtime/core/foundation.c
   runtime/core/response.c runtime/core/newton.c)
+# The declared models, built from the committed generated/ like the rest.
+list(TRANSFORM SSI_MODEL_GENERATED PREPEND generated/ OUTPUT_VARIABLE SSI_MODEL_SOURCES)
+list(FILTER SSI_MODEL_SOURCES INCLUDE REGEX "\\.c$")
+add_library(ssi_models STATIC ${SSI_MODEL_SOURCES} runtime/core/declared.c)
+target_include_directories(ssi_models PUBLIC generated runtime/core)
+target_compile_options(ssi_models PRIVATE ${SSI_CORE_WARN})
+target_link_libraries(ssi_models PUBLIC ssi_core m)
 target_include_directories(ssi_core PUBLIC generated runtime/core)
 target_compile_options(ssi_core PRIVATE ${SSI_CORE_WARN})
 target_link_libraries(ssi_core PUBLIC m)

@@ -1,6 +1,7 @@
 // ssi-derive: derives sigma, the averaged equations and their Jacobians
 // from the model declaration (model.cpp) and writes generated/.
 // Usage: ssi-derive --out DIR --preamble derive/preamble.h
+#include "emit_model.h"
 #include "ssi_derive.h"
 
 #include <chrono>
@@ -16,11 +17,14 @@
 #include "audit.h"
 #endif
 
-namespace ssi { std::string read_text(const std::string &path); }
+namespace ssi {
+std::string read_text(const std::string &path);
+void write_text(const std::string &path, const std::string &text);
+}
 
 static int usage(const char *why) {
     std::cerr << "ssi-derive: " << why << "\n"
-              << "usage: ssi-derive --out DIR --preamble FILE [--audit FILE.json] [--audit-md FILE.md]\n";
+              << "usage: ssi-derive --out DIR [--preamble FILE] [--model FILE.model ...] [--audit FILE.json] [--audit-md FILE.md]\n";
     return 2;
 }
 
@@ -41,18 +45,54 @@ static void stabilise_address_space(char **argv) {
     execv("/proc/self/exe", argv);
 }
 
+// Declared models: parse, derive and emit every file before writing any,
+// so a bad model file writes nothing.  Exit 2 for a bad model file.
+static int run_models(const std::vector<std::string> &files, const std::string &out) {
+    try {
+        auto t0 = std::chrono::steady_clock::now();
+        std::vector<ssi::ModelDecl> decls;
+        decls.reserve(files.size());
+        for (const std::string &f : files) decls.push_back(ssi::parse_model_file(f));
+        std::vector<ssi::ReducedModel> rs;
+        for (const ssi::ModelDecl &d : decls) rs.push_back(ssi::reduce_model(d));
+        auto t1 = std::chrono::steady_clock::now();
+        ssi::EmitStats st;
+        auto texts = ssi::emit_models(rs, st);
+        std::filesystem::create_directories(out);
+        for (auto &f : texts) ssi::write_text(out + "/" + f.first, f.second);
+        std::chrono::duration<double> dd = t1 - t0, de = std::chrono::steady_clock::now() - t1;
+        std::cout << "ssi-derive: " << files.size() << " model file(s): derivation " << dd.count()
+                  << " s, CSE + emission " << de.count() << " s; operations " << st.before.total()
+                  << " -> " << st.after.total() << " after CSE\n";
+    } catch (const ssi::ModelError &e) {
+        std::cerr << e.what() << "\n";
+        return 2;
+    } catch (const std::exception &e) {
+        std::cerr << "ssi-derive: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}
+
 int main(int argc, char **argv) {
     stabilise_address_space(argv);
     std::string out, preamble, audit_json, audit_md;
+    std::vector<std::string> model_files;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
         else if (!std::strcmp(argv[i], "--preamble") && i + 1 < argc) preamble = argv[++i];
+        else if (!std::strcmp(argv[i], "--model") && i + 1 < argc) model_files.push_back(argv[++i]);
         else if (!std::strcmp(argv[i], "--audit") && i + 1 < argc) audit_json = argv[++i];
         else if (!std::strcmp(argv[i], "--audit-md") && i + 1 < argc) audit_md = argv[++i];
         else if (!std::strcmp(argv[i], "--help")) { usage("help"); return 0; }
         else return usage((std::string("unknown argument '") + argv[i] + "'").c_str());
     }
-    if (out.empty() || preamble.empty()) return usage("--out and --preamble are required");
+    if (out.empty() || (preamble.empty() && model_files.empty()))
+        return usage("--out and --preamble or --model are required");
+    if (!model_files.empty()) {
+        int rc = run_models(model_files, out);
+        if (rc != 0 || preamble.empty()) return rc;
+    }
     try {
         std::filesystem::create_directories(out);
         auto t0 = std::chrono::steady_clock::now();

@@ -722,6 +722,12 @@ ModelDecl Reader::run() {
         }
     }
     check_all();
+    std::string stem = m_.path.substr(m_.path.rfind('/') + 1);
+    stem = stem.substr(0, stem.rfind('.'));
+    for (char &c : stem) if (c == '-') c = '_';
+    if (stem != m_.name)
+        throw ModelError(m_.path, 1, "model '" + m_.name + "' in a file named for '" + stem
+                         + "'; expected the model name to be the file name with '-' as '_'");
     return m_;
 }
 
