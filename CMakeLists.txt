@@ -97,19 +97,22 @@ endif()
 # ---- runtime/core + generated/: the freestanding library -----------------
 # Always compiled from the committed generated/ so that the shipped sources
 # are the ones tested; generated_up_to_date guards that they match derive/.
+# Absolute paths: a relative "generated/x.c" would resolve to the custom
+# command's output of the same name in the build tree instead.
+set(G ${CMAKE_SOURCE_DIR}/generated)
 add_library(ssi_core STATIC
-  generated/ssi_gen_df.c generated/ssi_gen_paper.c generated/ssi_gen_rotary.c
-  generated/ssi_gen_rigid.c generated/ssi_gen_registry.c generated/ssi_gen_duffing.c
+  ${G}/ssi_gen_df.c ${G}/ssi_gen_paper.c ${G}/ssi_gen_rotary.c
+  ${G}/ssi_gen_rigid.c ${G}/ssi_gen_registry.c ${G}/ssi_gen_duffing.c
   runtime/core/status.c runtime/core/params.c runtime/core/foundation.c
   runtime/core/response.c runtime/core/newton.c)
 # The declared models, built from the committed generated/ like the rest.
-list(TRANSFORM SSI_MODEL_GENERATED PREPEND generated/ OUTPUT_VARIABLE SSI_MODEL_SOURCES)
+list(TRANSFORM SSI_MODEL_GENERATED PREPEND ${G}/ OUTPUT_VARIABLE SSI_MODEL_SOURCES)
 list(FILTER SSI_MODEL_SOURCES INCLUDE REGEX "\\.c$")
 add_library(ssi_models STATIC ${SSI_MODEL_SOURCES} runtime/core/declared.c)
-target_include_directories(ssi_models PUBLIC generated runtime/core)
+target_include_directories(ssi_models PUBLIC ${G} runtime/core)
 target_compile_options(ssi_models PRIVATE ${SSI_CORE_WARN})
 target_link_libraries(ssi_models PUBLIC ssi_core m)
-target_include_directories(ssi_core PUBLIC generated runtime/core)
+target_include_directories(ssi_core PUBLIC ${G} runtime/core)
 target_compile_options(ssi_core PRIVATE ${SSI_CORE_WARN})
 target_link_libraries(ssi_core PUBLIC m)
 

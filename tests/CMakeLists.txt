@@ -23,3 +23,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:ssi>)
 endif()
 ssi_add_test(df)
+
+# Declared models (derive/models/): one generic test over every model file.
+add_executable(test_models test_models.c)
+target_link_libraries(test_models PRIVATE ssi_models PkgConfig::GSL m)
+target_compile_options(test_models PRIVATE ${SSI_WARN} -Werror)
+add_test(NAME models COMMAND test_models)
