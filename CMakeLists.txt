@@ -117,9 +117,10 @@ target_compile_options(ssi_core PRIVATE ${SSI_CORE_WARN})
 target_link_libraries(ssi_core PUBLIC m)
 
 # ---- runtime/host: the ssi command ---------------------------------------
-add_executable(ssi runtime/host/ssi.c runtime/host/options.c runtime/host/output.c)
+add_executable(ssi runtime/host/ssi.c runtime/host/options.c runtime/host/output.c
+                   runtime/host/declared_cli.c)
 target_include_directories(ssi PRIVATE runtime/host)
-target_link_libraries(ssi PRIVATE ssi_core PkgConfig::GSL)
+target_link_libraries(ssi PRIVATE ssi_models ssi_core PkgConfig::GSL)
 target_compile_options(ssi PRIVATE ${SSI_WARN})
 target_compile_definitions(ssi PRIVATE SSI_VERSION="${PROJECT_VERSION}")
 

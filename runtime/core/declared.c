@@ -129,20 +129,5 @@ void ssi_dm_outputs(const ssi_dmodel *m, const ssi_real *z, const ssi_real *p,
 int ssi_dm_elastic_guess(const ssi_dmodel *m, const ssi_real *p,
                          ssi_real omega, ssi_real *z)
 {
-    ssi_real zero[SSI_NZ_MAX], F[SSI_NZ_MAX], J[SSI_NZ_MAX * SSI_NZ_MAX];
-    int i, rc, n = m->base.nz;
-
-    if (n < 1 || n > SSI_NZ_MAX)
-        return SSI_EBADMODEL;
-    for (i = 0; i < n; i++)
-        zero[i] = SSI_C(0.0);
-    m->base.residual(omega, zero, p, F, J, 0);
-    for (i = 0; i < n; i++)
-        F[i] = -F[i];
-    rc = ssi_lu_solve(n, J, F);
-    if (rc != SSI_SUCCESS)
-        return rc;
-    for (i = 0; i < n; i++)
-        z[i] = F[i];
-    return SSI_SUCCESS;
+    return ssi_elastic_guess(&m->base, p, omega, z);
 }

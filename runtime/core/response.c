@@ -1,6 +1,7 @@
 /*
  * ssi core: response quantities (amplitudes and phases) from the production
- * unknowns, the inverse polar map, and the linear initial guess.
+ * unknowns, the inverse polar map, and the linear and elastic initial
+ * guesses.
  */
 #include "ssi_core.h"
 
@@ -82,6 +83,33 @@ int ssi_linear_guess(const ssi_model *m, const ssi_real *p, ssi_real omega,
     if (rc != SSI_SUCCESS)
         return rc;
     for (i = 0; i < 4; i++) {
+        if (!isfinite(F[i]))
+            return SSI_ENONFINITE;
+        z[i] = F[i];
+    }
+    return SSI_SUCCESS;
+}
+
+int ssi_elastic_guess(const ssi_model *m, const ssi_real *p, ssi_real omega,
+                      ssi_real *z)
+{
+    ssi_real zero[SSI_NZ_MAX], F[SSI_NZ_MAX], J[SSI_NZ_MAX * SSI_NZ_MAX];
+    int i, rc, n;
+
+    if (m == 0 || m->residual == 0 || m->nz < 1 || m->nz > SSI_NZ_MAX)
+        return SSI_EBADMODEL;
+    if (p == 0 || z == 0)
+        return SSI_EBADPARAM;
+    n = m->nz;
+    for (i = 0; i < n; i++)
+        zero[i] = SSI_C(0.0);
+    m->residual(omega, zero, p, F, J, 0);
+    for (i = 0; i < n; i++)
+        F[i] = -F[i];
+    rc = ssi_lu_solve(n, J, F);
+    if (rc != SSI_SUCCESS)
+        return rc;
+    for (i = 0; i < n; i++) {
         if (!isfinite(F[i]))
             return SSI_ENONFINITE;
         z[i] = F[i];

@@ -101,6 +101,12 @@ void ssi_polar_to_z(const ssi_real *y, ssi_real *z);
 int ssi_linear_guess(const ssi_model *m, const ssi_real *p, ssi_real omega,
                      ssi_real *z);
 
+/* Initial guess for any model whose elements are elastic at z = 0: one
+ * Newton step from z = 0 on the model's residual, which is the elastic
+ * steady state (exact while no element yields).  nz <= SSI_NZ_MAX. */
+int ssi_elastic_guess(const ssi_model *m, const ssi_real *p, ssi_real omega,
+                      ssi_real *z);
+
 /* ---- damped Newton: INIT / ITERATE / TEST ------------------------------ */
 typedef struct ssi_newton {
     const ssi_model *m;

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "commands.h"
+#include "declared_cli.h"
 #include "options.h"
 
 #ifndef SSI_VERSION
@@ -246,9 +247,9 @@ static int all_finite(const ssi_real *v, int n)
  * is then reached with the smaller step.  On failure returns the last
  * Newton status and *reached is the last omega solved (NAN if none).
  */
-static int solve_continuation(const ssi_model *m, const ssi_real *p,
-                              double omega, ssi_real *z, double *reached,
-                              int *halvings_out)
+int ssi_solve_continuation(const ssi_model *m, const ssi_real *p,
+                           double omega, ssi_real *z, double *reached,
+                           int *halvings_out)
 {
     const double omega0 = omega < SOLVE_OMEGA_START ? omega : SOLVE_OMEGA_START;
     double nsteps, k, grid, cur, target, h, next;
@@ -260,7 +261,11 @@ static int solve_continuation(const ssi_model *m, const ssi_real *p,
     *halvings_out = 0;
     if (m->nz <= 0 || m->nz > SSI_NZ_MAX)
         return SSI_EBADMODEL;
-    st = ssi_linear_guess(m, p, (ssi_real)omega0, z);
+    /* Building variants: the alpha = 1 solution; any other model: the
+     * elastic solution, one Newton step from z = 0 where no element yields
+     * (the two coincide). */
+    st = m->np == SSI_NP ? ssi_linear_guess(m, p, (ssi_real)omega0, z)
+                         : ssi_elastic_guess(m, p, (ssi_real)omega0, z);
     if (st != SSI_SUCCESS)
         return st;
     st = ssi_newton_solve(m, p, (ssi_real)omega0, z, (ssi_real)SOLVE_FTOL,
@@ -309,11 +314,14 @@ static int solve_continuation(const ssi_model *m, const ssi_real *p,
 static int cmd_solve(const subcommand *sc, int argc, char **argv)
 {
     ssi_cli_model mo;
+    const char *declared = ssi_dm_cli_model_arg(argc, argv);
     double omega = 0.0, reached, nsteps;
     const char *omega_arg = NULL;
     ssi_real z[SSI_NZ_MAX], out[6];
     int i, st, rc, halvings;
 
+    if (declared != NULL)
+        return finish_output(ssi_dm_cmd_solve(declared, argc, argv));
     rc = parse_omega_args(sc, argc, argv, &mo, &omega, &omega_arg);
     if (rc >= 0)
         return rc;
@@ -332,7 +340,7 @@ static int cmd_solve(const subcommand *sc, int argc, char **argv)
         return SSI_EXIT_USAGE;
     }
 
-    st = solve_continuation(mo.model, mo.p, omega, z, &reached, &halvings);
+    st = ssi_solve_continuation(mo.model, mo.p, omega, z, &reached, &halvings);
     if (st == SSI_SUCCESS) {
         ssi_response(z, out);
         if (!all_finite(out, 6))

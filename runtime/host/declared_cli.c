@@ -1,0 +1,228 @@
+/*
+ * ssi host: the command line of declared models.  Every option of a model
+ * comes from its generated input table (name, default, range, doc), so a
+ * new model file brings its options without any edit here.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "declared_cli.h"
+#include "options.h"
+
+#define DM_OPT_INPUT 1000
+enum { DM_OPT_MODEL = 900, DM_OPT_OMEGA, DM_OPT_HELP };
+
+const char *ssi_dm_cli_model_arg(int argc, char **argv)
+{
+    int i;
+
+    for (i = 1; i < argc; ++i) {
+        if (strcmp(argv[i], "--") == 0)
+            return NULL;
+        if (strcmp(argv[i], "--model") == 0 && i + 1 < argc)
+            return argv[i + 1];
+        if (strncmp(argv[i], "--model=", 8) == 0)
+            return argv[i] + 8;
+    }
+    return NULL;
+}
+
+static void print_models(FILE *fp)
+{
+    int k;
+
+    for (k = 0; k < ssi_dmodel_count; ++k)
+        fprintf(fp, "%s%s", k ? ", " : "", ssi_dmodels[k]->base.name);
+}
+
+static void format_end(char *buf, size_t len, const ssi_dmodel *m, int ref, double v)
+{
+    char num[40];
+
+    if (ref >= 0) {
+        snprintf(buf, len, "%s", m->inputs[ref].name);
+        return;
+    }
+    if (isinf(v)) {
+        snprintf(buf, len, "%sinf", v < 0 ? "-" : "");
+        return;
+    }
+    ssi_opt_format_double(num, sizeof num, v);
+    snprintf(buf, len, "%s", num);
+}
+
+/* "[0, omega-theta)" etc. */
+static void format_range(char *buf, size_t len, const ssi_dmodel *m, int i)
+{
+    const ssi_input_spec *s = &m->inputs[i];
+    char lo[64], hi[64];
+
+    format_end(lo, sizeof lo, m, s->lo_ref, s->lo);
+    format_end(hi, sizeof hi, m, s->hi_ref, s->hi);
+    snprintf(buf, len, "%c%s, %s%c", s->lo_closed ? '[' : '(', lo, hi, s->hi_closed ? ']' : ')');
+}
+
+static void usage(const ssi_dmodel *m, FILE *fp)
+{
+    int i;
+    char range[160], def[40];
+
+    fprintf(fp, "Usage: ssi solve --model %s --omega W [model options]\n"
+                "Steady-state named outputs of the declared model %s (%s),\n"
+                "from %s.\n\nOptions:\n"
+                "  --omega W                   frequency ratio w/w_x, in (0, inf); required\n"
+                "  --model NAME                one of: ", m->base.name, m->base.name,
+            m->base.description, m->source);
+    print_models(fp);
+    fputs("\n  -h, --help                  print this help and exit\n\nModel options:\n", fp);
+    for (i = 0; i < m->n_in; ++i) {
+        format_range(range, sizeof range, m, i);
+        ssi_opt_format_double(def, sizeof def, m->inputs[i].def);
+        fprintf(fp, "  --%-26s %s; default %s, in %s\n", m->inputs[i].name, m->inputs[i].doc, def, range);
+    }
+}
+
+/* Parse `--omega W` and the model's inputs.  Returns -1 to go on, else the
+ * exit status. */
+static int parse(const ssi_dmodel *m, int argc, char **argv, double *omega, double *in)
+{
+    struct option opts[SSI_DM_NIN_MAX + 4];
+    const char *given[SSI_DM_NIN_MAX];
+    int i, code, have_omega = 0;
+
+    for (i = 0; i < m->n_in; ++i) {
+        opts[i].name = m->inputs[i].name;
+        opts[i].has_arg = required_argument;
+        opts[i].flag = NULL;
+        opts[i].val = DM_OPT_INPUT + i;
+        given[i] = NULL;
+    }
+    opts[i++] = (struct option){"model", required_argument, NULL, DM_OPT_MODEL};
+    opts[i++] = (struct option){"omega", required_argument, NULL, DM_OPT_OMEGA};
+    opts[i++] = (struct option){"help", no_argument, NULL, DM_OPT_HELP};
+    opts[i] = (struct option){NULL, 0, NULL, 0};
+    ssi_dm_defaults(m, in);
+    optind = 1;
+    opterr = 0;
+    while ((code = getopt_long(argc, argv, ":h", opts, NULL)) != -1) {
+        if (code == 'h' || code == DM_OPT_HELP) {
+            usage(m, stdout);
+            return SSI_EXIT_OK;
+        }
+        if (code == DM_OPT_MODEL)
+            continue;
+        if (code == DM_OPT_OMEGA) {
+            if (ssi_opt_number("omega", optarg, 0.0, 0, INFINITY, 0, omega) != 0)
+                return SSI_EXIT_USAGE;
+            have_omega = 1;
+            continue;
+        }
+        if (code >= DM_OPT_INPUT && code < DM_OPT_INPUT + m->n_in) {
+            const ssi_input_spec *s = &m->inputs[code - DM_OPT_INPUT];
+            /* Fixed ends now; ends that name another input after all are read. */
+            if (ssi_opt_number(s->name, optarg, s->lo_ref >= 0 ? -INFINITY : s->lo,
+                               s->lo_ref >= 0 ? 0 : s->lo_closed,
+                               s->hi_ref >= 0 ? INFINITY : s->hi,
+                               s->hi_ref >= 0 ? 0 : s->hi_closed,
+                               &in[code - DM_OPT_INPUT]) != 0)
+                return SSI_EXIT_USAGE;
+            given[code - DM_OPT_INPUT] = optarg;
+            continue;
+        }
+        return ssi_opt_bad_getopt("solve", code, argv, opts);
+    }
+    if (optind < argc) {
+        ssi_opt_error("solve: unexpected argument '%s'", argv[optind]);
+        return SSI_EXIT_USAGE;
+    }
+    if (!have_omega) {
+        ssi_opt_error("solve: --omega is required (a frequency ratio in (0, inf))");
+        return SSI_EXIT_USAGE;
+    }
+    {
+        int bad = 0;
+        if (ssi_dm_validate(m, in, &bad) != SSI_SUCCESS) {
+            char range[160], lo[64], hi[64], val[40];
+            double l, h;
+            int lc, hc;
+
+            format_range(range, sizeof range, m, bad);
+            ssi_dm_range(m, in, bad, &l, &lc, &h, &hc);
+            format_end(lo, sizeof lo, m, -1, l);
+            format_end(hi, sizeof hi, m, -1, h);
+            ssi_opt_format_double(val, sizeof val, in[bad]);
+            ssi_opt_error("--%s: invalid value '%s': expected a number in %s (here %c%s, %s%c)",
+                          m->inputs[bad].name, given[bad] ? given[bad] : val, range, lc ? '[' : '(',
+                          lo, hi, hc ? ']' : ')');
+            return SSI_EXIT_USAGE;
+        }
+    }
+    return -1;
+}
+
+static void put_number(double x)
+{
+    char buf[40];
+
+    ssi_opt_format_double(buf, sizeof buf, x);
+    fputs(buf, stdout);
+}
+
+int ssi_dm_cmd_solve(const char *name, int argc, char **argv)
+{
+    const ssi_dmodel *m = ssi_dm_find(name);
+    double in[SSI_DM_NIN_MAX], omega = 0.0, reached;
+    ssi_real p[SSI_DM_NP_MAX], z[SSI_NZ_MAX], out[SSI_DM_NOUT_MAX];
+    int rc, bad = 0, halvings = 0, i, st;
+
+    if (m == NULL) {
+        fprintf(stderr, "ssi: --model: unknown model '%s'; expected one of: ", name);
+        print_models(stderr);
+        fputc('\n', stderr);
+        return SSI_EXIT_USAGE;
+    }
+    if (m->base.nz > SSI_NZ_MAX) {
+        ssi_opt_error("--model: '%s' has %d unknowns; this build solves at most %d", m->base.name,
+                      m->base.nz, SSI_NZ_MAX);
+        return SSI_EXIT_USAGE;
+    }
+    rc = parse(m, argc, argv, &omega, in);
+    if (rc >= 0)
+        return rc;
+    if (ssi_dm_constants(m, in, p, &bad) != SSI_SUCCESS) {
+        ssi_opt_error("solve: the inputs of model %s give a non-finite model constant "
+                      "(an extreme combination of in-range inputs)", m->base.name);
+        return SSI_EXIT_USAGE;
+    }
+    st = ssi_solve_continuation(&m->base, p, omega, z, &reached, &halvings);
+    if (st == SSI_SUCCESS) {
+        ssi_dm_outputs(m, z, p, out);
+        for (i = 0; i < m->nout; ++i)
+            if (!isfinite(out[i]))
+                st = SSI_ENONFINITE;
+    }
+    fputs("omega", stdout);
+    for (i = 0; i < m->nout; ++i)
+        printf(",%s", m->outputs[i].name);
+    puts(",status");
+    put_number(omega);
+    for (i = 0; i < m->nout; ++i) {
+        fputc(',', stdout);
+        if (st == SSI_SUCCESS)
+            put_number(out[i]);
+    }
+    printf(",%s\n", ssi_status_name(st));
+    if (st == SSI_SUCCESS)
+        return SSI_EXIT_OK;
+    if (isnan(reached))
+        ssi_opt_error("solve: %s: no point solved: %s", ssi_status_name(st), ssi_strerror(st));
+    else
+        ssi_opt_error("solve: %s: continuation stalled at omega=%.10g after %d step halvings: %s",
+                      ssi_status_name(st), reached, halvings, ssi_strerror(st));
+    return SSI_EXIT_NOCONV;
+}
