@@ -328,13 +328,14 @@ std::string ModelEmitter::kinematics_fn() {
     std::vector<ex> all = dv;
     all.insert(all.end(), dq.begin(), dq.end());
     os << "/* Element kinematics: delta_e/yield_e = kappa_e . Gamma (re, im), its\n"
-          " * squared modulus Q_e and dQ_e/dz; delta and dQ nullable. */\n"
+          " * squared modulus Q_e and dQ_e/dz; each output nullable. */\n"
        << "static void " << pre_ << "_kinematics(const ssi_real *z, const ssi_real *p,\n"
        << "    ssi_real *delta, ssi_real *Q, ssi_real *dQ)\n{\n"
        << read_p(all) << zdecl(all);
     FunctionWriter fw(os, names_, "t", st_);
-    fw.block({qt, qv}, "    ");
-    os << "    if (delta) {\n";
+    os << "    if (Q) {\n";
+    fw.block({qt, qv}, "        ");
+    os << "    }\n    if (delta) {\n";
     fw.block({dtg, dv}, "        ");
     os << "    }\n    if (dQ) {\n";
     fw.block({dqt, dq}, "        ");

@@ -376,7 +376,7 @@ static void ssi_dm_rotary_residual(ssi_real omega, const ssi_real *z, const ssi_
 }
 
 /* Element kinematics: delta_e/yield_e = kappa_e . Gamma (re, im), its
- * squared modulus Q_e and dQ_e/dz; delta and dQ nullable. */
+ * squared modulus Q_e and dQ_e/dz; each output nullable. */
 static void ssi_dm_rotary_kinematics(const ssi_real *z, const ssi_real *p,
     ssi_real *delta, ssi_real *Q, ssi_real *dQ)
 {
@@ -385,9 +385,11 @@ static void ssi_dm_rotary_kinematics(const ssi_real *z, const ssi_real *p,
     const ssi_real z1 = z[1];
     const ssi_real z2 = z[2];
     const ssi_real z3 = z[3];
-    /* intermediate terms (0) */
-    Q[0] = (z0 + z2)*(z0 + z2) + (z1 + z3)*(z1 + z3);
-    Q[1] = (z0 - z2)*(z0 - z2) + (z3 - z1)*(z3 - z1);
+    if (Q) {
+        /* intermediate terms (0) */
+        Q[0] = (z0 + z2)*(z0 + z2) + (z1 + z3)*(z1 + z3);
+        Q[1] = (z0 - z2)*(z0 - z2) + (z3 - z1)*(z3 - z1);
+    }
     if (delta) {
         /* intermediate terms (0) */
         delta[0] = z0 + z2;

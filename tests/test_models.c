@@ -32,10 +32,11 @@
 #define NS (SSI_DM_NZ_MAX / 2)
 
 static int failures;
-static double worst[8];
-static const char *const worst_name[8] = {
+#define NCHECK 9
+static double worst[NCHECK];
+static const char *const worst_name[NCHECK] = {
     "H vs full solve", "G vs full solve", "C vs full solve", "elastic vs full",
-    "dsigma vs FD", "J vs FD", "dF/dOmega vs FD", "dQ vs FD"};
+    "dsigma vs FD", "J vs FD", "dF/dOmega vs FD", "dQ vs FD", "delta_e vs full"};
 
 static void record(int k, double err, double tol, const char *model, const char *where)
 {
@@ -235,6 +236,24 @@ static void check_linear(const ssi_dmodel *m, const ssi_real *p, double w, const
                 mag = gsl_complex_abs(g);
         }
         record(3, err / mag, 1e-10, m->base.name, where);
+    }
+    /* Element deformations: the generated kinematics at the reduced
+     * solution against D . q of the full solution (the model file's
+     * deformation through the uneliminated matrices). */
+    {
+        ssi_real dl[2 * NE];
+        double err = 0, mag = 0;
+        m->kinematics(z, p, dl, 0, 0);
+        for (e = 0; e < m->ne; e++) {
+            gsl_complex d = gsl_complex_rect(0, 0);
+            int q;
+            for (q = 0; q < f.nf; q++)
+                d = gsl_complex_add(d, gsl_complex_mul_real(x[q], f.D[e * f.nf + q]));
+            err = fmax(err, hypot(GSL_REAL(d) - dl[2 * e], GSL_IMAG(d) - dl[2 * e + 1]));
+            mag = fmax(mag, gsl_complex_abs(d));
+        }
+        if (m->ne > 0)
+            record(8, err / mag, 1e-10, m->base.name, where);
     }
 }
 
@@ -497,7 +516,7 @@ int main(void)
         printf("%-16s ns %d ne %d nf %d, %d check points: %s\n", m->base.name, m->ns, m->ne, m->nf,
                m->n_check, failures == f0 ? "ok" : "FAILED");
     }
-    for (k = 0; k < 8; k++)
+    for (k = 0; k < NCHECK; k++)
         printf("  worst err/tol %-20s %.3g\n", worst_name[k], worst[k]);
     if (failures)
         printf("%d failures\n", failures);

@@ -57,7 +57,7 @@ typedef struct ssi_dmodel {
     const int *structure;                /* ns indices into dof_names         */
     const char *const *element_names;    /* ne                                */
     /* delta[2 ne] = delta_e/yield_e (re, im); Q[ne] = |delta_e/yield_e|^2;
-     * dQ[ne * nz] = dQ/dz; delta and dQ nullable. */
+     * dQ[ne * nz] = dQ/dz; each nullable. */
     void (*kinematics)(const ssi_real *z, const ssi_real *p, ssi_real *delta,
                        ssi_real *Q, ssi_real *dQ);
     int nforms;

@@ -23,16 +23,19 @@ echo "== sizes (arm-none-eabi-size, bytes; text includes .rodata)"
 arm-none-eabi-size -t "$lib" | sed "s|($lib)||; s|ex $lib||"
 read -r lt ld lb < <(arm-none-eabi-size -t "$lib" | awk '/TOTALS/ { print $1, $2, $3 }')
 # The deployable solver: every core object plus the describing function
-# and the largest single building model (a firmware links one variant).
+# and the largest single building model (a firmware links one variant or
+# one declared model).
 read -r st < <(arm-none-eabi-size "$lib" | awk '
     NR > 1 { n = $6; sub(/\.c\.obj.*/, "", n); sz[n] = $1 }
     END {
         core = 0
         for (k in sz)
-            if (k !~ /^ssi_gen_/) core += sz[k]
+            if (k !~ /^ssi_gen_/ && k !~ /^ssi_dm_/ && k != "ssi_models_registry") core += sz[k]
         best = 0
         split("paper rotary rigid", v, " ")
         for (i in v) if (sz["ssi_gen_" v[i]] > best) best = sz["ssi_gen_" v[i]]
+        # a declared model (derive/models/) is the alternative to a variant
+        for (k in sz) if (k ~ /^ssi_dm_/ && sz[k] > best) best = sz[k]
         print core + sz["ssi_gen_df"] + best
     }')
 read -r _ et _ ed _ eb < <(awk -v archive="libssi_core_$t.a" -f "$here/map_sizes.awk" "$bin/ssi_example_$t.map")
