@@ -25,6 +25,7 @@
 #include <gsl/gsl_vector.h>
 
 #include "options.h"
+#include "output.h"
 
 #ifdef SSI_HAVE_CONTINUATION
 #include "ssi_continuation.h"
@@ -985,7 +986,7 @@ int main(int argc, char **argv)
         switch (opt) {
         case OPT_HELP:
             usage(stdout);
-            return 0;
+            return ssi_stdout_finish("ssi-bench", 0);
         case OPT_POINTS:
             if (parse_long("points", optarg, 2, 100000000L, &npts) != 0)
                 return SSI_EXIT_USAGE;
@@ -1170,9 +1171,5 @@ int main(int argc, char **argv)
     free(b.ref_ok);
     free(sol);
     free(times);
-    if (fflush(stdout) != 0 || ferror(stdout)) {
-        fprintf(stderr, "ssi-bench: error writing standard output\n");
-        return 1;
-    }
-    return 0;
+    return ssi_stdout_finish("ssi-bench", 0);
 }

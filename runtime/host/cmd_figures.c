@@ -37,15 +37,6 @@ enum {
 #define OT_POINTS_DEFAULT 16
 #define OT_POINTS_MAX 1000
 
-static int flush_stdout(int status)
-{
-    if (fflush(stdout) != 0 || ferror(stdout)) {
-        ssi_opt_error("error writing standard output");
-        return SSI_EXIT_FAILURE;
-    }
-    return status;
-}
-
 /* The getopt loop shared by both commands: model options go to mo, the
  * rest to handle (returns 0 to go on, else the exit status + 1). */
 typedef int (*opt_handler)(int code, const char *arg, void *user);
@@ -142,7 +133,7 @@ static int fig_handle(int code, const char *arg, void *user)
     switch (code) {
     case OPT_HELP:
         usage_figures(stdout);
-        return flush_stdout(SSI_EXIT_OK) + 1;
+        return ssi_stdout_finish("ssi", SSI_EXIT_OK) + 1;
     case OPT_OUT:
         if (arg[0] == '\0') {
             ssi_opt_error("--out: invalid value '': expected a directory "
@@ -314,7 +305,7 @@ int ssi_cmd_figures(int argc, char **argv)
            st.paper_failures,
            (double)(t1.tv_sec - t0.tv_sec) +
                1e-9 * (double)(t1.tv_nsec - t0.tv_nsec));
-    rc = flush_stdout(SSI_EXIT_OK);
+    rc = ssi_stdout_finish("ssi", SSI_EXIT_OK);
     if (rc == SSI_EXIT_OK && st.failures > 0 && !a.partial) {
         ssi_opt_error("figures: %ld points did not converge (pass "
                       "--allow-partial to accept)", st.failures);
@@ -360,7 +351,7 @@ static int find_handle(int code, const char *arg, void *user)
     switch (code) {
     case OPT_HELP:
         usage_findings(stdout);
-        return flush_stdout(SSI_EXIT_OK) + 1;
+        return ssi_stdout_finish("ssi", SSI_EXIT_OK) + 1;
     case OPT_OUTPUT:
         if (arg[0] == '\0') {
             ssi_opt_error("--output: invalid value '': expected a file path "

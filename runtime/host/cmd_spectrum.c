@@ -124,11 +124,7 @@ static int parse_args(const char *cmd, int argc, char **argv, int is_peak,
                 usage_peak(stdout);
             else
                 usage_spectrum(stdout);
-            if (fflush(stdout) != 0 || ferror(stdout)) {
-                ssi_opt_error("error writing standard output");
-                return SSI_EXIT_FAILURE;
-            }
-            return SSI_EXIT_OK;
+            return ssi_stdout_finish("ssi", SSI_EXIT_OK);
         case OPT_OMEGA_MIN:
             if (ssi_opt_number("omega-min", optarg, 0.0, 0, INFINITY, 0,
                                &a->omega_min) != 0)
@@ -239,8 +235,7 @@ int ssi_cmd_spectrum(int argc, char **argv)
         rc = ssi_spectrum_cont(a.mo.model, a.mo.p, &so, NULL, write_cb, &w,
                                &sum);
     if (rc == SSI_CONTINUE || ferror(w.fp)) {
-        ssi_opt_error("spectrum: error writing '%s'", a.output);
-        ssi_out_abort(&out);
+        ssi_out_fail(&out);
         return SSI_EXIT_FAILURE;
     }
     if (ssi_out_commit(&out) != 0)
@@ -327,8 +322,7 @@ int ssi_cmd_peak(int argc, char **argv)
         fprintf(out.fp, ",%s\n", ssi_status_name(ok ? SSI_SUCCESS : rc));
     }
     if (ferror(out.fp)) {
-        ssi_opt_error("peak: error writing '%s'", a.output);
-        ssi_out_abort(&out);
+        ssi_out_fail(&out);
         return SSI_EXIT_FAILURE;
     }
     if (ssi_out_commit(&out) != 0)

@@ -153,11 +153,7 @@ static int parse_args(int argc, char **argv, study_args *a)
         case OPT_HELP:
             free(vary);
             usage(stdout);
-            if (fflush(stdout) != 0 || ferror(stdout)) {
-                ssi_opt_error("error writing standard output");
-                return SSI_EXIT_FAILURE;
-            }
-            return SSI_EXIT_OK;
+            return ssi_stdout_finish("ssi", SSI_EXIT_OK);
         case OPT_VARY:
             if (nvary >= SSI_STUDY_MAX_VARY) {
                 ssi_opt_error("--vary: invalid value '%s': at most %d --vary "
@@ -515,8 +511,7 @@ int ssi_cmd_study(int argc, char **argv)
     if (x.progress)
         draw_progress(&x, 1);
     if (rc != 0 || ferror(x.fp)) {
-        ssi_opt_error("study: error writing '%s'", a.output);
-        ssi_out_abort(&out);
+        ssi_out_fail(&out);
         return SSI_EXIT_FAILURE;
     }
     if (ssi_out_commit(&out) != 0)

@@ -12,6 +12,7 @@
 
 #include "commands.h"
 #include "options.h"
+#include "output.h"
 
 #ifndef SSI_VERSION
 #define SSI_VERSION "0.1.0"
@@ -101,11 +102,7 @@ static void usage_omega_cmd(const subcommand *sc, FILE *fp)
  * success (e.g. a full disk under a redirect). */
 static int finish_output(int status)
 {
-    if (fflush(stdout) != 0 || ferror(stdout)) {
-        ssi_opt_error("error writing standard output");
-        return SSI_EXIT_FAILURE;
-    }
-    return status;
+    return ssi_stdout_finish("ssi", status);
 }
 
 /*
