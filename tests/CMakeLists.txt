@@ -23,3 +23,12 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:ssi>)
 endif()
 ssi_add_test(df)
+
+# --output and stdout safety (tests/output/): FIFOs, devices, symlinks and
+# full devices, and SIGINT/SIGTERM midway.  ssi-bench and `ssi figures`
+# come from feature files read later; generator expressions resolve after.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/output/output_nodes.sh)
+  add_test(NAME output_nodes
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output/output_nodes.sh
+            $<TARGET_FILE:ssi> $<$<TARGET_EXISTS:ssi-bench>:$<TARGET_FILE:ssi-bench>>)
+endif()

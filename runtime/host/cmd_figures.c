@@ -1,6 +1,6 @@
 /*
  * ssi host: the `ssi figures` and `ssi findings` subcommands (commands.h):
- * option parsing and validation, the output directory check, and the
+ * option parsing and validation, the output directory (outdir.h), and the
  * findings CSV.  The work is in figures.c and findings.c (findings.h).
  */
 #define _POSIX_C_SOURCE 200809L
@@ -18,6 +18,7 @@
 #include "commands.h"
 #include "findings.h"
 #include "options.h"
+#include "outdir.h"
 #include "output.h"
 
 enum {
@@ -185,72 +186,6 @@ static int fig_handle(int code, const char *arg, void *user)
     }
 }
 
-/* mkdir -p; 0 or -1 with errno set. */
-static int make_dirs(const char *path)
-{
-    char buf[4096];
-    size_t i, n = strlen(path);
-    struct stat sb;
-
-    if (n + 1 > sizeof buf) {
-        errno = ENAMETOOLONG;
-        return -1;
-    }
-    memcpy(buf, path, n + 1);
-    for (i = 1; i <= n; ++i) {
-        if (buf[i] != '/' && buf[i] != '\0')
-            continue;
-        buf[i] = '\0';
-        if (stat(buf, &sb) != 0) {
-            if (mkdir(buf, 0777) != 0 && errno != EEXIST)
-                return -1;
-        } else if (!S_ISDIR(sb.st_mode)) {
-            errno = ENOTDIR;
-            return -1;
-        }
-        if (i < n)
-            buf[i] = '/';
-    }
-    return 0;
-}
-
-/* --out must be (or become) a directory we can create files in: try it
- * with a probe file rather than trusting access(2), which root passes. */
-static int check_outdir(const char *dir)
-{
-    char probe[4096];
-    FILE *fp;
-    struct stat sb;
-    int n;
-
-    if (make_dirs(dir) != 0 || stat(dir, &sb) != 0) {
-        ssi_opt_error("--out: invalid value '%s': expected a writable "
-                      "directory (%s)", dir, strerror(errno));
-        return -1;
-    }
-    if (!S_ISDIR(sb.st_mode)) {
-        ssi_opt_error("--out: invalid value '%s': expected a writable "
-                      "directory (%s)", dir, strerror(ENOTDIR));
-        return -1;
-    }
-    n = snprintf(probe, sizeof probe, "%s/.ssi-probe.%ld", dir,
-                 (long)getpid());
-    if (n < 0 || (size_t)n >= sizeof probe - 64) {
-        ssi_opt_error("--out: invalid value '%s': expected a writable "
-                      "directory (%s)", dir, strerror(ENAMETOOLONG));
-        return -1;
-    }
-    fp = fopen(probe, "w");
-    if (fp == NULL) {
-        ssi_opt_error("--out: invalid value '%s': expected a writable "
-                      "directory (%s)", dir, strerror(errno));
-        return -1;
-    }
-    fclose(fp);
-    remove(probe);
-    return 0;
-}
-
 int ssi_cmd_figures(int argc, char **argv)
 {
     static const struct option extra[] = {
@@ -267,6 +202,7 @@ int ssi_cmd_figures(int argc, char **argv)
     struct fig_args a;
     ssi_figures_stats st;
     ssi_cli_model mo;
+    ssi_outdir od;
     struct timespec t0, t1;
     int rc;
 
@@ -288,15 +224,24 @@ int ssi_cmd_figures(int argc, char **argv)
         ssi_opt_error("figures: missing required option --out DIR");
         return SSI_EXIT_USAGE;
     }
-    if (check_outdir(a.out) != 0)
+    /* The set is built beside DIR and swapped in whole (outdir.h);
+     * failing to create that temporary is the old "not writable". */
+    if (ssi_outdir_open(&od, a.out) != 0) {
+        ssi_opt_error("--out: invalid value '%s': expected a writable "
+                      "directory (%s)", a.out, strerror(errno));
         return SSI_EXIT_USAGE;
-    a.o.outdir = a.out;
+    }
+    a.o.outdir = od.tmp;
 
     clock_gettime(CLOCK_MONOTONIC, &t0);
     rc = ssi_figures_run(mo.model, &mo.in, &a.o, &st);
     clock_gettime(CLOCK_MONOTONIC, &t1);
-    if (rc != SSI_EXIT_OK)
+    if (rc != SSI_EXIT_OK) {
+        ssi_outdir_abort(&od);
         return rc;
+    }
+    if (ssi_outdir_commit(&od, "index.html") != 0)
+        return SSI_EXIT_FAILURE;
     printf("figures: %d panels (PNG + SVG + CSV + gnuplot script) in %s, "
            "index %s/index.html; %d spectra, %ld continuation points, %ld "
            "failures (Figures 4-8 alone: %d spectra, %ld points, %ld "

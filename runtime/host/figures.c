@@ -20,6 +20,7 @@
 #include <unistd.h>
 
 #include "findings.h"
+#include "outdir.h"
 #include "output.h"
 
 /* ======================================================================
@@ -310,6 +311,7 @@ typedef struct fig_group {
 typedef struct gp_job {
     char id[48];
     pid_t pid;
+    int slot;             /* clean-up slot of pid (output.h)             */
 } gp_job;
 
 /* Concurrent gnuplot processes (each is mostly single-threaded). */
@@ -481,6 +483,7 @@ static int write_csv(fig_ctx *x, const char *id, int ductility,
         ssi_opt_error("--out: path too long");
         return -1;
     }
+    ssi_outdir_track(path);
     if (ssi_out_open(&out, path) != 0)
         return -1;
     fputs(ductility ? duct_header : spec_header, out.fp);
@@ -540,6 +543,7 @@ static int write_gp(fig_ctx *x, const char *id, const char *title,
         ssi_opt_error("--out: path too long");
         return -1;
     }
+    ssi_outdir_track(path);
     if (ssi_out_open(&out, path) != 0)
         return -1;
     fprintf(out.fp,
@@ -613,8 +617,10 @@ static int job_path(const fig_ctx *x, const gp_job *j, int k, char *buf,
 static int start_job(fig_ctx *x, const char *id)
 {
     char assign[320], script[64], png_tmp[4096], svg_tmp[4096], err_tmp[4096];
+    char final[4096];
     gp_job *j;
     pid_t pid;
+    int k;
 
     while (x->njobs >= MAX_JOBS)
         if (wait_job(x) != 0)
@@ -628,11 +634,14 @@ static int start_job(fig_ctx *x, const char *id)
         ssi_opt_error("--out: path too long");
         return -1;
     }
+    /* An interrupt removes them with the rest of the set (outdir.h). */
+    for (k = 0; k < 5; ++k)
+        if (job_path(x, j, k, final, sizeof final) == 0)
+            ssi_outdir_track(final);
     /* the child runs in the output directory: pass the bare names */
     snprintf(assign, sizeof assign, "png_out='%s'; svg_out='%s'",
              strrchr(png_tmp, '/') + 1, strrchr(svg_tmp, '/') + 1);
-    fflush(NULL);
-    pid = fork();
+    pid = ssi_cleanup_fork(&j->slot);
     if (pid < 0) {
         ssi_opt_error("figures: fork: %s", strerror(errno));
         return -1;
@@ -718,11 +727,14 @@ static int wait_job(fig_ctx *x)
         /* nothing of ours left to wait for: give up on the rest */
         ssi_opt_error("figures: waitpid: %s", pid < 0 ? strerror(errno)
                                                       : "unknown child");
+        for (i = 0; i < x->njobs; ++i)
+            ssi_cleanup_drop(x->jobs[i].slot);
         x->njobs = 0;
         return -1;
     }
     {
         gp_job j = x->jobs[i];
+        ssi_cleanup_drop(j.slot);
         x->jobs[i] = x->jobs[--x->njobs];
         rc = finish_job(x, &j, status);
     }
@@ -735,11 +747,10 @@ static int wait_job(fig_ctx *x)
  * exit 0.  0, or -1 with the one-line message printed. */
 static int probe_gnuplot(const fig_ctx *x)
 {
-    int status;
+    int status, slot = -1;
     pid_t pid;
 
-    fflush(NULL);
-    pid = fork();
+    pid = ssi_cleanup_fork(&slot);
     if (pid < 0) {
         ssi_opt_error("figures: fork: %s", strerror(errno));
         return -1;
@@ -759,6 +770,7 @@ static int probe_gnuplot(const fig_ctx *x)
             status = -1;
             break;
         }
+    ssi_cleanup_drop(slot);
     if (status == 0)
         return 0;
     if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
@@ -1127,6 +1139,7 @@ static int write_index(fig_ctx *x)
         ssi_opt_error("--out: path too long");
         return -1;
     }
+    ssi_outdir_track(path);
     if (ssi_out_open(&out, path) != 0)
         return -1;
     fputs("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n"

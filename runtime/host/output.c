@@ -152,6 +152,39 @@ void ssi_cleanup_drop(int slot)
     free(p);
 }
 
+pid_t ssi_cleanup_fork(int *slot)
+{
+    sigset_t old;
+    pid_t pid;
+
+    install_handlers();
+    block_signals(&old);
+    fflush(NULL);
+    pid = fork();
+    if (pid == 0) {
+        ssi_cleanup_in_child();
+    } else if (pid > 0) {
+        *slot = free_slot();
+        if (*slot >= 0)
+            cl_pid[*slot] = pid;
+    }
+    sigprocmask(SIG_SETMASK, &old, NULL);
+    return pid;
+}
+
+void ssi_cleanup_drop_under(const char *dir)
+{
+    size_t n = strlen(dir);
+    int i;
+
+    for (i = 0; i < cl_used; ++i) {
+        const char *p = cl_path[i];
+        if (p != NULL && strncmp(p, dir, n) == 0 &&
+            (p[n] == '\0' || p[n] == '/'))
+            ssi_cleanup_drop(i);
+    }
+}
+
 void ssi_cleanup_in_child(void)
 {
     struct sigaction prev;

@@ -55,6 +55,12 @@ int ssi_stdout_finish(const char *prog, int status);
 int ssi_cleanup_add_path(const char *path);
 int ssi_cleanup_add_child(pid_t pid);
 void ssi_cleanup_drop(int slot);
+/* Drops dir and every path below it (a set that was swapped in). */
+void ssi_cleanup_drop_under(const char *dir);
+/* fork() with the child registered before any signal can arrive; in the
+ * child (0 returned) the signals are back to their defaults.  *slot gets
+ * the parent's slot to drop once the child is reaped. */
+pid_t ssi_cleanup_fork(int *slot);
 /* In a forked child before exec: default signal actions, and the child
  * never runs the parent's clean-up. */
 void ssi_cleanup_in_child(void);
