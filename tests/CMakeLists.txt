@@ -32,3 +32,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/output/output_nodes.sh)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output/output_nodes.sh
             $<TARGET_FILE:ssi> $<$<TARGET_EXISTS:ssi-bench>:$<TARGET_FILE:ssi-bench>>)
 endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/output/interrupt.sh)
+  add_test(NAME output_interrupt
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output/interrupt.sh $<TARGET_FILE:ssi>)
+endif()
