@@ -28,6 +28,24 @@ wait_for() {
     return 1
 }
 
+# interrupt WHAT SIG PID COND...: once COND holds (the run is midway),
+# send SIG to PID and check its exit status is 128 + SIG.  Returns 1 if
+# the midway point never came (PID is then killed).
+interrupt() {
+    local what=$1 sig=$2 pid=$3 rc want
+    shift 3
+    if ! wait_for "$@"; then
+        fail "$what SIG$sig: never got midway ($*)"
+        kill -KILL "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+        return 1
+    fi
+    kill -"$sig" "$pid"
+    wait "$pid"; rc=$?
+    want=$((128 + $(kill -l "$sig")))
+    [ "$rc" -eq "$want" ] || fail "$what SIG$sig: exit $rc, expected $want"
+    return 0
+}
+
 # ---- (1) a single output file -------------------------------------------
 for sig in INT TERM; do
     ncase=$((ncase + 1))
@@ -36,15 +54,7 @@ for sig in INT TERM; do
     # 2000 time-history points take minutes: the signal comes long before.
     "$ssi" verify --grid 0.5:1.5:2000 --output "$d/out.csv" 2>"$d/err" &
     pid=$!
-    if ! wait_for test -e "$d/out.csv.tmp.$pid"; then
-        fail "verify: temporary out.csv.tmp.$pid never appeared"
-        kill -KILL "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
-        continue
-    fi
-    kill -"$sig" "$pid"
-    wait "$pid"; rc=$?
-    want=$((128 + $(kill -l "$sig")))
-    [ "$rc" -eq "$want" ] || fail "verify SIG$sig: exit $rc, expected $want"
+    interrupt "verify" "$sig" "$pid" test -e "$d/out.csv.tmp.$pid" || continue
     [ "$(cat "$d/out.csv")" = old ] || fail "verify SIG$sig: the old target was changed"
     left=$(cd "$d" && ls -A | grep -v -x -e out.csv -e err | tr '\n' ' ')
     [ -z "$left" ] || fail "verify SIG$sig: left behind: $left"
@@ -95,15 +105,7 @@ for sig in INT TERM; do
         >/dev/null 2>"$tmp/err-$sig" &
     pid=$!
     # midway: four gnuplots (MAX_JOBS) running, their CSVs staged
-    if ! wait_for four_running "$pids"; then
-        fail "figures SIG$sig: the stand-in gnuplot never ran 4 times"
-        kill -KILL "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
-        continue
-    fi
-    kill -"$sig" "$pid"
-    wait "$pid"; rc=$?
-    want=$((128 + $(kill -l "$sig")))
-    [ "$rc" -eq "$want" ] || fail "figures SIG$sig: exit $rc, expected $want"
+    interrupt "figures" "$sig" "$pid" four_running "$pids" || continue
     while read -r child; do
         ! kill -0 "$child" 2>/dev/null || {
             fail "figures SIG$sig: gnuplot child $child still running"
