@@ -36,3 +36,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/output/interrupt.sh)
   add_test(NAME output_interrupt
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output/interrupt.sh $<TARGET_FILE:ssi>)
 endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/output/messages.sh)
+  add_test(NAME output_messages
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output/messages.sh $<TARGET_FILE:ssi>)
+endif()

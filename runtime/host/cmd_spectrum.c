@@ -241,9 +241,15 @@ int ssi_cmd_spectrum(int argc, char **argv)
     if (ssi_out_commit(&out) != 0)
         return SSI_EXIT_FAILURE;
     if (sum.failures > 0) {
+        char reached[48] = "no point solved";
+
+        /* omega_reached is NAN when no point converged: say so in words */
+        if (isfinite(sum.omega_reached))
+            snprintf(reached, sizeof reached, "last omega solved %.10g",
+                     sum.omega_reached);
         ssi_opt_error("spectrum: %d of %d points did not converge (first: %s, "
-                      "last omega solved %.10g)%s", sum.failures, sum.points,
-                      ssi_status_name(sum.status), sum.omega_reached,
+                      "%s)%s", sum.failures, sum.points,
+                      ssi_status_name(sum.status), reached,
                       a.allow_partial ? "" : "; see the status column");
         return a.allow_partial ? SSI_EXIT_OK : SSI_EXIT_NOCONV;
     }

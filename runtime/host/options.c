@@ -107,6 +107,89 @@ static void format_range(char *buf, size_t len, double lo, int lo_closed,
              hl, hi_closed && !isinf(hi) ? ']' : ')');
 }
 
+/*
+ * Every input in its range can still give non-finite model constants (the
+ * foundation stiffness and its products overflow): the true range of one
+ * input depends on the others.  From a value that builds (good) toward
+ * one that does not (bad), find by bisection -- geometric, as the limits
+ * lie decades away -- the last value that builds, rounded toward good to
+ * 3 digits so that the number printed is itself accepted.  NAN if bad
+ * builds after all.
+ */
+static double constants_limit(const ssi_model *m, const ssi_inputs *in,
+                              int id, double good, double bad)
+{
+    ssi_real p[SSI_NP];
+    ssi_inputs t = *in;
+    double mid, r;
+    char buf[40];
+    int k;
+
+    /* bad input by the ranges (ebar >= omega-theta) is not this limit */
+    *input_field(&t, id) = bad;
+    if (ssi_inputs_validate(&t, NULL) != SSI_SUCCESS ||
+        ssi_constants(m, &t, p) == SSI_SUCCESS)
+        return NAN;
+    for (k = 0; k < 200; ++k) {
+        mid = (good > 0.0 && bad > 0.0) ? sqrt(good) * sqrt(bad)
+                                        : 0.5 * (good + bad);
+        if (mid == good || mid == bad)
+            break;
+        *input_field(&t, id) = mid;
+        if (ssi_constants(m, &t, p) == SSI_SUCCESS)
+            good = mid;
+        else
+            bad = mid;
+    }
+    /* 3 digits, nudged toward good when rounding crossed the limit */
+    for (k = 0; k < 2; ++k) {
+        snprintf(buf, sizeof buf, "%.3g",
+                 k == 0 ? good : good + (good - bad) * 1e-3 +
+                                     (good > bad ? 5e-3 : -5e-3) * good);
+        r = strtod(buf, NULL);
+        *input_field(&t, id) = r;
+        if (ssi_constants(m, &t, p) == SSI_SUCCESS)
+            return r;
+    }
+    return good;
+}
+
+/* The message for constants that would not build: blame an input the
+ * user gave whose default builds, with its real limit. */
+static void constants_error(const ssi_cli_model *mo, int st)
+{
+    ssi_inputs def, t;
+    ssi_real p[SSI_NP];
+    double lim, given;
+    char shown[40];
+    int i;
+
+    ssi_inputs_default(&def);
+    for (i = 0; i < SSI_IN_COUNT; ++i) {
+        if (mo->arg[i] == NULL)
+            continue;
+        t = mo->in;
+        *input_field(&t, i) = *input_field(&def, i);
+        if (ssi_constants(mo->model, &t, p) != SSI_SUCCESS)
+            continue;
+        t = mo->in;
+        given = *input_field(&t, i);
+        lim = constants_limit(mo->model, &mo->in, i, *input_field(&def, i),
+                              given);
+        if (isnan(lim))
+            continue;
+        ssi_opt_format_double(shown, sizeof shown, lim);
+        ssi_opt_error("--%s: invalid value '%s': the model constants are "
+                      "not finite %s %s = %s (with the other inputs as "
+                      "given)", model_inputs[i].name, mo->arg[i],
+                      given > lim ? "above" : "below", model_inputs[i].name,
+                      shown);
+        return;
+    }
+    ssi_opt_error("--variant %s: cannot build model constants from these "
+                  "inputs: %s", mo->model->name, ssi_strerror(st));
+}
+
 static void invalid_value(const char *name, const char *arg,
                           const char *suffix, const char *range)
 {
@@ -310,11 +393,42 @@ int ssi_opt_model_finish(ssi_cli_model *mo)
 
     st = ssi_constants(mo->model, &mo->in, mo->p);
     if (st != SSI_SUCCESS) {
-        ssi_opt_error("--variant %s: cannot build model constants: %s",
-                      mo->model->name, ssi_strerror(st));
+        constants_error(mo, st);
         return -1;
     }
     return 0;
+}
+
+/* The finite limits of input id at the other defaults, where they are
+ * narrower than its range (constants_limit). */
+static void usage_limits(FILE *fp, const ssi_model *m, const ssi_inputs *def,
+                         int id)
+{
+    ssi_inputs t = *def;
+    double lo, hi, lim[2], x = *input_field(&t, id);
+    int lo_closed, hi_closed;
+    char l[40], h[40];
+
+    if (m == NULL ||
+        ssi_input_range(id, &lo, &lo_closed, &hi, &hi_closed) == NULL)
+        return;
+    /* toward the extreme representable values inside the range */
+    lim[0] = constants_limit(m, def, id, x,
+                             lo_closed ? lo : nextafter(lo, HUGE_VAL));
+    lim[1] = constants_limit(m, def, id, x,
+                             hi_closed ? hi : nextafter(hi, -HUGE_VAL));
+    if (isnan(lim[0]) && isnan(lim[1]))
+        return;
+    if (isnan(lim[0]))
+        snprintf(l, sizeof l, "%s", "any");
+    else
+        ssi_opt_format_double(l, sizeof l, lim[0]);
+    if (isnan(lim[1]))
+        snprintf(h, sizeof h, "%s", "any");
+    else
+        ssi_opt_format_double(h, sizeof h, lim[1]);
+    fprintf(fp, "  %-27s   finite model constants (others at defaults): "
+            "[%s, %s]\n", "", l, h);
 }
 
 void ssi_opt_model_usage(FILE *fp)
@@ -345,6 +459,7 @@ void ssi_opt_model_usage(FILE *fp)
         snprintf(flag, sizeof flag, "--%s X", model_inputs[i].name);
         fprintf(fp, "  %-27s %s\n  %-27s   default %s, range %s\n", flag,
                 model_inputs[i].help, "", shown, range);
+        usage_limits(fp, dm, &def, i);
     }
 }
 
