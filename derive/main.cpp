@@ -36,6 +36,22 @@ static void stabilise_address_space(char **argv) {
                      "term order may vary between runs\n";
         return;
     }
+    // Under valgrind /proc/self/exe is the valgrind tool, not ssi-derive:
+    // re-executing it would run the tool on our arguments.  valgrind
+    // preloads vgpreload_*.so and its tools are named TOOL-ARCH-linux.
+    {
+        const char *pre = std::getenv("LD_PRELOAD");
+        char exe[4096];
+        ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+        std::string base = n > 0 ? std::string(exe, static_cast<size_t>(n)) : "";
+        base = base.substr(base.find_last_of('/') + 1);
+        if ((pre && std::strstr(pre, "vgpreload")) ||
+            (base.size() > 6 && base.compare(base.size() - 6, 6, "-linux") == 0)) {
+            std::cerr << "ssi-derive: warning: running under valgrind, address "
+                         "randomisation left on; term order may vary between runs\n";
+            return;
+        }
+    }
     if (personality(static_cast<unsigned long>(cur) | ADDR_NO_RANDOMIZE) == -1) return;
     setenv("SSI_DERIVE_REEXEC", "1", 1);
     execv("/proc/self/exe", argv);
