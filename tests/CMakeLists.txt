@@ -33,3 +33,20 @@ add_executable(test_models_legacy test_models_legacy.c)
 target_link_libraries(test_models_legacy PRIVATE ssi_models PkgConfig::GSL m)
 target_compile_options(test_models_legacy PRIVATE ${SSI_WARN} -Werror)
 add_test(NAME models_legacy COMMAND test_models_legacy)
+
+# --output and stdout safety (tests/output/): FIFOs, devices, symlinks and
+# full devices, and SIGINT/SIGTERM midway.  ssi-bench and `ssi figures`
+# come from feature files read later; generator expressions resolve after.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/output/output_nodes.sh)
+  add_test(NAME output_nodes
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output/output_nodes.sh
+            $<TARGET_FILE:ssi> $<$<TARGET_EXISTS:ssi-bench>:$<TARGET_FILE:ssi-bench>>)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/output/interrupt.sh)
+  add_test(NAME output_interrupt
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output/interrupt.sh $<TARGET_FILE:ssi>)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/output/messages.sh)
+  add_test(NAME output_messages
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output/messages.sh $<TARGET_FILE:ssi>)
+endif()
