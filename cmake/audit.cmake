@@ -3,18 +3,18 @@
 # registers the audit tests (verdicts pinned, docs/audit.md up to date,
 # corrections and mutations checked by tests/audit/test_audit.cpp).
 if(TARGET ssi-derive)
-  target_sources(ssi-derive PRIVATE ${CMAKE_SOURCE_DIR}/derive/audit.cpp
-                                    ${CMAKE_SOURCE_DIR}/derive/printed.cpp)
+  # One concept per file (derive/audit_internal.h ties them together).
+  set(SSI_AUDIT_SOURCES expr dimension refs detectors impact report main)
+  list(TRANSFORM SSI_AUDIT_SOURCES REPLACE "(.+)" "${CMAKE_SOURCE_DIR}/derive/audit_\\1.cpp")
+  target_sources(ssi-derive PRIVATE ${SSI_AUDIT_SOURCES} ${CMAKE_SOURCE_DIR}/derive/printed.cpp)
   target_compile_definitions(ssi-derive PRIVATE SSI_HAVE_AUDIT=1)
 
   set(SSI_AUDIT_JSON ${CMAKE_BINARY_DIR}/audit.json)
   set(SSI_AUDIT_MD ${CMAKE_BINARY_DIR}/audit.md)
   add_custom_command(
     OUTPUT ${SSI_AUDIT_JSON} ${SSI_AUDIT_MD}
-    COMMAND ssi-derive --out ${CMAKE_BINARY_DIR}/audit-scratch
-            --preamble ${CMAKE_SOURCE_DIR}/derive/preamble.h
-            --audit ${SSI_AUDIT_JSON} --audit-md ${SSI_AUDIT_MD}
-    DEPENDS ssi-derive ${CMAKE_SOURCE_DIR}/derive/preamble.h
+    COMMAND ssi-derive --audit ${SSI_AUDIT_JSON} --audit-md ${SSI_AUDIT_MD}
+    DEPENDS ssi-derive
     COMMENT "ssi-derive: auditing the printed algebra"
     VERBATIM)
   add_custom_target(ssi-audit ALL DEPENDS ${SSI_AUDIT_JSON} ${SSI_AUDIT_MD})
@@ -38,7 +38,7 @@ if(TARGET ssi-derive)
   # formulas that are right caught by the right detector.
   # The generator's own sources (whatever derive/ holds), minus its main().
   get_target_property(ssi_derive_sources ssi-derive SOURCES)
-  list(FILTER ssi_derive_sources EXCLUDE REGEX "main\\.cpp$")
+  list(FILTER ssi_derive_sources EXCLUDE REGEX "derive/main\\.cpp$")
   add_executable(test_audit tests/audit/test_audit.cpp ${ssi_derive_sources})
   target_include_directories(test_audit PRIVATE derive)
   target_link_libraries(test_audit PRIVATE PkgConfig::GINAC PkgConfig::CLN)

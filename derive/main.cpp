@@ -1,6 +1,7 @@
 // ssi-derive: derives sigma, the averaged equations and their Jacobians
 // from the model declaration (model.cpp) and writes generated/.
 // Usage: ssi-derive --out DIR --preamble derive/preamble.h
+//        ssi-derive --audit FILE.json [--audit-md FILE.md] [--printed FILE]
 #include "ssi_derive.h"
 
 #include <chrono>
@@ -20,7 +21,8 @@ namespace ssi { std::string read_text(const std::string &path); }
 
 static int usage(const char *why) {
     std::cerr << "ssi-derive: " << why << "\n"
-              << "usage: ssi-derive --out DIR --preamble FILE [--audit FILE.json] [--audit-md FILE.md]\n";
+              << "usage: ssi-derive --out DIR --preamble FILE [--audit FILE.json] [--audit-md FILE.md]\n"
+              << "       ssi-derive --audit FILE.json [--audit-md FILE.md] [--printed FILE]\n";
     return 2;
 }
 
@@ -43,33 +45,40 @@ static void stabilise_address_space(char **argv) {
 
 int main(int argc, char **argv) {
     stabilise_address_space(argv);
-    std::string out, preamble, audit_json, audit_md;
+    std::string out, preamble, audit_json, audit_md, printed;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
         else if (!std::strcmp(argv[i], "--preamble") && i + 1 < argc) preamble = argv[++i];
         else if (!std::strcmp(argv[i], "--audit") && i + 1 < argc) audit_json = argv[++i];
         else if (!std::strcmp(argv[i], "--audit-md") && i + 1 < argc) audit_md = argv[++i];
+        else if (!std::strcmp(argv[i], "--printed") && i + 1 < argc) printed = argv[++i];
         else if (!std::strcmp(argv[i], "--help")) { usage("help"); return 0; }
         else return usage((std::string("unknown argument '") + argv[i] + "'").c_str());
     }
-    if (out.empty() || preamble.empty()) return usage("--out and --preamble are required");
+    // The audit alone needs neither --out nor --preamble.
+    bool audit_only = out.empty() && preamble.empty() && (!audit_json.empty() || !audit_md.empty());
+    if (!audit_only && (out.empty() || preamble.empty())) return usage("--out and --preamble are required");
+    if (!printed.empty() && audit_json.empty() && audit_md.empty()) return usage("--printed needs --audit");
     try {
-        std::filesystem::create_directories(out);
         auto t0 = std::chrono::steady_clock::now();
         std::vector<ssi::Derived> ds;
-        for (const ssi::Variant &v : ssi::variants()) ds.push_back(ssi::derive_variant(v));
+        for (const ssi::Variant &v : ssi::variants())
+            if (!audit_only || v.name == "paper" || v.name == "rotary") ds.push_back(ssi::derive_variant(v));
         auto t1 = std::chrono::steady_clock::now();
-        ssi::DerivedDuffing duff = ssi::derive_duffing();
-        ssi::EmitStats st = ssi::emit_all(out, ds, duff, ssi::read_text(preamble));
-        auto t2 = std::chrono::steady_clock::now();
-        std::chrono::duration<double> dd = t1 - t0, de = t2 - t1;
-        std::cout << "ssi-derive: derivation " << dd.count() << " s, CSE + emission "
-                  << de.count() << " s; operations " << st.before.total() << " -> "
-                  << st.after.total() << " after CSE\n";
+        if (!audit_only) {
+            std::filesystem::create_directories(out);
+            ssi::DerivedDuffing duff = ssi::derive_duffing();
+            ssi::EmitStats st = ssi::emit_all(out, ds, duff, ssi::read_text(preamble));
+            auto t2 = std::chrono::steady_clock::now();
+            std::chrono::duration<double> dd = t1 - t0, de = t2 - t1;
+            std::cout << "ssi-derive: derivation " << dd.count() << " s, CSE + emission "
+                      << de.count() << " s; operations " << st.before.total() << " -> "
+                      << st.after.total() << " after CSE\n";
+        }
         if (!audit_json.empty() || !audit_md.empty()) {
 #ifdef SSI_HAVE_AUDIT
             auto t3 = std::chrono::steady_clock::now();
-            int rc = ssi::run_audit(ds, audit_json, audit_md);
+            int rc = ssi::run_audit(ds, audit_json, audit_md, printed);
             std::chrono::duration<double> da = std::chrono::steady_clock::now() - t3;
             std::cout << "ssi-derive: audit " << da.count() << " s\n";
             if (rc != 0) return rc;
