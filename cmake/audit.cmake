@@ -45,4 +45,30 @@ if(TARGET ssi-derive)
   target_compile_options(test_audit PRIVATE ${SSI_WARN})
   add_test(NAME audit_corrections COMMAND test_audit corrections)
   add_test(NAME audit_mutations COMMAND test_audit mutations)
+  # Issue 12: corrections fed back are equivalent, the probes, and mutated
+  # transcriptions of every label (0 crashes, every formula within 10 s).
+  add_test(NAME audit_roundtrip COMMAND test_audit roundtrip)
+  add_test(NAME audit_probes COMMAND test_audit probes)
+  add_test(NAME audit_mutated COMMAND test_audit mutated)
+  set_tests_properties(audit_mutated PROPERTIES TIMEOUT 600)
+
+  # The audit fuzz harness without libFuzzer (fuzz/driver.c) over its
+  # corpus and former crash inputs: every input gets a verdict, no throw.
+  add_executable(fuzz_regress_audit fuzz/fuzz_audit.cpp fuzz/driver.c ${ssi_derive_sources})
+  target_include_directories(fuzz_regress_audit PRIVATE derive)
+  target_link_libraries(fuzz_regress_audit PRIVATE PkgConfig::GINAC PkgConfig::CLN)
+  target_compile_options(fuzz_regress_audit PRIVATE ${SSI_WARN})
+  set(args ${CMAKE_SOURCE_DIR}/fuzz/corpus/audit)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/fuzz/regressions/audit)
+    list(APPEND args ${CMAKE_SOURCE_DIR}/fuzz/regressions/audit)
+  endif()
+  add_test(NAME fuzz_regress_audit COMMAND fuzz_regress_audit ${args})
+
+  # The entry point as documented: `ssi-derive --audit` alone, with a
+  # --printed file holding the probes of issue 12.
+  add_test(NAME audit_cli_printed
+    COMMAND ${CMAKE_COMMAND} -DDERIVE=$<TARGET_FILE:ssi-derive>
+            -DPRINTED=${CMAKE_SOURCE_DIR}/tests/audit/probes.txt
+            -DOUT=${CMAKE_BINARY_DIR}/audit-probes.json
+            -P ${CMAKE_SOURCE_DIR}/tests/audit/check_printed.cmake)
 endif()

@@ -424,15 +424,23 @@ std::vector<std::string> unknown_names(const Node &P, const Spec &spec) {
     return {bad.begin(), bad.end()};
 }
 
-// An upper bound on the number of terms of expand(): the detectors that
+// An upper bound on the number of terms of expand() of the formula with the
+// context's values in place of its symbols (alpha1 of (A1.Delta) is a sum
+// of 16 terms, so alpha1^12 would expand to ~10^14): the detectors that
 // expand (factor, terms) are skipped above kMaxExpandedTerms.
 constexpr double kMaxExpandedTerms = 20000;
-double expanded_terms(const Node &n) {
+double expanded_terms(const Node &n, const Ctx &c) {
     switch (n.k) {
-    case Node::NUM: case Node::SYM: case Node::FUNC: return 1;
-    case Node::POW: return n.num.is_pos_integer() ? std::pow(expanded_terms(n.kids[0]), n.num.to_double()) : 1;
-    case Node::ADD: { double t = 0; for (const Node &k : n.kids) t += expanded_terms(k); return t; }
-    case Node::MUL: { double t = 1; for (size_t i = 0; i < n.kids.size(); ++i) if (!n.flag[i]) t *= expanded_terms(n.kids[i]); return t; }
+    case Node::NUM: case Node::FUNC: return 1;
+    case Node::SYM: {
+        auto it = c.sym.find(n.name);
+        if (it == c.sym.end()) return 1;
+        ex x = it->second;
+        return is_a<add>(x) ? (double)x.nops() : 1;
+    }
+    case Node::POW: return n.num.is_pos_integer() ? std::pow(expanded_terms(n.kids[0], c), n.num.to_double()) : 1;
+    case Node::ADD: { double t = 0; for (const Node &k : n.kids) t += expanded_terms(k, c); return t; }
+    case Node::MUL: { double t = 1; for (size_t i = 0; i < n.kids.size(); ++i) if (!n.flag[i]) t *= expanded_terms(n.kids[i], c); return t; }
     }
     return 1;
 }
@@ -441,7 +449,7 @@ double expanded_terms(const Node &n) {
 std::string term_difference(Audit &au, const Node &P) {
     TermMap d;
     try {
-        if (expanded_terms(P) > kMaxExpandedTerms || !term_map(au.spec.R - au.conv(P), d))
+        if (expanded_terms(P, au.spec.ctx) > kMaxExpandedTerms || !term_map(au.spec.R - au.conv(P), d))
             return "the difference is not a sum of monomials in the formula's symbols";
     } catch (const std::exception &e) {
         return std::string("the difference cannot be formed: ") + e.what();
@@ -627,7 +635,7 @@ Verdict audit_one(const Spec &spec, const PrintedFormula &pf, const std::string 
         bool found = right;
         if (right) v.detector = "none";
         ex Pe;
-        bool expandable = expanded_terms(P) <= kMaxExpandedTerms;
+        bool expandable = expanded_terms(P, spec.ctx) <= kMaxExpandedTerms;
         if (!found) Pe = au.conv(P);
         // -- overall sign
         if (!found && !spec.equation && au.screen(P, -1) && is_zero_exact(Pe + spec.R, au.pts, true)) {

@@ -38,6 +38,8 @@ std::string json(const std::vector<Verdict> &vs) {
         const Verdict &v = vs[i];
         o << "  {\"label\": " << jstr(v.label) << ", \"quantity\": " << jstr(v.quantity)
           << ", \"status\": " << jstr(v.status) << ", \"reading\": " << jstr(v.reading)
+          << ", \"readings\": {\"tried\": " << v.readings_tried << ", \"fitting\": " << v.readings_fitting
+          << ", \"fitting_consistent\": " << v.readings_fitting_consistent << "}"
           << ", \"detector\": " << jstr(v.detector) << ", \"correction\": " << jstr(v.correction)
           << ", \"corrected\": " << jstr(v.corrected)
           << ", \"dimension_ok\": " << (v.dimension_ok ? "true" : "false")

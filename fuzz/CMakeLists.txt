@@ -26,3 +26,24 @@ foreach(h options params solver)
   target_link_options(fuzz_${h} PRIVATE ${SSI_FUZZ_FLAGS})
   target_link_libraries(fuzz_${h} PRIVATE ssi_fuzz_core m)
 endforeach()
+
+# The audit harness (C++, GiNaC): a --printed file in, verdicts checked.
+# Built only where GiNaC is installed; the derive/ sources are instrumented,
+# libginac and libcln are not.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(GINAC IMPORTED_TARGET ginac)
+  pkg_check_modules(CLN IMPORTED_TARGET cln)
+endif()
+if(GINAC_FOUND AND CLN_FOUND)
+  enable_language(CXX)
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  file(GLOB SSI_AUDIT_SRCS CONFIGURE_DEPENDS ${SSI_ROOT}/derive/audit_*.cpp)
+  add_executable(fuzz_audit fuzz_audit.cpp ${SSI_AUDIT_SRCS}
+                 ${SSI_ROOT}/derive/printed.cpp ${SSI_ROOT}/derive/model.cpp)
+  target_include_directories(fuzz_audit PRIVATE ${SSI_ROOT}/derive)
+  target_compile_options(fuzz_audit PRIVATE ${SSI_FUZZ_FLAGS})
+  target_link_options(fuzz_audit PRIVATE ${SSI_FUZZ_FLAGS})
+  target_link_libraries(fuzz_audit PRIVATE PkgConfig::GINAC PkgConfig::CLN)
+endif()
