@@ -302,7 +302,9 @@ std::vector<Reading> readings(const Node &P) {
         std::map<std::string, std::vector<std::string>> chosen;
         for (const Edit &e : es) chosen[find_id(P, e.id)->name].push_back(e.a);
         Reading r;
-        for (auto &[sym, names] : chosen) {
+        for (auto &kv : chosen) {   // not a structured binding: clang 14 cannot capture one
+            const std::string &sym = kv.first;
+            const std::vector<std::string> &names = kv.second;
             if (!r.desc.empty()) r.desc += "; ";
             r.desc += sym + " read as ";
             bool alleq = std::all_of(names.begin(), names.end(), [&](const std::string &x) { return x == names[0]; });
@@ -562,6 +564,8 @@ Verdict audit_one(const Spec &spec, const PrintedFormula &pf, const std::string 
     Node P0;
     try {
         P0 = parse(text_in);
+        std::string g = ginac_syntax_check(text_in);   // the grammar of a --printed file
+        if (!g.empty()) throw ParseError(g);
     } catch (const std::exception &e) {
         v.status = "unparsed";
         v.detector = "none";

@@ -196,8 +196,12 @@ std::string ginac_syntax_check(const std::string &s) {
     try {
         ex mine = to_ex(n, c);
         if (mine.is_equal(g)) return "";
-        ex d = expand((mine - g).subs(pt, subs_options::no_pattern));
-        if (d.is_zero()) return "";
+        // GiNaC reads decimals as floats, the audit as exact rationals:
+        // compare in floating point with a relative tolerance.
+        ex a = evalf(mine.subs(pt, subs_options::no_pattern)), b = evalf(g.subs(pt, subs_options::no_pattern));
+        if (!is_a<numeric>(a) || !is_a<numeric>(b)) return "";   // not decided here
+        numeric da = ex_to<numeric>(a), db = ex_to<numeric>(b);
+        if (abs(da - db) <= numeric(1, 1000000000) * std::max(numeric(1), abs(da))) return "";
     } catch (const std::exception &) {
         return "";   // not evaluable at the point (e.g. a zero denominator): GiNaC read it
     }

@@ -2,6 +2,11 @@
 // label) and the markdown of docs/audit.md, written atomically.
 #include "audit_internal.h"
 
+// The recorded 10-minute run of fuzz/fuzz_audit.cpp (docs/audit.md quotes it;
+// update after a new run: nice -n 10 build-fuzz/fuzz_audit -max_total_time=600
+// -timeout=30 -rss_limit_mb=2048 -max_len=1024 CORPUS fuzz/corpus/audit).
+#define SSI_AUDIT_FUZZ_RECORD "not yet run."
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -74,12 +79,18 @@ std::string markdown(const std::vector<Verdict> &vs, const std::vector<std::stri
          "## Conventions\n\n"
          "- Units of the algebraic checks: M1 = 1, w_x = 1, R = 1 (those of the derivation). The printed\n"
          "  formulas are dimensional; their w_x, M1 and K1 are checked separately by the dimension check\n"
-         "  (mass M, length L, time T assigned to every symbol; every term of every sum must agree).\n"
+         "  (mass M, length L, time T assigned to every symbol; every term of every sum must agree, and the\n"
+         "  formula as a whole must have the dimension of its quantity: that of a, alpha1, sigma1, K_v, ...,\n"
+         "  dimensionless for (23), (25) and (27); the \"= 0\" forms of (24) may carry any common factor).\n"
          "- K_1 is not defined in the paper. It is read as k_1x + k_2x = M1 w_x^2 (K1 = 1 in the units above);\n"
          "  with that reading the Appendix is dimensionally consistent except where reported below.\n"
-         "- Undefined symbols are transcription ambiguities and are tried as candidate readings (status\n"
-         "  `equivalent_after_reading` when one makes the formula right): K_0 in (A3a) as K_theta, K_phi or K_v\n"
-         "  (each occurrence independently), W_x as w_x, gamma as nu, beta_theta as B_theta, u_g as u_g hat.\n"
+         "- Undefined symbols are transcription ambiguities and are tried as candidate readings: K_0 in (A3a)\n"
+         "  as K_theta, K_phi or K_v, W_x as w_x, gamma as nu, beta_theta as B_theta, u_g as u_g hat. Each\n"
+         "  occurrence may be read independently (the five K_0 of (A3a) give 3^5 = 243 readings), but readings\n"
+         "  that treat one printed symbol alike everywhere are tried first. Status `equivalent_after_reading`:\n"
+         "  such a consistent reading makes the formula right. Status `equivalent_after_inconsistent_reading`:\n"
+         "  only readings that give one printed symbol several meanings fit; the JSON field `readings` gives\n"
+         "  the count tried, fitting, and fitting consistently, and the note under the label repeats them.\n"
          "- The auxiliaries a, b, c, d, Delta, alpha1, alpha2 are not quantities of the derivation. Their\n"
          "  reference is reconstructed from the foundation equations (1)-(3) in harmonic form, with\n"
          "  k_j = K_j + i Omega C_j; the normalisation matching most printed terms was chosen automatically:\n";
@@ -92,16 +103,42 @@ std::string markdown(const std::vector<Verdict> &vs, const std::vector<std::stri
          "  inertia I1); see the variant notes under (A2a), (A2b) and (A3a).\n"
          "- Detectors, in order: overall sign; symbol swap within confusable sets ({K_phi, K_theta, K_v},\n"
          "  {C_phi, C_theta, C_v}, {a, b, c, d}, {alpha1, alpha2}, {sin, cos}, {nu, gamma}, {I1, J1, I_phi}, ...),\n"
-         "  one edit or two, where an edit may also be a misplaced bracket or a spurious function; missing or\n"
+         "  one edit or two, where an edit may also be a misplaced bracket or a spurious function; a changed\n"
+         "  exponent (a power raised, lowered or dropped, a function or bracket squared; single edits); missing or\n"
          "  extra factor (printed/derived a monomial or a product of binomials such as (1 - nu)); missing or\n"
          "  extra terms listed from the expanded difference after the swaps that most reduce them; then dimension\n"
-         "  fixes with powers of K1 and w_x for any term whose dimension still disagrees with its sum.\n"
+         "  fixes with powers of K1 and w_x for any term whose dimension still disagrees with its sum, or for the\n"
+         "  whole formula against its quantity.\n"
+         "- Every proposed correction is re-audited before it is reported: its text (field `corrected`, in the\n"
+         "  syntax of a `--printed` file) is parsed afresh and decided equivalent exactly, with consistent\n"
+         "  dimensions. A proposal that fails is listed as a rejected note; when none survives the verdict is\n"
+         "  `differs` with \"differs, no single correction found\" and the term-by-term difference, and\n"
+         "  `corrected` is empty.\n"
          "- Impact: the spectrum is solved over 300 points of Omega in [0.05, 3] (Newton, warm-started, finite-\n"
          "  difference Jacobian, peaks refined by a parabola) with the printed form in place of the derived one,\n"
          "  for the tall (h1/R = 4) and short (h1/R = 1) structures at chi = 5, alpha = 0.1 and Table 1's\n"
          "  defaults (nu = 0.33, density ratio 0.15, ebar = 0.2, Omega_theta = 1, zeta = 0.05, G_a = 1, J1 = 1/2,\n"
          "  I1 = 1/4). Peak ductilities are the maxima of A3 and A4 (element displacements over delta_y).\n"
          "  A sweep point without convergence is skipped and counted.\n\n"
+         "## Auditing your own transcription\n\n"
+         "`ssi-derive --audit OUT.json [--audit-md OUT.md] [--printed FILE]` runs the audit alone (no `--out` or\n"
+         "`--preamble`; it derives only the `paper` and `rotary` variants, well under a second). FILE holds one\n"
+         "`label: expression` a line, with the labels of the summary below; `#` starts a comment line. The\n"
+         "expressions use GiNaC's syntax (`GiNaC::parser` checks each line) restricted to + - * / ^, brackets,\n"
+         "sin cos tan sqrt acos, pi, exact decimals, and exponents that are integers or rationals in brackets up\n"
+         "to 12. Those forms replace the built-in transcription; labels FILE does not name keep it. A line that\n"
+         "does not parse gets the verdict `unparsed`, with the one-line message in `correction`, and the rest of\n"
+         "the audit goes on; a line without a known label is reported on stderr and the exit status is 1.\n"
+         "Feeding an entry's `corrected` back through `--printed` gives `equivalent` (ctest `audit_roundtrip`).\n\n"
+         "No input crashes the audit or runs unbounded: a transcription longer than 4000 characters, with more\n"
+         "than 600 nodes, nested deeper than 60 or with powers beyond degree 24 is refused as a parse error; the\n"
+         "detectors that expand are skipped when the expansion would exceed 20000 terms; each formula has a\n"
+         "time budget of 4 s between detectors. ctest `audit_mutated` audits 274 mutations of the built-in\n"
+         "transcriptions (terms dropped or duplicated, symbols swapped, exponents changed, brackets\n"
+         "unbalanced, unknown symbols, truncation): 0 throws, slowest formula 0.3 s. The libFuzzer harness\n"
+         "`fuzz/fuzz_audit.cpp` (`cmake -S fuzz -B build-fuzz -DCMAKE_C_COMPILER=clang\n"
+         "-DCMAKE_CXX_COMPILER=clang++ && cmake --build build-fuzz --target fuzz_audit`) checks the same\n"
+         "promises on arbitrary --printed files; " SSI_AUDIT_FUZZ_RECORD "\n\n"
          "## Summary\n\n| label | quantity | status | detector | dimensions | impact |\n|---|---|---|---|---|---|\n";
     for (const Verdict &v : vs) {
         std::string imp = v.used_by_solver ? "solved" : "none";

@@ -41,7 +41,8 @@ if(GINAC_FOUND AND CLN_FOUND)
   set(CMAKE_CXX_STANDARD_REQUIRED ON)
   file(GLOB SSI_AUDIT_SRCS CONFIGURE_DEPENDS ${SSI_ROOT}/derive/audit_*.cpp)
   add_executable(fuzz_audit fuzz_audit.cpp ${SSI_AUDIT_SRCS}
-                 ${SSI_ROOT}/derive/printed.cpp ${SSI_ROOT}/derive/model.cpp)
+                 ${SSI_ROOT}/derive/printed.cpp ${SSI_ROOT}/derive/model.cpp
+                 ${SSI_ROOT}/derive/cse.cpp)
   target_include_directories(fuzz_audit PRIVATE ${SSI_ROOT}/derive)
   target_compile_options(fuzz_audit PRIVATE ${SSI_FUZZ_FLAGS})
   target_link_options(fuzz_audit PRIVATE ${SSI_FUZZ_FLAGS})
