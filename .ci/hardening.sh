@@ -45,13 +45,18 @@ fi
 
 echo "== hardening 2/2: libFuzzer, ${seconds} s per harness ($fuzz_dir)"
 command -v clang >/dev/null || { echo "FAIL: clang not installed"; exit 1; }
-cmake -S "$root/fuzz" -B "$fuzz_dir" -DCMAKE_C_COMPILER=clang >/dev/null
+cmake -S "$root/fuzz" -B "$fuzz_dir" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >/dev/null
 cmake --build "$fuzz_dir" -j"$jobs"
-for h in options params solver; do
+for h in options params solver audit; do
     work=$fuzz_dir/corpus-$h
     mkdir -p "$work" "$fuzz_dir/artifacts"
     # New inputs go to the build tree; the committed corpus only seeds.
-    if ! "$fuzz_dir/fuzz_$h" -max_total_time="$seconds" -timeout=10 \
+    # The audit harness bounds each formula at 4 s (docs/audit.md); 30 s per
+    # input is the budget its 10-minute run was measured with.
+    tmo=10
+    [ "$h" = audit ] && tmo=30
+    [ -x "$fuzz_dir/fuzz_$h" ] || { echo "FAIL: fuzz_$h not built"; status=1; continue; }
+    if ! "$fuzz_dir/fuzz_$h" -max_total_time="$seconds" -timeout="$tmo" \
             -rss_limit_mb=2048 -print_final_stats=1 -close_fd_mask=2 \
             -artifact_prefix="$fuzz_dir/artifacts/$h-" \
             "$work" "$root/fuzz/corpus/$h" >"$fuzz_dir/fuzz_$h.log" 2>&1; then

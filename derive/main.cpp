@@ -1,6 +1,8 @@
 // ssi-derive: derives sigma, the averaged equations and their Jacobians
 // from the model declaration (model.cpp) and writes generated/.
 // Usage: ssi-derive --out DIR --preamble derive/preamble.h
+//        ssi-derive --out DIR --model derive/models/X.model [--model ...]
+//        ssi-derive --audit FILE.json [--audit-md FILE.md] [--printed FILE]
 #include "emit_model.h"
 #include "ssi_derive.h"
 
@@ -24,7 +26,8 @@ void write_text(const std::string &path, const std::string &text);
 
 static int usage(const char *why) {
     std::cerr << "ssi-derive: " << why << "\n"
-              << "usage: ssi-derive --out DIR [--preamble FILE] [--model FILE.model ...] [--audit FILE.json] [--audit-md FILE.md]\n";
+              << "usage: ssi-derive --out DIR [--preamble FILE] [--model FILE.model ...] [--audit FILE.json] [--audit-md FILE.md]\n"
+              << "       ssi-derive --audit FILE.json [--audit-md FILE.md] [--printed FILE]\n";
     return 2;
 }
 
@@ -92,7 +95,7 @@ static int run_models(const std::vector<std::string> &files, const std::string &
 
 int main(int argc, char **argv) {
     stabilise_address_space(argv);
-    std::string out, preamble, audit_json, audit_md;
+    std::string out, preamble, audit_json, audit_md, printed;
     std::vector<std::string> model_files;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
@@ -100,32 +103,40 @@ int main(int argc, char **argv) {
         else if (!std::strcmp(argv[i], "--model") && i + 1 < argc) model_files.push_back(argv[++i]);
         else if (!std::strcmp(argv[i], "--audit") && i + 1 < argc) audit_json = argv[++i];
         else if (!std::strcmp(argv[i], "--audit-md") && i + 1 < argc) audit_md = argv[++i];
+        else if (!std::strcmp(argv[i], "--printed") && i + 1 < argc) printed = argv[++i];
         else if (!std::strcmp(argv[i], "--help")) { usage("help"); return 0; }
         else return usage((std::string("unknown argument '") + argv[i] + "'").c_str());
     }
-    if (out.empty() || (preamble.empty() && model_files.empty()))
+    // The audit alone needs neither --out nor --preamble.
+    bool audit_only = out.empty() && preamble.empty() && model_files.empty()
+                      && (!audit_json.empty() || !audit_md.empty());
+    if (!audit_only && (out.empty() || (preamble.empty() && model_files.empty())))
         return usage("--out and --preamble or --model are required");
+    if (!printed.empty() && audit_json.empty() && audit_md.empty()) return usage("--printed needs --audit");
     if (!model_files.empty()) {
         int rc = run_models(model_files, out);
         if (rc != 0 || preamble.empty()) return rc;
     }
     try {
-        std::filesystem::create_directories(out);
         auto t0 = std::chrono::steady_clock::now();
         std::vector<ssi::Derived> ds;
-        for (const ssi::Variant &v : ssi::variants()) ds.push_back(ssi::derive_variant(v));
+        for (const ssi::Variant &v : ssi::variants())
+            if (!audit_only || v.name == "paper" || v.name == "rotary") ds.push_back(ssi::derive_variant(v));
         auto t1 = std::chrono::steady_clock::now();
-        ssi::DerivedDuffing duff = ssi::derive_duffing();
-        ssi::EmitStats st = ssi::emit_all(out, ds, duff, ssi::read_text(preamble));
-        auto t2 = std::chrono::steady_clock::now();
-        std::chrono::duration<double> dd = t1 - t0, de = t2 - t1;
-        std::cout << "ssi-derive: derivation " << dd.count() << " s, CSE + emission "
-                  << de.count() << " s; operations " << st.before.total() << " -> "
-                  << st.after.total() << " after CSE\n";
+        if (!audit_only) {
+            std::filesystem::create_directories(out);
+            ssi::DerivedDuffing duff = ssi::derive_duffing();
+            ssi::EmitStats st = ssi::emit_all(out, ds, duff, ssi::read_text(preamble));
+            auto t2 = std::chrono::steady_clock::now();
+            std::chrono::duration<double> dd = t1 - t0, de = t2 - t1;
+            std::cout << "ssi-derive: derivation " << dd.count() << " s, CSE + emission "
+                      << de.count() << " s; operations " << st.before.total() << " -> "
+                      << st.after.total() << " after CSE\n";
+        }
         if (!audit_json.empty() || !audit_md.empty()) {
 #ifdef SSI_HAVE_AUDIT
             auto t3 = std::chrono::steady_clock::now();
-            int rc = ssi::run_audit(ds, audit_json, audit_md);
+            int rc = ssi::run_audit(ds, audit_json, audit_md, printed);
             std::chrono::duration<double> da = std::chrono::steady_clock::now() - t3;
             std::cout << "ssi-derive: audit " << da.count() << " s\n";
             if (rc != 0) return rc;
