@@ -6,6 +6,7 @@
 #include "modelfile.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <set>
@@ -126,6 +127,12 @@ std::string exact_literals(const std::string &s) {
     return r;
 }
 
+std::string fmt(double v) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.10g", v);
+    return b;
+}
+
 class Reader {
 public:
     explicit Reader(const std::string &path) { m_.path = path; }
@@ -154,7 +161,11 @@ private:
                 fail("undefined symbol '" + name + "' in " + what
                      + "; expected an input, constant, DOF, ground or element declared above");
             }
-            fail("cannot parse " + what + " '" + text + "': " + w);
+            // GiNaC's message: "GiNaC: parse error at line 0, column 0: <what>\n[source]"
+            w = w.substr(0, w.find('\n'));
+            size_t c = w.find(": ", w.find("column"));
+            if (w.rfind("GiNaC: parse error", 0) == 0 && c != std::string::npos) w = w.substr(c + 2);
+            fail("cannot parse " + what + " '" + trim(text) + "': " + w);
         }
     }
     void declare(const std::string &name, const symbol &s, const std::string &kind) {
@@ -666,7 +677,7 @@ void Reader::check_all() {
             double hi = in.hi.ref >= 0 ? val[static_cast<size_t>(in.hi.ref)] : in.hi.value;
             double v = val[i];
             if (!((in.lo.closed ? v >= lo : v > lo) && (in.hi.closed ? v <= hi : v < hi)))
-                throw ModelError(m_.path, s->line, "input " + in.name + " = " + std::to_string(v)
+                throw ModelError(m_.path, s->line, "input " + in.name + " = " + fmt(v)
                                  + " in set '" + s->name + "' is outside its range");
         }
     }

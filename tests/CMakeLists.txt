@@ -50,3 +50,15 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/output/messages.sh)
   add_test(NAME output_messages
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output/messages.sh $<TARGET_FILE:ssi>)
 endif()
+
+# Bad model files (exit 2, file:line, nothing written) and a model file with
+# moved elements through ssi-derive and the generic suite.
+if(TARGET ssi-derive)
+  add_test(NAME models_bad_files
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/models/bad_models.sh
+            $<TARGET_FILE:ssi-derive> ${CMAKE_SOURCE_DIR})
+  add_test(NAME models_moved_element
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/models/moved_element.sh
+            $<TARGET_FILE:ssi-derive> ${CMAKE_C_COMPILER} ${CMAKE_SOURCE_DIR}
+            $<TARGET_FILE:ssi_core>)
+endif()
