@@ -347,7 +347,42 @@ std::string emit_variant(const Derived &d, EmitStats &st,
        << "    4, SSI_NP, 4, ssi_building_z_names, ssi_building_param_names,\n"
        << "    ssi_" << v << "_sigma, ssi_" << v << "_residual, ssi_" << v << "_residual_polar,\n"
        << "    " << ny << ", ssi_" << v << "_x_names, ssi_" << v << "_td_rhs, ssi_" << v
-       << "_td_jac, ssi_" << v << "_td_delta,\n    " << rsg_name << "};\n";
+       << "_td_jac, ssi_" << v << "_td_delta,\n    " << rsg_name
+       << ",\n    2, ssi_building_kinematics};\n";
+    return os.str();
+}
+
+// The building variants' element kinematics, from their element
+// deformations (eq. (22)): one function, since the variants share them.
+std::string emit_kinematics(const std::vector<Derived> &ds, EmitStats &st) {
+    const Symbols &S = syms();
+    const Derived &d = ds.at(0);
+    for (const Derived &o : ds)
+        for (int k = 0; k < 4; ++k)
+            if (!expand(o.delta_z[k] - d.delta_z[k]).is_zero())
+                throw std::logic_error("variants with different element deformations");
+    std::vector<ex> dl(d.delta_z, d.delta_z + 4), Q{d.Q3, d.Q4}, dQ;
+    for (const ex &q : Q)
+        for (int j = 0; j < 4; ++j) dQ.push_back(q.diff(S.z[j]));
+    std::ostringstream os;
+    os << "\n/* Element kinematics of the building variants: delta = (delta_1,\n"
+          " * delta_2)/delta_y (re, im) in z, eq. (22); Q = A3^2, A4^2, eq. (23a,b);\n"
+          " * dQ = dQ/dz.  Each output nullable. */\n"
+       << "void ssi_building_kinematics(const ssi_real *z, const ssi_real *p, ssi_real *delta,\n"
+          "    ssi_real *Q, ssi_real *dQ)\n{\n"
+          "    const ssi_real z0 = z[0];\n    const ssi_real z1 = z[1];\n"
+          "    const ssi_real z2 = z[2];\n    const ssi_real z3 = z[3];\n"
+          "    (void)p;\n";
+    FunctionWriter fw(os, base_names(), "k", st);
+    os << "    if (Q) {\n";
+    fw.block({{"Q[0]", "Q[1]"}, Q}, "        ");
+    os << "    }\n    if (delta) {\n";
+    fw.block({{"delta[0]", "delta[1]", "delta[2]", "delta[3]"}, dl}, "        ");
+    os << "    }\n    if (dQ) {\n";
+    std::vector<std::string> t;
+    for (int k = 0; k < 8; ++k) t.push_back("dQ[" + std::to_string(k) + "]");
+    fw.block({t, dQ}, "        ");
+    os << "    }\n}\n";
     return os.str();
 }
 
@@ -386,7 +421,7 @@ std::string emit_duffing(const DerivedDuffing &d, EmitStats &st) {
           "    \"duffing\",\n"
           "    \"test model: Duffing oscillator in first-harmonic balance (folds)\",\n"
           "    2, SSI_DUFFING_NP, 0, ssi_duffing_z_names, ssi_duffing_param_names,\n"
-          "    0, ssi_duffing_residual, 0, 0, 0, 0, 0, 0, 0};\n";
+          "    0, ssi_duffing_residual, 0, 0, 0, 0, 0, 0, 0, 0, 0};\n";
     return os.str();
 }
 
@@ -404,7 +439,7 @@ EmitStats emit_all(const std::string &dir, const std::vector<Derived> &ds,
     std::vector<std::pair<std::string, std::string>> files;
     std::vector<std::pair<std::string, EmitStats>> per;
 
-    EmitStats st_df;
+    EmitStats st_df, st_k;
     files.emplace_back("ssi_gen_df.c", emit_df(st_df));
     per.emplace_back("describing function", st_df);
     std::map<std::string, std::string> shared_rsg;
@@ -419,6 +454,10 @@ EmitStats emit_all(const std::string &dir, const std::vector<Derived> &ds,
         polar_of[d.v.name] = pol;
         per.emplace_back(d.v.name, st);
     }
+    // Emitted after the variants: the symbols it creates would otherwise
+    // shift GiNaC's term order in every later body.
+    files.front().second += emit_kinematics(ds, st_k);
+    per.emplace_back("element kinematics", st_k);
     {
         EmitStats st;
         files.emplace_back("ssi_gen_duffing.c", emit_duffing(duff, st));
@@ -446,7 +485,10 @@ EmitStats emit_all(const std::string &dir, const std::vector<Derived> &ds,
       << "extern const char *const ssi_building_z_names[4];\n"
       << "extern const char *const ssi_building_param_names[SSI_NP];\n"
       << "/* out = (C/A, S/A, d(C/A)/dQ, d(S/A)/dQ) of the bilinear element at Q = A^2. */\n"
-      << "void ssi_gen_df(ssi_real Q, ssi_real alpha, ssi_real *out);\n\n";
+      << "void ssi_gen_df(ssi_real Q, ssi_real alpha, ssi_real *out);\n"
+      << "/* Element kinematics shared by the building variants (ssi_model.kinematics). */\n"
+      << "void ssi_building_kinematics(const ssi_real *z, const ssi_real *p, ssi_real *delta,\n"
+      << "    ssi_real *Q, ssi_real *dQ);\n\n";
     for (const Derived &d : ds) {
         const std::string v = d.v.name;
         h << "/* " << v << ": " << d.v.description << " */\n"

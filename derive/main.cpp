@@ -113,9 +113,14 @@ int main(int argc, char **argv) {
     if (!audit_only && (out.empty() || (preamble.empty() && model_files.empty())))
         return usage("--out and --preamble or --model are required");
     if (!printed.empty() && audit_json.empty() && audit_md.empty()) return usage("--printed needs --audit");
+    // GiNaC orders terms by symbol serial numbers, which count every symbol
+    // the process made: a model derivation before the variants' would move
+    // their term order, so the two are separate runs (as the build does).
+    if (!model_files.empty() && !preamble.empty())
+        return usage("--model and --preamble are separate runs (GiNaC's term order depends on what ran before)");
     if (!model_files.empty()) {
-        int rc = run_models(model_files, out);
-        if (rc != 0 || preamble.empty()) return rc;
+        if (!audit_json.empty() || !audit_md.empty()) return usage("--audit is a separate run from --model");
+        return run_models(model_files, out);
     }
     try {
         auto t0 = std::chrono::steady_clock::now();

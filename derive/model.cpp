@@ -613,8 +613,18 @@ Derived derive_variant(const Variant &v) {
 
     // Production (Cartesian) unknowns: X = z0 + i z1, Theta = z2 + i z3.
     ex Xz = S.z[0] + I * S.z[1], Tz = S.z[2] + I * S.z[3];
-    out.Q3 = pow(S.z[0] + S.z[2], 2) + pow(S.z[1] + S.z[3], 2);   // A3^2, (23a)
-    out.Q4 = pow(S.z[0] - S.z[2], 2) + pow(S.z[1] - S.z[3], 2);   // A4^2, (23b)
+    // Element deformations delta_i/delta_y in z, from D1, D2 above (eq. (22));
+    // Q = A^2, eq. (23a,b).
+    {
+        lst xz{X == Xz, TH == Tz};
+        ex d1 = expand(D1.subs(xz)), d2 = expand(D2.subs(xz));
+        out.delta_z[0] = re(d1);
+        out.delta_z[1] = im(d1);
+        out.delta_z[2] = re(d2);
+        out.delta_z[3] = im(d2);
+    }
+    out.Q3 = pow(out.delta_z[0], 2) + pow(out.delta_z[1], 2);   // A3^2, (23a)
+    out.Q4 = pow(out.delta_z[2], 2) + pow(out.delta_z[3], 2);   // A4^2, (23b)
     lst cart{X == Xz, TH == Tz,
              N3 == df_c(S.Q3, S.alpha) - I * df_s(S.Q3, S.alpha),
              N4 == df_c(S.Q4, S.alpha) - I * df_s(S.Q4, S.alpha)};

@@ -104,4 +104,11 @@ typedef struct ssi_model {
     void (*residual_sg)(ssi_real omega, const ssi_real *sg, const ssi_real *dsg,
                         const ssi_real *z, const ssi_real *p, ssi_real *F,
                         ssi_real *J, ssi_real *dFdomega);
+    /* Hysteretic elements (0 and NULL where the model has none) and their
+     * kinematics, generated from the model's element deformations:
+     * delta[2 ne] = delta_e/delta_y (re, im) at z, Q[ne] = |delta_e/delta_y|^2,
+     * dQ[ne * nz] = dQ/dz; each output nullable. */
+    int ne;
+    void (*kinematics)(const ssi_real *z, const ssi_real *p, ssi_real *delta,
+                       ssi_real *Q, ssi_real *dQ);
 } ssi_model;

@@ -95,6 +95,7 @@ struct Derived {
     ex J[16];          // dF/dz, row-major
     ex dF[4];          // dF/dOmega
     ex P[4];           // polar residual (24a-d) with (23)
+    ex delta_z[4];     // element deformations delta_1,2/delta_y in z (re, im)
     ex Q3, Q4;         // Symbols::Q3, Q4 in z (F, J, dF are built on the symbols)
     ex Q3p, Q4p;       // the same in the polar unknowns, eq. (23a,b)
     ex Phi3p, Phi4p;   // eq. (23c,d) with atan2

@@ -43,7 +43,7 @@ int main(void)
         rc = ssi_newton_solve(m, p, w, z, SSI_C(2e-6), 50, 0);
         if (rc != SSI_SUCCESS)
             break;
-        ssi_response(z, r);           /* A1 Phi1 A2 Phi2 A3 A4          */
+        ssi_response(m, p, z, r);           /* A1 Phi1 A2 Phi2 A3 A4          */
         if (r[4] > mu1) {
             mu1 = r[4];
             w1 = w;

@@ -108,7 +108,7 @@ int ssi_emb_sweep_run(const ssi_model *m, const ssi_real *p,
         if (rc == SSI_SUCCESS) {
             copy4(zgood, z);
             wgood = pt.omega;
-            ssi_response(z, pt.resp);
+            ssi_response(m, p, z, pt.resp);
         } else {
             for (h = 0; h < 6; h++)
                 pt.resp[h] = SSI_C(0.0);
@@ -120,6 +120,8 @@ int ssi_emb_sweep_run(const ssi_model *m, const ssi_real *p,
 }
 
 struct cont_ctx {
+    const ssi_model *m;
+    const ssi_real *p;
     ssi_emb_point_fn fn;
     void *ctx;
     int count;
@@ -132,7 +134,7 @@ static int cont_point(const ssi_cont_point *cp, void *user)
 
     pt.index = cc->count++;
     pt.omega = cp->omega;
-    ssi_response(cp->z, pt.resp);
+    ssi_response(cc->m, cc->p, cp->z, pt.resp);
     pt.status = SSI_SUCCESS;
     pt.iters = cp->iters;
     cc->fn(&pt, cc->ctx);
@@ -155,6 +157,8 @@ int ssi_emb_cont_run(const ssi_model *m, const ssi_real *p, int max_points,
         return SSI_EBADPARAM;
     ssi_cont_opts_default(&o);
     o.max_points = max_points;
+    cc.m = m;
+    cc.p = p;
     cc.fn = fn;
     cc.ctx = ctx;
     cc.count = 0;

@@ -70,7 +70,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     m->residual(omega, z0, p, F, J, dF);
     m->residual(omega, z0, p, F, NULL, NULL);
     if (m->nz == 4)
-        ssi_response(z0, resp);
+        ssi_response(m, p, z0, resp);
 
     /* LU on the Jacobian at the start point. */
     for (k = 0; k < n * n; k++)

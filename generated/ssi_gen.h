@@ -113,6 +113,13 @@ typedef struct ssi_model {
     void (*residual_sg)(ssi_real omega, const ssi_real *sg, const ssi_real *dsg,
                         const ssi_real *z, const ssi_real *p, ssi_real *F,
                         ssi_real *J, ssi_real *dFdomega);
+    /* Hysteretic elements (0 and NULL where the model has none) and their
+     * kinematics, generated from the model's element deformations:
+     * delta[2 ne] = delta_e/delta_y (re, im) at z, Q[ne] = |delta_e/delta_y|^2,
+     * dQ[ne * nz] = dQ/dz; each output nullable. */
+    int ne;
+    void (*kinematics)(const ssi_real *z, const ssi_real *p, ssi_real *delta,
+                       ssi_real *Q, ssi_real *dQ);
 } ssi_model;
 
 /* Operation counts of the generated bodies (add + mul + div + call),
@@ -121,8 +128,9 @@ typedef struct ssi_model {
  *   paper                    6711 ->   1893
  *   rotary                   6884 ->    825
  *   rigid                    2420 ->     82
+ *   element kinematics         38 ->     32
  *   duffing (test model)       77 ->     69
- *   total                   16242 ->   2957
+ *   total                   16280 ->   2989
  */
 
 #ifdef __cplusplus
@@ -133,6 +141,9 @@ extern const char *const ssi_building_z_names[4];
 extern const char *const ssi_building_param_names[SSI_NP];
 /* out = (C/A, S/A, d(C/A)/dQ, d(S/A)/dQ) of the bilinear element at Q = A^2. */
 void ssi_gen_df(ssi_real Q, ssi_real alpha, ssi_real *out);
+/* Element kinematics shared by the building variants (ssi_model.kinematics). */
+void ssi_building_kinematics(const ssi_real *z, const ssi_real *p, ssi_real *delta,
+    ssi_real *Q, ssi_real *dQ);
 
 /* paper: eq. (2) without the floor's rotary inertia I1, as the Appendix assumes */
 void ssi_paper_sigma(ssi_real omega, const ssi_real *p, ssi_real *sigma,

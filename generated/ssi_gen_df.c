@@ -57,3 +57,41 @@ void ssi_gen_df(ssi_real Q, ssi_real alpha, ssi_real *out)
         out[3] = SSI_C(2.0)*(alpha - SSI_C(1.0) - t5 - t6)*t7;
     }
 }
+
+/* Element kinematics of the building variants: delta = (delta_1,
+ * delta_2)/delta_y (re, im) in z, eq. (22); Q = A3^2, A4^2, eq. (23a,b);
+ * dQ = dQ/dz.  Each output nullable. */
+void ssi_building_kinematics(const ssi_real *z, const ssi_real *p, ssi_real *delta,
+    ssi_real *Q, ssi_real *dQ)
+{
+    const ssi_real z0 = z[0];
+    const ssi_real z1 = z[1];
+    const ssi_real z2 = z[2];
+    const ssi_real z3 = z[3];
+    (void)p;
+    if (Q) {
+        /* intermediate terms (0) */
+        Q[0] = (z0 + z2)*(z0 + z2) + (z1 + z3)*(z1 + z3);
+        Q[1] = (z0 - z2)*(z0 - z2) + (z3 - z1)*(z3 - z1);
+    }
+    if (delta) {
+        /* intermediate terms (0) */
+        delta[0] = z0 + z2;
+        delta[1] = z1 + z3;
+        delta[2] = z0 - z2;
+        delta[3] = z1 - z3;
+    }
+    if (dQ) {
+        /* intermediate terms (2) */
+        const ssi_real k0 = SSI_C(2.0)*z0 + SSI_C(2.0)*z2;
+        const ssi_real k1 = SSI_C(2.0)*z1 + SSI_C(2.0)*z3;
+        dQ[0] = k0;
+        dQ[1] = k1;
+        dQ[2] = k0;
+        dQ[3] = k1;
+        dQ[4] = SSI_C(2.0)*z0 - SSI_C(2.0)*z2;
+        dQ[5] = SSI_C(2.0)*z1 - SSI_C(2.0)*z3;
+        dQ[6] = SSI_C(2.0)*z2 - SSI_C(2.0)*z0;
+        dQ[7] = SSI_C(2.0)*z3 - SSI_C(2.0)*z1;
+    }
+}

@@ -418,4 +418,5 @@ const ssi_model ssi_model_paper = {
     4, SSI_NP, 4, ssi_building_z_names, ssi_building_param_names,
     ssi_paper_sigma, ssi_paper_residual, ssi_paper_residual_polar,
     7, ssi_paper_x_names, ssi_paper_td_rhs, ssi_paper_td_jac, ssi_paper_td_delta,
-    ssi_paper_residual_sg};
+    ssi_paper_residual_sg,
+    2, ssi_building_kinematics};

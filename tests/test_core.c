@@ -421,7 +421,7 @@ static void test_response(void)
                   fabs(z[2] - y[2] * cos(y[3])) <= 1e-14 * (1 + y[2]) &&
                   fabs(z[3] - y[2] * sin(y[3])) <= 1e-14 * (1 + y[2]),
               "ssi_polar_to_z does not give A cos Phi, A sin Phi");
-        ssi_response(z, out);
+        ssi_response(&ssi_model_paper, 0, z, out);
         ssi_polar_to_z(out, z2);
         /* eq. (23a, b), compared as squares: sqrt of the cancelling sum
          * would itself lose half the digits when A3 or A4 ~ 0 */

@@ -96,7 +96,7 @@ typedef struct full {
 static void full_get(const ssi_dmodel *m, const ssi_real *p, full *f)
 {
     f->nf = m->nf;
-    f->ne = m->ne;
+    f->ne = m->base.ne;
     m->td_matrices(p, f->M, f->C, f->K, f->G0, f->G1, f->G2, f->E, f->D, f->ky, f->scale, &f->acc);
 }
 
@@ -207,7 +207,7 @@ static void check_linear(const ssi_dmodel *m, const ssi_real *p, double w, const
             zero[k] = gsl_complex_rect(0, 0);
         record(1, reduced_residual(m, sg, &f, x, extra, zero), tol, m->base.name, where);
         /* C: a unit force amplitude in each element. */
-        for (e = 0; e < m->ne; e++) {
+        for (e = 0; e < m->base.ne; e++) {
             for (k = 0; k < f.nf; k++)
                 b[k] = gsl_complex_rect(-f.E[k * f.ne + e], 0.0);
             full_solve(&f, w, 0, b, x);
@@ -243,8 +243,8 @@ static void check_linear(const ssi_dmodel *m, const ssi_real *p, double w, const
     {
         ssi_real dl[2 * NE];
         double err = 0, mag = 0;
-        m->kinematics(z, p, dl, 0, 0);
-        for (e = 0; e < m->ne; e++) {
+        m->base.kinematics(z, p, dl, 0, 0);
+        for (e = 0; e < m->base.ne; e++) {
             gsl_complex d = gsl_complex_rect(0, 0);
             int q;
             for (q = 0; q < f.nf; q++)
@@ -252,7 +252,7 @@ static void check_linear(const ssi_dmodel *m, const ssi_real *p, double w, const
             err = fmax(err, hypot(GSL_REAL(d) - dl[2 * e], GSL_IMAG(d) - dl[2 * e + 1]));
             mag = fmax(mag, gsl_complex_abs(d));
         }
-        if (m->ne > 0)
+        if (m->base.ne > 0)
             record(8, err / mag, 1e-10, m->base.name, where);
     }
 }
@@ -292,16 +292,16 @@ static void check_derivatives(const ssi_dmodel *m, const ssi_real *p, double w, 
     m->base.residual((ssi_real)(w - hw), z0, p, Fm, 0, 0);
     for (i = 0; i < n; i++)
         record(6, fabs((Fp[i] - Fm[i]) / (2 * hw) - dF[i]), 1e-5 * (1.0 + fabs(dF[i]) + fabs(F[i])), m->base.name, where);
-    m->kinematics(z0, p, 0, Q, dQ);
+    m->base.kinematics(z0, p, 0, Q, dQ);
     for (j = 0; j < n; j++) {
         double h = 1e-6 * (1.0 + fabs(z0[j]));
         for (i = 0; i < n; i++)
             zp[i] = z0[i];
         zp[j] = z0[j] + h;
-        m->kinematics(zp, p, 0, Qp, 0);
+        m->base.kinematics(zp, p, 0, Qp, 0);
         zp[j] = z0[j] - h;
-        m->kinematics(zp, p, 0, Qm, 0);
-        for (k = 0; k < m->ne; k++)
+        m->base.kinematics(zp, p, 0, Qm, 0);
+        for (k = 0; k < m->base.ne; k++)
             record(7, fabs((Qp[k] - Qm[k]) / (2 * h) - dQ[k * n + j]), 1e-7 * (1.0 + fabs(dQ[k * n + j])), m->base.name, where);
     }
 }
@@ -313,7 +313,7 @@ static void at_kink(const ssi_dmodel *m, const ssi_real *p, const ssi_real *z, i
     double s;
     int i;
 
-    m->kinematics(z, p, 0, Q, 0);
+    m->base.kinematics(z, p, 0, Q, 0);
     s = Q[e] > 0 ? sqrt(q / Q[e]) : 1.0;
     for (i = 0; i < m->base.nz; i++)
         out[i] = (ssi_real)(z[i] * s);
@@ -484,7 +484,7 @@ static void check_point(const ssi_dmodel *m, const double *in, const char *where
         check_linear(m, p, w, where);
         check_solve(m, p, w, z, where);
         check_derivatives(m, p, w, z, where);
-        for (e = 0; e < m->ne; e++) {
+        for (e = 0; e < m->base.ne; e++) {
             at_kink(m, p, z, e, 1.0 + 1e-3, zk);
             check_derivatives(m, p, w, zk, where);
             at_kink(m, p, z, e, 1.0 - 1e-3, zk);
@@ -513,7 +513,7 @@ int main(void)
         }
         if (m->reduces_to != 0)
             check_reduction(m);
-        printf("%-16s ns %d ne %d nf %d, %d check points: %s\n", m->base.name, m->ns, m->ne, m->nf,
+        printf("%-16s ns %d ne %d nf %d, %d check points: %s\n", m->base.name, m->ns, m->base.ne, m->nf,
                m->n_check, failures == f0 ? "ok" : "FAILED");
     }
     for (k = 0; k < NCHECK; k++)

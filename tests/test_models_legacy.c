@@ -98,7 +98,7 @@ static void compare(const ssi_model *lm, const ssi_dmodel *dm, const ssi_inputs 
             failures++;
             fprintf(stderr, "FAIL %s: residual differs by %.3g (scale %.3g)\n", dm->base.name, err, mag);
         }
-        ssi_response(z, r1);
+        ssi_response(lm, lp, z, r1);
         ssi_dm_outputs(dm, z, dp, r2);
         for (i = 0; i < 6; i++) {
             double e = fabs(r1[i] - r2[i]) / (1.0 + fabs(r1[i]));

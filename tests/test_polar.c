@@ -86,7 +86,7 @@ int main(void)
                     have = 1;
                     if (k % CHECK_EVERY != 0 && k != NMARCH - 1)
                         continue;
-                    ssi_response(z, y);
+                    ssi_response(m, p, z, y);
                     m->residual_polar(w, y, p, fp);
                     t = fmax(fmax(in.ga, fmax(y[0], y[2])), fmax(y[4], y[5])) *
                         fmax(1.0, w * w);

@@ -111,7 +111,7 @@ void ssi_dm_outputs(const ssi_dmodel *m, const ssi_real *z, const ssi_real *p,
     int k;
 
     m->forms(z, p, w);
-    m->kinematics(z, p, 0, Q, 0);
+    m->base.kinematics(z, p, 0, Q, 0);
     for (k = 0; k < m->nout; k++) {
         const ssi_output_spec *o = &m->outputs[k];
         ssi_real re = w[2 * o->index % (2 * SSI_DM_NFORMS_MAX)];

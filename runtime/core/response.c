@@ -28,17 +28,24 @@ static ssi_real ssi_hypot(ssi_real a, ssi_real b)
 
 /*
  * z = (A1 cos Phi1, A1 sin Phi1, A2 cos Phi2, A2 sin Phi2) per eq. (21);
- * delta_1,2/delta_y = Gamma_x +- Gamma_theta (eqs. (18), (22)-(23)) add as
- * phasors, so A3 and A4 are the moduli of the sum and difference.
+ * the element amplitudes A3, A4 (eq. (23a,b)) are |delta_e|/delta_y from the
+ * model's generated kinematics, so no deformation is written here.
  */
-void ssi_response(const ssi_real *z, ssi_real *out)
+void ssi_response(const ssi_model *m, const ssi_real *p, const ssi_real *z,
+                  ssi_real *out)
 {
+    ssi_real Q[2] = { SSI_C(0.0), SSI_C(0.0) };
+    int e;
+
     out[0] = ssi_hypot(z[0], z[1]);
     out[1] = SSI_ATAN2(z[1], z[0]);
     out[2] = ssi_hypot(z[2], z[3]);
     out[3] = SSI_ATAN2(z[3], z[2]);
-    out[4] = ssi_hypot(z[0] + z[2], z[1] + z[3]);
-    out[5] = ssi_hypot(z[0] - z[2], z[1] - z[3]);
+    if (m != 0 && m->kinematics != 0 && m->ne == 2)
+        m->kinematics(z, p, 0, Q, 0);
+    for (e = 0; e < 2; e++)
+        out[4 + e] = (m != 0 && m->kinematics != 0 && m->ne == 2)
+                         ? SSI_SQRT(Q[e]) : (ssi_real)NAN;
 }
 
 void ssi_polar_to_z(const ssi_real *y, ssi_real *z)

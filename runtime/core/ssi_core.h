@@ -87,10 +87,12 @@ int ssi_foundation_rhw(double nu, double rho, double vs, double i_phi,
  * a building model. */
 int ssi_constants(const ssi_model *m, const ssi_inputs *in, ssi_real *p);
 
-/* Response quantities from the production unknowns
+/* Response quantities of a building model from the production unknowns
  * z = (A1 cos Phi1, A1 sin Phi1, A2 cos Phi2, A2 sin Phi2):
- * out = (A1, Phi1, A2, Phi2, A3, A4), eqs. (21)-(23). */
-void ssi_response(const ssi_real *z, ssi_real *out);
+ * out = (A1, Phi1, A2, Phi2, A3, A4), eqs. (21)-(23), with A3, A4 from the
+ * model's kinematics (NAN when m has not exactly two elements). */
+void ssi_response(const ssi_model *m, const ssi_real *p, const ssi_real *z,
+                  ssi_real *out);
 
 /* Inverse map (A1, Phi1, A2, Phi2) -> z. */
 void ssi_polar_to_z(const ssi_real *y, ssi_real *z);

@@ -52,14 +52,11 @@ typedef struct ssi_dmodel {
     /* in[n_in] (validated by the caller) -> p[np]: the inputs, then the
      * constants in declaration order.  The caller checks p for finiteness. */
     void (*constants)(const double *in, ssi_real *p);
-    int ns, ne, nf;                      /* structure DOFs, elements, all DOFs */
+    /* base.ne elements, base.kinematics their deformations delta_e/yield_e. */
+    int ns, nf;                          /* structure DOFs, all DOFs          */
     const char *const *dof_names;        /* nf, declaration order             */
     const int *structure;                /* ns indices into dof_names         */
-    const char *const *element_names;    /* ne                                */
-    /* delta[2 ne] = delta_e/yield_e (re, im); Q[ne] = |delta_e/yield_e|^2;
-     * dQ[ne * nz] = dQ/dz; each nullable. */
-    void (*kinematics)(const ssi_real *z, const ssi_real *p, ssi_real *delta,
-                       ssi_real *Q, ssi_real *dQ);
+    const char *const *element_names;    /* base.ne                           */
     int nforms;
     /* w[2 nforms] = the amp/phase outputs' linear forms (re, im). */
     void (*forms)(const ssi_real *z, const ssi_real *p, ssi_real *w);
@@ -85,12 +82,12 @@ typedef struct ssi_dmodel {
     const double *reduce_in;
 } ssi_dmodel;
 
-/* Layout of the nsigma = 2 (ns^2 + ns + ns ne) coefficients: complex
- * H (ns x ns, row-major), G (ns), C (ns x ne, row-major), each as (re, im):
+/* Layout of the nsigma = 2 (ns^2 + ns + ns ne) coefficients (ne = base.ne): complex
+ * H (ns x ns, row-major), G (ns), C (ns x base.ne, row-major), each as (re, im):
  *   E_i = sum_j H_ij Gamma_j + G_i + sum_e C_ie N_e(Q_e) (delta_e/yield_e). */
 #define SSI_DM_H(m, i, j) (2 * ((i) * (m)->ns + (j)))
 #define SSI_DM_G(m, i) (2 * ((m)->ns * (m)->ns + (i)))
-#define SSI_DM_C(m, i, e) (2 * ((m)->ns * (m)->ns + (m)->ns + (i) * (m)->ne + (e)))
+#define SSI_DM_C(m, i, e) (2 * ((m)->ns * (m)->ns + (m)->ns + (i) * (m)->base.ne + (e)))
 
 #ifdef __cplusplus
 }

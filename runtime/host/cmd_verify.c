@@ -311,7 +311,7 @@ int ssi_cmd_verify(int argc, char **argv)
         if (kb_st == SSI_SUCCESS)
             kb_st = ssi_th_kb_advance(&kb, omega, &jumped);
         if (kb_st == SSI_SUCCESS) {
-            ssi_response(kb.z, resp);
+            ssi_response(kb.m, kb.p, kb.z, resp);
             A[0] = (double)resp[0];
             A[1] = (double)resp[2];
             A[2] = (double)resp[4];

@@ -47,7 +47,7 @@ static void fill_row(const ssi_model *m, const ssi_real *p,
         r->z[i] = (double)pt->z[i];
     if (m->nz == 4) {
         ssi_real out[6];
-        ssi_response(pt->z, out);
+        ssi_response(m, p, pt->z, out);
         for (i = 0; i < 6; i++)
             r->resp[i] = (double)out[i];
         r->have_response = 1;
@@ -496,27 +496,34 @@ int ssi_spectrum_grid(const ssi_model *m, const ssi_real *p,
 }
 
 /* ---- peak ductility ------------------------------------------------------ */
-/* Element 0: delta1 ~ (z0 + z2, z1 + z3) -> A3; element 1: minus -> A4,
- * eqs. (22)-(23). */
-static double elem_a2(const ssi_cont_point *pt, int e)
+/* Element e's squared amplitude A_e^2 = |delta_e/delta_y|^2 and its
+ * derivative along the curve, from the model's generated kinematics. */
+struct elem_ctx {
+    const ssi_model *m;
+    const ssi_real *p;
+    int e;
+};
+
+static double elem_a2(const struct elem_ctx *c, const ssi_cont_point *pt)
 {
-    double sg = e == 0 ? 1.0 : -1.0;
-    double x = (double)pt->z[0] + sg * (double)pt->z[2];
-    double y = (double)pt->z[1] + sg * (double)pt->z[3];
-    return x * x + y * y;
+    ssi_real Q[SSI_PEAK_NE_MAX];
+
+    c->m->kinematics(pt->z, c->p, 0, Q, 0);
+    return (double)Q[c->e];
 }
 
 /* d(A^2)/ds = grad(A^2) . t along the curve. */
 static double elem_da2(const ssi_cont_point *pt, int n, void *ctx)
 {
-    int e = *(const int *)ctx;
-    double sg = e == 0 ? 1.0 : -1.0;
-    double x = (double)pt->z[0] + sg * (double)pt->z[2];
-    double y = (double)pt->z[1] + sg * (double)pt->z[3];
-    double tx = (double)pt->t[0] + sg * (double)pt->t[2];
-    double ty = (double)pt->t[1] + sg * (double)pt->t[3];
-    (void)n;
-    return 2.0 * (x * tx + y * ty);
+    const struct elem_ctx *c = ctx;
+    ssi_real Q[SSI_PEAK_NE_MAX], dQ[SSI_PEAK_NE_MAX * SSI_NZ_MAX];
+    double g = 0.0;
+    int j;
+
+    c->m->kinematics(pt->z, c->p, 0, Q, dQ);
+    for (j = 0; j < n; j++)
+        g += (double)dQ[c->e * n + j] * (double)pt->t[j];
+    return g;
 }
 
 int ssi_peak_ductility(const ssi_model *m, const ssi_real *p,
@@ -526,10 +533,12 @@ int ssi_peak_ductility(const ssi_model *m, const ssi_real *p,
     int e, i, rc;
 
     memset(out, 0, sizeof *out);
-    out->mu[0] = out->mu[1] = NAN;
-    out->omega[0] = out->omega[1] = NAN;
-    out->stable[0] = out->stable[1] = -1;
-    if (m == NULL || m->nz != 4) {
+    for (e = 0; e < SSI_PEAK_NE_MAX; e++) {
+        out->mu[e] = NAN;
+        out->omega[e] = NAN;
+        out->stable[e] = -1;
+    }
+    if (m == NULL || m->kinematics == NULL || m->ne < 1 || m->ne > SSI_PEAK_NE_MAX) {
         out->status = SSI_EBADMODEL;
         return out->status;
     }
@@ -548,14 +557,19 @@ int ssi_peak_ductility(const ssi_model *m, const ssi_real *p,
         curve_free(&cv);
         return out->status;
     }
-    for (e = 0; e < 2; e++) {
+    out->ne = m->ne;
+    for (e = 0; e < m->ne; e++) {
         int imax = 0;
         double best = -1.0, scale;
         ssi_cont_point pk;
+        struct elem_ctx ec;
 
+        ec.m = m;
+        ec.p = p;
+        ec.e = e;
         for (i = 0; i < cv.n; i++)
-            if (elem_a2(&cv.pt[i], e) > best) {
-                best = elem_a2(&cv.pt[i], e);
+            if (elem_a2(&ec, &cv.pt[i]) > best) {
+                best = elem_a2(&ec, &cv.pt[i]);
                 imax = i;
             }
         pk = cv.pt[imax];
@@ -564,17 +578,17 @@ int ssi_peak_ductility(const ssi_model *m, const ssi_real *p,
         } else {
             /* The maximum lies where d(A^2)/ds changes from + to -: on the
              * segment before or after imax, whichever brackets it. */
-            double gi = elem_da2(&cv.pt[imax], 4, &e);
+            double gi = elem_da2(&cv.pt[imax], m->nz, &ec);
             int a = gi > 0.0 ? imax : imax - 1;
             ssi_cont_point r;
 
             scale = 2.0 * sqrt(best);
-            rc = seg_locate(&cv.c, &cv.pt[a], &cv.pt[a + 1], elem_da2, &e,
+            rc = seg_locate(&cv.c, &cv.pt[a], &cv.pt[a + 1], elem_da2, &ec,
                             1e-13 * (scale > 1.0 ? scale : 1.0), &r);
-            if (rc == SSI_SUCCESS && elem_a2(&r, e) >= best)
+            if (rc == SSI_SUCCESS && elem_a2(&ec, &r) >= best)
                 pk = r;
         }
-        out->mu[e] = sqrt(elem_a2(&pk, e));
+        out->mu[e] = sqrt(elem_a2(&ec, &pk));
         out->omega[e] = (double)pk.omega;
         out->stable[e] = pk.stable;
     }

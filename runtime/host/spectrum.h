@@ -100,12 +100,17 @@ int ssi_spectrum_grid(const ssi_model *m, const ssi_real *p,
                       ssi_spec_summary *sum);
 
 /* Peak ductility of both elements over [omega_min, omega_max]. */
+/* Most elements ssi_peak_ductility reports. */
+#define SSI_PEAK_NE_MAX 4
+
 typedef struct ssi_peak {
-    double mu[2];         /* max A3 (element 1), max A4 (element 2)       */
-    double omega[2];      /* Omega where each occurs                      */
-    int stable[2];        /* stability there                              */
-    int at_end[2];        /* 1 if the maximum is at a range end (not a
-                             refined interior extremum)                   */
+    int ne;                        /* elements of the model (mu[0..ne-1])  */
+    double mu[SSI_PEAK_NE_MAX];    /* max |delta_e|/delta_y per element:
+                                      A3, A4 for the paper's building     */
+    double omega[SSI_PEAK_NE_MAX]; /* Omega where each occurs              */
+    int stable[SSI_PEAK_NE_MAX];   /* stability there                      */
+    int at_end[SSI_PEAK_NE_MAX];   /* 1 if the maximum is at a range end
+                                      (not a refined interior extremum)    */
     int points;           /* continuation points used                     */
     int folds;            /* folds on the curve                           */
     int status;           /* SSI_SUCCESS or the continuation failure      */

@@ -339,7 +339,7 @@ static int cmd_solve(const subcommand *sc, int argc, char **argv)
 
     st = ssi_solve_continuation(mo.model, mo.p, omega, z, &reached, &halvings);
     if (st == SSI_SUCCESS) {
-        ssi_response(z, out);
+        ssi_response(mo.model, mo.p, z, out);
         if (!all_finite(out, 6))
             st = SSI_ENONFINITE;
     }

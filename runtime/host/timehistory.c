@@ -674,11 +674,11 @@ int ssi_th_kb_start(ssi_th_kb *k, const ssi_model *m, const ssi_real *p,
     return st;
 }
 
-static double kb_size(const ssi_real *z)
+static double kb_size(const ssi_th_kb *k, const ssi_real *z)
 {
     ssi_real out[6];
 
-    ssi_response(z, out);
+    ssi_response(k->m, k->p, z, out);
     return (double)out[4] + (double)out[5];
 }
 
@@ -712,7 +712,7 @@ int ssi_th_kb_advance(ssi_th_kb *k, double omega, int *jumped)
         {
             /* A fold: jump down to the lower branch at the next point. */
             static const double scale[] = {0.9, 0.75, 0.6, 0.45, 0.3, 0.2, 0.1};
-            const double size = kb_size(z);
+            const double size = kb_size(k, z);
             size_t i;
             int found = 0;
             next = omega - cur <= KB_MAX_STEP ? omega : cur + KB_MAX_STEP;
@@ -726,7 +726,7 @@ int ssi_th_kb_advance(ssi_th_kb *k, double omega, int *jumped)
                     break;
                 }
                 if (kb_solve(k, next, trial) == SSI_SUCCESS &&
-                    kb_size(trial) < size)
+                    kb_size(k, trial) < size)
                     found = 1;
             }
             if (!found)
@@ -763,7 +763,7 @@ int ssi_th_verify_point(const ssi_model *m, const ssi_real *p, double omega,
             r->status = SSI_TH_EBADPARAM;
             return r->status;
         }
-        ssi_response(z, out);
+        ssi_response(m, p, z, out);
         ssi_th_describing((double)p[SSI_P_ALPHA], (double)out[4], N);
         ssi_th_describing((double)p[SSI_P_ALPHA], (double)out[5], N + 2);
         st = ssi_th_harmonic(m, p, omega, N, &h);

@@ -54,7 +54,7 @@ int main(void)
                         ++failures;
                         break;
                     }
-                    ssi_response(kb.z, out);
+                    ssi_response(kb.m, kb.p, kb.z, out);
                     A[0] = out[0];
                     A[1] = out[2];
                     A[2] = out[4];

@@ -100,7 +100,7 @@ int main(void)
                                 ++failures;
                                 break;
                             }
-                            ssi_response(kb.z, out);
+                            ssi_response(kb.m, kb.p, kb.z, out);
                             ssi_th_describing(alphas[ai], out[4], N);
                             ssi_th_describing(alphas[ai], out[5], N + 2);
                             if (ssi_th_harmonic(m, p, w, N, &h) != SSI_TH_OK) {

@@ -27,7 +27,7 @@ static int resonances(const ssi_model *m, const ssi_real *p, double *res)
             double v;
             if (ssi_linear_guess(m, p, (ssi_real)w, z) != SSI_SUCCESS)
                 return -1;
-            ssi_response(z, out);
+            ssi_response(m, p, z, out);
             v = q == 0 ? out[4] + out[5] : q == 1 ? out[0] : out[2];
             if (i >= 3 && prev > prev2 && prev >= v) {
                 const double wp = w - 0.002;
@@ -110,7 +110,7 @@ int main(void)
                             ++failures;
                             continue;
                         }
-                        ssi_response(z, out);
+                        ssi_response(m, p, z, out);
                         A[0] = out[0];
                         A[1] = out[2];
                         A[2] = out[4];

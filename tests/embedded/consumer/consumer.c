@@ -41,7 +41,7 @@ int main(void)
             printf("Omega=%g: residual %g above 1e-12\n", omegas[k], fmax);
             return 1;
         }
-        ssi_response(z, r);
+        ssi_response(&ssi_model_paper, p, z, r);
         printf("Omega=%.2f A1=%.12g A2=%.12g A3=%.12g A4=%.12g\n", omegas[k],
                r[0], r[2], r[4], r[5]);
     }
