@@ -42,6 +42,15 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/runtime/host/spectrum.c)
   target_compile_options(test_study PRIVATE ${SSI_WARN} -Werror)
   add_test(NAME bench_study_engine COMMAND test_study)
 
+  # Issue 12, "Solves at any scale": every point of the G_a x alpha x chi
+  # box converges (spectrum grid, resolve sweep, single solve).
+  add_executable(test_any_scale tests/bench/test_any_scale.c
+                 runtime/host/spectrum.c runtime/host/options.c)
+  target_include_directories(test_any_scale PRIVATE runtime/host)
+  target_link_libraries(test_any_scale PRIVATE ssi_core m)
+  target_compile_options(test_any_scale PRIVATE ${SSI_WARN} -Werror)
+  add_test(NAME bench_any_scale COMMAND test_any_scale)
+
   add_test(NAME bench_study_cli
     COMMAND bash ${CMAKE_SOURCE_DIR}/tests/bench/study_cli.sh $<TARGET_FILE:ssi>)
 endif()

@@ -18,15 +18,31 @@ static int all_finite(int n, const ssi_real *v)
     return 1;
 }
 
-static ssi_real maxabs(int n, const ssi_real *v)
+/* The core's convergence contract (ssi_newton_test): max|F| <= ftol, or
+ * below the rounding level of the residual's terms, 64 eps max_i(|F_i| +
+ * sum_j |J_ij z_j|), where a solve at a large scale stalls.  Recomputed
+ * here from the model, independently of the solver. */
+static int meets_ftol(const ssi_model *m, ssi_real omega, const ssi_real *z,
+                      const ssi_real *p, ssi_real ftol)
 {
-    ssi_real m = 0;
-    int i;
+    ssi_real F[SSI_NZ_MAX], J[SSI_NZ_MAX * SSI_NZ_MAX];
+    double fm = 0.0, lvl = 0.0, t;
+    int i, j, n = m->nz;
 
-    for (i = 0; i < n; i++)
-        if (fabs((double)v[i]) > (double)m)
-            m = (ssi_real)fabs((double)v[i]);
-    return m;
+    m->residual(omega, z, p, F, J, NULL);
+    for (i = 0; i < n; i++) {
+        fm = fabs((double)F[i]) > fm ? fabs((double)F[i]) : fm;
+        t = fabs((double)F[i]);
+        for (j = 0; j < n; j++)
+            t += fabs((double)J[i * n + j] * (double)z[j]);
+        lvl = t > lvl ? t : lvl;
+    }
+#ifdef SSI_SINGLE
+    lvl *= 64.0 * (double)FLT_EPSILON;
+#else
+    lvl *= 64.0 * DBL_EPSILON;
+#endif
+    return fm <= (double)ftol || fm <= lvl;
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -99,7 +115,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         CHECK(all_finite(n, z), "newton success with non-finite z");
         m->residual(omega, z, p, F, NULL, NULL);
         CHECK(all_finite(n, F), "newton success with non-finite F");
-        CHECK(maxabs(n, F) <= ftol, "newton success above ftol");
+        CHECK(meets_ftol(m, omega, z, p, ftol), "newton success above ftol");
     }
 
     /* Continuation: start at omega, a few steps (bounded work). */
@@ -119,7 +135,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             CHECK(isfinite(pt.omega) && all_finite(n, pt.z) &&
                       all_finite(n + 1, pt.t) && isfinite(pt.fnorm),
                   "continuation success with non-finite point");
-            CHECK(pt.fnorm <= o.ftol, "continuation point above ftol");
+            CHECK(meets_ftol(m, pt.omega, pt.z, p, o.ftol),
+                  "continuation point above ftol");
             if (ssi_cont_test(&c) != SSI_CONTINUE)
                 break;
             rc = ssi_cont_step(&c, &pt);

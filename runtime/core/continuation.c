@@ -226,7 +226,7 @@ static int corrector(const ssi_model *m, const ssi_real *p,
                      const ssi_real *nv, ssi_real maxdist, ssi_real *u,
                      ssi_real *J, ssi_real *dF, ssi_real *fnorm, int *iters)
 {
-    ssi_real F[SSI_NZ_MAX], a[NU * NU], b[NU], d[NU];
+    ssi_real F[SSI_NZ_MAX], a[NU * NU], b[NU], d[NU], f0 = SSI_C(0.0);
     int i, j, k, rc, N = n + 1;
 
     for (i = 0; i < N; i++)
@@ -239,6 +239,13 @@ static int corrector(const ssi_model *m, const ssi_real *p,
         *fnorm = ssi_maxabs(n, F);
         if (*fnorm <= o->ftol)
             return SSI_SUCCESS;
+        /* Stalled below the rounding level of the terms (a step that did
+         * not halve max|F|): as converged as the arithmetic allows, at any
+         * scale of the forcing (see ssi_newton_test). */
+        if (k > 0 && *fnorm > SSI_C(0.5) * f0 &&
+            *fnorm <= ssi_fround(n, u, F, J))
+            return SSI_SUCCESS;
+        f0 = *fnorm;
         if (k == o->max_iter)
             break;
         for (i = 0; i < n; i++) {

@@ -16,22 +16,44 @@
 #define SSI_ARMIJO SSI_C(1e-4)
 #define SSI_MAX_HALVINGS 40
 
+/* Rounding level of F: this many eps times the largest row sum of the
+ * residual's terms (an evaluation of ~20 terms rounds to a few eps of the
+ * largest; 64 leaves a margin).  A solve whose residual is below it and
+ * stops shrinking has converged as far as the arithmetic allows, e.g. at
+ * G_a = 1e6 where the terms are ~1e7 and ftol = 1e-10 is below rounding.
+ * "Stops shrinking": a full step that does not halve max|F|, while Newton
+ * near a root reduces it quadratically. */
+#define SSI_FROUND_K SSI_C(64.0)
+
+/* The step test of ssi_newton_solve/resolve: a Newton step dz is taken
+ * without evaluating F after it when kappa |dz|^2, the remainder of the
+ * quadratic model measured on an earlier full step, is SSI_STEP_MARGIN
+ * times below the tolerance and |dz| is no longer than the step that
+ * measured kappa.  kappa is re-measured at least every SSI_KAPPA_MAX_AGE
+ * solves of a sweep, so it follows the curvature along the branch. */
+#define SSI_STEP_MARGIN SSI_C(100.0)
+#define SSI_STEP_REL SSI_C(1e-3)
+#define SSI_KAPPA_MAX_AGE 16
+
 /* The elimination for a given n.  static inline so that the call with the
  * constant n = SSI_NZ_MAX below is specialised and unrolled by the
  * compiler (the building models all have n = 4). */
-static inline int ssi_lu_solve_n(int n, ssi_real *a, ssi_real *b)
+static inline int ssi_lu_solve_n(int n, ssi_real *a, ssi_real *b,
+                                 int checked)
 {
     ssi_real amax = SSI_C(0.0), tol, t, r, rdiag[SSI_NZ_MAX + 1];
     int i, j, k, piv;
 
+    /* checked == 0: the caller has already verified that a and b are
+     * finite (Newton checks every evaluation); only the scale is needed. */
     for (i = 0; i < n * n; i++) {
-        if (!isfinite(a[i]))
+        if (checked && !isfinite(a[i]))
             return SSI_ENONFINITE;
         t = SSI_FABS(a[i]);
         if (t > amax)
             amax = t;
     }
-    for (i = 0; i < n; i++)
+    for (i = 0; checked && i < n; i++)
         if (!isfinite(b[i]))
             return SSI_ENONFINITE;
     /* Relative to the original matrix, so a badly scaled but regular system
@@ -83,8 +105,8 @@ int ssi_lu_solve(int n, ssi_real *a, ssi_real *b)
     if (n < 1 || n > SSI_NZ_MAX + 1 || a == 0 || b == 0)
         return SSI_EBADPARAM;
     if (n == SSI_NZ_MAX)
-        return ssi_lu_solve_n(SSI_NZ_MAX, a, b);
-    return ssi_lu_solve_n(n, a, b);
+        return ssi_lu_solve_n(SSI_NZ_MAX, a, b, 1);
+    return ssi_lu_solve_n(n, a, b, 1);
 }
 
 int ssi_all_finite(int n, const ssi_real *v)
@@ -122,6 +144,71 @@ static ssi_real ssi_merit(int n, const ssi_real *F, ssi_real scale)
         s += t * t;
     }
     return s;
+}
+
+/* The sum bounds the size of the terms whose cancellation makes F. */
+ssi_real ssi_fround(int n, const ssi_real *z, const ssi_real *F,
+                           const ssi_real *J)
+{
+    ssi_real m = SSI_C(0.0), t;
+    int i, j;
+
+    for (i = 0; i < n; i++) {
+        t = SSI_FABS(F[i]);
+        for (j = 0; j < n; j++)
+            t += SSI_FABS(J[i * n + j] * z[j]);
+        if (t > m)
+            m = t;
+    }
+    return SSI_FROUND_K * SSI_EPS * m;
+}
+
+/* The building models' residual has corners where an element starts to
+ * yield, A3 = 1 or A4 = 1 (eqs. (23a), (23b); the describing function
+ * switches form there).  A quadratic model measured on one side says
+ * nothing about the other, and next to a corner the curvature grows like
+ * (A - 1)^(-1/2).  So the step test needs to know, for z: bit k set when
+ * element k yields (Q_k >= 1), and *q the smallest Q_k - 1 of the yielding
+ * elements (HUGE where none yields).  Other models are smooth: 0, HUGE. */
+static int ssi_newton_regime(const ssi_newton *s, const ssi_real *z,
+                             ssi_real *q)
+{
+    ssi_real q3, q4;
+    int r = 0;
+
+    *q = SSI_C(1e30);
+    if (s->m->nz != 4 || s->m->np != SSI_NP || s->m->nsigma != 4)
+        return 0;
+    q3 = (z[0] + z[2]) * (z[0] + z[2]) + (z[1] + z[3]) * (z[1] + z[3]);
+    q4 = (z[0] - z[2]) * (z[0] - z[2]) + (z[3] - z[1]) * (z[3] - z[1]);
+    if (q3 >= SSI_C(1.0)) {
+        r |= 1;
+        *q = q3 - SSI_C(1.0);
+    }
+    if (q4 >= SSI_C(1.0)) {
+        r |= 2;
+        if (q4 - SSI_C(1.0) < *q)
+            *q = q4 - SSI_C(1.0);
+    }
+    return r;
+}
+
+/* A full step of size d from max|F| = f0 has just reached s->z, max|F| =
+ * s->fnorm.  It measures kappa only in the asymptotic regime: a step small
+ * against the unknowns (SSI_STEP_REL) that cut max|F| at least tenfold.
+ * Far from the root the remainder is not quadratic (the describing
+ * function's part of F is bounded), and kappa would be meaningless. */
+static void ssi_newton_measured(ssi_newton *s, ssi_real f0, ssi_real d)
+{
+    if (!(d > SSI_C(0.0)) || !(d <= SSI_STEP_REL * ssi_maxabs(s->n, s->z)) ||
+        !(s->fnorm <= SSI_C(0.1) * f0)) {
+        s->kappa = SSI_C(0.0);
+        return;
+    }
+    s->kappa = s->fnorm / d / d;
+    s->dz_meas = d;
+    s->kappa_age = 0;
+    s->regime = ssi_newton_regime(s, s->z, &s->qmeas);
 }
 
 /* F (and J when non-NULL) at z for the solve's fixed omega. */
@@ -166,42 +253,59 @@ int ssi_newton_init(ssi_newton *s, const ssi_model *m, const ssi_real *p,
                  m->nsigma <= SSI_NSIGMA_MAX;
     if (s->have_sg)
         m->sigma(omega, p, s->sg, 0);
+    s->kappa = SSI_C(0.0);
+    s->dz_meas = SSI_C(0.0);
+    s->kappa_age = 0;
+    s->regime = 0;
+    s->qmeas = SSI_C(0.0);
     ssi_newton_eval(s, s->z, s->F, s->J);
     if (!ssi_all_finite(n, s->F) || !ssi_all_finite(n * n, s->J))
         return SSI_ENONFINITE;
     s->fnorm = ssi_maxabs(n, s->F);
+    s->fround = SSI_C(0.0);
+    s->stalled = 0;
     return SSI_SUCCESS;
 }
 
-int ssi_newton_iterate(ssi_newton *s)
+/* After an accepted step from a residual of max|F| = f0: has the solve
+ * stalled at the rounding level?  fround is computed only then. */
+static void ssi_newton_check_stall(ssi_newton *s, ssi_real f0)
+{
+    s->stalled = 0;
+    if (s->fnorm > SSI_C(0.5) * f0) {
+        s->fround = ssi_fround(s->n, s->z, s->F, s->J);
+        s->stalled = s->fnorm <= s->fround;
+    }
+}
+
+/* The Newton direction dz = -J^-1 F at the current iterate. */
+static int ssi_newton_direction(const ssi_newton *s, ssi_real *dz)
 {
     ssi_real a[SSI_NZ_MAX * SSI_NZ_MAX];
-    ssi_real dz[SSI_NZ_MAX], zt[SSI_NZ_MAX], Ft[SSI_NZ_MAX];
-    ssi_real Jt[SSI_NZ_MAX * SSI_NZ_MAX];
-    ssi_real scale, phi0, phit, lambda = SSI_C(1.0);
-    int i, k, n, rc;
+    int i, rc;
 
-    if (s == 0 || s->m == 0 || s->m->residual == 0 || s->n < 1 ||
-        s->n > SSI_NZ_MAX)
-        return SSI_EBADMODEL;
-    n = s->n;
-    if (s->fnorm == SSI_C(0.0)) {
-        /* Exact root: nothing to improve, and the scale below would be 0. */
-        for (i = 0; i < n; i++)
-            s->dz[i] = SSI_C(0.0);
-        s->iter++;
-        return SSI_SUCCESS;
-    }
     /* Whole arrays (init fills them), so static analysis sees them set. */
     for (i = 0; i < SSI_NZ_MAX * SSI_NZ_MAX; i++)
         a[i] = s->J[i];
     for (i = 0; i < SSI_NZ_MAX; i++)
         dz[i] = -s->F[i];
-    rc = ssi_lu_solve(n, a, dz);
-    if (rc != SSI_SUCCESS)
-        return rc;
-    if (!ssi_all_finite(n, dz))
-        return SSI_ENONFINITE;
+    /* F and J are finite (checked after every evaluation), and the back
+     * substitution checks every entry of dz. */
+    if (s->n == SSI_NZ_MAX)
+        rc = ssi_lu_solve_n(SSI_NZ_MAX, a, dz, 0);
+    else
+        rc = ssi_lu_solve_n(s->n, a, dz, 0);
+    return rc;
+}
+
+/* Backtracking along dz from the current iterate; F and J are current at
+ * the accepted point afterwards.  A full step also measures kappa. */
+static int ssi_newton_linesearch(ssi_newton *s, const ssi_real *dz)
+{
+    ssi_real zt[SSI_NZ_MAX], Ft[SSI_NZ_MAX];
+    ssi_real Jt[SSI_NZ_MAX * SSI_NZ_MAX];
+    ssi_real scale, phi0, phit, lambda = SSI_C(1.0), d, f0 = s->fnorm;
+    int i, k, n = s->n;
 
     scale = s->fnorm;
     phi0 = ssi_merit(n, s->F, scale);
@@ -242,15 +346,169 @@ int ssi_newton_iterate(ssi_newton *s)
     if (!ssi_all_finite(n, s->F) || !ssi_all_finite(n * n, s->J))
         return SSI_ENONFINITE;
     s->fnorm = ssi_maxabs(n, s->F);
+    ssi_newton_check_stall(s, f0);
+    /* After a full step F is the remainder of the linear model, so
+     * |F|/|dz|^2 measures the curvature.  A backtracked step says the
+     * model did not hold: forget kappa. */
+    d = ssi_maxabs(n, dz);
+    if (k == 0)
+        ssi_newton_measured(s, f0, d);
+    else
+        s->kappa = SSI_C(0.0);
     s->iter++;
     return SSI_SUCCESS;
+}
+
+int ssi_newton_iterate(ssi_newton *s)
+{
+    ssi_real dz[SSI_NZ_MAX];
+    int i, rc;
+
+    if (s == 0 || s->m == 0 || s->m->residual == 0 || s->n < 1 ||
+        s->n > SSI_NZ_MAX)
+        return SSI_EBADMODEL;
+    if (s->fnorm == SSI_C(0.0)) {
+        /* Exact root: nothing to improve, and the scale below would be 0. */
+        for (i = 0; i < s->n; i++)
+            s->dz[i] = SSI_C(0.0);
+        s->iter++;
+        return SSI_SUCCESS;
+    }
+    rc = ssi_newton_direction(s, dz);
+    if (rc != SSI_SUCCESS)
+        return rc;
+    return ssi_newton_linesearch(s, dz);
 }
 
 int ssi_newton_test(const ssi_newton *s, ssi_real ftol)
 {
     if (s == 0)
         return SSI_EBADMODEL;
-    return s->fnorm <= ftol ? SSI_SUCCESS : SSI_CONTINUE;
+    return s->fnorm <= ftol || (s->stalled && s->fnorm <= s->fround)
+               ? SSI_SUCCESS : SSI_CONTINUE;
+}
+
+/* 1 when the Newton step dz may be taken without evaluating F after it:
+ * the measured quadratic model puts the residual there SSI_STEP_MARGIN
+ * times below the tolerance. */
+static int ssi_newton_step_converged(const ssi_newton *s, const ssi_real *dz,
+                                     ssi_real ftol)
+{
+    ssi_real d, tol = ftol, q0, q1;
+    ssi_real zt[SSI_NZ_MAX];
+    int i;
+
+    if (!(s->kappa > SSI_C(0.0)) || s->kappa_age >= SSI_KAPPA_MAX_AGE)
+        return 0;
+    d = ssi_maxabs(s->n, dz);
+    if (!(d <= SSI_STEP_REL * ssi_maxabs(s->n, s->z)) ||
+        !(d <= SSI_C(4.0) * s->dz_meas &&
+          s->kappa * d * d * SSI_STEP_MARGIN <= tol))
+        return 0;
+    /* kappa holds only on the smooth piece it was measured on, and only
+     * where the corner is no closer than 1/100 of the distance then
+     * (curvature ~ (A - 1)^(-1/2): at most 10 times kappa, inside the
+     * margin). */
+    for (i = 0; i < s->n; i++)
+        zt[i] = s->z[i] + dz[i];
+    if (ssi_newton_regime(s, s->z, &q0) != s->regime ||
+        ssi_newton_regime(s, zt, &q1) != s->regime)
+        return 0;
+    if (q1 < q0)
+        q0 = q1;
+    return q0 >= SSI_C(0.01) * s->qmeas;
+}
+
+/* A step that the measured model expects to converge, but without the
+ * margin of the step test: evaluate F alone after it (J would only be
+ * wasted on a converged point).  1 when that point passes the test and is
+ * taken; s->J then still belongs to the iterate before it.  0 leaves s as
+ * it was, for the line search. */
+static int ssi_newton_try_last(ssi_newton *s, const ssi_real *dz,
+                               ssi_real ftol)
+{
+    ssi_real zt[SSI_NZ_MAX], Ft[SSI_NZ_MAX], d, fn, fn0, tol;
+    int i, n = s->n;
+
+    tol = ftol;
+    d = ssi_maxabs(n, dz);
+    if (!(s->kappa > SSI_C(0.0)) || !(s->kappa * d * d <= tol))
+        return 0;
+    for (i = 0; i < n; i++)
+        zt[i] = s->z[i] + dz[i];
+    ssi_newton_eval(s, zt, Ft, 0);
+    if (!ssi_all_finite(n, Ft))
+        return 0;
+    fn = ssi_maxabs(n, Ft);
+    if (!(fn <= tol))
+        return 0;
+    for (i = 0; i < n; i++) {
+        s->z[i] = zt[i];
+        s->dz[i] = dz[i];
+        s->F[i] = Ft[i];
+    }
+    fn0 = s->fnorm;
+    s->fnorm = fn;
+    ssi_newton_measured(s, fn0, d);
+    s->iter++;
+    return 1;
+}
+
+/* The solve loop on an initialised s: test first, so a converged start
+ * costs no iteration; a step that passes the step test ends the solve
+ * without a trailing evaluation (s->F, s->fnorm then describe the iterate
+ * before that step). */
+static int ssi_newton_run(ssi_newton *s, ssi_real *z, ssi_real ftol,
+                          int max_iter, int *iters)
+{
+    ssi_real dz[SSI_NZ_MAX];
+    int i, k, rc = SSI_EMAXITER;
+
+    if (max_iter < 0)
+        max_iter = 0;
+    for (k = 0; k <= max_iter; k++) {
+        if (ssi_newton_test(s, ftol) == SSI_SUCCESS) {
+            rc = SSI_SUCCESS;
+            break;
+        }
+        if (k == max_iter) {
+            rc = SSI_EMAXITER;
+            break;
+        }
+        rc = ssi_newton_direction(s, dz);
+        if (rc != SSI_SUCCESS)
+            break;
+        if (ssi_newton_step_converged(s, dz, ftol)) {
+            for (i = 0; i < s->n; i++) {
+                s->z[i] += dz[i];
+                s->dz[i] = dz[i];
+            }
+            s->iter++;
+            rc = SSI_SUCCESS;
+            break;
+        }
+        if (ssi_newton_try_last(s, dz, ftol)) {
+            rc = SSI_SUCCESS;
+            break;
+        }
+        rc = ssi_newton_linesearch(s, dz);
+        if (rc == SSI_ENOPROG) {
+            /* No descent left: if that is rounding, the exact rounding
+             * level of F here says so (the carried one may be stale). */
+            s->fround = ssi_fround(s->n, s->z, s->F, s->J);
+            if (s->fnorm <= s->fround) {
+                s->stalled = 1;
+                rc = SSI_SUCCESS;
+            }
+        }
+        if (rc != SSI_SUCCESS)
+            break;
+    }
+    for (i = 0; i < s->n; i++)
+        z[i] = s->z[i];
+    if (iters != 0)
+        *iters = s->iter;
+    return rc;
 }
 
 /* z is written back on every return after a successful init: it is then the
@@ -259,7 +517,7 @@ int ssi_newton_solve(const ssi_model *m, const ssi_real *p, ssi_real omega,
                      ssi_real *z, ssi_real ftol, int max_iter, int *iters)
 {
     ssi_newton s;
-    int i, k, rc;
+    int rc;
 
     if (iters != 0)
         *iters = 0;
@@ -268,25 +526,39 @@ int ssi_newton_solve(const ssi_model *m, const ssi_real *p, ssi_real omega,
     rc = ssi_newton_init(&s, m, p, omega, z);
     if (rc != SSI_SUCCESS)
         return rc;
-    if (max_iter < 0)
-        max_iter = 0;
-    rc = SSI_EMAXITER;
-    for (k = 0; k <= max_iter; k++) {
-        /* Test first, so a converged start costs no iteration. */
-        if (ssi_newton_test(&s, ftol) == SSI_SUCCESS) {
-            rc = SSI_SUCCESS;
-            break;
-        }
-        if (k == max_iter)
-            break;
-        rc = ssi_newton_iterate(&s);
-        if (rc != SSI_SUCCESS)
-            break;
-        rc = SSI_EMAXITER;
-    }
-    for (i = 0; i < s.n; i++)
-        z[i] = s.z[i];
+    return ssi_newton_run(&s, z, ftol, max_iter, iters);
+}
+
+int ssi_newton_resolve(ssi_newton *s, ssi_real omega, ssi_real *z,
+                       ssi_real ftol, int max_iter, int *iters)
+{
+    int i, n;
+
     if (iters != 0)
-        *iters = s.iter;
-    return rc;
+        *iters = 0;
+    if (s == 0 || s->m == 0 || s->n < 1 || s->n > SSI_NZ_MAX)
+        return SSI_EBADMODEL;
+    if (z == 0 || !(ftol >= SSI_C(0.0)))
+        return SSI_EBADPARAM;
+    /* What ssi_newton_init does, minus the model checks it already made
+     * and minus forgetting kappa. */
+    n = s->n;
+    s->omega = omega;
+    s->iter = 0;
+    for (i = 0; i < n; i++) {
+        s->z[i] = z[i];
+        s->dz[i] = SSI_C(0.0);
+    }
+    if (!isfinite(omega) || !ssi_all_finite(n, s->z))
+        return SSI_ENONFINITE;
+    if (s->have_sg)
+        s->m->sigma(omega, s->p, s->sg, 0);
+    ssi_newton_eval(s, s->z, s->F, s->J);
+    if (!ssi_all_finite(n, s->F) || !ssi_all_finite(n * n, s->J))
+        return SSI_ENONFINITE;
+    s->fnorm = ssi_maxabs(n, s->F);
+    s->stalled = 0;
+    if (s->kappa_age < SSI_KAPPA_MAX_AGE)
+        s->kappa_age++;
+    return ssi_newton_run(s, z, ftol, max_iter, iters);
 }

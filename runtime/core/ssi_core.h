@@ -115,6 +115,14 @@ typedef struct ssi_newton {
     ssi_real fnorm;                    /* max |F_i| at z                    */
     int have_sg;                       /* sg holds sigma(omega)             */
     ssi_real sg[SSI_NSIGMA_MAX];       /* sigma at omega, computed once     */
+    ssi_real fround;                   /* rounding level of F (when stalled) */
+    int stalled;                       /* last step did not halve max|F|    */
+    ssi_real kappa;                    /* |F(z+dz)|/|dz|^2 of the last full
+                                        * step, 0 if none (step test)       */
+    ssi_real dz_meas;                  /* |dz| that measured kappa          */
+    int kappa_age;                     /* solves since kappa was measured   */
+    int regime;                        /* yielding elements where measured  */
+    ssi_real qmeas;                    /* their smallest A^2 - 1 there      */
 } ssi_newton;
 
 int ssi_newton_init(ssi_newton *s, const ssi_model *m, const ssi_real *p,
@@ -122,12 +130,22 @@ int ssi_newton_init(ssi_newton *s, const ssi_model *m, const ssi_real *p,
 /* One damped step (Newton direction by LU with partial pivoting, then
  * backtracking on |F|^2). */
 int ssi_newton_iterate(ssi_newton *s);
-/* SSI_SUCCESS when fnorm <= ftol, else SSI_CONTINUE. */
+/* SSI_SUCCESS when fnorm <= ftol, or when the last step stalled (did not
+ * halve max|F|) below fround, the rounding level of the residual's terms,
+ * 64 eps max_i(|F_i| + sum_j |J_ij z_j|): ftol is absolute (units of the
+ * yield force), and this keeps every scale of the forcing and unknowns
+ * solvable.  Else SSI_CONTINUE. */
 int ssi_newton_test(const ssi_newton *s, ssi_real ftol);
 /* init + up to max_iter iterate/test.  z is in/out: on return it holds the
- * last accepted iterate, also on error.  *iters nullable. */
+ * last accepted iterate, also on error.  *iters nullable.  A last Newton
+ * step whose residual the measured quadratic model bounds 100 times below
+ * the tolerance is taken without evaluating F after it (see newton.c). */
 int ssi_newton_solve(const ssi_model *m, const ssi_real *p, ssi_real omega,
                      ssi_real *z, ssi_real ftol, int max_iter, int *iters);
+/* Sweeps: the same solve on an initialised s at a new omega and start,
+ * keeping model, p and the curvature estimate of earlier solves. */
+int ssi_newton_resolve(ssi_newton *s, ssi_real omega, ssi_real *z,
+                       ssi_real ftol, int max_iter, int *iters);
 
 /* LU with partial pivoting of an n x n row-major matrix (n <= SSI_NZ_MAX + 1,
  * so continuation can solve its bordered systems),
