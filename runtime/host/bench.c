@@ -1,7 +1,8 @@
 /*
  * ssi-bench: the generated Newton solver against GSL's multiroot solvers on
- * one Omega sweep (same points, same starts, same max|F| tolerance), plus the
- * time of ssi-derive and the operation counts of the generated code.
+ * one Omega sweep (same points, same starts, same sigma once per point, same
+ * max|F| tolerance), plus the time of ssi-derive and the operation counts of
+ * the generated code.
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -43,7 +44,7 @@ extern char **environ;
 enum {
     OPT_POINTS = SSI_OPT_USER, OPT_OMEGA_MIN, OPT_OMEGA_MAX, OPT_REPEATS,
     OPT_JSON, OPT_DERIVE, OPT_PREAMBLE, OPT_GEN_HEADER, OPT_NO_DERIVE,
-    OPT_DERIVE_REPEATS, OPT_ONLY, OPT_CLOCK, OPT_HELP = 'h'
+    OPT_DERIVE_REPEATS, OPT_ONLY, OPT_CLOCK, OPT_START, OPT_HELP = 'h'
 };
 
 enum {
@@ -57,7 +58,7 @@ static const char *const contender_names[C_COUNT] = {
 };
 
 static const char *const contender_help[C_COUNT] = {
-    "generated Newton (ssi_newton_solve), warm start",
+    "generated Newton (ssi_newton_resolve), given starts",
     "ssi pseudo-arclength continuation",
     "gsl fsolver hybrids, finite-difference J",
     "gsl fsolver hybrid (unscaled), fd J",
@@ -77,6 +78,9 @@ typedef struct bench {
     unsigned char *ref_ok; /* reference converged at i                     */
     long nfev, njev;       /* evaluation counters of the GSL wrappers      */
     double omega_cur;      /* frequency the GSL wrappers evaluate at       */
+    int have_sg;           /* the model has sigma + residual_sg            */
+    ssi_real sg[SSI_NSIGMA_MAX]; /* sigma(omega_cur), once per point       */
+    int secant;            /* starts: secant (1) or previous point (0)     */
 } bench;
 
 /* One contender's sweep: totals over all points. */
@@ -94,6 +98,7 @@ typedef struct contender_stats {
     int available;
     int skipped;           /* left out by --only                            */
     double us_per_point;   /* median over repeats                           */
+    double us_min, us_max; /* spread over the repeats                        */
     double iters_per_point;
     double fev_per_point, jev_per_point;
     long failures;
@@ -164,20 +169,65 @@ static void counting_residual(ssi_real omega, const ssi_real *z,
     count_inner->residual(omega, z, p, F, J, dFdomega);
 }
 
+/* The same for residual_sg, so the counted pass runs the timed code path. */
+static void counting_residual_sg(ssi_real omega, const ssi_real *sg,
+                                 const ssi_real *dsg, const ssi_real *z,
+                                 const ssi_real *p, ssi_real *F, ssi_real *J,
+                                 ssi_real *dFdomega)
+{
+    ++count_fev;
+    if (J != NULL)
+        ++count_jev;
+    count_inner->residual_sg(omega, sg, dsg, z, p, F, J, dFdomega);
+}
+
+/* sigma(omega) into b->sg for the GSL wrappers: once per point, as
+ * ssi_newton_init does for ssi-newton. */
+static void bench_set_omega(bench *b, double omega)
+{
+    b->omega_cur = omega;
+    if (b->have_sg)
+        b->m->sigma((ssi_real)omega, b->p, b->sg, NULL);
+}
+
+/* F (and J) at z for the GSL wrappers, with the point's sigma. */
+static void bench_eval(const bench *b, const ssi_real *z, ssi_real *F,
+                       ssi_real *J)
+{
+    if (b->have_sg)
+        b->m->residual_sg((ssi_real)b->omega_cur, b->sg, NULL, z, b->p, F, J,
+                          NULL);
+    else
+        b->m->residual((ssi_real)b->omega_cur, z, b->p, F, J, NULL);
+}
+
+/* One solver state for the sweep: ssi_newton_resolve keeps the model and
+ * the curvature estimate of its step test from point to point (the starts
+ * are the given ones, as for every contender). */
 static void sweep_ssi_newton(const bench *b, const ssi_model *m, double *sol,
                              sweep_result *r)
 {
     ssi_real z[SSI_NZ_MAX];
+    ssi_newton s;
     long i;
-    int k, it, rc;
+    int k, it, rc, have_s = 0;
     const int n = b->n;
 
     for (i = 0; i < b->npts; ++i) {
         for (k = 0; k < n; ++k)
             z[k] = (ssi_real)b->start[i * n + k];
         it = 0;
-        rc = ssi_newton_solve(m, b->p, (ssi_real)b->omega[i], z,
-                              (ssi_real)BENCH_FTOL, BENCH_MAX_ITER, &it);
+        if (!have_s) {
+            rc = ssi_newton_init(&s, m, b->p, (ssi_real)b->omega[i], z);
+            have_s = rc == SSI_SUCCESS;
+            rc = have_s ? ssi_newton_resolve(&s, (ssi_real)b->omega[i], z,
+                                             (ssi_real)BENCH_FTOL,
+                                             BENCH_MAX_ITER, &it)
+                        : rc;
+        } else {
+            rc = ssi_newton_resolve(&s, (ssi_real)b->omega[i], z,
+                                    (ssi_real)BENCH_FTOL, BENCH_MAX_ITER, &it);
+        }
         r->iters += it;
         if (rc == SSI_SUCCESS) {
             ++r->converged;
@@ -254,7 +304,7 @@ static int gsl_f(const gsl_vector *x, void *params, gsl_vector *f)
     ++b->nfev;
     for (i = 0; i < b->n; ++i)
         z[i] = (ssi_real)gsl_vector_get(x, (size_t)i);
-    b->m->residual((ssi_real)b->omega_cur, z, b->p, F, NULL, NULL);
+    bench_eval(b, z, F, NULL);
     for (i = 0; i < b->n; ++i)
         gsl_vector_set(f, (size_t)i, (double)F[i]);
     return GSL_SUCCESS;
@@ -275,7 +325,7 @@ static int gsl_fdf(const gsl_vector *x, void *params, gsl_vector *f,
     ++b->njev;
     for (i = 0; i < n; ++i)
         z[i] = (ssi_real)gsl_vector_get(x, (size_t)i);
-    b->m->residual((ssi_real)b->omega_cur, z, b->p, F, Jz, NULL);
+    bench_eval(b, z, F, Jz);
     for (i = 0; i < n; ++i) {
         gsl_vector_set(f, (size_t)i, (double)F[i]);
         for (j = 0; j < n; ++j)
@@ -335,7 +385,7 @@ static void sweep_gsl_f(bench *b, const gsl_multiroot_fsolver_type *T,
     for (i = 0; i < b->npts; ++i) {
         for (k = 0; k < n; ++k)
             gsl_vector_set(x, k, b->start[(size_t)i * n + k]);
-        b->omega_cur = b->omega[i];
+        bench_set_omega(b, b->omega[i]);
         rc = gsl_multiroot_fsolver_set(s, &fn, x);
         ok = rc == GSL_SUCCESS && converged_vec(s->f);
         /* Test first, as ssi_newton_solve does: a converged start is free. */
@@ -383,7 +433,7 @@ static void sweep_gsl_fdf(bench *b, const gsl_multiroot_fdfsolver_type *T,
     for (i = 0; i < b->npts; ++i) {
         for (k = 0; k < n; ++k)
             gsl_vector_set(x, k, b->start[(size_t)i * n + k]);
-        b->omega_cur = b->omega[i];
+        bench_set_omega(b, b->omega[i]);
         rc = gsl_multiroot_fdfsolver_set(s, &fn, x);
         ok = rc == GSL_SUCCESS && converged_vec(s->f);
         for (it = 0; rc == GSL_SUCCESS && !ok && it < BENCH_MAX_ITER;) {
@@ -425,7 +475,8 @@ static void run_sweep(bench *b, int c, double *sol, sweep_result *r)
          * copy of the model, so the timed pass runs the real code path. */
         counted = *b->m;
         counted.residual = counting_residual;
-        counted.residual_sg = 0;   /* route every evaluation through the counter */
+        if (counted.residual_sg != NULL)
+            counted.residual_sg = counting_residual_sg;
         count_inner = b->m;
         count_fev = count_jev = 0;
         {
@@ -520,7 +571,10 @@ static double median(double *v, int n)
  * linear solution at the first point, each point started from the previous
  * converged one.  start[i] is what every contender is given at point i, so
  * the starts are identical for all of them (a contender's own previous
- * answer would differ from the reference by up to the tolerance).
+ * answer would differ from the reference by up to the tolerance).  With
+ * --start secant (the default) start[i] extrapolates the reference through
+ * points i-2 and i-1, which is what a sweep that keeps its last two points
+ * would use; --start previous gives the reference at i-1.
  */
 static int make_starts(bench *b)
 {
@@ -554,6 +608,16 @@ static int make_starts(bench *b)
             }
         }
     }
+    if (b->secant)
+        for (i = b->npts - 1; i >= 2; --i) {
+            double w = (b->omega[i] - b->omega[i - 1]) /
+                       (b->omega[i - 1] - b->omega[i - 2]);
+            if (!b->ref_ok[i - 1] || !b->ref_ok[i - 2])
+                continue;
+            for (k = 0; k < n; ++k)
+                b->start[i * n + k] = b->ref[(i - 1) * n + k] +
+                    w * (b->ref[(i - 1) * n + k] - b->ref[(i - 2) * n + k]);
+        }
     return 0;
 }
 
@@ -771,23 +835,106 @@ static void json_number(FILE *fp, double x)
     fputs(buf, fp);
 }
 
+/* The conditions of the run, for the JSON's "setup" and "machine". */
+typedef struct run_info {
+    char cpu[128];         /* "model name" of /proc/cpuinfo, or "unknown"  */
+    long cores;            /* online processors                            */
+    double load[3];        /* /proc/loadavg at start (NAN when unreadable) */
+    int repeats;
+    double omin, omax;
+    const ssi_cli_model *mo;
+} run_info;
+
+static void read_machine(run_info *ri)
+{
+    FILE *fp = fopen("/proc/cpuinfo", "r");
+    char line[512];
+
+    snprintf(ri->cpu, sizeof ri->cpu, "unknown");
+    while (fp != NULL && fgets(line, sizeof line, fp) != NULL) {
+        char *colon = strchr(line, ':');
+        if (strncmp(line, "model name", 10) == 0 && colon != NULL) {
+            size_t len;
+            colon += 1 + strspn(colon + 1, " \t");
+            len = strcspn(colon, "\n");
+            snprintf(ri->cpu, sizeof ri->cpu, "%.*s", (int)len, colon);
+            break;
+        }
+    }
+    if (fp != NULL)
+        fclose(fp);
+    ri->cores = sysconf(_SC_NPROCESSORS_ONLN);
+    ri->load[0] = ri->load[1] = ri->load[2] = NAN;
+    fp = fopen("/proc/loadavg", "r");
+    if (fp != NULL) {
+        if (fscanf(fp, "%lf %lf %lf", &ri->load[0], &ri->load[1],
+                   &ri->load[2]) != 3)
+            ri->load[0] = ri->load[1] = ri->load[2] = NAN;
+        fclose(fp);
+    }
+}
+
+/* A JSON string of plain text (the CPU name): quotes and controls dropped. */
+static void json_text(FILE *fp, const char *t)
+{
+    fputc('"', fp);
+    for (; *t != '\0'; ++t)
+        if (*t != '"' && *t != '\\' && (unsigned char)*t >= 0x20)
+            fputc(*t, fp);
+    fputc('"', fp);
+}
+
 static void print_json(const bench *b, const contender_stats *cs,
-                       const derive_info *di, const ops_info *oi)
+                       const derive_info *di, const ops_info *oi,
+                       const run_info *ri)
 {
     int c;
 
-    printf("{\"points\": %ld,\n \"contenders\": [", b->npts);
+    printf("{\"points\": %ld,\n \"setup\": {\"sigma_once_per_point\": %s, "
+           "\"starts\": \"%s\", \"tolerance\": ", b->npts,
+           b->have_sg ? "true" : "false", b->secant ? "secant" : "previous");
+    json_number(stdout, BENCH_FTOL);
+    printf(", \"max_iter\": %d, \"repeats\": %d, \"statistic\": \"median\", "
+           "\"clock\": \"%s\", \"model\": \"%s\", \"omega_min\": ",
+           BENCH_MAX_ITER, ri->repeats,
+           bench_clock == CLOCK_MONOTONIC ? "wall" : "cpu", b->m->name);
+    json_number(stdout, ri->omin);
+    fputs(", \"omega_max\": ", stdout);
+    json_number(stdout, ri->omax);
+    fputs(", \"chi\": ", stdout);
+    json_number(stdout, ri->mo->in.chi);
+    fputs(", \"alpha\": ", stdout);
+    json_number(stdout, ri->mo->in.alpha);
+    fputs(", \"ga\": ", stdout);
+    json_number(stdout, ri->mo->in.ga);
+    fputs("},\n \"machine\": {\"cpu\": ", stdout);
+    json_text(stdout, ri->cpu);
+    printf(", \"cores\": %ld, \"load_average\": [", ri->cores);
+    for (c = 0; c < 3; ++c) {
+        if (c)
+            fputs(", ", stdout);
+        json_number(stdout, ri->load[c]);
+    }
+    fputs("]},\n \"contenders\": [", stdout);
     for (c = 0; c < C_COUNT; ++c) {
         printf("%s{\"name\": \"%s\", \"us_per_point\": ", c ? ",\n   " : "",
                contender_names[c]);
         if (cs[c].available) {
             json_number(stdout, cs[c].us_per_point);
+            fputs(", \"us_per_point_min\": ", stdout);
+            json_number(stdout, cs[c].us_min);
+            fputs(", \"us_per_point_max\": ", stdout);
+            json_number(stdout, cs[c].us_max);
             fputs(", \"iterations_per_point\": ", stdout);
             json_number(stdout, cs[c].iters_per_point);
+            fputs(", \"evaluations_per_point\": ", stdout);
+            json_number(stdout, cs[c].fev_per_point);
             printf(", \"failures\": %ld}", cs[c].failures);
         } else {
             /* Missing contender: nulls, never made-up numbers. */
-            fputs("null, \"iterations_per_point\": null, \"failures\": null}",
+            fputs("null, \"us_per_point_min\": null, \"us_per_point_max\": "
+                  "null, \"iterations_per_point\": null, "
+                  "\"evaluations_per_point\": null, \"failures\": null}",
                   stdout);
         }
     }
@@ -814,22 +961,31 @@ static void cell(double x, int width, const char *fmt)
 
 static void print_table(const bench *b, const contender_stats *cs,
                         const derive_info *di, const ops_info *oi,
-                        int repeats, double omin, double omax)
+                        const run_info *ri)
 {
     int c;
     const double base = cs[C_SSI_NEWTON].us_per_point;
+    const int repeats = ri->repeats;
+    const double omin = ri->omin, omax = ri->omax;
 
     printf("ssi-bench: model %s, %ld points, Omega in [%g, %g], tolerance "
-           "max|F| <= %g, median of %d repeats, %s clock\n\n", b->m->name,
+           "max|F| <= %g, median of %d repeats, %s clock\n", b->m->name,
            b->npts, omin, omax, BENCH_FTOL, repeats,
            bench_clock == CLOCK_MONOTONIC ? "wall" : "thread CPU");
-    printf("%-17s %8s %10s %8s %8s %7s %7s %8s %9s  %s\n", "contender",
+    printf("setup: sigma once per point for every contender: %s; starts: %s\n\n",
+           b->have_sg ? "yes" : "no (model has no residual_sg)",
+           b->secant ? "secant through the reference at i-2, i-1"
+                     : "reference at i-1");
+    printf("machine: %s, %ld cores, load average at start %.2f %.2f %.2f\n\n",
+           ri->cpu, ri->cores, ri->load[0], ri->load[1], ri->load[2]);
+    printf("%-17s %8s %10s %8s %8s %7s %7s %8s %9s %17s  %s\n", "contender",
            "points", "us/point", "x(a)", "iter/pt", "F/pt", "J/pt",
-           "failures", "max|dz|", "solver");
+           "failures", "max|dz|", "us/pt min..max", "solver");
     for (c = 0; c < C_COUNT; ++c) {
         if (!cs[c].available) {
-            printf("%-17s %8s %10s %8s %8s %7s %7s %8s %9s  %s (%s)\n",
+            printf("%-17s %8s %10s %8s %8s %7s %7s %8s %9s %17s  %s (%s)\n",
                    contender_names[c], "-", "-", "-", "-", "-", "-", "-", "-",
+                   "-",
                    contender_help[c], cs[c].skipped ? "not run: --only"
                    : "missing: runtime/core/ssi_continuation.h not built in");
             continue;
@@ -842,12 +998,14 @@ static void print_table(const bench *b, const contender_stats *cs,
         cell(cs[c].jev_per_point, 8, "%*.3f");
         printf(" %8ld", cs[c].failures);
         cell(cs[c].max_dev, 10, "%*.2e");
-        printf("  %s\n", contender_help[c]);
+        printf(" %8.4f..%-7.4f  %s\n", cs[c].us_min, cs[c].us_max,
+               contender_help[c]);
     }
     printf("\nx(a): time per converged point over ssi-newton's, same run; "
            "F/pt, J/pt: residual and Jacobian\nevaluations per point (GSL's "
            "finite differences count as F); max|dz|: largest deviation\n"
-           "from the ssi-newton path.  ssi-continuation solves its own "
+           "from the ssi-newton path; min..max: spread of us/point over the "
+           "repeats.  ssi-continuation solves its own "
            "points (Omega step <= grid\nspacing, tangent and stability at "
            "each), from the same first start.\n\n");
     if (di->ran == 1)
@@ -887,6 +1045,9 @@ static void usage(FILE *fp)
           "  --only LIST         comma list of contenders (ssi-newton always "
           "runs)\n"
           "  --clock cpu|wall    thread CPU time (default) or elapsed time\n"
+          "  --start secant|previous  every contender's start at point i: "
+          "the\n                      reference extrapolated through i-2 and "
+          "i-1\n                      (default) or the reference at i-1\n"
           "  -h, --help          this help\n", fp);
     ssi_opt_model_usage(fp);
 }
@@ -951,10 +1112,11 @@ int main(int argc, char **argv)
         {"gen-header", required_argument, NULL, OPT_GEN_HEADER},
         {"only", required_argument, NULL, OPT_ONLY},
         {"clock", required_argument, NULL, OPT_CLOCK},
+        {"start", required_argument, NULL, OPT_START},
         {"help", no_argument, NULL, OPT_HELP},
         {NULL, 0, NULL, 0}
     };
-    struct option longopts[SSI_OPT_MODEL_COUNT + 14];
+    struct option longopts[SSI_OPT_MODEL_COUNT + 15];
     int wanted[C_COUNT];
     ssi_cli_model mo;
     bench b;
@@ -967,8 +1129,13 @@ int main(int argc, char **argv)
     derive_info di;
     ops_info oi;
     double *sol, *times;
+    int sweeps[C_COUNT];
+    int secant = 1;
     sweep_result res;
+    run_info ri;
 
+    memset(&ri, 0, sizeof ri);
+    read_machine(&ri);
     for (c = 0; c < C_COUNT; ++c)
         wanted[c] = 1;
     default_derive_path(derive_path, sizeof derive_path);
@@ -1028,6 +1195,17 @@ int main(int argc, char **argv)
             if (parse_only(optarg, wanted) != 0)
                 return SSI_EXIT_USAGE;
             break;
+        case OPT_START:
+            if (strcmp(optarg, "secant") == 0) {
+                secant = 1;
+            } else if (strcmp(optarg, "previous") == 0) {
+                secant = 0;
+            } else {
+                ssi_opt_error("--start: invalid value '%s': expected secant "
+                              "or previous", optarg);
+                return SSI_EXIT_USAGE;
+            }
+            break;
         case OPT_CLOCK:
             if (strcmp(optarg, "cpu") == 0) {
                 bench_clock = CLOCK_THREAD_CPUTIME_ID;
@@ -1080,6 +1258,9 @@ int main(int argc, char **argv)
     b.p = mo.p;
     b.n = mo.model->nz;
     b.npts = npts;
+    b.secant = secant;
+    b.have_sg = b.m->sigma != NULL && b.m->residual_sg != NULL &&
+                b.m->nsigma > 0 && b.m->nsigma <= SSI_NSIGMA_MAX;
     b.omega = malloc((size_t)npts * sizeof *b.omega);
     b.start = malloc((size_t)npts * (size_t)b.n * sizeof *b.start);
     b.ref = malloc((size_t)npts * (size_t)b.n * sizeof *b.ref);
@@ -1107,6 +1288,14 @@ int main(int argc, char **argv)
         run_sweep(&b, c, sol, &res);
         if (!res.available)
             continue;
+        /* A sample is as many sweeps as take >= 20 ms: the shortest sweep
+         * (ssi-newton, ~3 ms) is then no more exposed to the clock's
+         * granularity and to a scheduler tick than the longest. */
+        sweeps[c] = res.seconds > 0.0 ? (int)ceil(0.02 / res.seconds) : 1;
+        if (sweeps[c] < 1)
+            sweeps[c] = 1;
+        if (sweeps[c] > 1000)
+            sweeps[c] = 1000;
         cs[c].available = 1;
         cs[c].failures = res.failures;
         cs[c].points = res.points;
@@ -1134,16 +1323,31 @@ int main(int argc, char **argv)
         for (c = 0; c < C_COUNT; ++c) {
             if (!cs[c].available || cs[c].converged == 0)
                 continue;
-            run_sweep(&b, c, sol, &res);
+            double secs = 0.0;
+            int k;
+            for (k = 0; k < sweeps[c]; ++k) {
+                run_sweep(&b, c, sol, &res);
+                secs += res.seconds;
+            }
             times[(size_t)c * (size_t)repeats + (size_t)r] =
-                res.seconds * 1e6 / (double)res.converged;
+                secs * 1e6 / ((double)res.converged * (double)sweeps[c]);
         }
     for (c = 0; c < C_COUNT; ++c) {
+        double *t = times + (size_t)c * (size_t)repeats;
         if (!cs[c].available)
             continue;
-        cs[c].us_per_point = cs[c].converged == 0 ? NAN
-            : median(times + (size_t)c * (size_t)repeats, (int)repeats);
+        if (cs[c].converged == 0) {
+            cs[c].us_per_point = cs[c].us_min = cs[c].us_max = NAN;
+            continue;
+        }
+        cs[c].us_per_point = median(t, (int)repeats); /* sorts t */
+        cs[c].us_min = t[0];
+        cs[c].us_max = t[repeats - 1];
     }
+    ri.repeats = (int)repeats;
+    ri.omin = omin;
+    ri.omax = omax;
+    ri.mo = &mo;
 
     if (no_derive) {
         di.ran = 0;
@@ -1160,9 +1364,9 @@ int main(int argc, char **argv)
                 oi.without_cse, oi.with_cse);
 
     if (json)
-        print_json(&b, cs, &di, &oi);
+        print_json(&b, cs, &di, &oi, &ri);
     else
-        print_table(&b, cs, &di, &oi, (int)repeats, omin, omax);
+        print_table(&b, cs, &di, &oi, &ri);
 
     free(b.omega);
     free(b.start);

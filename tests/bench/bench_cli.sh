@@ -37,17 +37,27 @@ if command -v python3 >/dev/null; then
     python3 - "$tmp/json" <<'EOP' || fail "JSON shape"
 import json, sys
 d = json.load(open(sys.argv[1]))
-assert set(d) == {"points", "contenders", "derive_seconds", "ops"}, d.keys()
+assert set(d) == {"points", "setup", "machine", "contenders",
+                  "derive_seconds", "ops"}, d.keys()
 assert d["points"] == 300
+# The conditions are stated: every contender gets sigma once per point.
+assert d["setup"]["sigma_once_per_point"] is True, d["setup"]
+assert d["setup"]["starts"] == "secant", d["setup"]
+assert d["setup"]["tolerance"] == 1e-10 and d["setup"]["repeats"] == 2
+assert set(d["machine"]) == {"cpu", "cores", "load_average"}, d["machine"]
+assert d["machine"]["cores"] >= 1 and len(d["machine"]["load_average"]) == 3
 names = [c["name"] for c in d["contenders"]]
 assert names == ["ssi-newton", "ssi-continuation", "gsl-hybrids",
                  "gsl-hybrid", "gsl-hybridsj", "gsl-newton"], names
 for c in d["contenders"]:
-    assert set(c) == {"name", "us_per_point", "iterations_per_point",
-                      "failures"}, c
+    assert set(c) == {"name", "us_per_point", "us_per_point_min",
+                      "us_per_point_max", "iterations_per_point",
+                      "evaluations_per_point", "failures"}, c
     if c["name"] == "ssi-continuation" and c["us_per_point"] is None:
         continue          # reported missing, never invented
     assert c["us_per_point"] > 0, c
+    # The median lies within the spread over the repeats.
+    assert c["us_per_point_min"] <= c["us_per_point"] <= c["us_per_point_max"], c
     assert 0 < c["iterations_per_point"] < 50, c
     assert c["failures"] == 0, c
 # Newton from the previous point: warm starts need few iterations.
@@ -90,6 +100,7 @@ expect_bad --repeats --repeats 0
 expect_bad --omega-max --omega-min 1 --omega-max 0.5
 expect_bad --only --only gsl-bogus
 expect_bad --clock --clock sometimes
+expect_bad --start --start middle
 expect_bad --chi --chi -3
 expect_bad --bogus --bogus
 
