@@ -35,25 +35,22 @@
 #define SSI_STEP_REL SSI_C(1e-3)
 #define SSI_KAPPA_MAX_AGE 16
 
-/* The elimination for a given n.  static inline so that the call with the
- * constant n = SSI_NZ_MAX below is specialised and unrolled by the
- * compiler (the building models all have n = 4). */
-static inline int ssi_lu_solve_n(int n, ssi_real *a, ssi_real *b,
-                                 int checked)
+static int ssi_lu_solve4(const ssi_real *a, ssi_real *b);
+
+/* The elimination for any n (the 4 x 4 case has ssi_lu_solve4). */
+static int ssi_lu_solve_n(int n, ssi_real *a, ssi_real *b)
 {
     ssi_real amax = SSI_C(0.0), tol, t, r, rdiag[SSI_NZ_MAX + 1];
     int i, j, k, piv;
 
-    /* checked == 0: the caller has already verified that a and b are
-     * finite (Newton checks every evaluation); only the scale is needed. */
     for (i = 0; i < n * n; i++) {
-        if (checked && !isfinite(a[i]))
+        if (!isfinite(a[i]))
             return SSI_ENONFINITE;
         t = SSI_FABS(a[i]);
         if (t > amax)
             amax = t;
     }
-    for (i = 0; checked && i < n; i++)
+    for (i = 0; i < n; i++)
         if (!isfinite(b[i]))
             return SSI_ENONFINITE;
     /* Relative to the original matrix, so a badly scaled but regular system
@@ -104,19 +101,106 @@ int ssi_lu_solve(int n, ssi_real *a, ssi_real *b)
 {
     if (n < 1 || n > SSI_NZ_MAX + 1 || a == 0 || b == 0)
         return SSI_EBADPARAM;
-    if (n == SSI_NZ_MAX)
-        return ssi_lu_solve_n(SSI_NZ_MAX, a, b, 1);
-    return ssi_lu_solve_n(n, a, b, 1);
+    if (n == 4) {
+        if (!ssi_all_finite(16, a) || !ssi_all_finite(4, b))
+            return SSI_ENONFINITE;
+        return ssi_lu_solve4(a, b);
+    }
+    return ssi_lu_solve_n(n, a, b);
+}
+
+/* v_i * 0 is 0 for a finite v_i and NaN for an infinite or NaN one, so the
+ * sum below is 0 exactly when every entry is finite: no branch per entry
+ * (Newton checks 24 entries per evaluation). */
+static inline int ssi_finite(int n, const ssi_real *v)
+{
+    ssi_real s0 = SSI_C(0.0);
+    int i;
+
+    for (i = 0; i < n; i++)
+        s0 += v[i] * SSI_C(0.0);
+    return s0 == SSI_C(0.0);
 }
 
 int ssi_all_finite(int n, const ssi_real *v)
 {
-    int i;
+    return ssi_finite(n, v);
+}
 
-    for (i = 0; i < n; i++)
-        if (!isfinite(v[i]))
-            return 0;
-    return 1;
+/* The 4 x 4 case of Newton's direction: rows of the augmented matrix
+ * [a | b] are addressed through pointers, so a pivot swaps two pointers,
+ * and each elimination stage is its own call with a constant k, so that
+ * the compiler unrolls it completely.  a, b finite (the caller checks
+ * every evaluation); the same pivot rule, tolerance and arithmetic as
+ * ssi_lu_solve_n, hence the same result. */
+static inline int ssi_lu4_pivot(ssi_real **R, int k, ssi_real tol,
+                                ssi_real *rdiag)
+{
+    ssi_real *t;
+    int i, piv = k;
+
+    for (i = k + 1; i < 4; i++)
+        if (SSI_FABS(R[i][k]) > SSI_FABS(R[piv][k]))
+            piv = i;
+    t = R[piv];
+    R[piv] = R[k];
+    R[k] = t;
+    if (!(SSI_FABS(t[k]) > tol))
+        return SSI_ESINGULAR;
+    rdiag[k] = SSI_C(1.0) / t[k];
+    return SSI_SUCCESS;
+}
+
+static inline void ssi_lu4_elim(ssi_real **R, int k, ssi_real rd)
+{
+    ssi_real l;
+    int i, j;
+
+    for (i = k + 1; i < 4; i++) {
+        l = R[i][k] * rd;
+        for (j = k + 1; j < 5; j++)
+            R[i][j] -= l * R[k][j];
+    }
+}
+
+static int ssi_lu_solve4(const ssi_real *a, ssi_real *b)
+{
+    ssi_real r0[5], r1[5], r2[5], r3[5], rdiag[4];
+    ssi_real *R[4], amax = SSI_C(0.0), tol, x;
+    int i, j;
+
+    R[0] = r0;
+    R[1] = r1;
+    R[2] = r2;
+    R[3] = r3;
+    for (i = 0; i < 4; i++) {
+        for (j = 0; j < 4; j++) {
+            x = a[i * 4 + j];
+            R[i][j] = x;
+            x = SSI_FABS(x);
+            amax = x > amax ? x : amax;
+        }
+        R[i][4] = b[i];
+    }
+    tol = SSI_C(4.0) * SSI_EPS * amax;
+    if (ssi_lu4_pivot(R, 0, tol, rdiag) != SSI_SUCCESS)
+        return SSI_ESINGULAR;
+    ssi_lu4_elim(R, 0, rdiag[0]);
+    if (ssi_lu4_pivot(R, 1, tol, rdiag) != SSI_SUCCESS)
+        return SSI_ESINGULAR;
+    ssi_lu4_elim(R, 1, rdiag[1]);
+    if (ssi_lu4_pivot(R, 2, tol, rdiag) != SSI_SUCCESS)
+        return SSI_ESINGULAR;
+    ssi_lu4_elim(R, 2, rdiag[2]);
+    if (ssi_lu4_pivot(R, 3, tol, rdiag) != SSI_SUCCESS)
+        return SSI_ESINGULAR;
+    b[3] = R[3][4] * rdiag[3];
+    b[2] = (R[2][4] - R[2][3] * b[3]) * rdiag[2];
+    b[1] = (R[1][4] - R[1][2] * b[2] - R[1][3] * b[3]) * rdiag[1];
+    b[0] = (R[0][4] - R[0][1] * b[1] - R[0][2] * b[2] - R[0][3] * b[3]) *
+           rdiag[0];
+    /* a finite but badly scaled matrix can still overflow here */
+    return ssi_finite(4, b) ? SSI_SUCCESS : SSI_ENONFINITE;
 }
 
 ssi_real ssi_maxabs(int n, const ssi_real *v)
@@ -200,15 +284,26 @@ static int ssi_newton_regime(const ssi_newton *s, const ssi_real *z,
  * function's part of F is bounded), and kappa would be meaningless. */
 static void ssi_newton_measured(ssi_newton *s, ssi_real f0, ssi_real d)
 {
+    ssi_real kappa, q;
+    int regime;
+
     if (!(d > SSI_C(0.0)) || !(d <= SSI_STEP_REL * ssi_maxabs(s->n, s->z)) ||
         !(s->fnorm <= SSI_C(0.1) * f0)) {
         s->kappa = SSI_C(0.0);
         return;
     }
-    s->kappa = s->fnorm / d / d;
+    kappa = s->fnorm / d / d;
+    regime = ssi_newton_regime(s, s->z, &q);
+    /* One measurement sees the curvature along one step only: on the same
+     * smooth piece, remember the earlier ones, halved per measurement. */
+    if (s->kappa > SSI_C(0.0) && regime == s->regime &&
+        SSI_C(0.5) * s->kappa > kappa)
+        kappa = SSI_C(0.5) * s->kappa;
+    s->kappa = kappa;
     s->dz_meas = d;
     s->kappa_age = 0;
-    s->regime = ssi_newton_regime(s, s->z, &s->qmeas);
+    s->regime = regime;
+    s->qmeas = q;
 }
 
 /* F (and J when non-NULL) at z for the solve's fixed omega. */
@@ -244,7 +339,7 @@ int ssi_newton_init(ssi_newton *s, const ssi_model *m, const ssi_real *p,
     }
     for (i = 0; i < SSI_NZ_MAX * SSI_NZ_MAX; i++)
         s->J[i] = SSI_C(0.0);
-    if (!isfinite(omega) || !ssi_all_finite(n, s->z))
+    if (!isfinite(omega) || !ssi_finite(n, s->z))
         return SSI_ENONFINITE;
     for (i = 0; i < SSI_NSIGMA_MAX; i++)
         s->sg[i] = SSI_C(0.0);
@@ -259,7 +354,7 @@ int ssi_newton_init(ssi_newton *s, const ssi_model *m, const ssi_real *p,
     s->regime = 0;
     s->qmeas = SSI_C(0.0);
     ssi_newton_eval(s, s->z, s->F, s->J);
-    if (!ssi_all_finite(n, s->F) || !ssi_all_finite(n * n, s->J))
+    if (!ssi_finite(n, s->F) || !ssi_finite(n * n, s->J))
         return SSI_ENONFINITE;
     s->fnorm = ssi_maxabs(n, s->F);
     s->fround = SSI_C(0.0);
@@ -282,20 +377,18 @@ static void ssi_newton_check_stall(ssi_newton *s, ssi_real f0)
 static int ssi_newton_direction(const ssi_newton *s, ssi_real *dz)
 {
     ssi_real a[SSI_NZ_MAX * SSI_NZ_MAX];
-    int i, rc;
+    int i;
 
     /* Whole arrays (init fills them), so static analysis sees them set. */
-    for (i = 0; i < SSI_NZ_MAX * SSI_NZ_MAX; i++)
-        a[i] = s->J[i];
     for (i = 0; i < SSI_NZ_MAX; i++)
         dz[i] = -s->F[i];
     /* F and J are finite (checked after every evaluation), and the back
      * substitution checks every entry of dz. */
-    if (s->n == SSI_NZ_MAX)
-        rc = ssi_lu_solve_n(SSI_NZ_MAX, a, dz, 0);
-    else
-        rc = ssi_lu_solve_n(s->n, a, dz, 0);
-    return rc;
+    if (s->n == 4)
+        return ssi_lu_solve4(s->J, dz);
+    for (i = 0; i < SSI_NZ_MAX * SSI_NZ_MAX; i++)
+        a[i] = s->J[i];
+    return ssi_lu_solve(s->n, a, dz);
 }
 
 /* Backtracking along dz from the current iterate; F and J are current at
@@ -310,7 +403,8 @@ static int ssi_newton_linesearch(ssi_newton *s, const ssi_real *dz)
     scale = s->fnorm;
     phi0 = ssi_merit(n, s->F, scale);
     for (k = 0; k <= SSI_MAX_HALVINGS; k++) {
-        for (i = 0; i < n; i++)
+        /* Whole arrays: entries past n are 0 in z and dz. */
+        for (i = 0; i < SSI_NZ_MAX; i++)
             zt[i] = s->z[i] + lambda * dz[i];
         /* The full step is nearly always accepted, and F with J costs
          * little more than F alone (they share sigma and the describing
@@ -319,7 +413,7 @@ static int ssi_newton_linesearch(ssi_newton *s, const ssi_real *dz)
         /* cppcheck-suppress legacyUninitvar ; Jt is an output buffer */
         ssi_newton_eval(s, zt, Ft, k == 0 ? Jt : 0);
         /* A non-finite trial value just means the step was too long. */
-        if (ssi_all_finite(n, Ft)) {
+        if (ssi_finite(n, Ft)) {
             phit = ssi_merit(n, Ft, scale);
             if (phit <= (SSI_C(1.0) - SSI_ARMIJO * lambda) * phi0)
                 break;
@@ -343,7 +437,7 @@ static int ssi_newton_linesearch(ssi_newton *s, const ssi_real *dz)
     } else {
         ssi_newton_eval(s, s->z, s->F, s->J);
     }
-    if (!ssi_all_finite(n, s->F) || !ssi_all_finite(n * n, s->J))
+    if (!ssi_finite(n, s->F) || !ssi_finite(n * n, s->J))
         return SSI_ENONFINITE;
     s->fnorm = ssi_maxabs(n, s->F);
     ssi_newton_check_stall(s, f0);
@@ -437,7 +531,7 @@ static int ssi_newton_try_last(ssi_newton *s, const ssi_real *dz,
     for (i = 0; i < n; i++)
         zt[i] = s->z[i] + dz[i];
     ssi_newton_eval(s, zt, Ft, 0);
-    if (!ssi_all_finite(n, Ft))
+    if (!ssi_finite(n, Ft))
         return 0;
     fn = ssi_maxabs(n, Ft);
     if (!(fn <= tol))
@@ -549,12 +643,12 @@ int ssi_newton_resolve(ssi_newton *s, ssi_real omega, ssi_real *z,
         s->z[i] = z[i];
         s->dz[i] = SSI_C(0.0);
     }
-    if (!isfinite(omega) || !ssi_all_finite(n, s->z))
+    if (!isfinite(omega) || !ssi_finite(n, s->z))
         return SSI_ENONFINITE;
     if (s->have_sg)
         s->m->sigma(omega, s->p, s->sg, 0);
     ssi_newton_eval(s, s->z, s->F, s->J);
-    if (!ssi_all_finite(n, s->F) || !ssi_all_finite(n * n, s->J))
+    if (!ssi_finite(n, s->F) || !ssi_finite(n * n, s->J))
         return SSI_ENONFINITE;
     s->fnorm = ssi_maxabs(n, s->F);
     s->stalled = 0;
