@@ -1004,10 +1004,10 @@ static void print_table(const bench *b, const contender_stats *cs,
     printf("\nx(a): time per converged point over ssi-newton's, same run; "
            "F/pt, J/pt: residual and Jacobian\nevaluations per point (GSL's "
            "finite differences count as F); max|dz|: largest deviation\n"
-           "from the ssi-newton path; min..max: spread of us/point over the "
-           "repeats.  ssi-continuation solves its own "
-           "points (Omega step <= grid\nspacing, tangent and stability at "
-           "each), from the same first start.\n\n");
+           "from the reference path; min..max: spread of us/point over the "
+           "repeats.  ssi-continuation\nsolves its own points (Omega step <= "
+           "grid spacing, tangent and stability at each), from\nthe same "
+           "first start.\n\n");
     if (di->ran == 1)
         printf("ssi-derive: %.3f s wall (median of runs; derivation %.3f s, "
                "CSE + emission %.3f s, audit %.3f s)\n", di->wall,
