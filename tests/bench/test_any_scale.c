@@ -6,7 +6,8 @@
  * that 300-point grid, three paths are checked:
  *   - the grid spectrum (continuation + Newton polish, runtime/host);
  *   - a warm-started sweep of ssi_newton_resolve from secant starts, which
- *     is ssi-bench's path and uses the step test (no trailing evaluation);
+ *     is ssi-bench's path and uses the step test (no trailing evaluation),
+ *     also on ssi-bench's 10,000-point grid at G_a = 1;
  *   - ssi_newton_solve from the linear guess at Omega = 1 (`ssi solve`).
  * Each accepted point is re-evaluated here with the model's full residual
  * and must satisfy max|F| <= TOL_REL * S, with S an independent scale of
@@ -84,24 +85,25 @@ static int grid_cb(const ssi_spec_row *row, void *user)
 }
 
 /* The bench's path: a reference sweep, then secant starts through it and
- * ssi_newton_resolve at each point. */
+ * ssi_newton_resolve at each point, on a grid of ngrid <= NFINE points. */
+#define NFINE 10000
 static double sweep_check(const ssi_model *m, const ssi_real *p, double ga,
-                          double alpha, double chi)
+                          double alpha, double chi, int ngrid)
 {
-    static double ref[NGRID][SSI_NZ_MAX];
+    static double ref[NFINE][SSI_NZ_MAX], w[NFINE];
     ssi_real z[SSI_NZ_MAX];
     ssi_newton s;
-    double worst = 0.0, w[NGRID];
+    double worst = 0.0;
     int i, k, it, rc, n = m->nz;
 
-    for (i = 0; i < NGRID; i++)
-        w[i] = 0.05 + (3.0 - 0.05) * (double)i / (NGRID - 1);
+    for (i = 0; i < ngrid; i++)
+        w[i] = 0.05 + (3.0 - 0.05) * (double)i / (ngrid - 1);
     rc = ssi_linear_guess(m, p, (ssi_real)w[0], z);
     if (rc != SSI_SUCCESS) {
         fail("linear guess", ga, alpha, chi, w[0], (double)rc);
         return INFINITY;
     }
-    for (i = 0; i < NGRID; i++) {
+    for (i = 0; i < ngrid; i++) {
         rc = ssi_newton_solve(m, p, (ssi_real)w[i], z, (ssi_real)1e-10, 50,
                               &it);
         if (rc != SSI_SUCCESS) {
@@ -118,7 +120,7 @@ static double sweep_check(const ssi_model *m, const ssi_real *p, double ga,
         fail("newton init", ga, alpha, chi, w[0], (double)rc);
         return INFINITY;
     }
-    for (i = 1; i < NGRID; i++) {
+    for (i = 1; i < ngrid; i++) {
         double zd[SSI_NZ_MAX], r;
         for (k = 0; k < n; k++)
             z[k] = (ssi_real)(i >= 2 ? 2.0 * ref[i - 1][k] - ref[i - 2][k]
@@ -184,7 +186,14 @@ int main(void)
                          sum.omega_reached, (double)sum.failures);
                 worst_grid = fmax(worst_grid, gc.worst);
                 worst_sweep = fmax(worst_sweep,
-                                   sweep_check(m, p, ga, in.alpha, in.chi));
+                                   sweep_check(m, p, ga, in.alpha, in.chi,
+                                               NGRID));
+                /* ssi-bench's grid, where most points end on the step
+                 * test without a trailing evaluation. */
+                if (e == 0)
+                    worst_sweep = fmax(worst_sweep,
+                                       sweep_check(m, p, ga, in.alpha, in.chi,
+                                                   NFINE));
 
                 /* `ssi solve --omega 1`: Newton from the linear guess. */
                 rc = ssi_linear_guess(m, p, (ssi_real)1.0, z);
