@@ -1,6 +1,9 @@
 /*
  * ssi core: dense LU with partial pivoting and the damped Newton solver
- * (INIT / ITERATE / TEST) for the steady-state residual at fixed omega.
+ * (INIT / ITERATE / TEST) for the steady-state residual at fixed omega;
+ * ssi_newton_solve and, for sweeps, ssi_newton_resolve around them, with a
+ * step test that spares the trailing evaluation and a convergence test
+ * that holds at any scale of the forcing.
  */
 #include <float.h>
 #include "ssi_core.h"
@@ -28,9 +31,12 @@
 /* The step test of ssi_newton_solve/resolve: a Newton step dz is taken
  * without evaluating F after it when kappa |dz|^2, the remainder of the
  * quadratic model measured on an earlier full step, is SSI_STEP_MARGIN
- * times below the tolerance and |dz| is no longer than the step that
- * measured kappa.  kappa is re-measured at least every SSI_KAPPA_MAX_AGE
- * solves of a sweep, so it follows the curvature along the branch. */
+ * times below the tolerance, |dz| is at most 4 times the step that
+ * measured kappa and at most SSI_STEP_REL max|z|, and z, z + dz lie on
+ * the smooth piece where kappa was measured (ssi_newton_regime).  kappa is
+ * re-measured at least every SSI_KAPPA_MAX_AGE solves of a sweep, so it
+ * follows the curvature along the branch.  docs/performance.md gives the
+ * margin found against F evaluated after every such step. */
 #define SSI_STEP_MARGIN SSI_C(100.0)
 #define SSI_STEP_REL SSI_C(1e-3)
 #define SSI_KAPPA_MAX_AGE 16
@@ -232,7 +238,7 @@ static ssi_real ssi_merit(int n, const ssi_real *F, ssi_real scale)
 
 /* The sum bounds the size of the terms whose cancellation makes F. */
 ssi_real ssi_fround(int n, const ssi_real *z, const ssi_real *F,
-                           const ssi_real *J)
+                    const ssi_real *J)
 {
     ssi_real m = SSI_C(0.0), t;
     int i, j;
@@ -253,7 +259,7 @@ ssi_real ssi_fround(int n, const ssi_real *z, const ssi_real *F,
  * nothing about the other, and next to a corner the curvature grows like
  * (A - 1)^(-1/2).  So the step test needs to know, for z: bit k set when
  * element k yields (Q_k >= 1), and *q the smallest Q_k - 1 of the yielding
- * elements (HUGE where none yields).  Other models are smooth: 0, HUGE. */
+ * elements (1e30 where none yields).  Other models are smooth: 0, 1e30. */
 static int ssi_newton_regime(const ssi_newton *s, const ssi_real *z,
                              ssi_real *q)
 {
