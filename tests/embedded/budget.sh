@@ -22,10 +22,11 @@ fail=0
 echo "== sizes (arm-none-eabi-size, bytes; text includes .rodata)"
 arm-none-eabi-size -t "$lib" | sed "s|($lib)||; s|ex $lib||"
 read -r lt ld lb < <(arm-none-eabi-size -t "$lib" | awk '/TOTALS/ { print $1, $2, $3 }')
-# The deployable solver: every core object plus the describing function
-# and the largest single building model (a firmware links one variant or
-# one declared model).
-read -r st < <(arm-none-eabi-size "$lib" | awk '
+# The deployable solver: the core objects a firmware needs, the describing
+# function and the largest single model it would link.  Two configurations:
+# a built-in variant (with the Table 1 inputs of params.c and foundation.c)
+# or a declared model (with declared.c; its constants come with the model).
+read -r st std < <(arm-none-eabi-size "$lib" | awk '
     NR > 1 { n = $6; sub(/\.c\.obj.*/, "", n); sz[n] = $1 }
     END {
         core = 0
@@ -34,16 +35,22 @@ read -r st < <(arm-none-eabi-size "$lib" | awk '
         best = 0
         split("paper rotary rigid", v, " ")
         for (i in v) if (sz["ssi_gen_" v[i]] > best) best = sz["ssi_gen_" v[i]]
-        # a declared model (derive/models/) is the alternative to a variant
-        for (k in sz) if (k ~ /^ssi_dm_/ && sz[k] > best) best = sz[k]
-        print core + sz["ssi_gen_df"] + best
+        bestd = 0
+        for (k in sz) if (k ~ /^ssi_dm_/ && sz[k] > bestd) bestd = sz[k]
+        print core - sz["declared"] + sz["ssi_gen_df"] + best,
+              core - sz["params"] - sz["foundation"] + sz["ssi_gen_df"] + bestd
     }')
 read -r _ et _ ed _ eb < <(awk -v archive="libssi_core_$t.a" -f "$here/map_sizes.awk" "$bin/ssi_example_$t.map")
 echo "SIZE $t library(all variants) text=$lt data=$ld bss=$lb"
 echo "SIZE $t core+df+one-model text=$st (budget $text_max)"
+echo "SIZE $t core+df+one-declared-model text=$std (budget $text_max)"
 echo "SIZE $t linked-in-example text=$et data=$ed bss=$eb"
 if (( st > text_max )); then
     echo "FAIL: core + one model .text $st > $text_max"
+    fail=1
+fi
+if (( std > text_max )); then
+    echo "FAIL: core + one declared model .text $std > $text_max"
     fail=1
 fi
 if (( ld != 0 || lb != 0 )); then
