@@ -50,7 +50,7 @@ endforeach()
 if(GINAC_FOUND AND CLN_FOUND)
   add_executable(ssi-derive derive/main.cpp derive/model.cpp derive/cse.cpp
                             derive/emit.cpp derive/modelfile.cpp derive/reduce.cpp
-                            derive/emit_model.cpp)
+                            derive/emit_model.cpp derive/run_models.cpp)
   target_include_directories(ssi-derive PRIVATE derive)
   target_link_libraries(ssi-derive PRIVATE PkgConfig::GINAC PkgConfig::CLN)
   target_compile_options(ssi-derive PRIVATE ${SSI_WARN})

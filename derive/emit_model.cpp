@@ -6,7 +6,9 @@
 #include "emit_model.h"
 #include "cwriter.h"
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 
 using namespace GiNaC;
 
@@ -77,6 +79,13 @@ private:
     const ModelDecl &m_;
     EmitStats &st_;
     std::string rel_, pre_;
+    std::string rsg_name_, kin_name_, forms_name_;
+    // "static void NAME(...)" with its comment and body, in this model's file.
+    std::string define(const std::string &kind, const std::string &comment, const std::string &proto,
+                       const std::string &body, std::string &name) {
+        name = pre_ + "_" + kind;
+        return comment + "static void " + name + proto + "\n" + body + "\n";
+    }
     Names names_;
     std::map<ex, int, ex_is_less> pidx_;
     int nsig_;
@@ -270,12 +279,15 @@ std::string ModelEmitter::residual_fns() {
     for (const ex &q : r_.Qz) all.push_back(q);
     for (const ex &a : law_args_) all.push_back(a);
     const int nz = 2 * r_.ns, ne = r_.ne;
-    os << "/* The averaged equations in Cartesian unknowns z on the coefficients\n"
+    const long after0 = st_.after.total();
+    std::ostringstream cm;
+    cm << "/* The averaged equations in Cartesian unknowns z on the coefficients\n"
           " * sg (and dsg, read only for dFdomega): F[" << nz << "], J = dF/dz row-major,\n"
-          " * dFdomega = dF/dOmega. */\n"
-       << "static void " << pre_ << "_residual_sg(ssi_real omega, const ssi_real *sg,\n"
-       << "    const ssi_real *dsg, const ssi_real *z, const ssi_real *p, ssi_real *F,\n"
-       << "    ssi_real *J, ssi_real *dFdomega)\n{\n";
+          " * dFdomega = dF/dOmega. */\n";
+    const std::string proto = "(ssi_real omega, const ssi_real *sg,\n"
+                              "    const ssi_real *dsg, const ssi_real *z, const ssi_real *p, ssi_real *F,\n"
+                              "    ssi_real *J, ssi_real *dFdomega)";
+    os << "{\n";
     if (ne > 0) os << "    ssi_real d[" << ne << "][4];\n";
     os << read_p(all) << zdecl(all);
     CPrinter pr(n);
@@ -298,14 +310,17 @@ std::string ModelEmitter::residual_fns() {
     fw.block({jt, J}, "        ");
     os << "    }\n    if (dFdomega) {\n";
     fw.block({dt, dF}, "        ");
-    os << "    }\n}\n\n";
-    os << "static void " << pre_ << "_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,\n"
-       << "    ssi_real *F, ssi_real *J, ssi_real *dFdomega)\n{\n"
-       << "    ssi_real sg[" << nsig_ << "], dsg[" << nsig_ << "];\n"
-       << "    " << pre_ << "_coef(omega, p, sg, dFdomega ? dsg : 0);\n"
-       << "    " << pre_ << "_residual_sg(omega, sg, dsg, z, p, F, J, dFdomega);\n"
-       << "}\n\n";
-    return os.str();
+    os << "    }\n}\n";
+    (void)after0;
+    std::ostringstream w;
+    w << define("residual_sg", cm.str(), proto, os.str(), rsg_name_);
+    w << "static void " << pre_ << "_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,\n"
+      << "    ssi_real *F, ssi_real *J, ssi_real *dFdomega)\n{\n"
+      << "    ssi_real sg[" << nsig_ << "], dsg[" << nsig_ << "];\n"
+      << "    " << pre_ << "_coef(omega, p, sg, dFdomega ? dsg : 0);\n"
+      << "    " << rsg_name_ << "(omega, sg, dsg, z, p, F, J, dFdomega);\n"
+      << "}\n\n";
+    return w.str();
 }
 
 std::string ModelEmitter::kinematics_fn() {
@@ -327,11 +342,12 @@ std::string ModelEmitter::kinematics_fn() {
     }
     std::vector<ex> all = dv;
     all.insert(all.end(), dq.begin(), dq.end());
-    os << "/* Element kinematics: delta_e/yield_e = kappa_e . Gamma (re, im), its\n"
-          " * squared modulus Q_e and dQ_e/dz; each output nullable. */\n"
-       << "static void " << pre_ << "_kinematics(const ssi_real *z, const ssi_real *p,\n"
-       << "    ssi_real *delta, ssi_real *Q, ssi_real *dQ)\n{\n"
-       << read_p(all) << zdecl(all);
+    const long after0 = st_.after.total();
+    const std::string cm = "/* Element kinematics: delta_e/yield_e = kappa_e . Gamma (re, im), its\n"
+                           " * squared modulus Q_e and dQ_e/dz; each output nullable. */\n";
+    const std::string proto = "(const ssi_real *z, const ssi_real *p,\n"
+                              "    ssi_real *delta, ssi_real *Q, ssi_real *dQ)";
+    os << "{\n" << read_p(all) << zdecl(all);
     FunctionWriter fw(os, names_, "t", st_);
     os << "    if (Q) {\n";
     fw.block({qt, qv}, "        ");
@@ -339,8 +355,9 @@ std::string ModelEmitter::kinematics_fn() {
     fw.block({dtg, dv}, "        ");
     os << "    }\n    if (dQ) {\n";
     fw.block({dqt, dq}, "        ");
-    os << "    }\n}\n\n";
-    return os.str();
+    os << "    }\n}\n";
+    (void)after0;
+    return define("kinematics", cm, proto, os.str(), kin_name_);
 }
 
 std::string ModelEmitter::forms_fn() {
@@ -353,17 +370,18 @@ std::string ModelEmitter::forms_fn() {
         v.push_back(r_.form_r[k]);
         v.push_back(r_.form_i[k]);
     }
-    os << "/* The amp/phase outputs' linear forms in z, (re, im) each. */\n"
-       << "static void " << pre_ << "_forms(const ssi_real *z, const ssi_real *p, ssi_real *w)\n{\n"
-       << read_p(v) << zdecl(v);
+    const long after0 = st_.after.total();
+    os << "{\n" << read_p(v) << zdecl(v);
     if (zdecl(v).empty()) os << "    (void)z;\n";
     if (v.empty()) os << "    (void)w;\n";
     else {
         FunctionWriter fw(os, names_, "t", st_);
         fw.block({t, v}, "    ");
     }
-    os << "}\n\n";
-    return os.str();
+    os << "}\n";
+    (void)after0;
+    return define("forms", "/* The amp/phase outputs' linear forms in z, (re, im) each. */\n",
+                  "(const ssi_real *z, const ssi_real *p, ssi_real *w)", os.str(), forms_name_);
 }
 
 std::string ModelEmitter::td_fn() {
@@ -451,13 +469,13 @@ std::string ModelEmitter::model_struct() {
        << "    { " << c_string(m_.name) << ", " << c_string(m_.description) << ",\n"
        << "      " << nz << ", " << r_.psyms.size() << ", " << nsig_ << ", " << pre_ << "_z_names, "
        << pre_ << "_param_names,\n"
-       << "      " << pre_ << "_coef, " << pre_ << "_residual, 0, 0, 0, 0, 0, 0, " << pre_ << "_residual_sg,\n"
-       << "      " << r_.ne << ", " << pre_ << "_kinematics },\n"
+       << "      " << pre_ << "_coef, " << pre_ << "_residual, 0, 0, 0, 0, 0, 0, " << rsg_name_ << ",\n"
+       << "      " << r_.ne << ", " << kin_name_ << " },\n"
        << "    " << c_string(rel_) << ",\n"
        << "    " << m_.inputs.size() << ", " << pre_ << "_inputs, " << pre_ << "_constants,\n"
        << "    " << r_.ns << ", " << r_.nf << ", " << pre_ << "_dof_names, " << pre_ << "_structure, "
        << (r_.ne > 0 ? pre_ + "_element_names" : nul) << ",\n"
-       << "    " << form << ", " << pre_ << "_forms,\n"
+       << "    " << form << ", " << forms_name_ << ",\n"
        << "    " << m_.outputs.size() << ", " << (m_.outputs.empty() ? nul : pre_ + "_outputs") << ",\n"
        << "    " << pre_ << "_td_matrices,\n"
        << "    " << m_.checks.size() << ", " << (m_.checks.empty() ? nul : pre_ + "_check_names") << ", "
@@ -494,28 +512,71 @@ std::string ModelEmitter::run() {
 
 } // namespace
 
+ModelText emit_model_text(const ReducedModel &r) {
+    ModelText t;
+    EmitStats one;
+    ModelEmitter em(r, one, r.m->path);
+    t.name = r.m->name;
+    t.description = r.m->description;
+    t.text = em.run();
+    t.sources = r.m->sources;
+    t.before = one.before.total();
+    t.after = one.after.total();
+    t.maxima = {2 * r.ns, r.ne, r.nf, static_cast<int>(r.m->inputs.size()), static_cast<int>(r.psyms.size()),
+                static_cast<int>(r.cs.size()), static_cast<int>(r.m->outputs.size()), static_cast<int>(r.form_r.size())};
+    return t;
+}
+
+// Length-prefixed fields: "<n>\n<n bytes>".
+namespace {
+void put(std::string &out, const std::string &f) { out += std::to_string(f.size()) + "\n" + f; }
+std::string get(const std::string &in, size_t &pos) {
+    size_t nl = in.find('\n', pos);
+    if (nl == std::string::npos) throw std::runtime_error("truncated model record");
+    size_t n = std::stoul(in.substr(pos, nl - pos));
+    if (nl + 1 + n > in.size()) throw std::runtime_error("truncated model record");
+    std::string f = in.substr(nl + 1, n);
+    pos = nl + 1 + n;
+    return f;
+}
+} // namespace
+
+std::string serialize(const ModelText &t) {
+    std::string o;
+    for (const std::string *f : {&t.name, &t.description, &t.text}) put(o, *f);
+    put(o, std::to_string(t.sources.size()));
+    for (const std::string &s : t.sources) put(o, s);
+    put(o, std::to_string(t.before));
+    put(o, std::to_string(t.after));
+    for (int v : t.maxima) put(o, std::to_string(v));
+    return o;
+}
+
+ModelText deserialize(const std::string &in) {
+    ModelText t;
+    size_t pos = 0;
+    t.name = get(in, pos);
+    t.description = get(in, pos);
+    t.text = get(in, pos);
+    size_t n = std::stoul(get(in, pos));
+    for (size_t k = 0; k < n; ++k) t.sources.push_back(get(in, pos));
+    t.before = std::stol(get(in, pos));
+    t.after = std::stol(get(in, pos));
+    for (int &v : t.maxima) v = std::stoi(get(in, pos));
+    return t;
+}
+
 std::vector<std::pair<std::string, std::string>>
-emit_models(const std::vector<ReducedModel> &rs, EmitStats &st) {
+assemble_models(const std::vector<ModelText> &ms, EmitStats &st) {
     std::vector<std::pair<std::string, std::string>> files;
-    int nz = 0, ne = 0, nin = 0, np = 0, nsig = 0, nout = 0, nf = 0, nforms = 0;
+    std::array<int, 8> mx{};
     std::vector<std::string> all_sources;
-    for (const ReducedModel &r : rs) {
-        const ModelDecl &copy = *r.m;
-        const ReducedModel &rr = r;
-        EmitStats one;
-        ModelEmitter em(rr, one, r.m->path);
-        files.emplace_back("ssi_dm_" + r.m->name + ".c", em.run());
-        st.before += one.before;
-        st.after += one.after;
-        nz = std::max(nz, 2 * r.ns);
-        ne = std::max(ne, r.ne);
-        nf = std::max(nf, r.nf);
-        nin = std::max(nin, static_cast<int>(r.m->inputs.size()));
-        np = std::max(np, static_cast<int>(r.psyms.size()));
-        nsig = std::max(nsig, static_cast<int>(r.cs.size()));
-        nout = std::max(nout, static_cast<int>(r.m->outputs.size()));
-        nforms = std::max(nforms, static_cast<int>(r.form_r.size()));
-        for (const std::string &s : copy.sources)
+    for (const ModelText &t : ms) {
+        files.emplace_back("ssi_dm_" + t.name + ".c", t.text);
+        st.before.add += t.before;   // totals only: the split by kind stays per file
+        st.after.add += t.after;
+        for (size_t k = 0; k < mx.size(); ++k) mx[k] = std::max(mx[k], t.maxima[k]);
+        for (const std::string &s : t.sources)
             if (std::find(all_sources.begin(), all_sources.end(), s) == all_sources.end()) all_sources.push_back(s);
     }
     std::ostringstream h;
@@ -523,12 +584,12 @@ emit_models(const std::vector<ReducedModel> &rs, EmitStats &st) {
       << "/* The declared models (derive/models/), their compile-time maxima (size\n"
          " * caller workspaces with these) and the registry. */\n"
       << "#ifndef SSI_MODELS_H\n#define SSI_MODELS_H\n\n#include \"ssi_dmodel.h\"\n\n"
-      << "#define SSI_DM_NZ_MAX " << nz << "\n#define SSI_DM_NE_MAX " << ne << "\n#define SSI_DM_NF_MAX " << nf
-      << "\n#define SSI_DM_NIN_MAX " << nin << "\n#define SSI_DM_NP_MAX " << np << "\n#define SSI_DM_NSIGMA_MAX "
-      << nsig << "\n#define SSI_DM_NOUT_MAX " << nout << "\n#define SSI_DM_NFORMS_MAX " << std::max(nforms, 1)
+      << "#define SSI_DM_NZ_MAX " << mx[0] << "\n#define SSI_DM_NE_MAX " << mx[1] << "\n#define SSI_DM_NF_MAX " << mx[2]
+      << "\n#define SSI_DM_NIN_MAX " << mx[3] << "\n#define SSI_DM_NP_MAX " << mx[4] << "\n#define SSI_DM_NSIGMA_MAX "
+      << mx[5] << "\n#define SSI_DM_NOUT_MAX " << mx[6] << "\n#define SSI_DM_NFORMS_MAX " << std::max(mx[7], 1)
       << "\n\n#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n";
-    for (const ReducedModel &r : rs)
-        h << "extern const ssi_dmodel ssi_dmodel_" << r.m->name << ";   /* " << r.m->description << " */\n";
+    for (const ModelText &t : ms)
+        h << "extern const ssi_dmodel ssi_dmodel_" << t.name << ";   /* " << t.description << " */\n";
     h << "\n/* Every declared model, in file-name order. */\n"
       << "extern const ssi_dmodel *const ssi_dmodels[];\nextern const int ssi_dmodel_count;\n\n"
       << "#ifdef __cplusplus\n}\n#endif\n#endif\n";
@@ -536,8 +597,8 @@ emit_models(const std::vector<ReducedModel> &rs, EmitStats &st) {
     std::ostringstream g;
     g << banner(all_sources) << "/* Registry of the declared models. */\n#include \"ssi_models.h\"\n\n"
       << "const ssi_dmodel *const ssi_dmodels[] = {\n";
-    for (const ReducedModel &r : rs) g << "    &ssi_dmodel_" << r.m->name << ",\n";
-    g << "};\n\nconst int ssi_dmodel_count = " << rs.size() << ";\n";
+    for (const ModelText &t : ms) g << "    &ssi_dmodel_" << t.name << ",\n";
+    g << "};\n\nconst int ssi_dmodel_count = " << ms.size() << ";\n";
     files.emplace_back("ssi_models_registry.c", g.str());
     return files;
 }

@@ -3,7 +3,7 @@
 // Usage: ssi-derive --out DIR --preamble derive/preamble.h
 //        ssi-derive --out DIR --model derive/models/X.model [--model ...]
 //        ssi-derive --audit FILE.json [--audit-md FILE.md] [--printed FILE]
-#include "emit_model.h"
+#include "run_models.h"
 #include "ssi_derive.h"
 
 #include <chrono>
@@ -64,35 +64,6 @@ static void stabilise_address_space(char **argv) {
     execv("/proc/self/exe", argv);
 }
 
-// Declared models: parse, derive and emit every file before writing any,
-// so a bad model file writes nothing.  Exit 2 for a bad model file.
-static int run_models(const std::vector<std::string> &files, const std::string &out) {
-    try {
-        auto t0 = std::chrono::steady_clock::now();
-        std::vector<ssi::ModelDecl> decls;
-        decls.reserve(files.size());
-        for (const std::string &f : files) decls.push_back(ssi::parse_model_file(f));
-        std::vector<ssi::ReducedModel> rs;
-        for (const ssi::ModelDecl &d : decls) rs.push_back(ssi::reduce_model(d));
-        auto t1 = std::chrono::steady_clock::now();
-        ssi::EmitStats st;
-        auto texts = ssi::emit_models(rs, st);
-        std::filesystem::create_directories(out);
-        for (auto &f : texts) ssi::write_text(out + "/" + f.first, f.second);
-        std::chrono::duration<double> dd = t1 - t0, de = std::chrono::steady_clock::now() - t1;
-        std::cout << "ssi-derive: " << files.size() << " model file(s): derivation " << dd.count()
-                  << " s, CSE + emission " << de.count() << " s; operations " << st.before.total()
-                  << " -> " << st.after.total() << " after CSE\n";
-    } catch (const ssi::ModelError &e) {
-        std::cerr << e.what() << "\n";
-        return 2;
-    } catch (const std::exception &e) {
-        std::cerr << "ssi-derive: " << e.what() << "\n";
-        return 1;
-    }
-    return 0;
-}
-
 int main(int argc, char **argv) {
     stabilise_address_space(argv);
     std::string out, preamble, audit_json, audit_md, printed;
@@ -120,7 +91,7 @@ int main(int argc, char **argv) {
         return usage("--model and --preamble are separate runs (GiNaC's term order depends on what ran before)");
     if (!model_files.empty()) {
         if (!audit_json.empty() || !audit_md.empty()) return usage("--audit is a separate run from --model");
-        return run_models(model_files, out);
+        return ssi::run_models(model_files, out);
     }
     try {
         auto t0 = std::chrono::steady_clock::now();

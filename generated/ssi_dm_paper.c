@@ -62,7 +62,7 @@ static void ssi_dm_paper_constants(const double *in, ssi_real *p)
     const ssi_real k_w_x = SSI_C(1.0);
     const ssi_real k_delta_y = SSI_C(1.0);
     const ssi_real k_J1 = in_gyration_ratio*in_gyration_ratio;
-    const ssi_real k_eta = -SSI_C(2.0)*in_ebar/(in_ebar - in_omega_theta);
+    const ssi_real k_eta = SSI_C(2.0)*in_ebar/(in_omega_theta - in_ebar);
     const ssi_real k_k1x = SSI_C(1.0)/(SSI_C(2.0) + k_eta);
     const ssi_real k_k2x = (SSI_C(1.0) + k_eta)/(SSI_C(2.0) + k_eta);
     const ssi_real k_C1 = SSI_C(2.0)*in_zeta_x;
@@ -170,16 +170,16 @@ static void ssi_dm_paper_coef(ssi_real omega, const ssi_real *p, ssi_real *sigma
     /* intermediate terms (4) */
     const ssi_real s4 = er2*er5 - er1*er6;
     const ssi_real s5 = er2*er4 - er0*er6;
-    const ssi_real s6 = er3*er5 - er1*er7;
-    const ssi_real s7 = er0*er7 - er3*er4;
+    const ssi_real s6 = er1*er7 - er3*er5;
+    const ssi_real s7 = er3*er4 - er0*er7;
     const ssi_real yr0_0 = (Di1*ei5*er2 + Dr1*s4)*iD1;
     const ssi_real yi0_0 = (Dr1*ei5*er2 - Di1*s4)*iD1;
     const ssi_real yr1_0 = -(Dr1*s5 - Di1*ei0*er6)*iD1;
     const ssi_real yi1_0 = (Di1*s5 + Dr1*ei0*er6)*iD1;
-    const ssi_real yr0_2 = (Di1*ei5*er3 + Dr1*s6)*iD1;
-    const ssi_real yi0_2 = -(Di1*s6 - Dr1*ei5*er3)*iD1;
-    const ssi_real yr1_2 = (Di1*ei0*er7 + Dr1*s7)*iD1;
-    const ssi_real yi1_2 = -(Di1*s7 - Dr1*ei0*er7)*iD1;
+    const ssi_real yr0_2 = -(Dr1*s6 - Di1*ei5*er3)*iD1;
+    const ssi_real yi0_2 = (Di1*s6 + Dr1*ei5*er3)*iD1;
+    const ssi_real yr1_2 = (Di1*ei0*er7 - Dr1*s7)*iD1;
+    const ssi_real yi1_2 = (Di1*s7 + Dr1*ei0*er7)*iD1;
     const ssi_real Dr2 = er8;
     const ssi_real Di2 = ei8;
     /* intermediate terms (0) */
@@ -236,21 +236,21 @@ static void ssi_dm_paper_coef(ssi_real omega, const ssi_real *p, ssi_real *sigma
         const ssi_real dDi1 = dei0*er5 + dei5*er0 + der0*ei5 + der5*ei0;
         /* intermediate terms (8) */
         const ssi_real s13 = dDr1*yr0_0 + der1*er6 + der6*er1 - dDi1*yi0_0 - der2*er5 - der5*er2;
-        const ssi_real s14 = dei5*er2 + der2*ei5 - dDi1*yr0_0 - dDr1*yi0_0;
-        const ssi_real s15 = dei0*er6 + der6*ei0 - dDi1*yr1_0 - dDr1*yi1_0;
-        const ssi_real s16 = dDi1*yi1_0 + der0*er6 + der6*er0 - dDr1*yr1_0 - der2*er4 - der4*er2;
+        const ssi_real s14 = dDi1*yr0_0 + dDr1*yi0_0 - dei5*er2 - der2*ei5;
+        const ssi_real s15 = dDr1*yr1_0 + der2*er4 + der4*er2 - dDi1*yi1_0 - der0*er6 - der6*er0;
+        const ssi_real s16 = dDi1*yr1_0 + dDr1*yi1_0 - dei0*er6 - der6*ei0;
         const ssi_real s17 = dDr1*yr0_2 + der1*er7 + der7*er1 - dDi1*yi0_2 - der3*er5 - der5*er3;
         const ssi_real s18 = dDi1*yr0_2 + dDr1*yi0_2 - dei5*er3 - der3*ei5;
         const ssi_real s19 = dDr1*yr1_2 + der3*er4 + der4*er3 - dDi1*yi1_2 - der0*er7 - der7*er0;
-        const ssi_real s20 = dDi1*yr1_2 + dDr1*yi1_2 - dei0*er7 - der7*ei0;
-        const ssi_real dyr0_0 = -(Dr1*s13 - Di1*s14)*iD1;
-        const ssi_real dyi0_0 = (Di1*s13 + Dr1*s14)*iD1;
-        const ssi_real dyr1_0 = (Di1*s15 + Dr1*s16)*iD1;
-        const ssi_real dyi1_0 = (Dr1*s15 - Di1*s16)*iD1;
+        const ssi_real s20 = dei0*er7 + der7*ei0 - dDi1*yr1_2 - dDr1*yi1_2;
+        const ssi_real dyr0_0 = -(Di1*s14 + Dr1*s13)*iD1;
+        const ssi_real dyi0_0 = -(Dr1*s14 - Di1*s13)*iD1;
+        const ssi_real dyr1_0 = -(Di1*s16 + Dr1*s15)*iD1;
+        const ssi_real dyi1_0 = -(Dr1*s16 - Di1*s15)*iD1;
         const ssi_real dyr0_2 = -(Di1*s18 + Dr1*s17)*iD1;
-        const ssi_real dyi0_2 = -(Dr1*s18 - Di1*s17)*iD1;
-        const ssi_real dyr1_2 = -(Di1*s20 + Dr1*s19)*iD1;
-        const ssi_real dyi1_2 = -(Dr1*s20 - Di1*s19)*iD1;
+        const ssi_real dyi0_2 = (Di1*s17 - Dr1*s18)*iD1;
+        const ssi_real dyr1_2 = -(Dr1*s19 - Di1*s20)*iD1;
+        const ssi_real dyi1_2 = (Di1*s19 + Dr1*s20)*iD1;
         const ssi_real dDr2 = der8;
         const ssi_real dDi2 = dei8;
         /* intermediate terms (2) */
@@ -318,7 +318,7 @@ static void ssi_dm_paper_residual_sg(ssi_real omega, const ssi_real *sg,
     if (J) {
         /* intermediate terms (0) */
         const ssi_real pr0_0 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t0 + d[0][0];
-        const ssi_real pi0_0 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t0 - d[0][1];
+        const ssi_real pi0_0 = -SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t0 - d[0][1];
         const ssi_real pr0_1 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t1 + d[0][1];
         const ssi_real pi0_1 = d[0][0] - SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t1;
         const ssi_real pr0_2 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t0 + d[0][0];
@@ -328,7 +328,7 @@ static void ssi_dm_paper_residual_sg(ssi_real omega, const ssi_real *sg,
         const ssi_real pr1_0 = SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t2 + d[1][0];
         const ssi_real pi1_0 = -SSI_C(2.0)*(d[1][3]*t2 - d[1][2]*t3)*t2 - d[1][1];
         const ssi_real pr1_1 = SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t3 + d[1][1];
-        const ssi_real pi1_1 = d[1][0] - SSI_C(2.0)*(d[1][3]*t2 - d[1][2]*t3)*t3;
+        const ssi_real pi1_1 = SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t3 + d[1][0];
         const ssi_real pr1_2 = -SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t2 - d[1][0];
         const ssi_real pi1_2 = d[1][1] - SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t2;
         const ssi_real pr1_3 = -SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t3 - d[1][1];

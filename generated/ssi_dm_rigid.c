@@ -48,7 +48,7 @@ static void ssi_dm_rigid_constants(const double *in, ssi_real *p)
     const ssi_real k_w_x = SSI_C(1.0);
     const ssi_real k_delta_y = SSI_C(1.0);
     const ssi_real k_J1 = in_gyration_ratio*in_gyration_ratio;
-    const ssi_real k_eta = -SSI_C(2.0)*in_ebar/(in_ebar - in_omega_theta);
+    const ssi_real k_eta = SSI_C(2.0)*in_ebar/(in_omega_theta - in_ebar);
     const ssi_real k_k1x = SSI_C(1.0)/(SSI_C(2.0) + k_eta);
     const ssi_real k_k2x = (SSI_C(1.0) + k_eta)/(SSI_C(2.0) + k_eta);
     const ssi_real k_C1 = SSI_C(2.0)*in_zeta_x;
@@ -151,7 +151,7 @@ static void ssi_dm_rigid_residual_sg(ssi_real omega, const ssi_real *sg,
     const ssi_real z2 = z[2];
     const ssi_real z3 = z[3];
     const ssi_real Q0 = (z0 + z2)*(z0 + z2) + (z1 + z3)*(z1 + z3);
-    const ssi_real Q1 = (z1 - z3)*(z1 - z3) + (z2 - z0)*(z2 - z0);
+    const ssi_real Q1 = (z2 - z0)*(z2 - z0) + (z3 - z1)*(z3 - z1);
     ssi_gen_df(Q0, in_alpha, d[0]);
     ssi_gen_df(Q1, in_alpha, d[1]);
     (void)omega;
@@ -160,11 +160,11 @@ static void ssi_dm_rigid_residual_sg(ssi_real omega, const ssi_real *sg,
     const ssi_real t0 = z0 + z2;
     const ssi_real t1 = z1 + z3;
     const ssi_real t2 = z2 - z0;
-    const ssi_real t3 = z1 - z3;
+    const ssi_real t3 = z3 - z1;
     const ssi_real fr0 = d[0][0]*t0 + d[0][1]*t1;
     const ssi_real fi0 = d[0][0]*t1 - d[0][1]*t0;
-    const ssi_real fr1 = d[1][1]*t3 - d[1][0]*t2;
-    const ssi_real fi1 = d[1][0]*t3 + d[1][1]*t2;
+    const ssi_real fr1 = -d[1][0]*t2 - d[1][1]*t3;
+    const ssi_real fi1 = d[1][1]*t2 - d[1][0]*t3;
     /* intermediate terms (0) */
     F[0] = fr0*sg[12] + fr1*sg[14] + sg[0]*z0 + sg[8] - fi0*sg[13] - fi1*sg[15] - sg[1]*z1;
     F[1] = fi0*sg[12] + fi1*sg[14] + fr0*sg[13] + fr1*sg[15] + sg[0]*z1 + sg[1]*z0 + sg[9];
@@ -175,19 +175,19 @@ static void ssi_dm_rigid_residual_sg(ssi_real omega, const ssi_real *sg,
         const ssi_real pr0_0 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t0 + d[0][0];
         const ssi_real pi0_0 = -SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t0 - d[0][1];
         const ssi_real pr0_1 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t1 + d[0][1];
-        const ssi_real pi0_1 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t1 + d[0][0];
+        const ssi_real pi0_1 = d[0][0] - SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t1;
         const ssi_real pr0_2 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t0 + d[0][0];
         const ssi_real pi0_2 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t0 - d[0][1];
         const ssi_real pr0_3 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t1 + d[0][1];
         const ssi_real pi0_3 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t1 + d[0][0];
-        const ssi_real pr1_0 = SSI_C(2.0)*(d[1][2]*t2 - d[1][3]*t3)*t2 + d[1][0];
-        const ssi_real pi1_0 = -SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t2 - d[1][1];
-        const ssi_real pr1_1 = d[1][1] - SSI_C(2.0)*(d[1][2]*t2 - d[1][3]*t3)*t3;
-        const ssi_real pi1_1 = SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t3 + d[1][0];
-        const ssi_real pr1_2 = SSI_C(2.0)*(d[1][3]*t3 - d[1][2]*t2)*t2 - d[1][0];
-        const ssi_real pi1_2 = SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t2 + d[1][1];
-        const ssi_real pr1_3 = -SSI_C(2.0)*(d[1][3]*t3 - d[1][2]*t2)*t3 - d[1][1];
-        const ssi_real pi1_3 = -SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t3 - d[1][0];
+        const ssi_real pr1_0 = SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t2 + d[1][0];
+        const ssi_real pi1_0 = SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t2 - d[1][1];
+        const ssi_real pr1_1 = SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t3 + d[1][1];
+        const ssi_real pi1_1 = d[1][0] - SSI_C(2.0)*(d[1][3]*t2 - d[1][2]*t3)*t3;
+        const ssi_real pr1_2 = -SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t2 - d[1][0];
+        const ssi_real pi1_2 = d[1][1] - SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t2;
+        const ssi_real pr1_3 = -SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t3 - d[1][1];
+        const ssi_real pi1_3 = -SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t3 - d[1][0];
         /* intermediate terms (0) */
         J[0] = pr0_0*sg[12] + pr1_0*sg[14] + sg[0] - pi0_0*sg[13] - pi1_0*sg[15];
         J[1] = pr0_1*sg[12] + pr1_1*sg[14] - pi0_1*sg[13] - pi1_1*sg[15] - sg[1];
@@ -236,7 +236,7 @@ static void ssi_dm_rigid_kinematics(const ssi_real *z, const ssi_real *p,
     if (Q) {
         /* intermediate terms (0) */
         Q[0] = (z0 + z2)*(z0 + z2) + (z1 + z3)*(z1 + z3);
-        Q[1] = (z1 - z3)*(z1 - z3) + (z2 - z0)*(z2 - z0);
+        Q[1] = (z2 - z0)*(z2 - z0) + (z3 - z1)*(z3 - z1);
     }
     if (delta) {
         /* intermediate terms (0) */

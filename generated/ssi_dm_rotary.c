@@ -176,16 +176,16 @@ static void ssi_dm_rotary_coef(ssi_real omega, const ssi_real *p, ssi_real *sigm
     const ssi_real iD1 = SSI_C(1.0)/(Di1*Di1 + Dr1*Dr1);
     /* intermediate terms (4) */
     const ssi_real s4 = er2*er5 - er1*er6;
-    const ssi_real s5 = er2*er4 - er0*er6;
+    const ssi_real s5 = er0*er6 - er2*er4;
     const ssi_real s6 = er1*er7 - er3*er5;
     const ssi_real s7 = er3*er4 - er0*er7;
     const ssi_real yr0_0 = (Di1*ei5*er2 + Dr1*s4)*iD1;
     const ssi_real yi0_0 = -(Di1*s4 - Dr1*ei5*er2)*iD1;
-    const ssi_real yr1_0 = -(Dr1*s5 - Di1*ei0*er6)*iD1;
-    const ssi_real yi1_0 = (Di1*s5 + Dr1*ei0*er6)*iD1;
-    const ssi_real yr0_2 = (Di1*ei5*er3 - Dr1*s6)*iD1;
+    const ssi_real yr1_0 = (Di1*ei0*er6 + Dr1*s5)*iD1;
+    const ssi_real yi1_0 = -(Di1*s5 - Dr1*ei0*er6)*iD1;
+    const ssi_real yr0_2 = -(Dr1*s6 - Di1*ei5*er3)*iD1;
     const ssi_real yi0_2 = (Di1*s6 + Dr1*ei5*er3)*iD1;
-    const ssi_real yr1_2 = (Di1*ei0*er7 - Dr1*s7)*iD1;
+    const ssi_real yr1_2 = -(Dr1*s7 - Di1*ei0*er7)*iD1;
     const ssi_real yi1_2 = (Di1*s7 + Dr1*ei0*er7)*iD1;
     const ssi_real Dr2 = er8;
     const ssi_real Di2 = ei8;
@@ -246,24 +246,24 @@ static void ssi_dm_rotary_coef(ssi_real omega, const ssi_real *p, ssi_real *sigm
         const ssi_real s14 = dDi1*yr0_0 + dDr1*yi0_0 - dei5*er2 - der2*ei5;
         const ssi_real s15 = dei0*er6 + der6*ei0 - dDi1*yr1_0 - dDr1*yi1_0;
         const ssi_real s16 = dDi1*yi1_0 + der0*er6 + der6*er0 - dDr1*yr1_0 - der2*er4 - der4*er2;
-        const ssi_real s17 = dDi1*yi0_2 + der3*er5 + der5*er3 - dDr1*yr0_2 - der1*er7 - der7*er1;
-        const ssi_real s18 = dDi1*yr0_2 + dDr1*yi0_2 - dei5*er3 - der3*ei5;
-        const ssi_real s19 = dei0*er7 + der7*ei0 - dDi1*yr1_2 - dDr1*yi1_2;
-        const ssi_real s20 = dDi1*yi1_2 + der0*er7 + der7*er0 - dDr1*yr1_2 - der3*er4 - der4*er3;
+        const ssi_real s17 = dei5*er3 + der3*ei5 - dDi1*yr0_2 - dDr1*yi0_2;
+        const ssi_real s18 = dDi1*yi0_2 + der3*er5 + der5*er3 - dDr1*yr0_2 - der1*er7 - der7*er1;
+        const ssi_real s19 = dDr1*yr1_2 + der3*er4 + der4*er3 - dDi1*yi1_2 - der0*er7 - der7*er0;
+        const ssi_real s20 = dei0*er7 + der7*ei0 - dDi1*yr1_2 - dDr1*yi1_2;
         const ssi_real dyr0_0 = (Dr1*s13 - Di1*s14)*iD1;
         const ssi_real dyi0_0 = -(Di1*s13 + Dr1*s14)*iD1;
         const ssi_real dyr1_0 = (Di1*s15 + Dr1*s16)*iD1;
         const ssi_real dyi1_0 = (Dr1*s15 - Di1*s16)*iD1;
-        const ssi_real dyr0_2 = -(Di1*s18 - Dr1*s17)*iD1;
-        const ssi_real dyi0_2 = -(Di1*s17 + Dr1*s18)*iD1;
-        const ssi_real dyr1_2 = (Di1*s19 + Dr1*s20)*iD1;
-        const ssi_real dyi1_2 = (Dr1*s19 - Di1*s20)*iD1;
+        const ssi_real dyr0_2 = (Di1*s17 + Dr1*s18)*iD1;
+        const ssi_real dyi0_2 = (Dr1*s17 - Di1*s18)*iD1;
+        const ssi_real dyr1_2 = (Di1*s20 - Dr1*s19)*iD1;
+        const ssi_real dyi1_2 = (Di1*s19 + Dr1*s20)*iD1;
         const ssi_real dDr2 = der8;
         const ssi_real dDi2 = dei8;
         /* intermediate terms (2) */
         const ssi_real s21 = dDi2*yi2_1 + der9 - dDr2*yr2_1;
         const ssi_real s22 = dDi2*yr2_1 + dDr2*yi2_1;
-        const ssi_real dyr2_1 = (Dr2*s21 - Di2*s22)*iD2;
+        const ssi_real dyr2_1 = -(Di2*s22 - Dr2*s21)*iD2;
         const ssi_real dyi2_1 = -(Di2*s21 + Dr2*s22)*iD2;
         /* intermediate terms (0) */
         dsigma[0] = -SSI_C(2.0)*omega - der10*yr0_0 - der11*yr1_0 - dyr0_0*er10 - dyr1_0*er11;
@@ -303,7 +303,7 @@ static void ssi_dm_rotary_residual_sg(ssi_real omega, const ssi_real *sg,
     const ssi_real z2 = z[2];
     const ssi_real z3 = z[3];
     const ssi_real Q0 = (z0 + z2)*(z0 + z2) + (z1 + z3)*(z1 + z3);
-    const ssi_real Q1 = (z0 - z2)*(z0 - z2) + (z3 - z1)*(z3 - z1);
+    const ssi_real Q1 = (z2 - z0)*(z2 - z0) + (z3 - z1)*(z3 - z1);
     ssi_gen_df(Q0, in_alpha, d[0]);
     ssi_gen_df(Q1, in_alpha, d[1]);
     (void)omega;
@@ -311,12 +311,12 @@ static void ssi_dm_rotary_residual_sg(ssi_real omega, const ssi_real *sg,
     /* intermediate terms (4) */
     const ssi_real t0 = z0 + z2;
     const ssi_real t1 = z1 + z3;
-    const ssi_real t2 = z3 - z1;
-    const ssi_real t3 = z0 - z2;
+    const ssi_real t2 = z2 - z0;
+    const ssi_real t3 = z3 - z1;
     const ssi_real fr0 = d[0][0]*t0 + d[0][1]*t1;
     const ssi_real fi0 = d[0][0]*t1 - d[0][1]*t0;
-    const ssi_real fr1 = d[1][0]*t3 - d[1][1]*t2;
-    const ssi_real fi1 = -d[1][0]*t2 - d[1][1]*t3;
+    const ssi_real fr1 = -d[1][0]*t2 - d[1][1]*t3;
+    const ssi_real fi1 = d[1][1]*t2 - d[1][0]*t3;
     /* intermediate terms (0) */
     F[0] = fr0*sg[12] + fr1*sg[14] + sg[0]*z0 + sg[8] - fi0*sg[13] - fi1*sg[15] - sg[1]*z1;
     F[1] = fi0*sg[12] + fi1*sg[14] + fr0*sg[13] + fr1*sg[15] + sg[0]*z1 + sg[1]*z0 + sg[9];
@@ -329,17 +329,17 @@ static void ssi_dm_rotary_residual_sg(ssi_real omega, const ssi_real *sg,
         const ssi_real pr0_1 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t1 + d[0][1];
         const ssi_real pi0_1 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t1 + d[0][0];
         const ssi_real pr0_2 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t0 + d[0][0];
-        const ssi_real pi0_2 = -SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t0 - d[0][1];
+        const ssi_real pi0_2 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t0 - d[0][1];
         const ssi_real pr0_3 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t1 + d[0][1];
-        const ssi_real pi0_3 = d[0][0] - SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t1;
-        const ssi_real pr1_0 = SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t3 + d[1][0];
-        const ssi_real pi1_0 = -SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t3 - d[1][1];
-        const ssi_real pr1_1 = SSI_C(2.0)*(d[1][3]*t2 - d[1][2]*t3)*t2 + d[1][1];
-        const ssi_real pi1_1 = SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t2 + d[1][0];
-        const ssi_real pr1_2 = -SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t3 - d[1][0];
-        const ssi_real pi1_2 = SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t3 + d[1][1];
-        const ssi_real pr1_3 = SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t2 - d[1][1];
-        const ssi_real pi1_3 = -SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t2 - d[1][0];
+        const ssi_real pi0_3 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t1 + d[0][0];
+        const ssi_real pr1_0 = SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t2 + d[1][0];
+        const ssi_real pi1_0 = SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t2 - d[1][1];
+        const ssi_real pr1_1 = SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t3 + d[1][1];
+        const ssi_real pi1_1 = SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t3 + d[1][0];
+        const ssi_real pr1_2 = -SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t2 - d[1][0];
+        const ssi_real pi1_2 = d[1][1] - SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t2;
+        const ssi_real pr1_3 = -SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t3 - d[1][1];
+        const ssi_real pi1_3 = SSI_C(2.0)*(d[1][3]*t2 - d[1][2]*t3)*t3 - d[1][0];
         /* intermediate terms (0) */
         J[0] = pr0_0*sg[12] + pr1_0*sg[14] + sg[0] - pi0_0*sg[13] - pi1_0*sg[15];
         J[1] = pr0_1*sg[12] + pr1_1*sg[14] - pi0_1*sg[13] - pi1_1*sg[15] - sg[1];
@@ -388,7 +388,7 @@ static void ssi_dm_rotary_kinematics(const ssi_real *z, const ssi_real *p,
     if (Q) {
         /* intermediate terms (0) */
         Q[0] = (z0 + z2)*(z0 + z2) + (z1 + z3)*(z1 + z3);
-        Q[1] = (z0 - z2)*(z0 - z2) + (z3 - z1)*(z3 - z1);
+        Q[1] = (z2 - z0)*(z2 - z0) + (z3 - z1)*(z3 - z1);
     }
     if (delta) {
         /* intermediate terms (0) */

@@ -65,7 +65,7 @@ static void ssi_dm_three_element_constants(const double *in, ssi_real *p)
     const ssi_real k_w_x = SSI_C(1.0);
     const ssi_real k_delta_y = SSI_C(1.0);
     const ssi_real k_J1 = in_gyration_ratio*in_gyration_ratio;
-    const ssi_real k_eta = -SSI_C(2.0)*in_ebar/(in_ebar - in_omega_theta);
+    const ssi_real k_eta = SSI_C(2.0)*in_ebar/(in_omega_theta - in_ebar);
     const ssi_real k_k1x = SSI_C(1.0)/(SSI_C(2.0) + k_eta);
     const ssi_real k_k2x = (SSI_C(1.0) + k_eta)/(SSI_C(2.0) + k_eta);
     const ssi_real k_C1 = SSI_C(2.0)*in_zeta_x;
@@ -183,7 +183,7 @@ static void ssi_dm_three_element_coef(ssi_real omega, const ssi_real *p, ssi_rea
     const ssi_real yi0_0 = -(Di1*s4 - Dr1*ei5*er2)*iD1;
     const ssi_real yr1_0 = (Di1*ei0*er6 - Dr1*s5)*iD1;
     const ssi_real yi1_0 = (Di1*s5 + Dr1*ei0*er6)*iD1;
-    const ssi_real yr0_2 = (Di1*ei5*er3 - Dr1*s6)*iD1;
+    const ssi_real yr0_2 = -(Dr1*s6 - Di1*ei5*er3)*iD1;
     const ssi_real yi0_2 = (Di1*s6 + Dr1*ei5*er3)*iD1;
     const ssi_real yr1_2 = -(Dr1*s7 - Di1*ei0*er7)*iD1;
     const ssi_real yi1_2 = (Di1*s7 + Dr1*ei0*er7)*iD1;
@@ -254,20 +254,20 @@ static void ssi_dm_three_element_coef(ssi_real omega, const ssi_real *p, ssi_rea
         const ssi_real s18 = dDi1*yr0_2 + dDr1*yi0_2 - dei5*er3 - der3*ei5;
         const ssi_real s19 = dDr1*yr1_2 + der3*er4 + der4*er3 - dDi1*yi1_2 - der0*er7 - der7*er0;
         const ssi_real s20 = dei0*er7 + der7*ei0 - dDi1*yr1_2 - dDr1*yi1_2;
-        const ssi_real dyr0_0 = -(Di1*s14 - Dr1*s13)*iD1;
+        const ssi_real dyr0_0 = (Dr1*s13 - Di1*s14)*iD1;
         const ssi_real dyi0_0 = -(Di1*s13 + Dr1*s14)*iD1;
-        const ssi_real dyr1_0 = (Dr1*s15 - Di1*s16)*iD1;
+        const ssi_real dyr1_0 = -(Di1*s16 - Dr1*s15)*iD1;
         const ssi_real dyi1_0 = -(Di1*s15 + Dr1*s16)*iD1;
-        const ssi_real dyr0_2 = -(Di1*s18 - Dr1*s17)*iD1;
+        const ssi_real dyr0_2 = (Dr1*s17 - Di1*s18)*iD1;
         const ssi_real dyi0_2 = -(Di1*s17 + Dr1*s18)*iD1;
-        const ssi_real dyr1_2 = (Di1*s20 - Dr1*s19)*iD1;
+        const ssi_real dyr1_2 = -(Dr1*s19 - Di1*s20)*iD1;
         const ssi_real dyi1_2 = (Di1*s19 + Dr1*s20)*iD1;
         const ssi_real dDr2 = der8;
         const ssi_real dDi2 = dei8;
         /* intermediate terms (2) */
         const ssi_real s21 = dDi2*yi2_1 + der9 - dDr2*yr2_1;
         const ssi_real s22 = dDi2*yr2_1 + dDr2*yi2_1;
-        const ssi_real dyr2_1 = -(Di2*s22 - Dr2*s21)*iD2;
+        const ssi_real dyr2_1 = (Dr2*s21 - Di2*s22)*iD2;
         const ssi_real dyi2_1 = -(Di2*s21 + Dr2*s22)*iD2;
         /* intermediate terms (0) */
         dsigma[0] = -SSI_C(2.0)*omega - der10*yr0_0 - der11*yr1_0 - dyr0_0*er10 - dyr1_0*er11;
@@ -337,25 +337,25 @@ static void ssi_dm_three_element_residual_sg(ssi_real omega, const ssi_real *sg,
     if (J) {
         /* intermediate terms (0) */
         const ssi_real pr0_0 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t0 + d[0][0];
-        const ssi_real pi0_0 = -SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t0 - d[0][1];
+        const ssi_real pi0_0 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t0 - d[0][1];
         const ssi_real pr0_1 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t1 + d[0][1];
         const ssi_real pi0_1 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t1 + d[0][0];
         const ssi_real pr0_2 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t0 + d[0][0];
-        const ssi_real pi0_2 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t0 - d[0][1];
+        const ssi_real pi0_2 = -SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t0 - d[0][1];
         const ssi_real pr0_3 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t1 + d[0][1];
         const ssi_real pi0_3 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t1 + d[0][0];
-        const ssi_real pr1_0 = SSI_C(2.0)*(d[1][2]*t2 - d[1][3]*t3)*t2 + d[1][0];
+        const ssi_real pr1_0 = d[1][0] - SSI_C(2.0)*(d[1][3]*t3 - d[1][2]*t2)*t2;
         const ssi_real pi1_0 = -SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t2 - d[1][1];
         const ssi_real pr1_1 = d[1][1] - SSI_C(2.0)*(d[1][2]*t2 - d[1][3]*t3)*t3;
         const ssi_real pi1_1 = SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t3 + d[1][0];
-        const ssi_real pr1_2 = SSI_C(2.0)*(d[1][3]*t3 - d[1][2]*t2)*t2 - d[1][0];
+        const ssi_real pr1_2 = -SSI_C(2.0)*(d[1][2]*t2 - d[1][3]*t3)*t2 - d[1][0];
         const ssi_real pi1_2 = SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t2 + d[1][1];
-        const ssi_real pr1_3 = SSI_C(2.0)*(d[1][2]*t2 - d[1][3]*t3)*t3 - d[1][1];
+        const ssi_real pr1_3 = -SSI_C(2.0)*(d[1][3]*t3 - d[1][2]*t2)*t3 - d[1][1];
         const ssi_real pi1_3 = -SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t3 - d[1][0];
         const ssi_real pr2_0 = SSI_C(2.0)*(d[2][2]*z0 + d[2][3]*z1)*z0 + d[2][0];
         const ssi_real pi2_0 = -SSI_C(2.0)*(d[2][3]*z0 - d[2][2]*z1)*z0 - d[2][1];
         const ssi_real pr2_1 = SSI_C(2.0)*(d[2][2]*z0 + d[2][3]*z1)*z1 + d[2][1];
-        const ssi_real pi2_1 = SSI_C(2.0)*(d[2][2]*z1 - d[2][3]*z0)*z1 + d[2][0];
+        const ssi_real pi2_1 = d[2][0] - SSI_C(2.0)*(d[2][3]*z0 - d[2][2]*z1)*z1;
         const ssi_real pr2_2 = SSI_C(0.0);
         const ssi_real pi2_2 = SSI_C(0.0);
         const ssi_real pr2_3 = SSI_C(0.0);
