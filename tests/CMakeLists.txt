@@ -60,5 +60,5 @@ if(TARGET ssi-derive)
   add_test(NAME models_moved_element
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/models/moved_element.sh
             $<TARGET_FILE:ssi-derive> ${CMAKE_C_COMPILER} ${CMAKE_SOURCE_DIR}
-            $<TARGET_FILE:ssi_core>)
+            $<TARGET_FILE:ssi_core> "${CMAKE_C_FLAGS} ${CMAKE_EXE_LINKER_FLAGS}")
 endif()

@@ -1,10 +1,12 @@
 # ssi-derive --audit OUT --printed FILE on its own (no --out, no --preamble):
-# exits 0 within 5 s, audits every label, and gives the probes of
+# exits 0 (within 60 s: this bound only catches a hang, and sanitizer builds
+# run ~10x slower; the < 1 s of a release build is measured in docs/audit.md),
+# audits every label, and gives the probes of
 # tests/audit/probes.txt their verdicts; unnamed labels keep the built-in form.
 # Usage: cmake -DDERIVE=ssi-derive -DPRINTED=probes.txt -DOUT=out.json -P check_printed.cmake
 file(REMOVE ${OUT})
 execute_process(COMMAND ${DERIVE} --audit ${OUT} --printed ${PRINTED}
-                RESULT_VARIABLE rc TIMEOUT 5 ERROR_VARIABLE err)
+                RESULT_VARIABLE rc TIMEOUT 60 ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "ssi-derive --audit --printed exited ${rc}: ${err}")
 endif()

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# moved_element.sh SSI_DERIVE CC SRC LIBSSI_CORE: a model file whose
+# moved_element.sh SSI_DERIVE CC SRC LIBSSI_CORE [CFLAGS]: a model file whose
 # elements stand elsewhere than +-p (and unsymmetrically) goes through
 # ssi-derive into a solver and the generic test suite with no other edit,
 # and its element amplitudes follow the new positions.
@@ -8,6 +8,7 @@ derive=$1
 cc=$2
 src=$3
 core=$4
+extra=${5:-}   # the build's own C flags (sanitizers), so libssi_core links
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/models" "$work/gen"
@@ -19,7 +20,7 @@ sed -e 's/^model paper .*/model moved "paper with its elements at +0.5 p and -1.
     "$src/derive/models/paper.model" > "$work/models/moved.model"
 grep -q "0.5\*p\*theta" "$work/models/moved.model" && grep -q "1.5\*p\*theta" "$work/models/moved.model"
 "$derive" --out "$work/gen" --model "$work/models/moved.model" --model "$work/models/paper.model" >/dev/null
-flags="-std=c99 -O1 -Wall -Wextra -Werror -I$work/gen -I$src/runtime/core -I$src/generated"
+flags="-std=c99 -O1 -Wall -Wextra -Werror $extra -I$work/gen -I$src/runtime/core -I$src/generated"
 # The generic suite, compiled against this registry.
 $cc $flags -o "$work/test_models" "$src/tests/test_models.c" "$work"/gen/*.c \
     "$src/runtime/core/declared.c" "$core" $(pkg-config --cflags --libs gsl) -lm
