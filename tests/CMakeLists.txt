@@ -62,3 +62,9 @@ if(TARGET ssi-derive)
             $<TARGET_FILE:ssi-derive> ${CMAKE_C_COMPILER} ${CMAKE_SOURCE_DIR}
             $<TARGET_FILE:ssi_core> "${CMAKE_C_FLAGS} ${CMAKE_EXE_LINKER_FLAGS}")
 endif()
+
+# Foundation coefficients pinned against the published RHW forms (issue 12).
+add_executable(test_foundation test_foundation.c)
+target_link_libraries(test_foundation PRIVATE ssi_models m)
+target_compile_options(test_foundation PRIVATE ${SSI_WARN} -Werror)
+add_test(NAME foundation_pinned COMMAND test_foundation)
