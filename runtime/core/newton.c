@@ -28,16 +28,12 @@
  * near a root reduces it quadratically. */
 #define SSI_FROUND_K SSI_C(64.0)
 
-/* The step test of ssi_newton_solve/resolve: a Newton step dz is taken
- * without evaluating F after it when kappa |dz|^2, the remainder of the
- * quadratic model measured on an earlier full step, is SSI_STEP_MARGIN
- * times below the tolerance, |dz| is at most 4 times the step that
- * measured kappa and at most SSI_STEP_REL max|z|, and z, z + dz lie on
- * the smooth piece where kappa was measured (ssi_newton_regime).  kappa is
- * re-measured at least every SSI_KAPPA_MAX_AGE solves of a sweep, so it
- * follows the curvature along the branch.  docs/performance.md gives the
- * margin found against F evaluated after every such step. */
-#define SSI_STEP_MARGIN SSI_C(100.0)
+/* The last step of ssi_newton_solve/resolve: when kappa |dz|^2, the
+ * remainder of the quadratic model measured on an earlier full step (at
+ * most SSI_STEP_REL max|z| long, on the smooth piece of ssi_newton_regime),
+ * is below the tolerance, the step is checked by evaluating F alone, not
+ * F and J; success is declared only on that evaluated residual.  kappa is
+ * re-measured at least every SSI_KAPPA_MAX_AGE solves of a sweep. */
 #define SSI_STEP_REL SSI_C(1e-3)
 #define SSI_KAPPA_MAX_AGE 16
 
@@ -253,9 +249,13 @@ ssi_real ssi_fround(int n, const ssi_real *z, const ssi_real *F,
     return SSI_FROUND_K * SSI_EPS * m;
 }
 
-/* The building models' residual has corners where an element starts to
- * yield, A3 = 1 or A4 = 1 (eqs. (23a), (23b); the describing function
- * switches form there).  A quadratic model measured on one side says
+/* Most elements whose yield corners the curvature memory tracks. */
+#define SSI_NE_REGIME 8
+
+/* A model's residual has corners where an element starts to yield,
+ * Q_e = A_e^2 = 1 (for the paper, A3 = 1 or A4 = 1, eqs. (23a), (23b); the
+ * describing function switches form there), read from the model's
+ * generated kinematics.  A quadratic model measured on one side says
  * nothing about the other, and next to a corner the curvature grows like
  * (A - 1)^(-1/2).  So the step test needs to know, for z: bit k set when
  * element k yields (Q_k >= 1), and *q the smallest Q_k - 1 of the yielding
@@ -263,23 +263,19 @@ ssi_real ssi_fround(int n, const ssi_real *z, const ssi_real *F,
 static int ssi_newton_regime(const ssi_newton *s, const ssi_real *z,
                              ssi_real *q)
 {
-    ssi_real q3, q4;
-    int r = 0;
+    ssi_real Q[SSI_NE_REGIME];
+    int e, r = 0;
 
     *q = SSI_C(1e30);
-    if (s->m->nz != 4 || s->m->np != SSI_NP || s->m->nsigma != 4)
+    if (s->m->kinematics == 0 || s->m->ne < 1 || s->m->ne > SSI_NE_REGIME)
         return 0;
-    q3 = (z[0] + z[2]) * (z[0] + z[2]) + (z[1] + z[3]) * (z[1] + z[3]);
-    q4 = (z[0] - z[2]) * (z[0] - z[2]) + (z[3] - z[1]) * (z[3] - z[1]);
-    if (q3 >= SSI_C(1.0)) {
-        r |= 1;
-        *q = q3 - SSI_C(1.0);
-    }
-    if (q4 >= SSI_C(1.0)) {
-        r |= 2;
-        if (q4 - SSI_C(1.0) < *q)
-            *q = q4 - SSI_C(1.0);
-    }
+    s->m->kinematics(z, s->p, 0, Q, 0);
+    for (e = 0; e < s->m->ne; e++)
+        if (Q[e] >= SSI_C(1.0)) {
+            r |= 1 << e;
+            if (Q[e] - SSI_C(1.0) < *q)
+                *q = Q[e] - SSI_C(1.0);
+        }
     return r;
 }
 
@@ -488,37 +484,6 @@ int ssi_newton_test(const ssi_newton *s, ssi_real ftol)
                ? SSI_SUCCESS : SSI_CONTINUE;
 }
 
-/* 1 when the Newton step dz may be taken without evaluating F after it:
- * the measured quadratic model puts the residual there SSI_STEP_MARGIN
- * times below the tolerance. */
-static int ssi_newton_step_converged(const ssi_newton *s, const ssi_real *dz,
-                                     ssi_real ftol)
-{
-    ssi_real d, tol = ftol, q0, q1;
-    ssi_real zt[SSI_NZ_MAX];
-    int i;
-
-    if (!(s->kappa > SSI_C(0.0)) || s->kappa_age >= SSI_KAPPA_MAX_AGE)
-        return 0;
-    d = ssi_maxabs(s->n, dz);
-    if (!(d <= SSI_STEP_REL * ssi_maxabs(s->n, s->z)) ||
-        !(d <= SSI_C(4.0) * s->dz_meas &&
-          s->kappa * d * d * SSI_STEP_MARGIN <= tol))
-        return 0;
-    /* kappa holds only on the smooth piece it was measured on, and only
-     * where the corner is no closer than 1/100 of the distance then
-     * (curvature ~ (A - 1)^(-1/2): at most 10 times kappa, inside the
-     * margin). */
-    for (i = 0; i < s->n; i++)
-        zt[i] = s->z[i] + dz[i];
-    if (ssi_newton_regime(s, s->z, &q0) != s->regime ||
-        ssi_newton_regime(s, zt, &q1) != s->regime)
-        return 0;
-    if (q1 < q0)
-        q0 = q1;
-    return q0 >= SSI_C(0.01) * s->qmeas;
-}
-
 /* A step that the measured model expects to converge, but without the
  * margin of the step test: evaluate F alone after it (J would only be
  * wasted on a converged point).  1 when that point passes the test and is
@@ -578,15 +543,9 @@ static int ssi_newton_run(ssi_newton *s, ssi_real *z, ssi_real ftol,
         rc = ssi_newton_direction(s, dz);
         if (rc != SSI_SUCCESS)
             break;
-        if (ssi_newton_step_converged(s, dz, ftol)) {
-            for (i = 0; i < s->n; i++) {
-                s->z[i] += dz[i];
-                s->dz[i] = dz[i];
-            }
-            s->iter++;
-            rc = SSI_SUCCESS;
-            break;
-        }
+        /* A step the measured curvature expects to converge is checked by
+         * one residual evaluation (no Jacobian): success always means
+         * max|F| <= ftol at the returned z, never a prediction. */
         if (ssi_newton_try_last(s, dz, ftol)) {
             rc = SSI_SUCCESS;
             break;
