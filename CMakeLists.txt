@@ -106,9 +106,31 @@ add_library(ssi_core STATIC
   runtime/core/status.c runtime/core/params.c runtime/core/foundation.c
   runtime/core/response.c runtime/core/newton.c)
 # The declared models, built from the committed generated/ like the rest.
-list(TRANSFORM SSI_MODEL_GENERATED PREPEND ${G}/ OUTPUT_VARIABLE SSI_MODEL_SOURCES)
+# A model file that generated/ does not have yet (a new model before
+# `update-generated`) switches the whole model set to the copy ssi-derive
+# writes into the build tree, so that the new model builds and runs at once;
+# generated_up_to_date fails until generated/ is updated.
+set(SSI_MODEL_DIR ${G})
+foreach(f ${SSI_MODEL_GENERATED})
+  if(NOT EXISTS ${G}/${f})
+    if(TARGET ssi-derive)
+      set(SSI_MODEL_DIR ${SSI_GEN_DIR})
+    else()
+      message(FATAL_ERROR "generated/${f} is missing and GiNaC is not installed to derive it")
+    endif()
+  endif()
+endforeach()
+if(NOT SSI_MODEL_DIR STREQUAL G)
+  message(STATUS "A model file is not in generated/ yet: building the models from ${SSI_MODEL_DIR} "
+                 "(cmake --build build --target update-generated, then commit generated/)")
+endif()
+list(TRANSFORM SSI_MODEL_GENERATED PREPEND ${SSI_MODEL_DIR}/ OUTPUT_VARIABLE SSI_MODEL_SOURCES)
 list(FILTER SSI_MODEL_SOURCES INCLUDE REGEX "\\.c$")
 add_library(ssi_models STATIC ${SSI_MODEL_SOURCES} runtime/core/declared.c)
+if(NOT SSI_MODEL_DIR STREQUAL G)
+  add_dependencies(ssi_models ssi-generate)
+endif()
+target_include_directories(ssi_models BEFORE PUBLIC ${SSI_MODEL_DIR})
 target_include_directories(ssi_models PUBLIC ${G} runtime/core)
 target_compile_options(ssi_models PRIVATE ${SSI_CORE_WARN})
 target_link_libraries(ssi_models PUBLIC ssi_core m)
