@@ -20,7 +20,7 @@ target_include_directories(ssi_fuzz_core PUBLIC ${SSI_ROOT}/generated
 target_compile_options(ssi_fuzz_core PRIVATE -g -O1 -fno-omit-frame-pointer
     -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
 
-foreach(h options params solver)
+foreach(h options params solver models)
   add_executable(fuzz_${h} fuzz_${h}.c)
   target_compile_options(fuzz_${h} PRIVATE ${SSI_FUZZ_FLAGS})
   target_link_options(fuzz_${h} PRIVATE ${SSI_FUZZ_FLAGS})
