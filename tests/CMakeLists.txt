@@ -68,3 +68,7 @@ add_executable(test_foundation test_foundation.c)
 target_link_libraries(test_foundation PRIVATE ssi_models m)
 target_compile_options(test_foundation PRIVATE ${SSI_WARN} -Werror)
 add_test(NAME foundation_pinned COMMAND test_foundation)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/models/cli_models.sh)
+  add_test(NAME models_cli
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/models/cli_models.sh $<TARGET_FILE:ssi>)
+endif()

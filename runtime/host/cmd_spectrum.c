@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "options.h"
 #include "output.h"
+#include "declared_cli.h"
 #include "spectrum.h"
 
 enum {
@@ -275,6 +276,10 @@ int ssi_cmd_peak(int argc, char **argv)
     ssi_out out;
     long k, nval;
     int rc, nfail = 0, first_fail = SSI_SUCCESS;
+    const char *declared = ssi_dm_cli_model_arg(argc, argv);
+
+    if (declared != NULL)
+        return ssi_stdout_finish("ssi", ssi_dm_cmd_peak(declared, argc, argv));
 
     rc = parse_args("peak", argc, argv, 1, &a);
     if (rc >= 0)

@@ -13,9 +13,17 @@
 
 #include "declared_cli.h"
 #include "options.h"
+#include "spectrum.h"
 
 #define DM_OPT_INPUT 1000
-enum { DM_OPT_MODEL = 900, DM_OPT_OMEGA, DM_OPT_HELP };
+enum { DM_OPT_MODEL = 900, DM_OPT_OMEGA, DM_OPT_HELP, DM_OPT_OMIN, DM_OPT_OMAX };
+
+/* What a subcommand takes besides the model's inputs. */
+typedef struct dm_args {
+    const char *cmd;           /* "solve" or "peak"                          */
+    int range;                 /* 1: --omega-min/--omega-max, 0: --omega     */
+    double omega, omin, omax;
+} dm_args;
 
 const char *ssi_dm_cli_model_arg(int argc, char **argv)
 {
@@ -67,17 +75,25 @@ static void format_range(char *buf, size_t len, const ssi_dmodel *m, int i)
     snprintf(buf, len, "%c%s, %s%c", s->lo_closed ? '[' : '(', lo, hi, s->hi_closed ? ']' : ')');
 }
 
-static void usage(const ssi_dmodel *m, FILE *fp)
+static void usage(const ssi_dmodel *m, const dm_args *a, FILE *fp)
 {
     int i;
     char range[160], def[40];
 
-    fprintf(fp, "Usage: ssi solve --model %s --omega W [model options]\n"
-                "Steady-state named outputs of the declared model %s (%s),\n"
-                "from %s.\n\nOptions:\n"
-                "  --omega W                   frequency ratio w/w_x, in (0, inf); required\n"
-                "  --model NAME                one of: ", m->base.name, m->base.name,
-            m->base.description, m->source);
+    if (a->range)
+        fprintf(fp, "Usage: ssi peak --model %s [--omega-min A] [--omega-max B] [model options]\n"
+                    "Peak ductility mu_e = max over Omega of |delta_e|/yield_e of every element of the\n"
+                    "declared model %s (%s), from %s, by continuation over [A, B].\n\nOptions:\n"
+                    "  --omega-min A, --omega-max B  the range, 0 < A < B (default %g, %g)\n"
+                    "  --model NAME                one of: ", m->base.name, m->base.name,
+                m->base.description, m->source, a->omin, a->omax);
+    else
+        fprintf(fp, "Usage: ssi solve --model %s --omega W [model options]\n"
+                    "Steady-state named outputs of the declared model %s (%s),\n"
+                    "from %s.\n\nOptions:\n"
+                    "  --omega W                   frequency ratio w/w_x, in (0, inf); required\n"
+                    "  --model NAME                one of: ", m->base.name, m->base.name,
+                m->base.description, m->source);
     print_models(fp);
     fputs("\n  -h, --help                  print this help and exit\n\nModel options:\n", fp);
     for (i = 0; i < m->n_in; ++i) {
@@ -89,9 +105,9 @@ static void usage(const ssi_dmodel *m, FILE *fp)
 
 /* Parse `--omega W` and the model's inputs.  Returns -1 to go on, else the
  * exit status. */
-static int parse(const ssi_dmodel *m, int argc, char **argv, double *omega, double *in)
+static int parse(const ssi_dmodel *m, int argc, char **argv, dm_args *a, double *in)
 {
-    struct option opts[SSI_DM_NIN_MAX + 4];
+    struct option opts[SSI_DM_NIN_MAX + 6];
     const char *given[SSI_DM_NIN_MAX];
     int i, code, have_omega = 0;
 
@@ -103,7 +119,12 @@ static int parse(const ssi_dmodel *m, int argc, char **argv, double *omega, doub
         given[i] = NULL;
     }
     opts[i++] = (struct option){"model", required_argument, NULL, DM_OPT_MODEL};
-    opts[i++] = (struct option){"omega", required_argument, NULL, DM_OPT_OMEGA};
+    if (a->range) {
+        opts[i++] = (struct option){"omega-min", required_argument, NULL, DM_OPT_OMIN};
+        opts[i++] = (struct option){"omega-max", required_argument, NULL, DM_OPT_OMAX};
+    } else {
+        opts[i++] = (struct option){"omega", required_argument, NULL, DM_OPT_OMEGA};
+    }
     opts[i++] = (struct option){"help", no_argument, NULL, DM_OPT_HELP};
     opts[i] = (struct option){NULL, 0, NULL, 0};
     ssi_dm_defaults(m, in);
@@ -111,15 +132,21 @@ static int parse(const ssi_dmodel *m, int argc, char **argv, double *omega, doub
     opterr = 0;
     while ((code = getopt_long(argc, argv, ":h", opts, NULL)) != -1) {
         if (code == 'h' || code == DM_OPT_HELP) {
-            usage(m, stdout);
+            usage(m, a, stdout);
             return SSI_EXIT_OK;
         }
         if (code == DM_OPT_MODEL)
             continue;
         if (code == DM_OPT_OMEGA) {
-            if (ssi_opt_number("omega", optarg, 0.0, 0, INFINITY, 0, omega) != 0)
+            if (ssi_opt_number("omega", optarg, 0.0, 0, INFINITY, 0, &a->omega) != 0)
                 return SSI_EXIT_USAGE;
             have_omega = 1;
+            continue;
+        }
+        if (code == DM_OPT_OMIN || code == DM_OPT_OMAX) {
+            if (ssi_opt_number(code == DM_OPT_OMIN ? "omega-min" : "omega-max", optarg, 0.0, 0,
+                               INFINITY, 0, code == DM_OPT_OMIN ? &a->omin : &a->omax) != 0)
+                return SSI_EXIT_USAGE;
             continue;
         }
         if (code >= DM_OPT_INPUT && code < DM_OPT_INPUT + m->n_in) {
@@ -134,14 +161,19 @@ static int parse(const ssi_dmodel *m, int argc, char **argv, double *omega, doub
             given[code - DM_OPT_INPUT] = optarg;
             continue;
         }
-        return ssi_opt_bad_getopt("solve", code, argv, opts);
+        return ssi_opt_bad_getopt(a->cmd, code, argv, opts);
     }
     if (optind < argc) {
-        ssi_opt_error("solve: unexpected argument '%s'", argv[optind]);
+        ssi_opt_error("%s: unexpected argument '%s'", a->cmd, argv[optind]);
         return SSI_EXIT_USAGE;
     }
-    if (!have_omega) {
+    if (!a->range && !have_omega) {
         ssi_opt_error("solve: --omega is required (a frequency ratio in (0, inf))");
+        return SSI_EXIT_USAGE;
+    }
+    if (a->range && !(a->omin < a->omax)) {
+        ssi_opt_error("--omega-max: invalid value %g: expected a number above --omega-min = %g",
+                      a->omax, a->omin);
         return SSI_EXIT_USAGE;
     }
     {
@@ -165,6 +197,25 @@ static int parse(const ssi_dmodel *m, int argc, char **argv, double *omega, doub
     return -1;
 }
 
+/* The model, or NULL after a one-line error naming the valid ones. */
+static const ssi_dmodel *find_or_complain(const char *name)
+{
+    const ssi_dmodel *m = ssi_dm_find(name);
+
+    if (m == NULL) {
+        fprintf(stderr, "ssi: --model: unknown model '%s'; expected one of: ", name);
+        print_models(stderr);
+        fputc('\n', stderr);
+        return NULL;
+    }
+    if (m->base.nz > SSI_NZ_MAX) {
+        ssi_opt_error("--model: '%s' has %d unknowns; this build solves at most %d", m->base.name,
+                      m->base.nz, SSI_NZ_MAX);
+        return NULL;
+    }
+    return m;
+}
+
 static void put_number(double x)
 {
     char buf[40];
@@ -175,25 +226,18 @@ static void put_number(double x)
 
 int ssi_dm_cmd_solve(const char *name, int argc, char **argv)
 {
-    const ssi_dmodel *m = ssi_dm_find(name);
-    double in[SSI_DM_NIN_MAX], omega = 0.0, reached;
+    const ssi_dmodel *m = find_or_complain(name);
+    double in[SSI_DM_NIN_MAX], omega, reached;
+    dm_args a = {"solve", 0, 0.0, 0.0, 0.0};
     ssi_real p[SSI_DM_NP_MAX], z[SSI_NZ_MAX], out[SSI_DM_NOUT_MAX];
     int rc, bad = 0, halvings = 0, i, st;
 
-    if (m == NULL) {
-        fprintf(stderr, "ssi: --model: unknown model '%s'; expected one of: ", name);
-        print_models(stderr);
-        fputc('\n', stderr);
+    if (m == NULL)
         return SSI_EXIT_USAGE;
-    }
-    if (m->base.nz > SSI_NZ_MAX) {
-        ssi_opt_error("--model: '%s' has %d unknowns; this build solves at most %d", m->base.name,
-                      m->base.nz, SSI_NZ_MAX);
-        return SSI_EXIT_USAGE;
-    }
-    rc = parse(m, argc, argv, &omega, in);
+    rc = parse(m, argc, argv, &a, in);
     if (rc >= 0)
         return rc;
+    omega = a.omega;
     if (ssi_dm_constants(m, in, p, &bad) != SSI_SUCCESS) {
         ssi_opt_error("solve: the inputs of model %s give a non-finite model constant "
                       "(an extreme combination of in-range inputs)", m->base.name);
@@ -224,5 +268,63 @@ int ssi_dm_cmd_solve(const char *name, int argc, char **argv)
     else
         ssi_opt_error("solve: %s: continuation stalled at omega=%.10g after %d step halvings: %s",
                       ssi_status_name(st), reached, halvings, ssi_strerror(st));
+    return SSI_EXIT_NOCONV;
+}
+
+int ssi_dm_cmd_peak(const char *name, int argc, char **argv)
+{
+    const ssi_dmodel *m = find_or_complain(name);
+    double in[SSI_DM_NIN_MAX];
+    ssi_real p[SSI_DM_NP_MAX];
+    ssi_spec_opts so;
+    ssi_peak pk;
+    dm_args a;
+    int rc, e, bad = 0, ok;
+
+    if (m == NULL)
+        return SSI_EXIT_USAGE;
+    ssi_spec_opts_default(&so);
+    a.cmd = "peak";
+    a.range = 1;
+    a.omega = 0.0;
+    a.omin = so.omega_min;
+    a.omax = so.omega_max;
+    rc = parse(m, argc, argv, &a, in);
+    if (rc >= 0)
+        return rc;
+    if (m->base.ne < 1 || m->base.ne > SSI_PEAK_NE_MAX) {
+        ssi_opt_error("peak: model %s has %d elements; peak handles 1 to %d", m->base.name,
+                      m->base.ne, SSI_PEAK_NE_MAX);
+        return SSI_EXIT_USAGE;
+    }
+    if (ssi_dm_constants(m, in, p, &bad) != SSI_SUCCESS) {
+        ssi_opt_error("peak: the inputs of model %s give a non-finite model constant "
+                      "(an extreme combination of in-range inputs)", m->base.name);
+        return SSI_EXIT_USAGE;
+    }
+    so.omega_min = a.omin;
+    so.omega_max = a.omax;
+    rc = ssi_peak_ductility(&m->base, p, &so, &pk);
+    ok = rc == SSI_SUCCESS;
+    for (e = 0; ok && e < m->base.ne; e++)
+        ok = isfinite(pk.mu[e]) && isfinite(pk.omega[e]);
+    for (e = 0; e < m->base.ne; e++)
+        printf("%smu%d,omega_mu%d", e ? "," : "", e + 1, e + 1);
+    puts(",status");
+    for (e = 0; e < m->base.ne; e++) {
+        if (e)
+            fputc(',', stdout);
+        if (ok)
+            put_number(pk.mu[e]);
+        fputc(',', stdout);
+        if (ok)
+            put_number(pk.omega[e]);
+    }
+    if (rc == SSI_SUCCESS && !ok)
+        rc = SSI_ENONFINITE;
+    printf(",%s\n", ssi_status_name(rc));
+    if (ok)
+        return SSI_EXIT_OK;
+    ssi_opt_error("peak: %s: %s", ssi_status_name(rc), ssi_strerror(rc));
     return SSI_EXIT_NOCONV;
 }

@@ -109,7 +109,10 @@ static int start_point(const ssi_model *m, const ssi_real *p, double omega0,
         for (i = 0; i < m->nz; i++)
             z[i] = z0[i];
     } else {
-        rc = ssi_linear_guess(m, p, (ssi_real)omega0, z);
+        /* The building variants' alpha = 1 solution, or for any other
+         * model the elastic one (the same state, see ssi_elastic_guess). */
+        rc = m->np == SSI_NP ? ssi_linear_guess(m, p, (ssi_real)omega0, z)
+                             : ssi_elastic_guess(m, p, (ssi_real)omega0, z);
         if (rc != SSI_SUCCESS)
             return rc;
     }
