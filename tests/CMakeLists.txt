@@ -72,3 +72,6 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/models/cli_models.sh)
   add_test(NAME models_cli
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/models/cli_models.sh $<TARGET_FILE:ssi>)
 endif()
+
+# Operation counts quoted in docs/ against the banners of generated/.
+add_test(NAME docs_op_counts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_counts.sh ${CMAKE_SOURCE_DIR})
