@@ -29,7 +29,12 @@ typedef double ssi_real;
 
 /* Largest unknown and time-domain state counts of any model (size caller
  * workspaces with these). */
-#define SSI_NZ_MAX 4
+#ifndef SSI_NZ_MAX
+/* Unknowns the core's workspaces hold: 8 is two structure DOFs per storey
+ * of a two-storey model; a firmware that embeds a one-storey model
+ * compiles with -DSSI_NZ_MAX=4 (embedded/CMakeLists.txt) for its stack. */
+#define SSI_NZ_MAX 8
+#endif
 #define SSI_NY_MAX 8
 #define SSI_NSIGMA_MAX 4
 

@@ -75,18 +75,20 @@ static void ssi_dm_rotary_constants(const double *in, ssi_real *p)
     const ssi_real k_h1 = in_h_ratio;
     const ssi_real k_I1 = (in_floor_gyration_ratio*in_floor_gyration_ratio)*k_M1;
     const ssi_real k_Iphi = (k_h1*k_h1)*k_M1 + k_I1;
+    const ssi_real k_Mb = k_M1;
+    const ssi_real k_Jb = k_J1;
     const ssi_real k_rho = SSI_C(1.0)/(SSI_PI*in_density_ratio*k_h1);
     const ssi_real k_Vs = SSI_C(0.5)*in_chi*k_h1/SSI_PI;
     const ssi_real k_G = (k_Vs*k_Vs)*k_rho;
     const ssi_real k_Kv = SSI_C(32.0)*(in_nu - SSI_C(1.0))*k_G/(SSI_C(8.0)*in_nu - SSI_C(7.0));
-    const ssi_real k_Bv = SSI_C(0.03125)*(SSI_C(8.0)*in_nu - SSI_C(7.0))*k_M1/((in_nu - SSI_C(1.0))*k_rho);
-    const ssi_real k_Cv = SSI_C(0.57599999999999996)*SSI_SQRT(k_Kv*k_M1)/SSI_SQRT(k_Bv);
+    const ssi_real k_Bv = SSI_C(0.03125)*(SSI_C(8.0)*in_nu - SSI_C(7.0))*k_Mb/((in_nu - SSI_C(1.0))*k_rho);
+    const ssi_real k_Cv = SSI_C(0.57599999999999996)*SSI_SQRT(k_Kv*k_Mb)/SSI_SQRT(k_Bv);
     const ssi_real k_Kphi = -SSI_C(2.6666666666666665)*k_G/(in_nu - SSI_C(1.0));
     const ssi_real k_Bphi = -SSI_C(0.375)*(in_nu - SSI_C(1.0))*k_Iphi/k_rho;
     const ssi_real k_Cphi = SSI_C(0.29999999999999999)*SSI_SQRT(k_Iphi*k_Kphi)/((SSI_C(1.0) + k_Bphi)*SSI_SQRT(k_Bphi));
     const ssi_real k_Ktheta = SSI_C(5.333333333333333)*k_G;
-    const ssi_real k_Btheta = k_J1/k_rho;
-    const ssi_real k_Ctheta = SSI_SQRT(k_J1*k_Ktheta)/(SSI_C(1.0) + SSI_C(2.0)*k_Btheta);
+    const ssi_real k_Btheta = k_Jb/k_rho;
+    const ssi_real k_Ctheta = SSI_SQRT(k_Jb*k_Ktheta)/(SSI_C(1.0) + SSI_C(2.0)*k_Btheta);
     p[0] = in_omega_theta;
     p[1] = in_ebar;
     p[2] = in_zeta_x;
@@ -113,18 +115,20 @@ static void ssi_dm_rotary_constants(const double *in, ssi_real *p)
     p[23] = k_h1;
     p[24] = k_I1;
     p[25] = k_Iphi;
-    p[26] = k_rho;
-    p[27] = k_Vs;
-    p[28] = k_G;
-    p[29] = k_Kv;
-    p[30] = k_Bv;
-    p[31] = k_Cv;
-    p[32] = k_Kphi;
-    p[33] = k_Bphi;
-    p[34] = k_Cphi;
-    p[35] = k_Ktheta;
-    p[36] = k_Btheta;
-    p[37] = k_Ctheta;
+    p[26] = k_Mb;
+    p[27] = k_Jb;
+    p[28] = k_rho;
+    p[29] = k_Vs;
+    p[30] = k_G;
+    p[31] = k_Kv;
+    p[32] = k_Bv;
+    p[33] = k_Cv;
+    p[34] = k_Kphi;
+    p[35] = k_Bphi;
+    p[36] = k_Cphi;
+    p[37] = k_Ktheta;
+    p[38] = k_Btheta;
+    p[39] = k_Ctheta;
 }
 
 /* Per-frequency coefficients (runtime/core/ssi_dmodel.h): the reduced
@@ -142,12 +146,12 @@ static void ssi_dm_rotary_coef(ssi_real omega, const ssi_real *p, ssi_real *sigm
     const ssi_real k_Ga = p[22];
     const ssi_real k_h1 = p[23];
     const ssi_real k_I1 = p[24];
-    const ssi_real k_Kv = p[29];
-    const ssi_real k_Cv = p[31];
-    const ssi_real k_Kphi = p[32];
-    const ssi_real k_Cphi = p[34];
-    const ssi_real k_Ktheta = p[35];
-    const ssi_real k_Ctheta = p[37];
+    const ssi_real k_Kv = p[31];
+    const ssi_real k_Cv = p[33];
+    const ssi_real k_Kphi = p[34];
+    const ssi_real k_Cphi = p[36];
+    const ssi_real k_Ktheta = p[37];
+    const ssi_real k_Ctheta = p[39];
     /* intermediate terms (4) */
     const ssi_real s0 = omega*omega;
     const ssi_real s1 = -s0;
@@ -175,18 +179,18 @@ static void ssi_dm_rotary_coef(ssi_real omega, const ssi_real *p, ssi_real *sigm
     /* intermediate terms (0) */
     const ssi_real iD1 = SSI_C(1.0)/(Di1*Di1 + Dr1*Dr1);
     /* intermediate terms (4) */
-    const ssi_real s4 = er2*er5 - er1*er6;
-    const ssi_real s5 = er0*er6 - er2*er4;
+    const ssi_real s4 = er1*er6 - er2*er5;
+    const ssi_real s5 = er2*er4 - er0*er6;
     const ssi_real s6 = er1*er7 - er3*er5;
-    const ssi_real s7 = er3*er4 - er0*er7;
-    const ssi_real yr0_0 = (Di1*ei5*er2 + Dr1*s4)*iD1;
-    const ssi_real yi0_0 = -(Di1*s4 - Dr1*ei5*er2)*iD1;
-    const ssi_real yr1_0 = (Di1*ei0*er6 + Dr1*s5)*iD1;
-    const ssi_real yi1_0 = -(Di1*s5 - Dr1*ei0*er6)*iD1;
-    const ssi_real yr0_2 = -(Dr1*s6 - Di1*ei5*er3)*iD1;
+    const ssi_real s7 = er0*er7 - er3*er4;
+    const ssi_real yr0_0 = -(Dr1*s4 - Di1*ei5*er2)*iD1;
+    const ssi_real yi0_0 = (Di1*s4 + Dr1*ei5*er2)*iD1;
+    const ssi_real yr1_0 = (Di1*ei0*er6 - Dr1*s5)*iD1;
+    const ssi_real yi1_0 = (Di1*s5 + Dr1*ei0*er6)*iD1;
+    const ssi_real yr0_2 = (Di1*ei5*er3 - Dr1*s6)*iD1;
     const ssi_real yi0_2 = (Di1*s6 + Dr1*ei5*er3)*iD1;
-    const ssi_real yr1_2 = -(Dr1*s7 - Di1*ei0*er7)*iD1;
-    const ssi_real yi1_2 = (Di1*s7 + Dr1*ei0*er7)*iD1;
+    const ssi_real yr1_2 = (Di1*ei0*er7 + Dr1*s7)*iD1;
+    const ssi_real yi1_2 = -(Di1*s7 - Dr1*ei0*er7)*iD1;
     const ssi_real Dr2 = er8;
     const ssi_real Di2 = ei8;
     /* intermediate terms (0) */
@@ -242,20 +246,20 @@ static void ssi_dm_rotary_coef(ssi_real omega, const ssi_real *p, ssi_real *sigm
         const ssi_real dDr1 = der0*er5 + der5*er0 - dei0*ei5 - dei5*ei0 - der1*er4 - der4*er1;
         const ssi_real dDi1 = dei0*er5 + dei5*er0 + der0*ei5 + der5*ei0;
         /* intermediate terms (8) */
-        const ssi_real s13 = dDi1*yi0_0 + der2*er5 + der5*er2 - dDr1*yr0_0 - der1*er6 - der6*er1;
+        const ssi_real s13 = dDr1*yr0_0 + der1*er6 + der6*er1 - dDi1*yi0_0 - der2*er5 - der5*er2;
         const ssi_real s14 = dDi1*yr0_0 + dDr1*yi0_0 - dei5*er2 - der2*ei5;
-        const ssi_real s15 = dei0*er6 + der6*ei0 - dDi1*yr1_0 - dDr1*yi1_0;
-        const ssi_real s16 = dDi1*yi1_0 + der0*er6 + der6*er0 - dDr1*yr1_0 - der2*er4 - der4*er2;
-        const ssi_real s17 = dei5*er3 + der3*ei5 - dDi1*yr0_2 - dDr1*yi0_2;
-        const ssi_real s18 = dDi1*yi0_2 + der3*er5 + der5*er3 - dDr1*yr0_2 - der1*er7 - der7*er1;
+        const ssi_real s15 = dDr1*yr1_0 + der2*er4 + der4*er2 - dDi1*yi1_0 - der0*er6 - der6*er0;
+        const ssi_real s16 = dDi1*yr1_0 + dDr1*yi1_0 - dei0*er6 - der6*ei0;
+        const ssi_real s17 = dDr1*yr0_2 + der1*er7 + der7*er1 - dDi1*yi0_2 - der3*er5 - der5*er3;
+        const ssi_real s18 = dei5*er3 + der3*ei5 - dDi1*yr0_2 - dDr1*yi0_2;
         const ssi_real s19 = dDr1*yr1_2 + der3*er4 + der4*er3 - dDi1*yi1_2 - der0*er7 - der7*er0;
         const ssi_real s20 = dei0*er7 + der7*ei0 - dDi1*yr1_2 - dDr1*yi1_2;
-        const ssi_real dyr0_0 = (Dr1*s13 - Di1*s14)*iD1;
-        const ssi_real dyi0_0 = -(Di1*s13 + Dr1*s14)*iD1;
-        const ssi_real dyr1_0 = (Di1*s15 + Dr1*s16)*iD1;
-        const ssi_real dyi1_0 = (Dr1*s15 - Di1*s16)*iD1;
-        const ssi_real dyr0_2 = (Di1*s17 + Dr1*s18)*iD1;
-        const ssi_real dyi0_2 = (Dr1*s17 - Di1*s18)*iD1;
+        const ssi_real dyr0_0 = -(Di1*s14 + Dr1*s13)*iD1;
+        const ssi_real dyi0_0 = (Di1*s13 - Dr1*s14)*iD1;
+        const ssi_real dyr1_0 = -(Di1*s16 + Dr1*s15)*iD1;
+        const ssi_real dyi1_0 = -(Dr1*s16 - Di1*s15)*iD1;
+        const ssi_real dyr0_2 = (Di1*s18 - Dr1*s17)*iD1;
+        const ssi_real dyi0_2 = (Di1*s17 + Dr1*s18)*iD1;
         const ssi_real dyr1_2 = (Di1*s20 - Dr1*s19)*iD1;
         const ssi_real dyi1_2 = (Di1*s19 + Dr1*s20)*iD1;
         const ssi_real dDr2 = der8;
@@ -303,7 +307,7 @@ static void ssi_dm_rotary_residual_sg(ssi_real omega, const ssi_real *sg,
     const ssi_real z2 = z[2];
     const ssi_real z3 = z[3];
     const ssi_real Q0 = (z0 + z2)*(z0 + z2) + (z1 + z3)*(z1 + z3);
-    const ssi_real Q1 = (z2 - z0)*(z2 - z0) + (z3 - z1)*(z3 - z1);
+    const ssi_real Q1 = (z1 - z3)*(z1 - z3) + (z2 - z0)*(z2 - z0);
     ssi_gen_df(Q0, in_alpha, d[0]);
     ssi_gen_df(Q1, in_alpha, d[1]);
     (void)omega;
@@ -312,11 +316,11 @@ static void ssi_dm_rotary_residual_sg(ssi_real omega, const ssi_real *sg,
     const ssi_real t0 = z0 + z2;
     const ssi_real t1 = z1 + z3;
     const ssi_real t2 = z2 - z0;
-    const ssi_real t3 = z3 - z1;
+    const ssi_real t3 = z1 - z3;
     const ssi_real fr0 = d[0][0]*t0 + d[0][1]*t1;
     const ssi_real fi0 = d[0][0]*t1 - d[0][1]*t0;
-    const ssi_real fr1 = -d[1][0]*t2 - d[1][1]*t3;
-    const ssi_real fi1 = d[1][1]*t2 - d[1][0]*t3;
+    const ssi_real fr1 = d[1][1]*t3 - d[1][0]*t2;
+    const ssi_real fi1 = d[1][0]*t3 + d[1][1]*t2;
     /* intermediate terms (0) */
     F[0] = fr0*sg[12] + fr1*sg[14] + sg[0]*z0 + sg[8] - fi0*sg[13] - fi1*sg[15] - sg[1]*z1;
     F[1] = fi0*sg[12] + fi1*sg[14] + fr0*sg[13] + fr1*sg[15] + sg[0]*z1 + sg[1]*z0 + sg[9];
@@ -325,21 +329,21 @@ static void ssi_dm_rotary_residual_sg(ssi_real omega, const ssi_real *sg,
     if (J) {
         /* intermediate terms (0) */
         const ssi_real pr0_0 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t0 + d[0][0];
-        const ssi_real pi0_0 = -SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t0 - d[0][1];
+        const ssi_real pi0_0 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t0 - d[0][1];
         const ssi_real pr0_1 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t1 + d[0][1];
         const ssi_real pi0_1 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t1 + d[0][0];
         const ssi_real pr0_2 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t0 + d[0][0];
         const ssi_real pi0_2 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t0 - d[0][1];
         const ssi_real pr0_3 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t1 + d[0][1];
         const ssi_real pi0_3 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t1 + d[0][0];
-        const ssi_real pr1_0 = SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t2 + d[1][0];
-        const ssi_real pi1_0 = SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t2 - d[1][1];
-        const ssi_real pr1_1 = SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t3 + d[1][1];
-        const ssi_real pi1_1 = SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t3 + d[1][0];
-        const ssi_real pr1_2 = -SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t2 - d[1][0];
-        const ssi_real pi1_2 = d[1][1] - SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t2;
-        const ssi_real pr1_3 = -SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t3 - d[1][1];
-        const ssi_real pi1_3 = SSI_C(2.0)*(d[1][3]*t2 - d[1][2]*t3)*t3 - d[1][0];
+        const ssi_real pr1_0 = d[1][0] - SSI_C(2.0)*(d[1][3]*t3 - d[1][2]*t2)*t2;
+        const ssi_real pi1_0 = -SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t2 - d[1][1];
+        const ssi_real pr1_1 = SSI_C(2.0)*(d[1][3]*t3 - d[1][2]*t2)*t3 + d[1][1];
+        const ssi_real pi1_1 = SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t3 + d[1][0];
+        const ssi_real pr1_2 = SSI_C(2.0)*(d[1][3]*t3 - d[1][2]*t2)*t2 - d[1][0];
+        const ssi_real pi1_2 = SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t2 + d[1][1];
+        const ssi_real pr1_3 = SSI_C(2.0)*(d[1][2]*t2 - d[1][3]*t3)*t3 - d[1][1];
+        const ssi_real pi1_3 = -SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t3 - d[1][0];
         /* intermediate terms (0) */
         J[0] = pr0_0*sg[12] + pr1_0*sg[14] + sg[0] - pi0_0*sg[13] - pi1_0*sg[15];
         J[1] = pr0_1*sg[12] + pr1_1*sg[14] - pi0_1*sg[13] - pi1_1*sg[15] - sg[1];
@@ -388,7 +392,7 @@ static void ssi_dm_rotary_kinematics(const ssi_real *z, const ssi_real *p,
     if (Q) {
         /* intermediate terms (0) */
         Q[0] = (z0 + z2)*(z0 + z2) + (z1 + z3)*(z1 + z3);
-        Q[1] = (z2 - z0)*(z2 - z0) + (z3 - z1)*(z3 - z1);
+        Q[1] = (z1 - z3)*(z1 - z3) + (z2 - z0)*(z2 - z0);
     }
     if (delta) {
         /* intermediate terms (0) */
@@ -445,12 +449,12 @@ static void ssi_dm_rotary_td_matrices(const ssi_real *p, ssi_real *M, ssi_real *
     const ssi_real k_Ga = p[22];
     const ssi_real k_h1 = p[23];
     const ssi_real k_I1 = p[24];
-    const ssi_real k_Kv = p[29];
-    const ssi_real k_Cv = p[31];
-    const ssi_real k_Kphi = p[32];
-    const ssi_real k_Cphi = p[34];
-    const ssi_real k_Ktheta = p[35];
-    const ssi_real k_Ctheta = p[37];
+    const ssi_real k_Kv = p[31];
+    const ssi_real k_Cv = p[33];
+    const ssi_real k_Kphi = p[34];
+    const ssi_real k_Cphi = p[36];
+    const ssi_real k_Ktheta = p[37];
+    const ssi_real k_Ctheta = p[39];
     if (M) {
         /* intermediate terms (0) */
         M[0] = SSI_C(1.0);
@@ -611,7 +615,7 @@ static const char *const ssi_dm_rotary_z_names[4] = {
     "re(theta)", "im(theta)",
 };
 
-static const char *const ssi_dm_rotary_param_names[38] = {
+static const char *const ssi_dm_rotary_param_names[40] = {
     "omega_theta",
     "ebar",
     "zeta_x",
@@ -638,6 +642,8 @@ static const char *const ssi_dm_rotary_param_names[38] = {
     "h1",
     "I1",
     "Iphi",
+    "Mb",
+    "Jb",
     "rho",
     "Vs",
     "G",
@@ -688,7 +694,7 @@ static const double ssi_dm_rotary_checks[24] = {
 
 const ssi_dmodel ssi_dmodel_rotary = {
     { "rotary", "eq. (2) with the floor's rotary inertia I1",
-      4, 38, 20, ssi_dm_rotary_z_names, ssi_dm_rotary_param_names,
+      4, 40, 20, ssi_dm_rotary_z_names, ssi_dm_rotary_param_names,
       ssi_dm_rotary_coef, ssi_dm_rotary_residual, 0, 0, 0, 0, 0, 0, ssi_dm_rotary_residual_sg,
       2, ssi_dm_rotary_kinematics },
     "derive/models/rotary.model",

@@ -10,6 +10,7 @@
  *   derive/models/rigid.model
  *   derive/models/rotary.model
  *   derive/models/three-element.model
+ *   derive/models/two-storey.model
  * Regenerate with: cmake --build build --target update-generated
  */
 /* The declared models (derive/models/), their compile-time maxima (size
@@ -19,14 +20,14 @@
 
 #include "ssi_dmodel.h"
 
-#define SSI_DM_NZ_MAX 4
-#define SSI_DM_NE_MAX 3
-#define SSI_DM_NF_MAX 5
+#define SSI_DM_NZ_MAX 8
+#define SSI_DM_NE_MAX 4
+#define SSI_DM_NF_MAX 7
 #define SSI_DM_NIN_MAX 14
-#define SSI_DM_NP_MAX 42
-#define SSI_DM_NSIGMA_MAX 24
-#define SSI_DM_NOUT_MAX 7
-#define SSI_DM_NFORMS_MAX 4
+#define SSI_DM_NP_MAX 49
+#define SSI_DM_NSIGMA_MAX 72
+#define SSI_DM_NOUT_MAX 10
+#define SSI_DM_NFORMS_MAX 6
 
 #ifdef __cplusplus
 extern "C" {
@@ -37,6 +38,7 @@ extern const ssi_dmodel ssi_dmodel_paper;   /* eq. (2) without the floor's rotar
 extern const ssi_dmodel ssi_dmodel_rigid;   /* rigid base: no soil-structure interaction */
 extern const ssi_dmodel ssi_dmodel_rotary;   /* eq. (2) with the floor's rotary inertia I1 */
 extern const ssi_dmodel ssi_dmodel_three_element;   /* paper with a third bilinear element at the mass centre */
+extern const ssi_dmodel ssi_dmodel_two_storey;   /* two-storey monosymmetric building, two bilinear elements per storey, on the paper's foundation */
 
 /* Every declared model, in file-name order. */
 extern const ssi_dmodel *const ssi_dmodels[];

@@ -10,6 +10,7 @@
  *   derive/models/rigid.model
  *   derive/models/rotary.model
  *   derive/models/three-element.model
+ *   derive/models/two-storey.model
  * Regenerate with: cmake --build build --target update-generated
  */
 /* Registry of the declared models. */
@@ -21,6 +22,7 @@ const ssi_dmodel *const ssi_dmodels[] = {
     &ssi_dmodel_rigid,
     &ssi_dmodel_rotary,
     &ssi_dmodel_three_element,
+    &ssi_dmodel_two_storey,
 };
 
-const int ssi_dmodel_count = 5;
+const int ssi_dmodel_count = 6;

@@ -6,7 +6,7 @@
  *   horizontal  K = 32 (1 - nu) G R / (7 - 8 nu)   B = (7 - 8 nu) m / (32 (1 - nu) rho R^3)   D = 0.288 / sqrt(B)
  *   rocking     K = 8 G R^3 / (3 (1 - nu))         B = 3 (1 - nu) I / (8 rho R^5)              D = 0.15 / ((1 + B) sqrt(B))
  *   torsion     K = 16 G R^3 / 3                   B = J / (rho R^5)                           D = 0.5 / (1 + 2 B)
- *   dashpot     C = 2 D sqrt(K m),  G = rho Vs^2
+ *   dashpot     C = 2 D sqrt(K m) (m: the mass or inertia of the mode),  G = rho Vs^2
  *
  * (docs/model.md: the paper's eq. (28) with its slips corrected), with the
  * inputs converted by Table 1's definitions: density ratio M1/(pi R^2 h1
@@ -26,9 +26,9 @@ typedef struct rhw {
     double Kv, Cv, Bv, Kphi, Cphi, Bphi, Ktheta, Ctheta, Btheta;
 } rhw;
 
-static void published(double nu, double rho, double vs, double iphi, double j, rhw *o)
+static void published(double nu, double rho, double vs, double iphi, double m, double j, rhw *o)
 {
-    const double R = 1.0, m = 1.0, G = rho * vs * vs;
+    const double R = 1.0, G = rho * vs * vs;
     double Dv, Dphi, Dtheta;
 
     o->Kv = 32.0 * (1.0 - nu) * G * R / (7.0 - 8.0 * nu);
@@ -95,10 +95,30 @@ static void check_point(const double *pt)
             fprintf(stderr, "FAIL %s: constants rejected\n", m->base.name);
             continue;
         }
-        /* rocking inertia about the base: M1 h1^2 (+ I1 where the floor's
-         * rotary inertia is in eq. (2)) */
-        iphi = h1 * h1 + (has_floor ? fg * fg : 0.0);
-        published(nu, rho, vs, iphi, j1, &want);
+        /* What the footing carries, computed here from the inputs: the
+         * rocking inertia about the base M1 h1^2 (+ I1 where the floor's
+         * rotary inertia is in eq. (2)), the mass M1 and polar inertia J1;
+         * for the two-storey model, both floors (M2 = m M1 at h1 + h2). */
+        if (pindex(&m->base, "Iphi") < 0 || pindex(&m->base, "Mb") < 0 || pindex(&m->base, "Jb") < 0) {
+            failures++;
+            fprintf(stderr, "FAIL %s: no Iphi, Mb or Jb (derive/models/rhw.inc needs them)\n", m->base.name);
+            continue;
+        }
+        {
+            int q2 = ssi_dm_input_index(m, "mass-ratio-2");
+            double mb = 1.0, jb = j1;
+            iphi = h1 * h1 + (has_floor ? fg * fg : 0.0);
+            if (q2 >= 0) {
+                double m2 = in[q2], h2 = in[ssi_dm_input_index(m, "height-ratio-2")] * h1;
+                iphi += m2 * (h1 + h2) * (h1 + h2);
+                mb += m2;
+                jb += m2 * gr * gr;
+            }
+            pin(m->base.name, "Iphi", (double)p[pindex(&m->base, "Iphi")], iphi);
+            pin(m->base.name, "Mb", (double)p[pindex(&m->base, "Mb")], mb);
+            pin(m->base.name, "Jb", (double)p[pindex(&m->base, "Jb")], jb);
+            published(nu, rho, vs, iphi, mb, jb, &want);
+        }
         for (i = 0; i < 9; i++) {
             int q = pindex(&m->base, cn[i]);
             if (q < 0) {
@@ -126,7 +146,7 @@ static void check_point(const double *pt)
         li.floor_gyration_ratio = fg;
         if (ssi_constants(m, &li, p) != SSI_SUCCESS || strcmp(m->name, "rigid") == 0)
             continue;
-        published(nu, rho, vs, h1 * h1 + (rotary ? fg * fg : 0.0), j1, &want);
+        published(nu, rho, vs, h1 * h1 + (rotary ? fg * fg : 0.0), 1.0, j1, &want);
         pin(m->name, "Kv", (double)p[SSI_P_KV], want.Kv);
         pin(m->name, "Cv", (double)p[SSI_P_CV], want.Cv);
         pin(m->name, "Kphi", (double)p[SSI_P_KPHI], want.Kphi);

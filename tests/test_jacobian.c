@@ -84,7 +84,7 @@ static int check_point(const ssi_model *m, const ssi_inputs *in, const double *p
         double h = hrel * fmax(1.0, fabs(z[j]));
         if (2.0 * h > dist / 10.0)
             h = dist / 20.0;
-        memcpy(zz, z, sizeof zz);
+        memcpy(zz, z, (size_t)n * sizeof zz[0]);
         zz[j] = z[j] + h;
         resid(w, zz, fp);
         zz[j] = z[j] - h;

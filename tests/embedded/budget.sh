@@ -26,7 +26,14 @@ read -r lt ld lb < <(arm-none-eabi-size -t "$lib" | awk '/TOTALS/ { print $1, $2
 # function and the largest single model it would link.  Two configurations:
 # a built-in variant (with the Table 1 inputs of params.c and foundation.c)
 # or a declared model (with declared.c; its constants come with the model).
-read -r st std < <(arm-none-eabi-size "$lib" | awk '
+# Declared models a firmware built with SSI_NZ_MAX=4 can solve: nz <= 4
+# (the third field of the model struct in generated/ssi_dm_<m>.c).
+solvable=$(for f in "$src"/generated/ssi_dm_*.c; do
+    nz=$(awk '/^const ssi_dmodel/ { getline; getline; gsub(/[ ,]+/, " "); split($0, a, " "); print a[1]; exit }' "$f")
+    if [[ -n $nz && $nz -le 4 ]]; then basename "$f" .c; fi
+done | tr '\n' ' ')
+read -r st std < <(arm-none-eabi-size "$lib" | awk -v solvable="$solvable" '
+    BEGIN { n = split(solvable, s, " "); for (i = 1; i <= n; i++) solvable_[s[i]] = 1 }
     NR > 1 { n = $6; sub(/\.c\.obj.*/, "", n); sz[n] = $1 }
     END {
         core = 0
@@ -36,7 +43,7 @@ read -r st std < <(arm-none-eabi-size "$lib" | awk '
         split("paper rotary rigid", v, " ")
         for (i in v) if (sz["ssi_gen_" v[i]] > best) best = sz["ssi_gen_" v[i]]
         bestd = 0
-        for (k in sz) if (k ~ /^ssi_dm_/ && sz[k] > bestd) bestd = sz[k]
+        for (k in sz) if (k ~ /^ssi_dm_/ && (k in solvable_) && sz[k] > bestd) bestd = sz[k]
         print core - sz["declared"] + sz["ssi_gen_df"] + best,
               core - sz["params"] - sz["foundation"] + sz["ssi_gen_df"] + bestd
     }')
@@ -72,9 +79,17 @@ arm-none-eabi-objdump -d --no-show-raw-insn "$bin/ssi_sweep_$t.elf" |
     awk -v roots='sin cos atan2 sinf cosf atan2f sqrt sqrtf memcpy memset __aeabi_dadd __aeabi_dsub __aeabi_dmul __aeabi_ddiv __aeabi_d2f __aeabi_dcmplt __aeabi_dcmple __aeabi_dcmpgt __aeabi_dcmpge __aeabi_dcmpun' \
         -f "$here/elf_stack.awk" >"$libs"
 cat "$libs"
+# A declared model with more unknowns than the firmware's SSI_NZ_MAX is
+# refused by ssi_newton_init/ssi_cont_init before any call through it, so
+# its functions are not among the indirect-call targets.
+cis=$(find "$bin/CMakeFiles/ssi_core_$t.dir" -name '*.ci' | sort | while read -r f; do
+    b=$(basename "$f" .c.ci)
+    if [[ $b == ssi_dm_* && " $solvable " != *" $b "* ]]; then continue; fi
+    echo "$f"
+done)
 out=$(awk -v lib="$libs" -v roots='ssi_newton_solve ssi_cont_step ssi_cont_init ssi_constants ssi_linear_guess' \
     -v indirect='^ssi_[a-z0-9_]+_(residual|sigma)$' \
-    -f "$here/stack_usage.awk" $(find "$bin/CMakeFiles/ssi_core_$t.dir" -name '*.ci')) || fail=1
+    -f "$here/stack_usage.awk" $cis) || fail=1
 echo "$out"
 newton=$(echo "$out" | awk '$1 == "STACK" && $2 == "ssi_newton_solve" { print $3 }')
 if [[ -z $newton ]] || (( newton > stack_max )); then
