@@ -107,22 +107,21 @@ int ssi_dm_constants(const ssi_dmodel *m, const double *in, ssi_real *p,
 void ssi_dm_outputs(const ssi_dmodel *m, const ssi_real *z, const ssi_real *p,
                     ssi_real *out)
 {
-    ssi_real w[2 * SSI_DM_NFORMS_MAX], Q[SSI_DM_NE_MAX + 1];
+    ssi_real w[2 * SSI_DM_NFORMS_MAX], Q[SSI_DM_NE_MAX];
     int k;
 
     m->forms(z, p, w);
     m->base.kinematics(z, p, 0, Q, 0);
     for (k = 0; k < m->nout; k++) {
         const ssi_output_spec *o = &m->outputs[k];
-        ssi_real re = w[2 * o->index % (2 * SSI_DM_NFORMS_MAX)];
-        ssi_real im = w[(2 * o->index + 1) % (2 * SSI_DM_NFORMS_MAX)];
 
-        if (o->kind == SSI_OUT_AMP)
-            out[k] = SSI_SQRT(re * re + im * im);
-        else if (o->kind == SSI_OUT_PHASE)
-            out[k] = SSI_ATAN2(im, re);
-        else
+        if (o->kind == SSI_OUT_DUCTILITY) {
             out[k] = SSI_SQRT(Q[o->index]);
+        } else {
+            ssi_real re = w[2 * o->index], im = w[2 * o->index + 1];
+            out[k] = o->kind == SSI_OUT_AMP ? SSI_SQRT(re * re + im * im)
+                                            : SSI_ATAN2(im, re);
+        }
     }
 }
 
