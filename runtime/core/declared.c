@@ -118,7 +118,8 @@ void ssi_dm_outputs(const ssi_dmodel *m, const ssi_real *z, const ssi_real *p,
         if (o->kind == SSI_OUT_DUCTILITY) {
             out[k] = SSI_SQRT(Q[o->index]);
         } else {
-            ssi_real re = w[2 * o->index], im = w[2 * o->index + 1];
+            const int j = 2 * o->index;
+            ssi_real re = w[j], im = w[j + 1];
             out[k] = o->kind == SSI_OUT_AMP ? SSI_SQRT(re * re + im * im)
                                             : SSI_ATAN2(im, re);
         }
