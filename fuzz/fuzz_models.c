@@ -6,18 +6,9 @@
  * exactly the values outside the table's ranges; success must come with
  * finite results that meet ftol or the rounding level.
  */
+#include "fuzz_checks.h"
 #include "fuzz_common.h"
 #include "ssi_declared.h"
-
-static int all_finite(int n, const ssi_real *v)
-{
-    int i;
-
-    for (i = 0; i < n; i++)
-        if (!isfinite(v[i]))
-            return 0;
-    return 1;
-}
 
 /* In range by the table itself (the independent restatement of
  * ssi_dm_validate's rule). */
@@ -88,18 +79,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     CHECK(all_finite(m->base.nz, z), "elastic guess success with non-finite z");
     rc = ssi_newton_solve(&m->base, p, omega, z, (ssi_real)1e-10, 30, &iters);
     if (rc == SSI_SUCCESS) {
-        double fm = 0.0, lvl = 0.0, t;
-        int i, j, n = m->base.nz;
         m->base.residual(omega, z, p, F, J, 0);
-        CHECK(all_finite(n, F), "newton success with non-finite F");
-        for (i = 0; i < n; i++) {
-            fm = fabs((double)F[i]) > fm ? fabs((double)F[i]) : fm;
-            t = fabs((double)F[i]);
-            for (j = 0; j < n; j++)
-                t += fabs((double)J[i * n + j] * (double)z[j]);
-            lvl = t > lvl ? t : lvl;
-        }
-        CHECK(fm <= 1e-10 || fm <= 64.0 * DBL_EPSILON * lvl, "newton success above ftol");
+        CHECK(all_finite(m->base.nz, F), "newton success with non-finite F");
+        CHECK(meets_ftol(&m->base, omega, z, p, (ssi_real)1e-10), "newton success above ftol");
         ssi_dm_outputs(m, z, p, out);
         CHECK(all_finite(m->nout, out), "outputs of a solution are finite");
     }

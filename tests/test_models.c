@@ -24,6 +24,7 @@
 #include <gsl/gsl_multiroots.h>
 
 #include "ssi_declared.h"
+#include "testutil.h"
 
 #define NZ SSI_DM_NZ_MAX
 #define NF SSI_DM_NF_MAX
@@ -48,16 +49,9 @@ static void record(int k, double err, double tol, const char *model, const char 
     }
 }
 
-/* splitmix64 */
-static unsigned long long rng_s = 0x5eed;
-static double uni(double lo, double hi)
-{
-    unsigned long long z = (rng_s += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    z ^= z >> 31;
-    return lo + (hi - lo) * (double)(z >> 11) * (1.0 / 9007199254740992.0);
-}
+/* the suite's seeded RNG (tests/testutil.h), one stream per test */
+static tu_rng rng_ = {0x5eed};
+static double uni(double lo, double hi) { return tu_uniform(&rng_, lo, hi); }
 
 /* Random inputs inside every range (finite stand-ins for infinite ends). */
 static void random_inputs(const ssi_dmodel *m, double *in)

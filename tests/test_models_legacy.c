@@ -9,19 +9,14 @@
 #include <string.h>
 
 #include "ssi_declared.h"
+#include "testutil.h"
 
 static int failures;
 static double worst_sigma, worst_F, worst_out;
 
-static unsigned long long rs = 0xabcdef;
-static double uni(double lo, double hi)
-{
-    unsigned long long z = (rs += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    z ^= z >> 31;
-    return lo + (hi - lo) * (double)(z >> 11) * (1.0 / 9007199254740992.0);
-}
+/* the suite's seeded RNG (tests/testutil.h), one stream per test */
+static tu_rng rng_ = {0xabcdef};
+static double uni(double lo, double hi) { return tu_uniform(&rng_, lo, hi); }
 
 /* The declared model's inputs from the legacy ones, by option name. */
 static void map_inputs(const ssi_dmodel *m, const ssi_inputs *li, double *in)
