@@ -296,7 +296,7 @@ std::string ModelEmitter::residual_fns() {
         st_.after += count_ops(r_.Qz[static_cast<size_t>(e)]);
     }
     for (int e = 0; e < ne; ++e)
-        os << "    " << law_table().at(0).c_function << "(Q" << e << ", " << pr(law_args_.at(static_cast<size_t>(e))) << ", d[" << e << "]);\n";
+        os << "    " << law_row(m_.elements.at(static_cast<size_t>(e)).law).c_function << "(Q" << e << ", " << pr(law_args_.at(static_cast<size_t>(e))) << ", d[" << e << "]);\n";
     os << "    (void)omega;\n    (void)dsg;\n";
     FunctionWriter fw(os, n, "t", st_);
     std::vector<std::string> ft, jt, dt;
@@ -414,6 +414,22 @@ std::string ModelEmitter::td_fn() {
         os << "    }\n";
     }
     os << "}\n\n";
+    if (ne > 0) {
+        std::vector<std::string> t;
+        std::vector<ex> v;
+        for (int e = 0; e < ne; ++e) {
+            t.push_back("a[" + std::to_string(e) + "]");
+            v.push_back(law_args_.at(static_cast<size_t>(e)));
+        }
+        os << "/* Each element's law parameter (the argument of its law). */\n"
+           << "static void " << pre_ << "_law_params(const ssi_real *p, ssi_real *a)\n{\n" << read_p(v);
+        fw.block({t, v}, "    ");
+        os << "}\n\n";
+        os << "static const int " << pre_ << "_laws[" << ne << "] = {";
+        for (int e = 0; e < ne; ++e)
+            os << (e ? ", " : " ") << law_row(m_.elements.at(static_cast<size_t>(e)).law).c_enum;
+        os << " };\n\n";
+    }
     return os.str();
 }
 
@@ -478,6 +494,7 @@ std::string ModelEmitter::model_struct() {
        << "    " << form << ", " << forms_name_ << ",\n"
        << "    " << m_.outputs.size() << ", " << (m_.outputs.empty() ? nul : pre_ + "_outputs") << ",\n"
        << "    " << pre_ << "_td_matrices,\n"
+       << "    " << (r_.ne > 0 ? pre_ + "_laws, " + pre_ + "_law_params" : nul + ", " + nul) << ",\n"
        << "    " << m_.checks.size() << ", " << (m_.checks.empty() ? nul : pre_ + "_check_names") << ", "
        << (m_.checks.empty() ? nul : pre_ + "_checks") << ",\n"
        << "    " << (m_.reduces_to.empty() ? nul : c_string(m_.reduces_to)) << ", "

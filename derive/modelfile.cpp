@@ -4,6 +4,7 @@
 // their ranges.  Every problem is one ModelError naming file:line, what is
 // wrong and what was expected.  docs/models.md is the format reference.
 #include "modelfile.h"
+#include "reduce.h"
 
 #include <cmath>
 #include <cstdio>
@@ -475,8 +476,13 @@ void Reader::element(std::string rest) {
     if (lp == std::string::npos || law.back() != ')')
         fail("bad law '" + law + "'; expected e.g. bilinear(alpha)");
     el.law = trim(law.substr(0, lp));
-    if (el.law != "bilinear")
-        fail("unknown law '" + el.law + "'; expected one of: bilinear");
+    std::string known;
+    const LawRow *row = nullptr;
+    for (const LawRow &r : law_table()) {
+        known += (known.empty() ? "" : ", ") + std::string(r.name);
+        if (el.law == r.name) row = &r;
+    }
+    if (!row) fail("unknown law '" + el.law + "'; expected one of: " + known);
     el.law_args.push_back(parse(law.substr(lp + 1, law.size() - lp - 2), "the argument of law " + el.law));
     if (dim_of(el.law_args[0], "the law argument") != Dim{})
         fail("the argument of bilinear() is the post-yield stiffness ratio; expected [1]");

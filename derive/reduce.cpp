@@ -12,6 +12,7 @@
 
 #include <functional>
 #include <sstream>
+#include <stdexcept>
 
 using namespace GiNaC;
 
@@ -21,9 +22,15 @@ const std::vector<LawRow> &law_table() {
     static const std::vector<LawRow> t = {
         // Caughey's describing function of the bilinear loop (eq. (25) as
         // corrected in docs/audit.md), derived in model.cpp.
-        {"bilinear", 1, "ssi_gen_df"},
+        {"bilinear", 1, "ssi_gen_df", "SSI_LAW_BILINEAR"},
     };
     return t;
+}
+
+const LawRow &law_row(const std::string &name) {
+    for (const LawRow &r : law_table())
+        if (name == r.name) return r;
+    throw std::logic_error("law '" + name + "' is not in the law table");
 }
 
 namespace {

@@ -18,12 +18,15 @@ namespace ssi {
 // A hysteretic law: its name in model files, its argument count and the C
 // function of generated/ that evaluates its describing function
 // out = (c, s, dc/dQ, ds/dQ) at Q = (amplitude/yield)^2.  A new law is one
-// row here plus that function.
+// row here plus that function, and the runtime's exact periodic form of the
+// law for harmonic balance (runtime/core/ssi_hb_law.h) under c_enum.
 struct LawRow {
     const char *name;
     int nargs;
     const char *c_function;
+    const char *c_enum;   // enum ssi_law of runtime/core/ssi_dmodel.h
 };
+const LawRow &law_row(const std::string &name);
 const std::vector<LawRow> &law_table();
 
 struct ReducedModel {

@@ -359,6 +359,17 @@ static void ssi_dm_rigid_td_matrices(const ssi_real *p, ssi_real *M, ssi_real *C
     }
 }
 
+/* Each element's law parameter (the argument of its law). */
+static void ssi_dm_rigid_law_params(const ssi_real *p, ssi_real *a)
+{
+    const ssi_real in_alpha = p[4];
+    /* intermediate terms (0) */
+    a[0] = in_alpha;
+    a[1] = in_alpha;
+}
+
+static const int ssi_dm_rigid_laws[2] = { SSI_LAW_BILINEAR, SSI_LAW_BILINEAR };
+
 static const char *const ssi_dm_rigid_z_names[4] = {
     "re(u_1)", "im(u_1)",
     "re(theta)", "im(theta)",
@@ -427,6 +438,7 @@ const ssi_dmodel ssi_dmodel_rigid = {
     4, ssi_dm_rigid_forms,
     6, ssi_dm_rigid_outputs,
     ssi_dm_rigid_td_matrices,
+    ssi_dm_rigid_laws, ssi_dm_rigid_law_params,
     2, ssi_dm_rigid_check_names, ssi_dm_rigid_checks,
     0, 0
 };

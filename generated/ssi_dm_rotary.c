@@ -610,6 +610,17 @@ static void ssi_dm_rotary_td_matrices(const ssi_real *p, ssi_real *M, ssi_real *
     }
 }
 
+/* Each element's law parameter (the argument of its law). */
+static void ssi_dm_rotary_law_params(const ssi_real *p, ssi_real *a)
+{
+    const ssi_real in_alpha = p[4];
+    /* intermediate terms (0) */
+    a[0] = in_alpha;
+    a[1] = in_alpha;
+}
+
+static const int ssi_dm_rotary_laws[2] = { SSI_LAW_BILINEAR, SSI_LAW_BILINEAR };
+
 static const char *const ssi_dm_rotary_z_names[4] = {
     "re(u_1)", "im(u_1)",
     "re(theta)", "im(theta)",
@@ -703,6 +714,7 @@ const ssi_dmodel ssi_dmodel_rotary = {
     4, ssi_dm_rotary_forms,
     6, ssi_dm_rotary_outputs,
     ssi_dm_rotary_td_matrices,
+    ssi_dm_rotary_laws, ssi_dm_rotary_law_params,
     2, ssi_dm_rotary_check_names, ssi_dm_rotary_checks,
     0, 0
 };

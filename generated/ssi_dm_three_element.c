@@ -649,6 +649,18 @@ static void ssi_dm_three_element_td_matrices(const ssi_real *p, ssi_real *M, ssi
     }
 }
 
+/* Each element's law parameter (the argument of its law). */
+static void ssi_dm_three_element_law_params(const ssi_real *p, ssi_real *a)
+{
+    const ssi_real in_alpha = p[4];
+    /* intermediate terms (0) */
+    a[0] = in_alpha;
+    a[1] = in_alpha;
+    a[2] = in_alpha;
+}
+
+static const int ssi_dm_three_element_laws[3] = { SSI_LAW_BILINEAR, SSI_LAW_BILINEAR, SSI_LAW_BILINEAR };
+
 static const char *const ssi_dm_three_element_z_names[4] = {
     "re(u_1)", "im(u_1)",
     "re(theta)", "im(theta)",
@@ -748,6 +760,7 @@ const ssi_dmodel ssi_dmodel_three_element = {
     4, ssi_dm_three_element_forms,
     7, ssi_dm_three_element_outputs,
     ssi_dm_three_element_td_matrices,
+    ssi_dm_three_element_laws, ssi_dm_three_element_law_params,
     2, ssi_dm_three_element_check_names, ssi_dm_three_element_checks,
     "paper", ssi_dm_three_element_reduce_in
 };

@@ -1094,6 +1094,19 @@ static void ssi_dm_two_storey_td_matrices(const ssi_real *p, ssi_real *M, ssi_re
     }
 }
 
+/* Each element's law parameter (the argument of its law). */
+static void ssi_dm_two_storey_law_params(const ssi_real *p, ssi_real *a)
+{
+    const ssi_real in_alpha = p[4];
+    /* intermediate terms (0) */
+    a[0] = in_alpha;
+    a[1] = in_alpha;
+    a[2] = in_alpha;
+    a[3] = in_alpha;
+}
+
+static const int ssi_dm_two_storey_laws[4] = { SSI_LAW_BILINEAR, SSI_LAW_BILINEAR, SSI_LAW_BILINEAR, SSI_LAW_BILINEAR };
+
 static const char *const ssi_dm_two_storey_z_names[8] = {
     "re(u_1)", "im(u_1)",
     "re(theta_1)", "im(theta_1)",
@@ -1206,6 +1219,7 @@ const ssi_dmodel ssi_dmodel_two_storey = {
     6, ssi_dm_two_storey_forms,
     10, ssi_dm_two_storey_outputs,
     ssi_dm_two_storey_td_matrices,
+    ssi_dm_two_storey_laws, ssi_dm_two_storey_law_params,
     2, ssi_dm_two_storey_check_names, ssi_dm_two_storey_checks,
     0, 0
 };

@@ -34,6 +34,11 @@ enum ssi_output_kind {
     SSI_OUT_DUCTILITY = 2  /* |delta_e|/yield_e of an element          */
 };
 
+/* Hysteretic laws (the law table of derive/reduce.cpp). */
+enum ssi_law {
+    SSI_LAW_BILINEAR = 0   /* bilinear(alpha): eq. (6), unit yield          */
+};
+
 typedef struct ssi_output_spec {
     const char *name;
     const char *doc;
@@ -72,6 +77,12 @@ typedef struct ssi_dmodel {
                         ssi_real *K, ssi_real *G0, ssi_real *G1, ssi_real *G2,
                         ssi_real *E, ssi_real *D, ssi_real *ky,
                         ssi_real *scale, ssi_real *acc);
+    /* The hysteretic law of each element (enum ssi_law; base.ne entries) and
+     * law_params(p, a): a[base.ne] = each element's law parameter, the
+     * argument of its law in the model file (alpha of bilinear(alpha)).
+     * NULL when base.ne == 0. */
+    const int *laws;
+    void (*law_params)(const ssi_real *p, ssi_real *a);
     /* Check points of the model file: n_check full input vectors. */
     int n_check;
     const char *const *check_names;
