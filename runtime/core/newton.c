@@ -39,11 +39,15 @@
 
 static int ssi_lu_solve4(const ssi_real *a, ssi_real *b);
 
-/* The elimination for any n (the 4 x 4 case has ssi_lu_solve4). */
-static int ssi_lu_solve_n(int n, ssi_real *a, ssi_real *b)
+/* The elimination for any n (the 4 x 4 case has ssi_lu_solve4); rdiag[n]
+ * is scratch. */
+int ssi_lu_solve_w(int n, ssi_real *a, ssi_real *b, ssi_real *rdiag)
 {
-    ssi_real amax = SSI_C(0.0), tol, t, r, rdiag[SSI_NZ_MAX + 1];
+    ssi_real amax = SSI_C(0.0), tol, t, r;
     int i, j, k, piv;
+
+    if (n < 1 || a == 0 || b == 0 || rdiag == 0)
+        return SSI_EBADPARAM;
 
     for (i = 0; i < n * n; i++) {
         if (!isfinite(a[i]))
@@ -108,7 +112,11 @@ int ssi_lu_solve(int n, ssi_real *a, ssi_real *b)
             return SSI_ENONFINITE;
         return ssi_lu_solve4(a, b);
     }
-    return ssi_lu_solve_n(n, a, b);
+    {
+        ssi_real rdiag[SSI_NZ_MAX + 1];
+
+        return ssi_lu_solve_w(n, a, b, rdiag);
+    }
 }
 
 /* v_i * 0 is 0 for a finite v_i and NaN for an infinite or NaN one, so the

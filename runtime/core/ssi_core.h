@@ -161,6 +161,9 @@ int ssi_newton_resolve(ssi_newton *s, ssi_real omega, ssi_real *z,
  * <= n eps max|a_ij|; SSI_EBADPARAM for n out of range or NULL arguments;
  * SSI_ENONFINITE for non-finite entries. */
 int ssi_lu_solve(int n, ssi_real *a, ssi_real *b);
+/* The same for any n >= 1 with caller-owned scratch rdiag[n] (harmonic
+ * balance solves systems of ns (2H + 1) unknowns). */
+int ssi_lu_solve_w(int n, ssi_real *a, ssi_real *b, ssi_real *rdiag);
 
 #ifdef __cplusplus
 }
