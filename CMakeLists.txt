@@ -150,6 +150,6 @@ add_subdirectory(tests)
 
 # Feature modules: each owns one file under cmake/ (audit, spectrum,
 # verification, embedded targets and hardening, benchmarks).
-foreach(feature audit spectrum figures verify embedded bench)
+foreach(feature audit spectrum figures verify embedded bench hb)
   include(${CMAKE_SOURCE_DIR}/cmake/${feature}.cmake OPTIONAL)
 endforeach()

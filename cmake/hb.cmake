@@ -1,0 +1,34 @@
+# Harmonic balance (issue 11): the freestanding HB library ssi_hb (today
+# the exact periodic bilinear element, runtime/core/hb_bilinear.c; the HB
+# assembly joins it), its tests and its micro-benchmark.
+# docs/harmonic-balance.md describes the method.
+set(SSI_HB_SOURCES runtime/core/hb_bilinear.c)
+add_library(ssi_hb STATIC ${SSI_HB_SOURCES})
+target_include_directories(ssi_hb PUBLIC ${CMAKE_SOURCE_DIR}/generated
+                           ${CMAKE_SOURCE_DIR}/runtime/core)
+target_compile_options(ssi_hb PRIVATE ${SSI_CORE_WARN})
+target_link_libraries(ssi_hb PUBLIC ssi_core m)
+
+# The float build with a small compiled-in order, as firmware would use it
+# (the embedded feature also builds every core file with -DSSI_SINGLE).
+add_library(ssi_hb_single_h7 OBJECT ${SSI_HB_SOURCES})
+target_include_directories(ssi_hb_single_h7 PRIVATE generated runtime/core)
+target_compile_options(ssi_hb_single_h7 PRIVATE ${SSI_CORE_WARN})
+target_compile_definitions(ssi_hb_single_h7 PRIVATE SSI_SINGLE=1 SSI_HB_H_MAX=7)
+
+# tests/test_hb_<name>.c against ssi_hb, the host return mapping
+# (runtime/host/hysteresis.c, an independent path) and GSL (testutil.h).
+function(ssi_hb_test name)
+  add_executable(test_hb_${name} tests/test_hb_${name}.c runtime/host/hysteresis.c)
+  target_include_directories(test_hb_${name} PRIVATE runtime/host tests)
+  target_link_libraries(test_hb_${name} PRIVATE ssi_hb PkgConfig::GSL m)
+  target_compile_options(test_hb_${name} PRIVATE ${SSI_WARN} -Werror)
+  add_test(NAME hb_${name} COMMAND test_hb_${name})
+endfunction()
+ssi_hb_test(bilinear)
+
+# Timing of one element evaluation (not a test):
+#   build/hb_element_bench [repeats]
+add_executable(hb_element_bench tests/bench/hb_element_bench.c)
+target_link_libraries(hb_element_bench PRIVATE ssi_hb m)
+target_compile_options(hb_element_bench PRIVATE ${SSI_WARN} -Werror)

@@ -1,0 +1,511 @@
+/*
+ * ssi core: the periodic steady state of the bilinear element of eq. (6)
+ * driven by a trig polynomial deformation, exactly (issue 11, "Element
+ * forces, exactly"): reversals and yield points located, one march of the
+ * play operator from the global maximum, the force harmonics integrated in
+ * closed form on each piece and their Jacobian through the events.
+ * docs/harmonic-balance.md, "Exact element forces", has the derivation.
+ */
+#include <float.h>
+
+#include "ssi_core.h"
+#include "ssi_hb_law.h"
+#include "ssi_internal.h"
+
+/* Newton on an event stops after a step below HB_STEP_TOL: the error left
+ * is about K step^2 (K = |g''/2g'|), at rounding for K up to ~1/step. */
+#ifdef SSI_SINGLE
+#define HB_EPS FLT_EPSILON
+#define HB_STEP_TOL SSI_C(3e-4)
+#else
+#define HB_EPS DBL_EPSILON
+#define HB_STEP_TOL SSI_C(1e-9)
+#endif
+/* Bisection alone halves 2 pi/SSI_HB_NSAMP down to HB_STEP_TOL in < 40. */
+#define HB_NEWTON_MAX 80
+#define HB_TWO_PI (SSI_C(2.0) * SSI_PI)
+/* Samples per block of hb_sample_block (its first angle from libm, the
+ * others by rotation). */
+#define HB_BLOCK SSI_HB_SAMPLE_BLOCK
+/* Sample angles (i + HB_GRID_OFF) h: an irrational offset, so that the
+ * zeros of symmetric signals (cos k theta at multiples of pi/2k) do not
+ * fall on sample points. */
+#define HB_GRID_OFF SSI_C(0.3819660112501051)
+
+/* v = d, d', d'', d''' at theta (cos/sin k theta by rotation). */
+static void hb_eval4(int H, const ssi_real *c, ssi_real th, ssi_real *v)
+{
+    const ssi_real c1 = SSI_COS(th), s1 = SSI_SIN(th);
+    ssi_real ck = c1, sk = s1, t, u, w, kf;
+    ssi_real d0 = c[0], d1 = SSI_C(0.0), d2 = SSI_C(0.0), d3 = SSI_C(0.0);
+    int k;
+
+    for (k = 1; k <= H; k++) {
+        const int ia = 2 * k - 1;
+        const ssi_real a = c[ia], b = c[ia + 1];
+        kf = (ssi_real)k;
+        u = a * ck + b * sk;
+        w = b * ck - a * sk;
+        d0 += u;
+        d1 += kf * w;
+        d2 -= kf * kf * u;
+        d3 -= kf * kf * kf * w;
+        t = ck * c1 - sk * s1;
+        sk = sk * c1 + ck * s1;
+        ck = t;
+    }
+    v[0] = d0;
+    v[1] = d1;
+    v[2] = d2;
+    v[3] = d3;
+}
+
+int ssi_hb_eval(int H, const ssi_real *c, ssi_real theta, ssi_real *d, ssi_real *dd)
+{
+    ssi_real v[4];
+
+    if (H < 0 || H > SSI_HB_H_MAX || c == 0 || d == 0)
+        return SSI_EBADPARAM;
+    hb_eval4(H, c, theta, v);
+    *d = v[0];
+    if (dd != 0)
+        *dd = v[1];
+    return SSI_SUCCESS;
+}
+
+/* A zero of v[which] - target (v from hb_eval4) in [a, b], where it takes
+ * fa and fb of opposite signs: Newton on the derivative v[which + 1] from
+ * the regula falsi point, bisecting whenever a step leaves the shrinking
+ * bracket.  *dval (nullable) gets d at the zero, from the last evaluation's
+ * Taylor expansion when the last step was short, else evaluated. */
+static ssi_real hb_zero(int H, const ssi_real *c, int which, ssi_real target,
+                        ssi_real a, ssi_real b, ssi_real fa, ssi_real fb,
+                        ssi_real *dval)
+{
+    ssi_real v[4], x, f, step = SSI_C(0.0), xn;
+    const int neg_a = fa < SSI_C(0.0);
+    int it, fresh = 0;
+
+    if (fa == SSI_C(0.0) || fb == SSI_C(0.0)) {
+        x = fa == SSI_C(0.0) ? a : b;
+    } else {
+        x = a + (b - a) * fa / (fa - fb);
+        if (!(x > a && x < b))
+            x = SSI_C(0.5) * (a + b);
+        for (it = 0; it < HB_NEWTON_MAX; it++) {
+            hb_eval4(H, c, x, v);
+            f = v[which] - target;
+            if (f == SSI_C(0.0)) {
+                step = SSI_C(0.0);
+                fresh = 1;
+                break;
+            }
+            if ((f < SSI_C(0.0)) == neg_a)
+                a = x;
+            else
+                b = x;
+            step = v[which + 1] != SSI_C(0.0) ? -f / v[which + 1] : b - a;
+            if (SSI_FABS(step) <= HB_STEP_TOL) {
+                /* converged: accepted even where x + step rounds onto an
+                 * end of the bracket */
+                xn = x + step;
+                xn = xn < a ? a : (xn > b ? b : xn);
+                step = xn - x;
+                x = xn;
+                fresh = 1;
+                break;
+            }
+            xn = x + step;
+            if (!(xn > a && xn < b))
+                xn = SSI_C(0.5) * (a + b);
+            step = xn - x;
+            x = xn;
+            if (b - a <= HB_STEP_TOL)
+                break;
+        }
+    }
+    if (dval != 0) {
+        if (fresh && SSI_FABS(step) <= HB_STEP_TOL) {
+            *dval = v[0] + step * (v[1] + SSI_C(0.5) * step * v[2]);
+        } else {
+            hb_eval4(H, c, x, v);
+            *dval = v[0];
+        }
+    }
+    return x;
+}
+
+/* d' and d'' at nb consecutive sample angles t0 + b h (cos/sin of t0
+ * given, the block's angles by rotation from it), harmonic by harmonic
+ * over the block: independent chains the compiler can interleave. */
+static void hb_sample_block(ssi_hb_elem_ws *ws, int H, int nb, ssi_real cs,
+                            ssi_real sn, ssi_real ch, ssi_real sh)
+{
+    ssi_real *c1 = ws->blk[0], *s1 = ws->blk[1], *ck = ws->blk[2];
+    ssi_real *sk = ws->blk[3], *g1 = ws->blk[4], *g2 = ws->blk[5];
+    ssi_real t, ka, kb, k2a, k2b;
+    int b, k;
+
+    for (b = 0; b < nb; b++) {
+        c1[b] = ck[b] = cs;
+        s1[b] = sk[b] = sn;
+        g1[b] = g2[b] = SSI_C(0.0);
+        t = cs * ch - sn * sh;
+        sn = sn * ch + cs * sh;
+        cs = t;
+    }
+    for (k = 0; k < H; k++) {
+        const int i4 = 4 * k;
+        const ssi_real *kck = ws->kc + i4;
+        ka = kck[0];
+        kb = kck[1];
+        k2a = kck[2];
+        k2b = kck[3];
+        for (b = 0; b < nb; b++) {
+            g1[b] += kb * ck[b] - ka * sk[b];
+            g2[b] -= k2a * ck[b] + k2b * sk[b];
+            t = ck[b] * c1[b] - sk[b] * s1[b];
+            sk[b] = sk[b] * c1[b] + ck[b] * s1[b];
+            ck[b] = t;
+        }
+    }
+}
+
+static void hb_add_rev(ssi_hb_elem_ws *ws, int H, const ssi_real *c,
+                       ssi_real a, ssi_real b, ssi_real fa, ssi_real fb)
+{
+    ssi_real d;
+    const ssi_real t = hb_zero(H, c, 1, SSI_C(0.0), a, b, fa, fb, &d);
+
+    if (ws->nrev >= SSI_HB_REV_MAX)
+        return;
+    ws->rev_theta[ws->nrev] = t;
+    ws->rev_d[ws->nrev] = d;
+    ws->rev_max[ws->nrev] = (signed char)(fa >= SSI_C(0.0));
+    ws->nrev++;
+}
+
+/* The reversals in one sampling interval [ta, tb] (see hb_reversals). */
+static void hb_interval(ssi_hb_elem_ws *ws, int H, const ssi_real *c, ssi_real thr,
+                        ssi_real ta, ssi_real tb, ssi_real ga, ssi_real gb,
+                        ssi_real g2a, ssi_real g2b)
+{
+    const ssi_real s = ga >= SSI_C(0.0) ? SSI_C(1.0) : SSI_C(-1.0);
+    ssi_real v[4], rho;
+
+    if ((ga >= SSI_C(0.0)) != (gb >= SSI_C(0.0))) {
+        hb_add_rev(ws, H, c, ta, tb, ga, gb);
+    } else if (!(s * ga > thr && s * gb > thr) && s * g2a < SSI_C(0.0) &&
+               s * g2b > SSI_C(0.0)) {
+        rho = hb_zero(H, c, 2, SSI_C(0.0), ta, tb, g2a, g2b, 0);
+        hb_eval4(H, c, rho, v);
+        if ((v[1] >= SSI_C(0.0)) != (ga >= SSI_C(0.0))) {
+            hb_add_rev(ws, H, c, ta, rho, ga, v[1]);
+            hb_add_rev(ws, H, c, rho, tb, v[1], gb);
+        }
+    }
+}
+
+/* All reversals: sign changes of d' between samples, and pairs of zeros
+ * inside one sampling interval where d' keeps its sign at both ends but may
+ * dip through zero.  |d'''| <= D3 = sum k^3 (|a_k| + |b_k|) bounds that dip:
+ * the interval's interior minimum of s d' is >= min(s d'(a), s d'(b)) -
+ * D3 h^2/8, so intervals above that are skipped; otherwise, when s d''
+ * goes from - to + (an interior minimum), the minimum is located (zero of
+ * d'') and a negative value there gives the pair.  Missed only where d''
+ * has two or more zeros inside one interval of width h. */
+static void hb_reversals(ssi_hb_elem_ws *ws, int H, const ssi_real *c)
+{
+    const int m = SSI_HB_NSAMP(H);
+    const ssi_real h = HB_TWO_PI / (ssi_real)m;
+    const ssi_real ch = SSI_COS(h), sh = SSI_SIN(h);
+    ssi_real d3 = SSI_C(0.0), d1 = SSI_C(0.0), thr, kf, t;
+    ssi_real ta, tb, ga, gb, g2a, g2b, g0, g20;
+    int i0, ib, nb, k;
+
+    for (k = 1; k <= H; k++) {
+        const int ia = 2 * k - 1, i4 = 4 * k - 4;
+        const ssi_real a = c[ia], b = c[ia + 1];
+        ssi_real *kck = ws->kc + i4;
+        kf = (ssi_real)k;
+        kck[0] = kf * a;
+        kck[1] = kf * b;
+        kck[2] = kf * kf * a;
+        kck[3] = kf * kf * b;
+        t = SSI_FABS(a) + SSI_FABS(b);
+        d1 += kf * t;
+        d3 += kf * kf * kf * t;
+    }
+    /* + rounding of the sampled d' itself */
+    thr = d3 * h * h / SSI_C(8.0) + SSI_C(64.0) * HB_EPS * d1;
+    ws->nrev = 0;
+    ta = ga = g2a = g0 = g20 = SSI_C(0.0);
+    for (i0 = 0; i0 < m; i0 += HB_BLOCK) {
+        nb = m - i0 < HB_BLOCK ? m - i0 : HB_BLOCK;
+        t = ((ssi_real)i0 + HB_GRID_OFF) * h;
+        hb_sample_block(ws, H, nb, SSI_COS(t), SSI_SIN(t), ch, sh);
+        for (ib = 0; ib < nb; ib++) {
+            tb = ((ssi_real)(i0 + ib) + HB_GRID_OFF) * h;
+            gb = ws->blk[4][ib];
+            g2b = ws->blk[5][ib];
+            if (i0 + ib == 0) {
+                g0 = gb;
+                g20 = g2b;
+            } else {
+                hb_interval(ws, H, c, thr, ta, tb, ga, gb, g2a, g2b);
+            }
+            ta = tb;
+            ga = gb;
+            g2a = g2b;
+        }
+    }
+    hb_interval(ws, H, c, thr, ta, ((ssi_real)m + HB_GRID_OFF) * h, ga, g0, g2a, g20);
+}
+
+/* The play operator once around the period from the global maximum
+ * (index imax), where the periodic state has xp = dmax - 1 when dmax -
+ * dmin > 2: docs/harmonic-balance.md shows that any state is mapped onto
+ * it by one period.  Fills the pieces; returns the number of yield points. */
+static int hb_march(ssi_hb_elem_ws *ws, int H, const ssi_real *c, int imax)
+{
+    const int nrev = ws->nrev;
+    const ssi_real t0 = ws->rev_theta[imax];
+    ssi_real xp = ws->rev_d[imax] - SSI_C(1.0), ta, tb, s, ty, dy;
+    int i, cur, nxt, nseg = 1, nyield = 0;
+
+    ws->seg_theta[0] = t0;
+    ws->seg_val[0] = xp;
+    for (i = 0; i < nrev; i++) {
+        cur = (imax + i) % nrev;
+        nxt = (cur + 1) % nrev;
+        ta = ws->rev_theta[cur] + (cur < imax ? HB_TWO_PI : SSI_C(0.0));
+        tb = i == nrev - 1 ? t0 + HB_TWO_PI
+                           : ws->rev_theta[nxt] + (nxt < imax ? HB_TWO_PI : SSI_C(0.0));
+        s = ws->rev_max[cur] ? SSI_C(-1.0) : SSI_C(1.0);
+        if (s * (ws->rev_d[nxt] - xp) - SSI_C(1.0) > SSI_C(0.0) &&
+            nseg + 2 <= SSI_HB_SEG_MAX) {
+            dy = ws->rev_d[cur] - xp - s;
+            ty = s * dy >= SSI_C(0.0)
+                     ? ta
+                     : hb_zero(H, c, 0, xp + s, ta, tb, dy, ws->rev_d[nxt] - xp - s, 0);
+            ws->seg_theta[nseg] = ty;
+            ws->seg_val[nseg] = s;
+            nseg++;
+            nyield++;
+            xp = ws->rev_d[nxt] - s;
+            if (i < nrev - 1) {
+                ws->seg_theta[nseg] = tb;
+                ws->seg_val[nseg] = xp;
+                nseg++;
+            }
+        }
+    }
+    ws->seg_theta[nseg] = t0 + HB_TWO_PI;
+    ws->nseg = nseg;
+    return nyield;
+}
+
+/* tr[2m-2], tr[2m-1] = cos m theta, sin m theta for m = 1..mm (rotation:
+ * its error, ~m eps, is below the m theta eps that the rounding of theta
+ * itself leaves in cos m theta). */
+static void hb_trig(int mm, ssi_real th, ssi_real *tr)
+{
+    const ssi_real c1 = SSI_COS(th), s1 = SSI_SIN(th);
+    ssi_real ck = c1, sk = s1, t;
+    int m;
+
+    for (m = 1; m <= mm; m++) {
+        tr[2 * m - 2] = ck;
+        tr[2 * m - 1] = sk;
+        t = ck * c1 - sk * s1;
+        sk = sk * c1 + ck * s1;
+        ck = t;
+    }
+}
+
+/* F (and dF) from the pieces: the closed-form integrals of f phi_i piece
+ * by piece (f = d - (1 - alpha) xp elastic, alpha d + (1 - alpha) s
+ * yielding), as F = c - (1 - alpha) int_Y d phi_i/N_i + sum of the constant
+ * parts; *xpm gets the mean offset. */
+static void hb_assemble(ssi_hb_elem_ws *ws, int H, const ssi_real *c,
+                        ssi_real alpha, ssi_real *F, ssi_real *dF, ssi_real *xpm)
+{
+    const int n = SSI_HB_NC(H), nseg = ws->nseg, h2 = 2 * H;
+    const ssi_real om = SSI_C(1.0) - alpha, ipi = SSI_C(1.0) / SSI_PI;
+    ssi_real *ta = ws->trig[0], *tb = ws->trig[1], *sw, *mu = ws->mu, *phi = ws->phi;
+    /* yc[m] = int_Y cos m theta, ys[m] = int_Y sin m theta, m = -2H..2H */
+    ssi_real *yc = ws->ymom[0] + h2, *ys = ws->ymom[1] + h2;
+    ssi_real len, e, sd, xpint = SSI_C(0.0), mf;
+    int i, j, k, l, m, seg;
+
+    for (i = 0; i < n; i++)
+        F[i] = SSI_C(0.0);
+    if (dF != 0)
+        for (i = 0; i < n * n; i++)
+            dF[i] = SSI_C(0.0);
+    for (m = -h2; m <= h2; m++)
+        yc[m] = ys[m] = SSI_C(0.0);
+    hb_trig(h2, ws->seg_theta[0], ta);
+    for (seg = 0; seg < nseg; seg++) {
+        len = ws->seg_theta[seg + 1] - ws->seg_theta[seg];
+        hb_trig(h2, ws->seg_theta[seg + 1], tb);
+        /* mu_i = int_piece phi_i / N_i */
+        mu[0] = len / HB_TWO_PI;
+        for (m = 1; m <= H; m++) {
+            const int im = 2 * m - 1;
+            mf = ipi / (ssi_real)m;
+            mu[im] = (tb[im] - ta[im]) * mf;
+            mu[im + 1] = (ta[im - 1] - tb[im - 1]) * mf;
+        }
+        if (seg % 2 == 0) {
+            e = -om * ws->seg_val[seg];
+            xpint += ws->seg_val[seg] * len;
+            if (dF != 0 && om != SSI_C(0.0)) {
+                /* the offset's derivative phi_j at the piece's start */
+                phi[0] = SSI_C(1.0);
+                for (j = 1; j < n; j++)
+                    phi[j] = ta[j - 1];
+                for (i = 0; i < n; i++) {
+                    const ssi_real w = om * mu[i];
+                    const int i0 = i * n;
+                    for (j = 0; j < n; j++)
+                        dF[i0 + j] -= w * phi[j];
+                }
+            }
+        } else {
+            e = om * ws->seg_val[seg];
+            /* int_piece d = sum_i c_i N_i mu_i */
+            sd = HB_TWO_PI * c[0] * mu[0];
+            for (i = 1; i < n; i++)
+                sd += SSI_PI * c[i] * mu[i];
+            xpint += sd - ws->seg_val[seg] * len;
+            yc[0] += len;
+            for (m = 1; m <= h2; m++) {
+                const int im = 2 * m - 1;
+                yc[m] += (tb[im] - ta[im]) / (ssi_real)m;
+                ys[m] += (ta[im - 1] - tb[im - 1]) / (ssi_real)m;
+            }
+        }
+        for (i = 0; i < n; i++)
+            F[i] += e * mu[i];
+        sw = ta;
+        ta = tb;
+        tb = sw;
+    }
+    /* int_Y phi_i phi_j by product-to-sum (phi_0 as cos 0 theta):
+     *   cos k cos l: (C(k-l) + C(k+l))/2    sin k sin l: (C(k-l) - C(k+l))/2
+     *   cos k sin l: (S(k+l) - S(k-l))/2    sin k cos l: (S(k+l) + S(k-l))/2
+     * then F_i = c_i - (1 - alpha)/N_i int_Y d phi_i + (the sum above). */
+    for (m = 1; m <= h2; m++) {
+        yc[-m] = yc[m];
+        ys[-m] = -ys[m];
+    }
+    for (k = 0; k <= H; k++) {
+        const int rc = k == 0 ? 0 : 2 * k - 1, rs = rc + 1;
+        const ssi_real wc = om / (k == 0 ? HB_TWO_PI : SSI_PI), wsn = om / SSI_PI;
+        const ssi_real *yck = yc + k, *ysk = ys + k;
+        const int r0 = rc * n, s0 = rs * n;
+        ssi_real accc = yck[0] * c[0], accs = ysk[0] * c[0];
+
+        for (l = 1; l <= H; l++) {
+            const int il = 2 * l - 1;
+            const ssi_real cm = yck[-l], cp = yck[l], sm = ysk[-l], sp = ysk[l];
+            accc += SSI_C(0.5) * ((cm + cp) * c[il] + (sp - sm) * c[il + 1]);
+            accs += SSI_C(0.5) * ((sp + sm) * c[il] + (cm - cp) * c[il + 1]);
+        }
+        F[rc] += c[rc] - wc * accc;
+        if (k > 0)
+            F[rs] += c[rs] - wsn * accs;
+        if (dF == 0)
+            continue;
+        dF[r0] -= wc * yck[0];
+        for (l = 1; l <= H; l++) {
+            const int il = 2 * l - 1;
+            dF[r0 + il] -= SSI_C(0.5) * wc * (yck[-l] + yck[l]);
+            dF[r0 + il + 1] -= SSI_C(0.5) * wc * (ysk[l] - ysk[-l]);
+        }
+        if (k == 0)
+            continue;
+        dF[s0] -= wsn * ysk[0];
+        for (l = 1; l <= H; l++) {
+            const int il = 2 * l - 1;
+            dF[s0 + il] -= SSI_C(0.5) * wsn * (ysk[l] + ysk[-l]);
+            dF[s0 + il + 1] -= SSI_C(0.5) * wsn * (yck[-l] - yck[l]);
+        }
+    }
+    if (dF != 0)
+        for (i = 0; i < n; i++)
+            dF[i * n + i] += SSI_C(1.0);
+    *xpm = xpint / HB_TWO_PI;
+}
+
+int ssi_hb_bilinear(int H, const ssi_real *c, ssi_real alpha, ssi_real *F, ssi_real *dF,
+                    ssi_hb_elem_info *info, ssi_hb_elem_ws *ws)
+{
+    ssi_real dmax, dmin, xp, lo, hi, v[4];
+    int n, i, j, imax = 0, imin = 0, nyield = 0, yielding, src;
+
+    if (H < 1 || H > SSI_HB_H_MAX || c == 0 || F == 0 || ws == 0 ||
+        !(alpha >= SSI_C(0.0) && alpha <= SSI_C(1.0)))
+        return SSI_EBADPARAM;
+    n = SSI_HB_NC(H);
+    if (!ssi_all_finite(n, c))
+        return SSI_EBADPARAM;
+
+    hb_reversals(ws, H, c);
+    if (ws->nrev == 0) {
+        hb_eval4(H, c, SSI_C(0.0), v);
+        dmax = dmin = v[0];
+    } else {
+        for (i = 1; i < ws->nrev; i++) {
+            if (ws->rev_d[i] > ws->rev_d[imax])
+                imax = i;
+            if (ws->rev_d[i] < ws->rev_d[imin])
+                imin = i;
+        }
+        dmax = ws->rev_d[imax];
+        dmin = ws->rev_d[imin];
+    }
+    yielding = dmax - dmin > SSI_C(2.0);
+
+    if (yielding) {
+        nyield = hb_march(ws, H, c, imax);
+        hb_assemble(ws, H, c, alpha, F, dF, &xp);
+    } else {
+        /* the gauge: the offset a virgin element (xp = 0) reaches */
+        lo = dmax - SSI_C(1.0);
+        hi = dmin + SSI_C(1.0);
+        xp = lo > SSI_C(0.0) ? lo : (hi < SSI_C(0.0) ? hi : SSI_C(0.0));
+        src = lo > SSI_C(0.0) ? imax : (hi < SSI_C(0.0) ? imin : -1);
+        for (i = 0; i < n; i++)
+            F[i] = c[i];
+        F[0] -= (SSI_C(1.0) - alpha) * xp;
+        if (dF != 0) {
+            for (i = 0; i < n * n; i++)
+                dF[i] = SSI_C(0.0);
+            for (i = 0; i < n; i++)
+                dF[i * n + i] = SSI_C(1.0);
+            if (src >= 0 && ws->nrev == 0) {
+                dF[0] -= SSI_C(1.0) - alpha;
+            } else if (src >= 0) {
+                hb_trig(H, ws->rev_theta[src], ws->trig[0]);
+                dF[0] -= SSI_C(1.0) - alpha;
+                for (j = 1; j < n; j++)
+                    dF[j] -= (SSI_C(1.0) - alpha) * ws->trig[0][j - 1];
+            }
+        }
+        ws->nseg = 1;
+        ws->seg_theta[0] = ws->nrev > 0 ? ws->rev_theta[imax] : SSI_C(0.0);
+        ws->seg_theta[1] = ws->seg_theta[0] + HB_TWO_PI;
+        ws->seg_val[0] = xp;
+    }
+    if (info != 0) {
+        info->dmax = dmax;
+        info->dmin = dmin;
+        info->peak = SSI_FABS(dmax) > SSI_FABS(dmin) ? SSI_FABS(dmax) : SSI_FABS(dmin);
+        info->offset_mean = xp;
+        info->yielding = yielding;
+        info->nevents = ws->nrev + nyield;
+    }
+    return SSI_SUCCESS;
+}

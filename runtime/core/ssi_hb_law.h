@@ -1,0 +1,117 @@
+/*
+ * ssi core: the bilinear element of eq. (6) in its periodic steady state,
+ * for multi-harmonic balance (issue 11, "Element forces, exactly").  From
+ * the harmonics of a periodic deformation, ssi_hb_bilinear returns the
+ * harmonics of the force and their exact Jacobian, integrated in closed form
+ * between the located reversal and yield events; the event list stays in
+ * the workspace.  Method: docs/harmonic-balance.md, "Exact element forces".
+ */
+#ifndef SSI_HB_LAW_H
+#define SSI_HB_LAW_H
+
+#include "ssi_gen.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#ifndef SSI_HB_H_MAX
+#define SSI_HB_H_MAX 31          /* largest harmonic order compiled in */
+#endif
+#define SSI_HB_NC(H) (2 * (H) + 1)  /* coefficients of a trig polynomial of order H */
+/* A real trig polynomial of order H in theta = Omega tau, n = 2H+1 coefficients:
+ *   d(theta) = c[0] + sum_{k=1..H} ( c[2k-1] cos k theta + c[2k] sin k theta ).
+ * (So the complex amplitude of harmonic k is c[2k-1] - i c[2k], d = Re sum X_k e^{ik theta}.) */
+
+/* The reversal search samples d' and d'' at SSI_HB_NSAMP(H) equally spaced
+ * angles (spacing pi/(2H+2), half the closest spacing of the zeros of
+ * cos((H+1) theta)).  Each sampling interval yields at most two reversals,
+ * so the event arrays below cannot overflow. */
+#define SSI_HB_NSAMP(H) (4 * (H) + 4)
+#define SSI_HB_REV_MAX (2 * SSI_HB_NSAMP(SSI_HB_H_MAX))
+#define SSI_HB_SEG_MAX (2 * SSI_HB_REV_MAX + 1)
+#define SSI_HB_SAMPLE_BLOCK 16   /* samples evaluated together */
+
+typedef struct ssi_hb_elem_info {
+    ssi_real dmax, dmin;   /* max and min of d over the period               */
+    ssi_real peak;         /* max |d(theta)|: the true peak deformation (ductility demand, unit yield) */
+    ssi_real offset_mean;  /* mean over the period of the plastic offset xp(theta) */
+    int yielding;          /* 1: the element yields in the periodic state (dmax - dmin > 2);
+                              0: it stays elastic and xp is the gauge value below */
+    int nevents;           /* reversals + yield points located in the period */
+} ssi_hb_elem_info;
+
+/* Caller-owned workspace; one may serve any number of elements in turn.
+ * After a successful call the event fields describe that call's period
+ * (for a Floquet computation along the orbit, or plotting the loop):
+ *  - rev_theta[nrev]: the reversals (sign changes of d'), ascending, in
+ *    one period window [t, t + 2 pi) with t in (0, pi/(2H+2)); rev_d the
+ *    value of d there; rev_max 1 at a maximum of d, 0 at a minimum.
+ *  - seg_theta[0..nseg]: the period cut into nseg pieces, from seg_theta[0]
+ *    (the global maximum; 0 if d is constant) to seg_theta[nseg] =
+ *    seg_theta[0] + 2 pi.  Even pieces k are elastic (force slope 1,
+ *    f = d - (1 - alpha) xp) with seg_val[k] = xp; odd pieces are yielding
+ *    (slope alpha, f = alpha d + (1 - alpha) s) with seg_val[k] = s = +-1,
+ *    the sign of d - xp.  Inner elastic loops lie inside an elastic piece.
+ *    An element that stays elastic has one piece.
+ * The remaining fields are scratch. */
+typedef struct ssi_hb_elem_ws {
+    int nrev, nseg;
+    ssi_real rev_theta[SSI_HB_REV_MAX];
+    ssi_real rev_d[SSI_HB_REV_MAX];
+    signed char rev_max[SSI_HB_REV_MAX];
+    ssi_real seg_theta[SSI_HB_SEG_MAX + 1];
+    ssi_real seg_val[SSI_HB_SEG_MAX];
+    /* scratch: k a_k, k b_k, k^2 a_k, k^2 b_k; cos/sin m theta, m <= 2H, at
+     * two piece ends; the yield set's cos/sin moments of orders -2H..2H;
+     * one basis row; one block of samples */
+    ssi_real kc[4 * SSI_HB_H_MAX];
+    ssi_real trig[2][4 * SSI_HB_H_MAX];
+    ssi_real ymom[2][4 * SSI_HB_H_MAX + 1];
+    ssi_real blk[6][SSI_HB_SAMPLE_BLOCK];
+    ssi_real mu[SSI_HB_NC(SSI_HB_H_MAX)], phi[SSI_HB_NC(SSI_HB_H_MAX)];
+} ssi_hb_elem_ws;
+
+/* Periodic steady state of the bilinear element of eq. (6) (unit yield displacement,
+ * initial slope 1, post-yield slope alpha, 0 <= alpha <= 1):
+ *   f = alpha d + (1 - alpha)(d - xp),  |d - xp| <= 1  (Jenkins/play element, same law as
+ *   runtime/host/hysteresis.h's return mapping),
+ * driven by the periodic deformation d(theta) above. F[n] = Fourier coefficients of f in
+ * the same layout: F[0] = (1/2pi) int f, F[2k-1] = (1/pi) int f cos k theta, F[2k] = (1/pi) int f sin k theta.
+ * dF[n*n] (nullable) row-major, dF[i*n+j] = dF_i/dc_j, exact for the piecewise law
+ * (through the event times). info nullable.
+ * Gauge for an element that stays elastic (dmax - dmin <= 2): its offset xp is not fixed by
+ * the steady state; use xp = clamp(0, dmax - 1, dmin + 1) (the offset closest to the virgin
+ * element's 0), which is continuous with the yielding case where dmax-dmin -> 2.
+ * Returns SSI_SUCCESS, or SSI_EBADPARAM for H < 1, H > SSI_HB_H_MAX, alpha outside [0,1]
+ * or non-finite input (status codes of runtime/core/ssi_core.h / status.c), or a NULL
+ * c, F or ws.
+ *
+ * The Jacobian.  With phi_j the basis functions (phi_0 = 1, phi_{2k-1} =
+ * cos k theta, phi_{2k} = sin k theta), N_i = 2 pi for i = 0 and pi
+ * otherwise, Y the union of the yielding pieces and E_q = [r_q, y_q] the
+ * elastic pieces, each from the reversal r_q that set its offset (the
+ * global maximum for the first) to the next yield point y_q:
+ *   dF_i/dc_j = delta_ij - (1 - alpha)/N_i int_Y phi_i phi_j
+ *               - (1 - alpha)/N_i sum_q phi_j(r_q) int_{E_q} phi_i.
+ * f is continuous at every event, so the moving event times add nothing;
+ * xp = d(r_q) - s with d'(r_q) = 0 gives d xp/dc_j = phi_j(r_q); inner
+ * loops leave xp unchanged.  For the elastic gauge
+ *   dF_i/dc_j = delta_ij - (1 - alpha) delta_i0 d xp/dc_j,
+ * d xp/dc_j = phi_j(theta_max) when xp = dmax - 1 > 0, phi_j(theta_min)
+ * when xp = dmin + 1 < 0, else 0.  At an event that appears or vanishes
+ * (dmax - dmin = 2, a reversal pair being born, the clamp switching) F is
+ * continuous and dF is one of the one-sided derivatives. */
+int ssi_hb_bilinear(int H, const ssi_real *c, ssi_real alpha, ssi_real *F, ssi_real *dF,
+                    ssi_hb_elem_info *info, ssi_hb_elem_ws *ws);
+
+/* d(theta) of the trig polynomial c of order H (layout above); dd
+ * (nullable) gets d'(theta).  SSI_EBADPARAM for H outside [0, SSI_HB_H_MAX]
+ * or NULL c or d. */
+int ssi_hb_eval(int H, const ssi_real *c, ssi_real theta, ssi_real *d, ssi_real *dd);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

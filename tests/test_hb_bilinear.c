@@ -1,0 +1,654 @@
+/*
+ * The exact periodic bilinear element (runtime/core/hb_bilinear.c, issue 11)
+ * against independent paths: the generated describing function at H = 1,
+ * the host return mapping (runtime/host/hysteresis.c) sampled at N = 2^16
+ * over a period, central and one-sided finite differences of the Jacobian
+ * around every event, continuity through the events, the elastic gauge,
+ * bad input and half-wave symmetry.
+ */
+#include "hysteresis.h"
+#include "ssi_hb_law.h"
+#include "testutil.h"
+
+#define NS 65536 /* samples per period of the return-mapping reference */
+#define NMAX SSI_HB_NC(SSI_HB_H_MAX)
+
+static const double PI = 3.14159265358979323846;
+static double cos_t[NS], sin_t[NS], dsamp[NS];
+static ssi_hb_elem_ws ws;
+static int failures;
+
+static void check(int ok, const char *what, double got, double tol)
+{
+    if (!ok) {
+        ++failures;
+        printf("FAIL %s: %.6g (tol %.3g)\n", what, got, tol);
+    }
+}
+
+static int call(int H, const double *c, double alpha, double *F, double *dF,
+                ssi_hb_elem_info *info)
+{
+    int rc = ssi_hb_bilinear(H, c, alpha, F, dF, info, &ws);
+    if (rc != SSI_SUCCESS) {
+        ++failures;
+        printf("FAIL ssi_hb_bilinear returned %d (H = %d, alpha = %g)\n", rc, H, alpha);
+    }
+    return rc;
+}
+
+/* sum_k k^p |X_k|: bounds |d^(p)| */
+static double dbound(int H, const double *c, int p)
+{
+    double s = 0.0;
+    int k;
+    for (k = 1; k <= H; k++)
+        s += pow((double)k, (double)p) * hypot(c[2 * k - 1], c[2 * k]);
+    return s;
+}
+
+static double norm1(int n, const double *c)
+{
+    double s = 0.0;
+    int i;
+    for (i = 0; i < n; i++)
+        s += fabs(c[i]);
+    return s;
+}
+
+/* Harmonics k^-decay a1 u_k (u_k uniform in [0.2, 1]) with random phases,
+ * harmonic kbig (if > 0) of amplitude abig, mean c0. */
+static void rand_poly(tu_rng *r, int H, double c0, double a1, double decay,
+                      int kbig, double abig, double *c)
+{
+    int k;
+    c[0] = c0;
+    for (k = 1; k <= H; k++) {
+        double a = (k == kbig ? abig : a1 * pow((double)k, -decay) * tu_uniform(r, 0.2, 1.0));
+        double ph = tu_uniform(r, 0.0, 2.0 * PI);
+        if (k == 1)
+            a = a1;
+        c[2 * k - 1] = a * cos(ph);
+        c[2 * k] = a * sin(ph);
+    }
+}
+
+/* ---- the sampled reference ------------------------------------------------ */
+typedef struct ref_out {
+    double F[NMAX];
+    double dmax, dmin, xpmean;
+    int nrev; /* sign changes of the sampled increments */
+} ref_out;
+
+/* The host return mapping driven through the NS samples of d from a virgin
+ * element, one priming period (the play forgets its initial state in one
+ * period that sweeps the range of d, and a virgin element reaches the
+ * elastic gauge), then the DFT sums of the second period in long double. */
+static void ref_sampled(int H, const double *c, double alpha, ref_out *r)
+{
+    const int n = SSI_HB_NC(H);
+    long double acc[NMAX], xps = 0.0L;
+    ssi_hyst el;
+    int i, k, pass;
+
+    for (i = 0; i < NS; i++) {
+        double d = c[0];
+        for (k = 1; k <= H; k++) {
+            int idx = (int)(((long)k * i) & (NS - 1));
+            d += c[2 * k - 1] * cos_t[idx] + c[2 * k] * sin_t[idx];
+        }
+        dsamp[i] = d;
+    }
+    r->dmax = r->dmin = dsamp[0];
+    r->nrev = 0;
+    for (i = 0; i < NS; i++) {
+        double d0 = dsamp[(i + NS - 1) % NS], d1 = dsamp[i], d2 = dsamp[(i + 1) % NS];
+        if (d1 > r->dmax)
+            r->dmax = d1;
+        if (d1 < r->dmin)
+            r->dmin = d1;
+        if ((d1 - d0) * (d2 - d1) < 0.0)
+            r->nrev++;
+    }
+    for (i = 0; i < n; i++)
+        acc[i] = 0.0L;
+    ssi_hyst_init(&el, alpha);
+    for (pass = 0; pass < 2; pass++) {
+        for (i = 0; i < NS; i++) {
+            double xpn, f = ssi_hyst_force(&el, dsamp[i], NULL, &xpn);
+            el.xp = xpn;
+            if (pass == 1) {
+                acc[0] += f;
+                xps += xpn;
+                for (k = 1; k <= H; k++) {
+                    int idx = (int)(((long)k * i) & (NS - 1));
+                    acc[2 * k - 1] += (long double)f * cos_t[idx];
+                    acc[2 * k] += (long double)f * sin_t[idx];
+                }
+            }
+        }
+    }
+    r->F[0] = (double)(acc[0] / NS);
+    for (i = 1; i < n; i++)
+        r->F[i] = (double)(acc[i] * 2.0L / NS);
+    r->xpmean = (double)(xps / NS);
+}
+
+/* ---- 1. H = 1 against the describing function ------------------------------ */
+static void test_h1(tu_rng *r)
+{
+    const double alphas[] = {0.0, 0.1, 0.5, 1.0};
+    const double amps[] = {0.2, 0.9, 0.999, 1.001, 1.05, 1.5, 2.0, 3.7, 8.0, 25.0};
+    double worst = 0.0, worst0 = 0.0;
+    size_t i, j;
+
+    for (i = 0; i < sizeof alphas / sizeof *alphas; i++) {
+        for (j = 0; j < sizeof amps / sizeof *amps; j++) {
+            const double A = amps[j], al = alphas[i], ph = tu_uniform(r, 0.0, 2.0 * PI);
+            const double c0 = tu_uniform(r, -3.0, 3.0);
+            double c[3] = {c0, A * cos(ph), -A * sin(ph)}, F[3], df[4], e, e0, f0;
+            ssi_hb_elem_info info;
+            /* X = A e^{i ph} = c1 - i c2; the first harmonic of f is N X,
+             * N = C/A - i S/A (test_df.c), so F1 - i F2 = N X. */
+            double nr, ni, xr = c[1], xi = -c[2];
+            call(1, c, al, F, NULL, &info);
+            ssi_gen_df(A * A, al, df);
+            nr = df[0];
+            ni = -df[1];
+            e = hypot(F[1] - (nr * xr - ni * xi), -F[2] - (nr * xi + ni * xr));
+            /* mean of f: the loop of a harmonic deformation is symmetric
+             * about (c0, alpha c0) when it yields; elastic, f = d - (1 -
+             * alpha) xp with the gauge xp = clamp(0, c0 + A - 1, c0 - A + 1). */
+            if (A > 1.0) {
+                f0 = al * c0;
+            } else {
+                double lo = c0 + A - 1.0, hi = c0 - A + 1.0;
+                f0 = c0 - (1.0 - al) * (lo > 0.0 ? lo : (hi < 0.0 ? hi : 0.0));
+            }
+            e0 = fabs(F[0] - f0);
+            /* both paths are closed forms: rounding only, a few hundred ulps
+             * of the amplitude */
+            check(e <= 1e-13 * (1.0 + A), "H=1: F1 - i F2 vs describing function x amplitude", e, 1e-13 * (1.0 + A));
+            check(e0 <= 1e-13 * (1.0 + A + fabs(c0)), "H=1: F0 vs mean of f", e0, 1e-13);
+            check(info.yielding == (A > 1.0), "H=1: yielding flag", (double)info.yielding, 0);
+            if (A < 1.0)
+                check(F[1] == c[1] && F[2] == c[2], "H=1: elastic below yield (F1, F2 = c1, c2)", F[1] - c[1], 0.0);
+            if (e > worst)
+                worst = e;
+            if (e0 > worst0)
+                worst0 = e0;
+        }
+    }
+    printf("1. H = 1: max |F1 - i F2 - N X| = %.3g, max |F0 - mean f| = %.3g (tol 1e-13 (1 + A))\n",
+           worst, worst0);
+}
+
+/* ---- 2. against the sampled return mapping --------------------------------- */
+static void test_sampled(tu_rng *r)
+{
+    const int Hs[] = {2, 3, 5, 7, 15, 31};
+    const double alphas[] = {0.0, 0.1, 0.5, 1.0};
+    const double h = 2.0 * PI / NS;
+    double worst_ratio = 0.0, worst_err = 0.0, worst_info = 0.0;
+    int ih, ia, cls, ncase = 0, ninner = 0, nelastic = 0, nrev_bad = 0;
+    static ref_out ref;
+
+    for (ih = 0; ih < (int)(sizeof Hs / sizeof *Hs); ih++) {
+        for (ia = 0; ia < (int)(sizeof alphas / sizeof *alphas); ia++) {
+            for (cls = 0; cls < 4; cls++) {
+                const int H = Hs[ih], n = SSI_HB_NC(H);
+                const double al = alphas[ia];
+                double c[NMAX], F[NMAX], err = 0.0, bound, d1, d2, scale, tol, einfo, exp_;
+                ssi_hb_elem_info info;
+                int i, kb = H >= 3 ? 3 : 2;
+
+                if (cls == 0) { /* elastic; the mean picks each gauge branch */
+                    rand_poly(r, H, tu_uniform(r, -1.2, 1.2), 0.5, 2.0, 0, 0.0, c);
+                    d1 = norm1(n - 1, c + 1);
+                    for (i = 1; i < n; i++)
+                        c[i] *= 0.95 / d1;
+                } else if (cls == 1) { /* yielding, smooth */
+                    rand_poly(r, H, tu_uniform(r, -2.0, 2.0), tu_uniform(r, 1.5, 4.0), 2.0, 0, 0.0, c);
+                } else if (cls == 2) { /* yielding with inner loops */
+                    const double a1 = tu_uniform(r, 2.5, 4.0);
+                    rand_poly(r, H, tu_uniform(r, -1.0, 1.0), a1, 2.5, kb,
+                              a1 * tu_uniform(r, kb == 3 ? 0.25 : 0.35, 0.5), c);
+                } else { /* large ductility, slow decay */
+                    rand_poly(r, H, tu_uniform(r, -5.0, 5.0), tu_uniform(r, 10.0, 30.0), 1.5, 0, 0.0, c);
+                }
+                if (call(H, c, al, F, NULL, &info) != SSI_SUCCESS)
+                    continue;
+                ref_sampled(H, c, al, &ref);
+                for (i = 0; i < n; i++)
+                    if (fabs(F[i] - ref.F[i]) > err)
+                        err = fabs(F[i] - ref.F[i]);
+                /* Sampling error of the reference (docs/harmonic-balance.md):
+                 * the sampled play is the play of the linear interpolant,
+                 * within D2 h^2/8 of d, so its offset is off by at most that
+                 * (contributes 2 (1-alpha) D2 h^2/8 to F_k); the rectangle
+                 * rule on a kink of slope jump (1-alpha)|d'| <= (1-alpha) D1
+                 * errs by <= jump h^2/8, one kink per yield point (at most
+                 * one per reversal).  Plus rounding of the 2^16-term sums. */
+                d1 = dbound(H, c, 1);
+                d2 = dbound(H, c, 2);
+                scale = norm1(n, c);
+                bound = (1.0 - al) * h * h * (d2 / 4.0 + (double)ref.nrev * d1 / (8.0 * PI));
+                tol = bound + 1e-13 * (1.0 + scale);
+                check(err <= tol, "F vs sampled return mapping", err, tol);
+                if (err / tol > worst_ratio)
+                    worst_ratio = err / tol;
+                if (err > worst_err)
+                    worst_err = err;
+                /* dmax, dmin: the samples are within D2 h^2/8 below the
+                 * extrema; the mean offset like F_0. */
+                einfo = fmax(fabs(info.dmax - ref.dmax), fabs(info.dmin - ref.dmin));
+                check(einfo <= d2 * h * h / 8.0 + 1e-13 * scale, "dmax/dmin vs samples", einfo,
+                      d2 * h * h / 8.0);
+                check(info.dmax >= ref.dmax - 1e-13 * scale && info.dmin <= ref.dmin + 1e-13 * scale,
+                      "dmax/dmin bracket the sampled extrema", info.dmax - ref.dmax, 0.0);
+                /* xp: the same offset error D2 h^2/8, and a slope jump
+                 * <= D1 at each yield point in the rectangle rule */
+                exp_ = h * h * (d2 / 8.0 + (double)ref.nrev * d1 / (16.0 * PI)) + 1e-13 * (1.0 + scale);
+                check(fabs(info.offset_mean - ref.xpmean) <= exp_, "mean offset vs sampled",
+                      fabs(info.offset_mean - ref.xpmean), exp_);
+                if (einfo > worst_info)
+                    worst_info = einfo;
+                check(info.peak == fmax(fabs(info.dmax), fabs(info.dmin)), "peak = max |d|", info.peak, 0.0);
+                check(info.yielding == (info.dmax - info.dmin > 2.0), "yielding flag", info.dmax - info.dmin, 2.0);
+                /* the reversal search finds the sampled count of reversals
+                 * (these random cases have no pair closer than 2 pi/2^16) */
+                if (ws.nrev != ref.nrev) {
+                    ++nrev_bad;
+                    printf("FAIL reversals: %d located, %d in the samples (H = %d, class %d)\n",
+                           ws.nrev, ref.nrev, H, cls);
+                }
+                ncase++;
+                if (ref.nrev > 2 && info.yielding)
+                    ninner++;
+                if (!info.yielding)
+                    nelastic++;
+            }
+        }
+    }
+    failures += nrev_bad;
+    /* the classes must really produce inner loops and elastic elements */
+    check(ninner >= 12, "cases with inner loops", (double)ninner, 12.0);
+    check(nelastic >= 12, "elastic cases", (double)nelastic, 12.0);
+    printf("2. sampled return mapping (N = 2^16, %d cases, %d with inner loops, %d elastic):\n"
+           "   max |F - F_sampled| = %.3g, max error / (sampling bound + rounding) = %.3f,"
+           " max |dmax/dmin - sampled| = %.3g\n",
+           ncase, ninner, nelastic, worst_err, worst_ratio, worst_info);
+}
+
+/* ---- 3. the Jacobian against finite differences ---------------------------- */
+/* max_ij |dF_ij - central difference|, step hs relative to 1 + |c|_inf */
+static double fd_error(int H, const double *c, double al, double hs)
+{
+    const int n = SSI_HB_NC(H);
+    double dF[NMAX * NMAX], F[NMAX], cp[NMAX], Fp[NMAX], Fm[NMAX], e = 0.0;
+    int i, j;
+
+    call(H, c, al, F, dF, NULL);
+    for (j = 0; j < n; j++) {
+        memcpy(cp, c, sizeof(double) * (size_t)n);
+        cp[j] = c[j] + hs;
+        call(H, cp, al, Fp, NULL, NULL);
+        cp[j] = c[j] - hs;
+        call(H, cp, al, Fm, NULL, NULL);
+        for (i = 0; i < n; i++) {
+            double fd = (Fp[i] - Fm[i]) / (2.0 * hs);
+            if (fabs(fd - dF[i * n + j]) > e)
+                e = fabs(fd - dF[i * n + j]);
+        }
+    }
+    return e;
+}
+
+/* Scale the harmonics of chat so that dmax - dmin = 2 (1 + rel). */
+static void scale_to_range(int H, const double *chat, double rel, double *c)
+{
+    const int n = SSI_HB_NC(H);
+    ssi_hb_elem_info info;
+    double F[NMAX], s;
+    int i;
+
+    call(H, chat, 0.5, F, NULL, &info);
+    s = 2.0 * (1.0 + rel) / (info.dmax - info.dmin);
+    c[0] = chat[0];
+    for (i = 1; i < n; i++)
+        c[i] = chat[i] * s;
+}
+
+/* d = A cos theta + B cos(3 theta + phi) with d' having a double zero:
+ * B* from d' = d'' = 0.  Solves g(theta) = 3 sin t cos(3t+phi) - cos t
+ * sin(3t+phi) = 0 by bisection on the first sign change from t0 and
+ * returns B* = -A cos t/(9 cos(3t+phi)); *tc gets the angle. */
+static double pair_birth(double A, double phi, double t0, double *tc)
+{
+    double a = t0, b, ga, gm, m;
+    int it;
+
+    ga = 3.0 * sin(a) * cos(3.0 * a + phi) - cos(a) * sin(3.0 * a + phi);
+    for (b = a + 1e-3; b < t0 + 2.0 * PI; b += 1e-3) {
+        double gb = 3.0 * sin(b) * cos(3.0 * b + phi) - cos(b) * sin(3.0 * b + phi);
+        if ((ga < 0.0) != (gb < 0.0))
+            break;
+        a = b;
+        ga = gb;
+    }
+    for (it = 0; it < 200; it++) {
+        m = 0.5 * (a + b);
+        gm = 3.0 * sin(m) * cos(3.0 * m + phi) - cos(m) * sin(3.0 * m + phi);
+        if ((gm < 0.0) == (ga < 0.0)) {
+            a = m;
+            ga = gm;
+        } else {
+            b = m;
+        }
+    }
+    *tc = a;
+    return -A * cos(a) / (9.0 * cos(3.0 * a + phi));
+}
+
+/* A pair-birth configuration whose new inner loop lies in a yielding
+ * stretch (the number of yield points grows at B*).  Returns 0 if none of
+ * the tried phases gives one. */
+static int inner_loop_case(double A, double *c3, double *bstar, double *alpha)
+{
+    int ip, is;
+    *alpha = 0.2;
+    for (ip = 0; ip < 40; ip++) {
+        const double phi = 0.1 + 0.15 * ip;
+        for (is = 0; is < 8; is++) {
+            double tc, B = pair_birth(A, phi, 0.05 + is * 0.8, &tc), F[7];
+            double c[7] = {0.3, A, 0.0, 0.0, 0.0, 0.0, 0.0};
+            ssi_hb_elem_info lo, hi;
+            int nylo, nyhi;
+            if (!(fabs(B) > 0.05 && fabs(B) < 0.6 * A))
+                continue;
+            c[5] = B * cos(phi) * (1.0 - 1e-4);
+            c[6] = -B * sin(phi) * (1.0 - 1e-4);
+            call(3, c, *alpha, F, NULL, &lo);
+            nylo = lo.nevents - ws.nrev;
+            c[5] = B * cos(phi) * (1.0 + 1e-4);
+            c[6] = -B * sin(phi) * (1.0 + 1e-4);
+            call(3, c, *alpha, F, NULL, &hi);
+            nyhi = hi.nevents - ws.nrev;
+            if (lo.yielding && nyhi != nylo) {
+                memcpy(c3, c, sizeof c);
+                c3[5] = B * cos(phi);
+                c3[6] = -B * sin(phi);
+                *bstar = B;
+                return 1;
+            }
+        }
+    }
+    return 0;
+}
+
+static void test_jacobian(tu_rng *r)
+{
+    const int Hs[] = {1, 2, 3, 7, 15};
+    const double alphas[] = {0.0, 0.3, 1.0};
+    double worst = 0.0, worst_ev = 0.0, worst_kink = 0.0, kink_jump = 0.0;
+    int ih, ia, cls, sgn, k;
+
+    /* Random points.  Step 1e-6 (1 + |c|_inf): truncation h^2 |F'''|/6 ~
+     * 1e-12 |F'''| and rounding ~1e-14 |F|/h ~ 1e-8 |F|, both far below
+     * 1e-6 (1 + |c|_1), while a missing Jacobian term is O(1 - alpha). */
+    for (ih = 0; ih < (int)(sizeof Hs / sizeof *Hs); ih++)
+        for (ia = 0; ia < 3; ia++)
+            for (cls = 0; cls < 3; cls++) {
+                const int H = Hs[ih], n = SSI_HB_NC(H);
+                double c[NMAX], e, s, tol;
+                if (cls == 0)
+                    rand_poly(r, H, tu_uniform(r, -1.0, 1.0), tu_uniform(r, 0.3, 0.8), 2.0, 0, 0.0, c);
+                else if (cls == 1)
+                    rand_poly(r, H, tu_uniform(r, -2.0, 2.0), tu_uniform(r, 1.5, 5.0), 2.0, 0, 0.0, c);
+                else
+                    rand_poly(r, H, 0.2, 3.0, 2.5, H >= 3 ? 3 : (H == 2 ? 2 : 0), 1.2, c);
+                s = norm1(n, c);
+                tol = 1e-6 * (1.0 + s);
+                e = fd_error(H, c, alphas[ia], 1e-6 * (1.0 + tu_maxabs(n, c)));
+                check(e <= tol, "dF vs central differences (random point)", e, tol);
+                if (e / (1.0 + s) > worst)
+                    worst = e / (1.0 + s);
+            }
+
+    /* Just above and below dmax - dmin = 2 (relative 1e-3), each gauge
+     * branch (mean +1.5: xp = dmax - 1; 0: xp = 0; -1.5: xp = dmin + 1).
+     * The yield pieces there are ~sqrt(1e-3) long and F''' ~ 1e-3^(-3/2):
+     * step 1e-7 keeps the stencil on one side (distance ~1e-3) and the
+     * truncation ~1e-14 x 3e4. */
+    for (k = 0; k < 3; k++)
+        for (sgn = -1; sgn <= 1; sgn += 2) {
+            double chat[7], c[7], e;
+            rand_poly(r, 3, 1.5 * (k - 1), 1.0, 1.5, 0, 0.0, chat);
+            scale_to_range(3, chat, sgn * 1e-3, c);
+            e = fd_error(3, c, 0.25, 1e-7);
+            check(e <= 1e-6 * (1.0 + norm1(7, c)), "dF vs central differences (yield threshold)", e, 1e-6);
+            if (e > worst_ev)
+                worst_ev = e;
+        }
+
+    /* At the threshold itself F has a kink (the offset switches from the
+     * gauge to the pair xp = dmax - 1, dmin + 1): one-sided differences
+     * along the scaling direction u = (0, c_1..c_n) (t > 0 yields), each
+     * against the analytic dF evaluated 1e-12 inside that side.  The
+     * yielding side deviates from linear by O(t^{3/2}) (yield pieces of
+     * length sqrt t, depth t), so step t = 1e-8 gives O(1e-4) there;
+     * tolerance 1e-3, rounding 1e-14/t = 1e-6. */
+    for (k = 0; k < 3; k++) {
+        double chat[7], c[7], cs[7], F0[7], Fs[7], dFs[49], fd, an[2][7], e;
+        int side, i, j;
+        rand_poly(r, 3, 1.5 * (k - 1), 1.0, 1.5, 0, 0.0, chat);
+        scale_to_range(3, chat, 0.0, c);
+        call(3, c, 0.25, F0, NULL, NULL);
+        for (side = 0; side < 2; side++) {
+            const double t = side ? 1e-8 : -1e-8;
+            for (j = 0; j < 7; j++)
+                cs[j] = j == 0 ? c[0] : c[j] * (1.0 + t * 1e-4);
+            call(3, cs, 0.25, Fs, dFs, NULL);
+            for (j = 0; j < 7; j++)
+                cs[j] = j == 0 ? c[0] : c[j] * (1.0 + t);
+            call(3, cs, 0.25, Fs, NULL, NULL);
+            for (i = 0; i < 7; i++) {
+                fd = (Fs[i] - F0[i]) / t;
+                an[side][i] = 0.0;
+                for (j = 1; j < 7; j++)
+                    an[side][i] += dFs[i * 7 + j] * c[j];
+                e = fabs(fd - an[side][i]);
+                check(e <= 1e-3 * (1.0 + norm1(7, c)), "one-sided difference at the yield threshold", e, 1e-3);
+                worst_kink = fmax(worst_kink, e);
+            }
+        }
+        for (i = 0; i < 7; i++)
+            kink_jump = fmax(kink_jump, fabs(an[1][i] - an[0][i]));
+    }
+
+    /* An inner loop's reversal pair about to appear (B = B* (1 -+ 1e-3))
+     * in a yielding stretch: step 1e-7, the stencil stays on one side. */
+    {
+        double c3[7], c[7], bstar, al, e;
+        if (!inner_loop_case(3.0, c3, &bstar, &al)) {
+            check(0, "no pair-birth configuration found", 0.0, 0.0);
+        } else {
+            for (sgn = -1; sgn <= 1; sgn += 2) {
+                memcpy(c, c3, sizeof c);
+                c[5] *= 1.0 + sgn * 1e-3;
+                c[6] *= 1.0 + sgn * 1e-3;
+                e = fd_error(3, c, al, 1e-7);
+                check(e <= 1e-6 * (1.0 + norm1(7, c)), "dF vs central differences (pair birth)", e, 1e-6);
+                if (e > worst_ev)
+                    worst_ev = e;
+            }
+        }
+    }
+    printf("3. Jacobian: random points max |dF - FD|/(1 + |c|_1) = %.3g (tol 1e-6); near events "
+           "%.3g (tol 1e-6); one-sided at the yield kink %.3g (tol 1e-3; the slopes on the two sides "
+           "differ by %.3g)\n",
+           worst, worst_ev, worst_kink, kink_jump);
+}
+
+/* ---- 4. continuity through events ------------------------------------------ */
+/* Sweep c(p) = c0 + p dc over nstep steps; the play is 1-Lipschitz in the
+ * sup norm, so |F_i(c + dc) - F_i(c)| <= 2 sup|df| <= 4 |dc|_1: a jump
+ * beyond that is a discontinuity.  Returns the largest increment / bound. */
+static double sweep(int H, const double *cbase, const double *dc, double al, int nstep,
+                    int *nev_changes)
+{
+    const int n = SSI_HB_NC(H);
+    double c[NMAX], F[NMAX], Fp[NMAX], worst = 0.0, bound = 4.0 * norm1(n, dc) + 1e-13;
+    ssi_hb_elem_info info;
+    int s, i, nev_prev = -1;
+
+    *nev_changes = 0;
+    for (s = 0; s <= nstep; s++) {
+        double inc = 0.0;
+        for (i = 0; i < n; i++)
+            c[i] = cbase[i] + (s - nstep / 2) * dc[i];
+        call(H, c, al, F, NULL, &info);
+        if (s > 0) {
+            for (i = 0; i < n; i++)
+                inc = fmax(inc, fabs(F[i] - Fp[i]));
+            worst = fmax(worst, inc / bound);
+            if (info.nevents != nev_prev)
+                ++*nev_changes;
+        }
+        memcpy(Fp, F, sizeof(double) * (size_t)n);
+        nev_prev = info.nevents;
+    }
+    return worst;
+}
+
+static void test_continuity(tu_rng *r)
+{
+    double worst = 0.0, w;
+    int k, nch, nch_total = 0;
+
+    /* dmax - dmin through 2, each gauge branch, steps of 1e-7 relative */
+    for (k = 0; k < 3; k++) {
+        double chat[7], c[7], dc[7];
+        int i;
+        rand_poly(r, 3, 1.5 * (k - 1), 1.0, 1.5, 0, 0.0, chat);
+        scale_to_range(3, chat, 0.0, c);
+        dc[0] = 0.0;
+        for (i = 1; i < 7; i++)
+            dc[i] = 1e-7 * c[i];
+        w = sweep(3, c, dc, 0.3, 2000, &nch);
+        nch_total += nch;
+        check(w <= 1.0, "continuity through dmax - dmin = 2", w, 1.0);
+        worst = fmax(worst, w);
+    }
+    /* an inner-loop reversal pair appearing during yielding */
+    {
+        double c3[7], dc[7] = {0}, bstar, al;
+        if (inner_loop_case(3.0, c3, &bstar, &al)) {
+            dc[5] = 1e-7 * c3[5];
+            dc[6] = 1e-7 * c3[6];
+            w = sweep(3, c3, dc, al, 2000, &nch);
+            nch_total += nch;
+            check(w <= 1.0, "continuity through a reversal pair's birth", w, 1.0);
+            worst = fmax(worst, w);
+        }
+    }
+    /* the global maximum jumping between two near-equal maxima:
+     * d = 2 cos 2 theta + e cos theta + 0.3 sin 3 theta, e through 0 */
+    {
+        double c[7] = {0.1, 0.0, 0.0, 2.0, 0.0, 0.0, 0.3}, dc[7] = {0, 1e-9, 0, 0, 0, 0, 0};
+        w = sweep(3, c, dc, 0.1, 2000, &nch);
+        check(w <= 1.0, "continuity through a switch of the global maximum", w, 1.0);
+        worst = fmax(worst, w);
+    }
+    /* the sweeps must cross events (the event count changes) */
+    check(nch_total >= 4, "event count changes inside the sweeps", (double)nch_total, 4.0);
+    printf("4. continuity: max increment / Lipschitz bound 4 |dc|_1 = %.3f (tol 1), %d event changes crossed\n",
+           worst, nch_total);
+}
+
+/* ---- 5. gauge and bad input ------------------------------------------------ */
+static void test_gauge(tu_rng *r)
+{
+    double c[NMAX], F[NMAX], dF[NMAX * NMAX], bad[3] = {0.0, 1.0, 0.0};
+    int k, i, exact = 1;
+
+    for (k = 0; k < 20; k++) {
+        const int H = 1 + k % 10, n = SSI_HB_NC(H);
+        double s;
+        rand_poly(r, H, 0.0, 1.0, 1.0, 0, 0.0, c);
+        s = norm1(n - 1, c + 1);
+        /* |d - c0| <= 0.9 |c|_1 scale and |c0| <= 0.05: 0 in [dmax - 1, dmin + 1] */
+        for (i = 1; i < n; i++)
+            c[i] *= 0.9 / s;
+        c[0] = tu_uniform(r, -0.05, 0.05);
+        call(H, c, tu_uniform(r, 0.0, 1.0), F, dF, NULL);
+        for (i = 0; i < n; i++)
+            exact &= F[i] == c[i];
+        for (i = 0; i < n * n; i++)
+            exact &= dF[i] == (i % (n + 1) == 0 ? 1.0 : 0.0);
+    }
+    check(exact, "elastic element with 0 in [dmax-1, dmin+1]: F = c, dF = I exactly", 0.0, 0.0);
+
+    check(ssi_hb_bilinear(0, bad, 0.5, F, NULL, NULL, &ws) == SSI_EBADPARAM, "H = 0 rejected", 0, 0);
+    check(ssi_hb_bilinear(-1, bad, 0.5, F, NULL, NULL, &ws) == SSI_EBADPARAM, "H < 0 rejected", 0, 0);
+    check(ssi_hb_bilinear(SSI_HB_H_MAX + 1, c, 0.5, F, NULL, NULL, &ws) == SSI_EBADPARAM,
+          "H > max rejected", 0, 0);
+    check(ssi_hb_bilinear(1, bad, 1.5, F, NULL, NULL, &ws) == SSI_EBADPARAM, "alpha = 1.5 rejected", 0, 0);
+    check(ssi_hb_bilinear(1, bad, -0.1, F, NULL, NULL, &ws) == SSI_EBADPARAM, "alpha < 0 rejected", 0, 0);
+    check(ssi_hb_bilinear(1, bad, NAN, F, NULL, NULL, &ws) == SSI_EBADPARAM, "alpha = NaN rejected", 0, 0);
+    bad[2] = NAN;
+    check(ssi_hb_bilinear(1, bad, 0.5, F, NULL, NULL, &ws) == SSI_EBADPARAM, "NaN coefficient rejected", 0, 0);
+    bad[2] = INFINITY;
+    check(ssi_hb_bilinear(1, bad, 0.5, F, NULL, NULL, &ws) == SSI_EBADPARAM, "infinite coefficient rejected", 0, 0);
+    bad[2] = 0.0;
+    check(ssi_hb_bilinear(1, bad, 0.5, F, NULL, NULL, NULL) == SSI_EBADPARAM, "NULL workspace rejected", 0, 0);
+    check(ssi_hb_bilinear(1, bad, 0.5, F, NULL, NULL, &ws) == SSI_SUCCESS, "valid input accepted", 0, 0);
+    printf("5. gauge: F = c and dF = I exactly for %d elastic elements; bad input rejected\n", k);
+}
+
+/* ---- 6. half-wave symmetry -------------------------------------------------- */
+static void test_halfwave(tu_rng *r)
+{
+    const int Hs[] = {3, 7, 15, 31};
+    double worst = 0.0;
+    int ih, ia;
+
+    for (ih = 0; ih < 4; ih++)
+        for (ia = 0; ia < 3; ia++) {
+            const int H = Hs[ih], n = SSI_HB_NC(H);
+            double c[NMAX], F[NMAX], e = 0.0, s;
+            int k;
+            rand_poly(r, H, 0.0, tu_uniform(r, 1.5, 6.0), 1.5, H >= 3 ? 3 : 0, 1.0, c);
+            for (k = 2; k <= H; k += 2)
+                c[2 * k - 1] = c[2 * k] = 0.0;
+            call(H, c, 0.5 * ia, F, NULL, NULL);
+            e = fabs(F[0]);
+            for (k = 2; k <= H; k += 2)
+                e = fmax(e, fmax(fabs(F[2 * k - 1]), fabs(F[2 * k])));
+            s = norm1(n, c);
+            /* d(theta + pi) = -d(theta): f is odd in the same sense; rounding
+             * only (a few hundred ulps of the amplitude) */
+            check(e <= 1e-13 * s, "half-wave symmetric d: even harmonics of F vanish", e, 1e-13 * s);
+            worst = fmax(worst, e / s);
+        }
+    printf("6. half-wave symmetry: max |even harmonic of F| / |c|_1 = %.3g (tol 1e-13)\n", worst);
+}
+
+int main(void)
+{
+    tu_rng r;
+    int i;
+
+    for (i = 0; i < NS; i++) {
+        cos_t[i] = cos(2.0 * PI * i / NS);
+        sin_t[i] = sin(2.0 * PI * i / NS);
+    }
+    tu_seed(&r, 20240611u);
+    test_h1(&r);
+    test_sampled(&r);
+    test_jacobian(&r);
+    test_continuity(&r);
+    test_gauge(&r);
+    test_halfwave(&r);
+    return tu_finish("test_hb_bilinear", failures);
+}
