@@ -569,7 +569,7 @@ static void test_continuity(tu_rng *r)
 /* ---- 5. gauge and bad input ------------------------------------------------ */
 static void test_gauge(tu_rng *r)
 {
-    double c[NMAX], F[NMAX], dF[NMAX * NMAX], bad[3] = {0.0, 1.0, 0.0};
+    double c[NMAX], F[NMAX], dF[NMAX * NMAX], bad[3] = {0.0, 1.0, 0.0}, worst0 = 0.0;
     int k, i, exact = 1;
 
     for (k = 0; k < 20; k++) {
@@ -589,6 +589,26 @@ static void test_gauge(tu_rng *r)
     }
     check(exact, "elastic element with 0 in [dmax-1, dmin+1]: F = c, dF = I exactly", 0.0, 0.0);
 
+    /* alpha = 0 and yielding: the mean of d is neutral (the offset follows
+     * it), so F does not depend on c[0] and column 0 of dF vanishes; both
+     * to rounding, a few ulps of the amplitude.  The HB solver must pin
+     * the mean with a gauge of its own. */
+    for (k = 0; k < 10; k++) {
+        const int H = 1 + 3 * (k % 4), n = SSI_HB_NC(H);
+        double F2[NMAX], s, e = 0.0;
+        rand_poly(r, H, tu_uniform(r, -2.0, 2.0), tu_uniform(r, 1.5, 5.0), 2.0, 0, 0.0, c);
+        s = norm1(n, c);
+        call(H, c, 0.0, F, dF, NULL);
+        for (i = 0; i < n; i++)
+            e = fmax(e, fabs(dF[i * n]));
+        c[0] += 0.37;
+        call(H, c, 0.0, F2, NULL, NULL);
+        for (i = 0; i < n; i++)
+            e = fmax(e, fabs(F2[i] - F[i]));
+        check(e <= 1e-13 * s, "alpha = 0: F independent of the mean, dF[:, 0] = 0", e, 1e-13 * s);
+        worst0 = fmax(worst0, e / s);
+    }
+
     check(ssi_hb_bilinear(0, bad, 0.5, F, NULL, NULL, &ws) == SSI_EBADPARAM, "H = 0 rejected", 0, 0);
     check(ssi_hb_bilinear(-1, bad, 0.5, F, NULL, NULL, &ws) == SSI_EBADPARAM, "H < 0 rejected", 0, 0);
     check(ssi_hb_bilinear(SSI_HB_H_MAX + 1, c, 0.5, F, NULL, NULL, &ws) == SSI_EBADPARAM,
@@ -603,7 +623,9 @@ static void test_gauge(tu_rng *r)
     bad[2] = 0.0;
     check(ssi_hb_bilinear(1, bad, 0.5, F, NULL, NULL, NULL) == SSI_EBADPARAM, "NULL workspace rejected", 0, 0);
     check(ssi_hb_bilinear(1, bad, 0.5, F, NULL, NULL, &ws) == SSI_SUCCESS, "valid input accepted", 0, 0);
-    printf("5. gauge: F = c and dF = I exactly for %d elastic elements; bad input rejected\n", k);
+    printf("5. gauge: F = c and dF = I exactly for 20 elastic elements; alpha = 0: max |F(c0 + 0.37) - F(c0)|, "
+           "|dF[:, 0]| = %.3g |c|_1 (tol 1e-13); bad input rejected\n",
+           worst0);
 }
 
 /* ---- 6. half-wave symmetry -------------------------------------------------- */
