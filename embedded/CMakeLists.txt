@@ -33,8 +33,8 @@ set(SSI_EMB_COMMON -ffunction-sections -fdata-sections -fstack-usage
 set(SSI_CPU_m4f -mthumb -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard)
 set(SSI_CPU_m7 -mthumb -mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard)
 # The firmware embeds a one-storey model: 4 unknowns size the workspaces.
-set(SSI_DEFS_m4f SSI_SINGLE SSI_NZ_MAX=4)
-set(SSI_DEFS_m7 SSI_NZ_MAX=4)
+set(SSI_DEFS_m4f SSI_SINGLE SSI_NZ_MAX=4 SSI_HB_H_MAX=7)
+set(SSI_DEFS_m7 SSI_NZ_MAX=4 SSI_HB_H_MAX=7)
 set(SSI_BOARD_m4f mps2-an386)
 set(SSI_BOARD_m7 mps2-an500)
 
