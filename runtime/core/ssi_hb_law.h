@@ -9,12 +9,14 @@
 #ifndef SSI_HB_LAW_H
 #define SSI_HB_LAW_H
 
-#include "ssi_gen.h"
+#include "ssi_core.h" /* status codes; ssi_gen.h: ssi_real, SSI_C, SSI_PI */
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
+/* SSI_HB_H_MAX sizes the workspace: compile the library and its callers
+ * with the same value (the embedded build uses 7). */
 #ifndef SSI_HB_H_MAX
 #define SSI_HB_H_MAX 31          /* largest harmonic order compiled in */
 #endif

@@ -56,7 +56,7 @@ int main(int argc, char **argv)
                 const double t0 = now();
                 for (i = 0; i < reps / 10 + 1; i++) {
                     c[0] = 0.2 + 1e-9 * (double)(i & 7);
-                    if (ssi_hb_bilinear(H, c, 0.1, F, jac ? dF : NULL, &info, &ws) != 0)
+                    if (ssi_hb_bilinear(H, c, 0.1, F, jac ? dF : NULL, &info, &ws) != SSI_SUCCESS)
                         return 1;
                     sink += F[1];
                     nev = info.nevents;
