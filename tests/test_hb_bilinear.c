@@ -14,7 +14,7 @@
 #define NMAX SSI_HB_NC(SSI_HB_H_MAX)
 
 static const double PI = 3.14159265358979323846;
-static double cos_t[NS], sin_t[NS], dsamp[NS];
+static double cos_t[NS], sin_t[NS], dsamp[NS], fsamp[NS];
 static ssi_hb_elem_ws ws;
 static int failures;
 
@@ -118,6 +118,7 @@ static void ref_sampled(int H, const double *c, double alpha, ref_out *r)
             double xpn, f = ssi_hyst_force(&el, dsamp[i], NULL, &xpn);
             el.xp = xpn;
             if (pass == 1) {
+                fsamp[i] = f;
                 acc[0] += f;
                 xps += xpn;
                 for (k = 1; k <= H; k++) {
@@ -132,6 +133,35 @@ static void ref_sampled(int H, const double *c, double alpha, ref_out *r)
     for (i = 1; i < n; i++)
         r->F[i] = (double)(acc[i] * 2.0L / NS);
     r->xpmean = (double)(xps / NS);
+}
+
+/* max over the samples of |f from the workspace's pieces - sampled f|: the
+ * event list a Floquet computation would use, against the return mapping. */
+static double pieces_error(double alpha)
+{
+    const double t0 = ws.seg_theta[0];
+    double e = 0.0;
+    int i;
+
+    for (i = 0; i < NS; i++) {
+        double u = 2.0 * PI * i / NS, f;
+        int lo = 0, hi = ws.nseg;
+        if (u < t0)
+            u += 2.0 * PI;
+        while (hi - lo > 1) { /* seg_theta[lo] <= u < seg_theta[hi] */
+            int mid = (lo + hi) / 2;
+            if (ws.seg_theta[mid] <= u)
+                lo = mid;
+            else
+                hi = mid;
+        }
+        if (lo % 2 == 0)
+            f = dsamp[i] - (1.0 - alpha) * ws.seg_val[lo];
+        else
+            f = alpha * dsamp[i] + (1.0 - alpha) * ws.seg_val[lo];
+        e = fmax(e, fabs(f - fsamp[i]));
+    }
+    return e;
 }
 
 /* ---- 1. H = 1 against the describing function ------------------------------ */
@@ -189,7 +219,7 @@ static void test_sampled(tu_rng *r)
     const int Hs[] = {2, 3, 5, 7, 15, 31};
     const double alphas[] = {0.0, 0.1, 0.5, 1.0};
     const double h = 2.0 * PI / NS;
-    double worst_ratio = 0.0, worst_err = 0.0, worst_info = 0.0;
+    double worst_ratio = 0.0, worst_err = 0.0, worst_info = 0.0, worst_pieces = 0.0;
     int ih, ia, cls, ncase = 0, ninner = 0, nelastic = 0, nrev_bad = 0;
     static ref_out ref;
 
@@ -198,7 +228,7 @@ static void test_sampled(tu_rng *r)
             for (cls = 0; cls < 4; cls++) {
                 const int H = Hs[ih], n = SSI_HB_NC(H);
                 const double al = alphas[ia];
-                double c[NMAX], F[NMAX], err = 0.0, bound, d1, d2, scale, tol, einfo, exp_;
+                double c[NMAX], F[NMAX], err = 0.0, bound, d1, d2, scale, tol, einfo, exp_, epc;
                 ssi_hb_elem_info info;
                 int i, kb = H >= 3 ? 3 : 2;
 
@@ -253,6 +283,12 @@ static void test_sampled(tu_rng *r)
                       fabs(info.offset_mean - ref.xpmean), exp_);
                 if (einfo > worst_info)
                     worst_info = einfo;
+                /* the pieces in the workspace reproduce the sampled force
+                 * pointwise: the sampled offset is within D2 h^2/8 */
+                epc = pieces_error(al);
+                check(epc <= (1.0 - al) * d2 * h * h / 8.0 + 1e-12 * (1.0 + scale),
+                      "force from the workspace's pieces vs sampled", epc, (1.0 - al) * d2 * h * h / 8.0);
+                worst_pieces = fmax(worst_pieces, epc);
                 check(info.peak == fmax(fabs(info.dmax), fabs(info.dmin)), "peak = max |d|", info.peak, 0.0);
                 check(info.yielding == (info.dmax - info.dmin > 2.0), "yielding flag", info.dmax - info.dmin, 2.0);
                 /* the reversal search finds the sampled count of reversals
@@ -276,8 +312,8 @@ static void test_sampled(tu_rng *r)
     check(nelastic >= 12, "elastic cases", (double)nelastic, 12.0);
     printf("2. sampled return mapping (N = 2^16, %d cases, %d with inner loops, %d elastic):\n"
            "   max |F - F_sampled| = %.3g, max error / (sampling bound + rounding) = %.3f,"
-           " max |dmax/dmin - sampled| = %.3g\n",
-           ncase, ninner, nelastic, worst_err, worst_ratio, worst_info);
+           " max |dmax/dmin - sampled| = %.3g, max |f(pieces) - f_sampled| = %.3g\n",
+           ncase, ninner, nelastic, worst_err, worst_ratio, worst_info, worst_pieces);
 }
 
 /* ---- 3. the Jacobian against finite differences ---------------------------- */
@@ -607,6 +643,28 @@ static void test_gauge(tu_rng *r)
             e = fmax(e, fabs(F2[i] - F[i]));
         check(e <= 1e-13 * s, "alpha = 0: F independent of the mean, dF[:, 0] = 0", e, 1e-13 * s);
         worst0 = fmax(worst0, e / s);
+    }
+
+    /* ssi_hb_eval against the direct sum and a central difference */
+    {
+        double d, dd, ref, drf = 0.0, dp, dm, th = 1.234;
+        const int H = 10;
+        rand_poly(r, H, 0.3, 1.0, 1.0, 0, 0.0, c);
+        ref = c[0];
+        for (i = 1; i <= H; i++) {
+            ref += c[2 * i - 1] * cos(i * th) + c[2 * i] * sin(i * th);
+            drf += i * (c[2 * i] * cos(i * th) - c[2 * i - 1] * sin(i * th));
+        }
+        check(ssi_hb_eval(H, c, th, &d, &dd) == SSI_SUCCESS && fabs(d - ref) <= 1e-14 * norm1(21, c) &&
+                  fabs(dd - drf) <= 1e-13 * norm1(21, c),
+              "ssi_hb_eval against the direct sum", fabs(d - ref) + fabs(dd - drf), 1e-13);
+        ssi_hb_eval(H, c, th + 1e-6, &dp, NULL);
+        ssi_hb_eval(H, c, th - 1e-6, &dm, NULL);
+        check(fabs((dp - dm) / 2e-6 - dd) <= 1e-7 * norm1(21, c), "ssi_hb_eval d' against a difference",
+              fabs((dp - dm) / 2e-6 - dd), 1e-7);
+        check(ssi_hb_eval(SSI_HB_H_MAX + 1, c, th, &d, NULL) == SSI_EBADPARAM &&
+                  ssi_hb_eval(H, c, th, NULL, NULL) == SSI_EBADPARAM,
+              "ssi_hb_eval bad input rejected", 0, 0);
     }
 
     check(ssi_hb_bilinear(0, bad, 0.5, F, NULL, NULL, &ws) == SSI_EBADPARAM, "H = 0 rejected", 0, 0);
