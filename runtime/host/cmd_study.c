@@ -88,22 +88,6 @@ typedef struct study_args {
     long threads, window;
 } study_args;
 
-static int parse_long_opt(const char *name, const char *arg, long lo, long hi,
-                          long *out)
-{
-    double x;
-
-    if (ssi_opt_number(name, arg, (double)lo, 1, (double)hi, 1, &x) != 0)
-        return -1;
-    if (x != floor(x)) {
-        ssi_opt_error("--%s: invalid value '%s': expected an integer in "
-                      "[%ld, %ld]", name, arg, lo, hi);
-        return -1;
-    }
-    *out = (long)x;
-    return 0;
-}
-
 /* Returns -1 to go on, else the exit status. */
 static int parse_args(int argc, char **argv, study_args *a)
 {
@@ -211,13 +195,13 @@ static int parse_args(int argc, char **argv, study_args *a)
             a->have_shard = 1;
             break;
         case OPT_THREADS:
-            if (parse_long_opt("threads", optarg, 1, 1024, &a->threads) != 0) {
+            if (ssi_opt_integer("threads", optarg, 1, 1024, &a->threads) != 0) {
                 free(vary);
                 return SSI_EXIT_USAGE;
             }
             break;
         case OPT_WINDOW:
-            if (parse_long_opt("window", optarg, 1, 1000000L, &a->window) != 0) {
+            if (ssi_opt_integer("window", optarg, 1, 1000000L, &a->window) != 0) {
                 free(vary);
                 return SSI_EXIT_USAGE;
             }

@@ -237,6 +237,31 @@ int ssi_opt_number(const char *name, const char *arg, double lo,
     return 0;
 }
 
+int ssi_opt_integer(const char *name, const char *arg, long lo, long hi,
+                    long *out)
+{
+    double x;
+
+    if (parse_double(arg, &x) != 0 || !(x >= (double)lo && x <= (double)hi) ||
+        x != floor(x)) {
+        ssi_opt_error("--%s: invalid value '%s': expected an integer in "
+                      "[%ld, %ld]", name, arg != NULL ? arg : "", lo, hi);
+        return -1;
+    }
+    *out = (long)x;
+    return 0;
+}
+
+const char *ssi_opt_input_name(int id)
+{
+    return id >= 0 && id < SSI_IN_COUNT ? model_inputs[id].name : NULL;
+}
+
+double ssi_opt_input_value(const ssi_inputs *in, int id)
+{
+    return *(const double *)(const void *)((const char *)in + model_inputs[id].offset);
+}
+
 static const ssi_model *find_model(const char *name)
 {
     int i;

@@ -44,6 +44,11 @@ typedef struct ssi_cli_model {
     ssi_real p[SSI_NP];                /* model constants, set by finish    */
 } ssi_cli_model;
 
+/* Option name of input id (enum ssi_input_id), NULL out of range, and its
+ * value in in. */
+const char *ssi_opt_input_name(int id);
+double ssi_opt_input_value(const ssi_inputs *in, int id);
+
 /* Defaults: variant "paper" (else the first registered one), Table 1. */
 void ssi_opt_model_init(ssi_cli_model *mo);
 
@@ -82,6 +87,11 @@ void ssi_opt_model_usage(FILE *fp);
  */
 int ssi_opt_number(const char *name, const char *arg, double lo,
                    int lo_closed, double hi, int hi_closed, double *out);
+
+/* An integer in [lo, hi] (a number written as 3 or 3.0), or -1 after one
+ * line naming the option, the value and the range. */
+int ssi_opt_integer(const char *name, const char *arg, long lo, long hi,
+                    long *out);
 
 /* Print "ssi: <message>\n" to stderr: the single error line of a failure. */
 void ssi_opt_error(const char *fmt, ...)
