@@ -1,13 +1,25 @@
-# Harmonic balance (issue 11): the freestanding HB library ssi_hb (today
-# the exact periodic bilinear element, runtime/core/hb_bilinear.c; the HB
-# assembly joins it), its tests and its micro-benchmark.
+# Harmonic balance (issue 11): the freestanding HB library ssi_hb (the
+# exact periodic bilinear element, runtime/core/hb_bilinear.c, and the
+# harmonic equations of any declared model with their Newton solve,
+# runtime/core/hb.c), the host side (`ssi solve --harmonics`, the
+# ssi-bench contenders), its tests and its micro-benchmark.
 # docs/harmonic-balance.md describes the method.
-set(SSI_HB_SOURCES runtime/core/hb_bilinear.c)
+set(SSI_HB_SOURCES runtime/core/hb_bilinear.c runtime/core/hb.c)
 add_library(ssi_hb STATIC ${SSI_HB_SOURCES})
 target_include_directories(ssi_hb PUBLIC ${CMAKE_SOURCE_DIR}/generated
                            ${CMAKE_SOURCE_DIR}/runtime/core)
 target_compile_options(ssi_hb PRIVATE ${SSI_CORE_WARN})
-target_link_libraries(ssi_hb PUBLIC ssi_core m)
+target_link_libraries(ssi_hb PUBLIC ssi_models ssi_core m)
+
+# Host: one HB point of a declared model and its CSV (ssi solve), the
+# declared model behind a built-in variant (ssi-bench, spectrum, verify).
+add_library(ssi_hb_host STATIC runtime/host/hb_point.c runtime/host/variant_model.c)
+target_include_directories(ssi_hb_host PUBLIC runtime/host)
+target_link_libraries(ssi_hb_host PUBLIC ssi_hb)
+target_compile_options(ssi_hb_host PRIVATE ${SSI_WARN})
+target_link_libraries(ssi PRIVATE ssi_hb_host)
+target_sources(ssi-bench PRIVATE runtime/host/bench_hb.c)
+target_link_libraries(ssi-bench PRIVATE ssi_hb_host ssi_th)
 
 # The float build with a small compiled-in order, as firmware would use it
 # (the embedded feature also builds every core file with -DSSI_SINGLE).
@@ -26,6 +38,19 @@ function(ssi_hb_test name)
   add_test(NAME hb_${name} COMMAND test_hb_${name})
 endfunction()
 ssi_hb_test(bilinear)
+
+# The harmonic equations of every declared model (tests/test_hb.c).
+add_executable(test_hb tests/test_hb.c)
+target_include_directories(test_hb PRIVATE tests)
+target_link_libraries(test_hb PRIVATE ssi_hb PkgConfig::GSL m)
+target_compile_options(test_hb PRIVATE ${SSI_WARN} -Werror)
+add_test(NAME hb_models COMMAND test_hb)
+
+# Harmonic balance against the converged time history (tests/verify/).
+add_executable(test_verify_hb_th tests/verify/test_hb_th.c)
+target_link_libraries(test_verify_hb_th PRIVATE ssi_hb ssi_th m)
+target_compile_options(test_verify_hb_th PRIVATE ${SSI_WARN} -Werror)
+add_test(NAME verify_hb_th COMMAND test_verify_hb_th)
 
 # Timing of one element evaluation (not a test):
 #   build/hb_element_bench [repeats]

@@ -24,6 +24,7 @@
 #include <gsl/gsl_multiroots.h>
 
 #include "ssi_declared.h"
+#include "full_system.h"
 #include "testutil.h"
 
 #define NZ SSI_DM_NZ_MAX
@@ -52,94 +53,6 @@ static void record(int k, double err, double tol, const char *model, const char 
 /* the suite's seeded RNG (tests/testutil.h), one stream per test */
 static tu_rng rng_ = {0x5eed};
 static double uni(double lo, double hi) { return tu_uniform(&rng_, lo, hi); }
-
-/* Random inputs inside every range (finite stand-ins for infinite ends). */
-static void random_inputs(const ssi_dmodel *m, double *in)
-{
-    int i;
-
-    ssi_dm_defaults(m, in);
-    for (i = 0; i < m->n_in; i++) {
-        double lo, hi, d = m->inputs[i].def;
-
-        ssi_dm_range(m, in, i, &lo, 0, &hi, 0);
-        if (!isfinite(hi))
-            hi = d > 0 ? 3.0 * d : 1.0;
-        if (!isfinite(lo))
-            lo = -hi;
-        in[i] = lo + (hi - lo) * uni(0.05, 0.95);
-    }
-    /* an end that refers to an input sampled after it */
-    for (i = 0; i < m->n_in; i++) {
-        double lo, hi;
-        int lc, hc;
-
-        ssi_dm_range(m, in, i, &lo, &lc, &hi, &hc);
-        if (!(in[i] < hi) || !(in[i] > lo))
-            in[i] = lo + (hi - lo) * 0.5;
-    }
-}
-
-/* Full system at omega: A = K + i omega C - omega^2 M (rows as declared). */
-typedef struct full {
-    int nf, ne;
-    double M[NF * NF], C[NF * NF], K[NF * NF], G0[NF], G1[NF], G2[NF];
-    double E[NF * NE], D[NE * NF], ky[NE], scale[NF], acc;
-} full;
-
-static void full_get(const ssi_dmodel *m, const ssi_real *p, full *f)
-{
-    f->nf = m->nf;
-    f->ne = m->base.ne;
-    m->td_matrices(p, f->M, f->C, f->K, f->G0, f->G1, f->G2, f->E, f->D, f->ky, f->scale, &f->acc);
-}
-
-/* Solve A x = b for the full system (linear springs when springs != 0). */
-static int full_solve(const full *f, double w, int springs, const gsl_complex *b, gsl_complex *x)
-{
-    int n = f->nf, i, j, e, s;
-    gsl_matrix_complex *A = gsl_matrix_complex_alloc((size_t)n, (size_t)n);
-    gsl_vector_complex *bv = gsl_vector_complex_alloc((size_t)n);
-    gsl_vector_complex *xv = gsl_vector_complex_alloc((size_t)n);
-    gsl_permutation *P = gsl_permutation_alloc((size_t)n);
-
-    for (i = 0; i < n; i++) {
-        for (j = 0; j < n; j++) {
-            double re = f->K[i * n + j] - w * w * f->M[i * n + j], im = w * f->C[i * n + j];
-
-            if (springs)
-                for (e = 0; e < f->ne; e++)
-                    re += f->E[i * f->ne + e] * f->ky[e] * f->D[e * n + j];
-            gsl_matrix_complex_set(A, (size_t)i, (size_t)j, gsl_complex_rect(re, im));
-        }
-        gsl_vector_complex_set(bv, (size_t)i, b[i]);
-    }
-    gsl_linalg_complex_LU_decomp(A, P, &s);
-    gsl_linalg_complex_LU_solve(A, P, bv, xv);
-    for (i = 0; i < n; i++)
-        x[i] = gsl_vector_complex_get(xv, (size_t)i);
-    gsl_matrix_complex_free(A);
-    gsl_vector_complex_free(bv);
-    gsl_vector_complex_free(xv);
-    gsl_permutation_free(P);
-    return 0;
-}
-
-static gsl_complex cx(const ssi_real *v) { return gsl_complex_rect(v[0], v[1]); }
-
-/* The ground's contribution -(G0 g + G1 g' + G2 g'') for g'' = acc e^{iwt}. */
-static void ground_rhs(const full *f, double w, gsl_complex *b)
-{
-    int i;
-    for (i = 0; i < f->nf; i++) {
-        gsl_complex g = gsl_complex_rect(-f->acc / (w * w), 0.0);           /* g   */
-        gsl_complex gd = gsl_complex_mul(gsl_complex_rect(0.0, w), g);     /* g'  */
-        gsl_complex t = gsl_complex_mul_real(g, f->G0[i]);
-        t = gsl_complex_add(t, gsl_complex_mul_real(gd, f->G1[i]));
-        t = gsl_complex_add(t, gsl_complex_rect(f->G2[i] * f->acc, 0.0));
-        b[i] = gsl_complex_negative(t);
-    }
-}
 
 /* |H Gamma + extra - b_s| relative to |H||Gamma| + |extra| + |b_s|. */
 static double reduced_residual(const ssi_dmodel *m, const ssi_real *sg, const full *f,
@@ -502,7 +415,7 @@ int main(void)
         for (c = 0; c < m->n_check; c++)
             check_point(m, m->checks + c * m->n_in, m->check_names[c]);
         for (t = 0; t < 6; t++) {
-            random_inputs(m, in);
+            fs_random_inputs(&rng_, m, in);
             check_point(m, in, "random");
         }
         if (m->reduces_to != 0)

@@ -24,7 +24,7 @@ arm-none-eabi-size -t "$lib" | sed "s|($lib)||; s|ex $lib||"
 read -r lt ld lb < <(arm-none-eabi-size -t "$lib" | awk '/TOTALS/ { print $1, $2, $3 }')
 # The deployable solver: the core objects a firmware needs, the describing
 # function and the largest single model it would link.  The harmonic-balance
-# objects (hb_*.c, issue 11) are an optional module a KB firmware does not
+# objects (hb.c and hb_*.c, issue 11) are an optional module a KB firmware does not
 # link; they are listed apart and not counted in the budget.  Two configurations:
 # a built-in variant (with the Table 1 inputs of params.c and foundation.c)
 # or a declared model (with declared.c; its constants come with the model).
@@ -40,7 +40,7 @@ read -r st std < <(arm-none-eabi-size "$lib" | awk -v solvable="$solvable" '
     END {
         core = 0
         for (k in sz)
-            if (k !~ /^ssi_gen_/ && k !~ /^ssi_dm_/ && k !~ /^hb_/ && k != "ssi_models_registry") core += sz[k]
+            if (k !~ /^ssi_gen_/ && k !~ /^ssi_dm_/ && k !~ /^hb(_|$)/ && k != "ssi_models_registry") core += sz[k]
         best = 0
         split("paper rotary rigid", v, " ")
         for (i in v) if (sz["ssi_gen_" v[i]] > best) best = sz["ssi_gen_" v[i]]
@@ -54,8 +54,8 @@ echo "SIZE $t library(all variants) text=$lt data=$ld bss=$lb"
 echo "SIZE $t core+df+one-model text=$st (budget $text_max)"
 echo "SIZE $t core+df+one-declared-model text=$std (budget $text_max)"
 echo "SIZE $t linked-in-example text=$et data=$ed bss=$eb"
-hbt=$(arm-none-eabi-size "$lib" | awk '$6 ~ /^hb_/ { s += $1 } END { print s + 0 }')
-echo "SIZE $t harmonic-balance module (hb_*.c, not in the budget) text=$hbt"
+hbt=$(arm-none-eabi-size "$lib" | awk '$6 ~ /^hb[_.]/ { s += $1 } END { print s + 0 }')
+echo "SIZE $t harmonic-balance module (hb.c, hb_*.c, not in the budget) text=$hbt"
 if (( st > text_max )); then
     echo "FAIL: core + one model .text $st > $text_max"
     fail=1
@@ -91,8 +91,8 @@ cis=$(find "$bin/CMakeFiles/ssi_core_$t.dir" -name '*.ci' | sort | while read -r
     if [[ $b == ssi_dm_* && " $solvable " != *" $b "* ]]; then continue; fi
     echo "$f"
 done)
-out=$(awk -v lib="$libs" -v roots='ssi_newton_solve ssi_cont_step ssi_cont_init ssi_constants ssi_linear_guess ssi_hb_bilinear' \
-    -v indirect='^ssi_[a-z0-9_]+_(residual|sigma)$' \
+out=$(awk -v lib="$libs" -v roots='ssi_newton_solve ssi_cont_step ssi_cont_init ssi_constants ssi_linear_guess ssi_hb_bilinear ssi_hb_solve' \
+    -v indirect='^ssi_(gen|dm)_[a-z0-9_]+_(residual|residual_sg|sigma|coef|kinematics|law_params)$' \
     -f "$here/stack_usage.awk" $cis) || fail=1
 echo "$out"
 newton=$(echo "$out" | awk '$1 == "STACK" && $2 == "ssi_newton_solve" { print $3 }')

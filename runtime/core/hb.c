@@ -1,0 +1,594 @@
+/*
+ * ssi core: the harmonic-balance equations of a declared model and their
+ * damped Newton solve (ssi_hb.h).  Per structure DOF i and harmonic k,
+ *   E_ik = sum_j H_ij(k Omega) X_jk + [k = 1] G_i + sum_e C_ie(k Omega) F_ek,
+ * the model's reduced equations (ssi_dmodel.h) applied to harmonic k, with
+ * F_ek the k-th complex Fourier coefficient of element e's exact periodic
+ * force (ssi_hb_law.h) and X_jk = a - i b the complex harmonic.  The real
+ * residual rows are (Re E, -Im E), and Re E at k = 0.  At H = 1, F_e1 is
+ * the describing function times delta_e (eq. (25)), so the equations are
+ * the KB ones.
+ */
+#include "ssi_hb.h"
+#include "ssi_internal.h"
+
+#include <float.h>
+#include <stddef.h>
+#include <math.h>
+
+#ifdef SSI_SINGLE
+#define SSI_HB_EPS FLT_EPSILON
+#else
+#define SSI_HB_EPS DBL_EPSILON
+#endif
+#define SSI_HB_ARMIJO SSI_C(1e-4)
+#define SSI_HB_HALVINGS 30
+
+/* Harmonic of coefficient index mm (0, 1, 1, 2, 2, ...). */
+static int ssi_hb_k(int mm)
+{
+    return (mm + 1) / 2;
+}
+
+static int ssi_hb_active(const ssi_hb *s, int mm)
+{
+    return !s->odd || (ssi_hb_k(mm) % 2) == 1;
+}
+
+long ssi_hb_buf_len(const ssi_dmodel *m, int H)
+{
+    if (m == 0 || H < 1 || H > SSI_HB_H_MAX)
+        return -1;
+    return (long)SSI_HB_BUF_LEN((long)m->ns, (long)m->base.ne,
+                                (long)m->base.nsigma, (long)H);
+}
+
+int ssi_hb_init(ssi_hb *s, const ssi_dmodel *m, const ssi_real *p, int H,
+                int odd, ssi_real *buf, long buf_len)
+{
+    int ns, ne, nc, j, e;
+    ssi_real z[2 * SSI_HB_NS_MAX], dl[2 * SSI_HB_NE_MAX];
+    ssi_real *b = buf;
+
+    if (s == 0 || m == 0 || p == 0 || buf == 0)
+        return SSI_EBADPARAM;
+    if (H < 1 || H > SSI_HB_H_MAX || buf_len < ssi_hb_buf_len(m, H))
+        return SSI_EBADPARAM;
+    ns = m->ns;
+    ne = m->base.ne;
+    if (ns < 1 || ns > SSI_HB_NS_MAX || ne < 0 || ne > SSI_HB_NE_MAX ||
+        m->base.sigma == 0 || m->base.kinematics == 0 ||
+        (ne > 0 && (m->laws == 0 || m->law_params == 0)))
+        return SSI_EBADMODEL;
+    for (e = 0; e < ne; e++)
+        if (m->laws[e] != SSI_LAW_BILINEAR)
+            return SSI_EBADMODEL;
+    nc = SSI_HB_NC(H);
+    s->m = m;
+    s->p = p;
+    s->H = H;
+    s->odd = odd ? 1 : 0;
+    s->nc = nc;
+    s->na = 0;
+    for (j = 0; j < nc; j++)
+        s->na += ssi_hb_active(s, j);
+    s->n = ns * s->na;
+    s->omega = SSI_C(-1.0);
+    s->have_dsg = 0;
+    s->sg = b;
+    b += (ptrdiff_t)(H + 1) * m->base.nsigma;
+    s->dsg = b;
+    b += (ptrdiff_t)(H + 1) * m->base.nsigma;
+    s->kappa = b;
+    b += (ptrdiff_t)ne * ns;
+    s->X = b;
+    b += (ptrdiff_t)ns * nc;
+    s->R = b;
+    b += (ptrdiff_t)ns * nc;
+    s->dx = b;
+    b += (ptrdiff_t)ns * nc;
+    s->Xt = b;
+    b += (ptrdiff_t)ns * nc;
+    s->rdiag = b;
+    b += (ptrdiff_t)ns * nc;
+    s->J = b;
+    b += (ptrdiff_t)ns * nc * ns * nc;
+    s->ce = b;
+    b += (ptrdiff_t)ne * nc;
+    s->Fe = b;
+    b += (ptrdiff_t)ne * nc;
+    s->dFe = b;
+    b += (ptrdiff_t)ne * nc * nc;
+    s->lawp = b;
+    b += ne;
+    s->T = b;
+    s->iters = 0;
+    s->rnorm = SSI_C(0.0);
+    /* delta_e/yield_e is linear in Gamma with real weights: read them off
+     * the generated kinematics at the unit vectors (re Gamma_j = 1). */
+    for (j = 0; j < ns; j++) {
+        for (e = 0; e < 2 * ns; e++)
+            z[e] = e == 2 * j ? SSI_C(1.0) : SSI_C(0.0);
+        m->base.kinematics(z, p, dl, 0, 0);
+        for (e = 0; e < ne; e++) {
+            if (!(dl[(ptrdiff_t)2 * e + 1] == SSI_C(0.0)) || !isfinite(dl[(ptrdiff_t)2 * e]))
+                return SSI_EBADMODEL;
+            s->kappa[(ptrdiff_t)e * ns + j] = dl[(ptrdiff_t)2 * e];
+        }
+    }
+    if (ne > 0) {
+        m->law_params(p, s->lawp);
+        for (e = 0; e < ne; e++)
+            if (!(s->lawp[e] >= SSI_C(0.0) && s->lawp[e] <= SSI_C(1.0)))
+                return SSI_EBADPARAM;
+    }
+    return SSI_SUCCESS;
+}
+
+/* The coefficients at k omega, k = 0..H (and d/dOmega when asked). */
+static int ssi_hb_coefs(ssi_hb *s, ssi_real omega, int with_d)
+{
+    const int ns = s->m->base.nsigma;
+    int k;
+
+    if (omega == s->omega && (s->have_dsg || !with_d))
+        return SSI_SUCCESS;
+    for (k = 0; k <= s->H; k++)
+        if (k == 0 ? !s->odd : ssi_hb_active(s, 2 * k - 1))
+            s->m->base.sigma((ssi_real)k * omega, s->p, s->sg + (ptrdiff_t)k * ns,
+                         with_d ? s->dsg + (ptrdiff_t)k * ns : 0);
+    for (k = 0; k <= s->H; k++) {
+        if (!(k == 0 ? !s->odd : ssi_hb_active(s, 2 * k - 1)))
+            continue;
+        if (!ssi_all_finite(ns, s->sg + (ptrdiff_t)k * ns) ||
+            (with_d && !ssi_all_finite(ns, s->dsg + (ptrdiff_t)k * ns)))
+            return SSI_ENONFINITE;
+    }
+    s->omega = omega;
+    s->have_dsg = with_d;
+    return SSI_SUCCESS;
+}
+
+void ssi_hb_element_coefs(const ssi_hb *s, const ssi_real *X, int e,
+                          ssi_real *c)
+{
+    const int ns = s->m->ns, nc = s->nc;
+    int j, mm;
+
+    for (mm = 0; mm < nc; mm++) {
+        ssi_real v = SSI_C(0.0);
+
+        for (j = 0; j < ns; j++)
+            v += s->kappa[e * ns + j] * X[j * nc + mm];
+        c[mm] = v;
+    }
+}
+
+/* Row mm of the real map of complex multiplication by w = (wr, wi) on the
+ * (a, b) coefficients of harmonic k: (Re, -Im) of w (a - i b). */
+static void ssi_hb_cmul_row(int mm, ssi_real wr, ssi_real wi, ssi_real *ca,
+                            ssi_real *cb)
+{
+    if (mm == 0) {
+        *ca = wr;
+        *cb = SSI_C(0.0);
+    } else if (mm % 2 == 1) {
+        *ca = wr;
+        *cb = wi;
+    } else {
+        *ca = -wi;
+        *cb = wr;
+    }
+}
+
+/* (Re, -Im) row mm of w (v[a] - i v[b]) for the harmonic of mm. */
+static ssi_real ssi_hb_cmul(int mm, ssi_real wr, ssi_real wi,
+                            const ssi_real *v)
+{
+    ssi_real ca, cb;
+
+    ssi_hb_cmul_row(mm, wr, wi, &ca, &cb);
+    if (mm == 0)
+        return ca * v[0];
+    {
+        const int k = ssi_hb_k(mm);
+
+        return ca * v[(ptrdiff_t)2 * k - 1] + cb * v[(ptrdiff_t)2 * k];
+    }
+}
+
+int ssi_hb_residual(ssi_hb *s, ssi_real omega, const ssi_real *X,
+                    ssi_real *R, ssi_real *J, ssi_real *dRdw)
+{
+    const ssi_dmodel *m;
+    int ns, ne, nc, nsig, n, i, j, e, mm, m2, r, c, st;
+
+    if (s == 0 || X == 0 || R == 0 || !isfinite(omega) || omega < SSI_C(0.0))
+        return SSI_EBADPARAM;
+    m = s->m;
+    ns = m->ns;
+    ne = m->base.ne;
+    nc = s->nc;
+    nsig = m->base.nsigma;
+    n = s->n;
+    if (!ssi_all_finite(ns * nc, X))
+        return SSI_ENONFINITE;
+    st = ssi_hb_coefs(s, omega, dRdw != 0);
+    if (st != SSI_SUCCESS)
+        return st;
+    for (e = 0; e < ne; e++) {
+        ssi_real *ce = s->ce + (ptrdiff_t)e * nc;
+
+        ssi_hb_element_coefs(s, X, e, ce);
+        st = ssi_hb_bilinear(s->H, ce, s->lawp[e], s->Fe + (ptrdiff_t)e * nc,
+                             J ? s->dFe + (ptrdiff_t)e * nc * nc : 0, &s->info[e],
+                             &s->ews);
+        if (st != SSI_SUCCESS)
+            return st;
+    }
+    /* residual and dR/dOmega, row by row */
+    r = 0;
+    for (i = 0; i < ns; i++) {
+        for (mm = 0; mm < nc; mm++) {
+            const int k = ssi_hb_k(mm);
+            const ssi_real *sg = s->sg + (ptrdiff_t)k * nsig;
+            const ssi_real *dsg = s->dsg + (ptrdiff_t)k * nsig;
+            ssi_real v = SSI_C(0.0), dv = SSI_C(0.0);
+
+            if (!ssi_hb_active(s, mm))
+                continue;
+            for (j = 0; j < ns; j++) {
+                const int h = SSI_DM_H(m, i, j);
+
+                v += ssi_hb_cmul(mm, sg[h], sg[h + 1], X + (ptrdiff_t)j * nc);
+                if (dRdw)
+                    dv += ssi_hb_cmul(mm, dsg[h], dsg[h + 1], X + (ptrdiff_t)j * nc);
+            }
+            if (k == 1) {
+                const int g = SSI_DM_G(m, i);
+                const ssi_real one[3] = {SSI_C(0.0), SSI_C(1.0), SSI_C(0.0)};
+
+                v += ssi_hb_cmul(mm, sg[g], sg[g + 1], one);
+                if (dRdw)
+                    dv += ssi_hb_cmul(mm, dsg[g], dsg[g + 1], one);
+            }
+            for (e = 0; e < ne; e++) {
+                const int ci = SSI_DM_C(m, i, e);
+
+                v += ssi_hb_cmul(mm, sg[ci], sg[ci + 1], s->Fe + (ptrdiff_t)e * nc);
+                if (dRdw)
+                    dv += ssi_hb_cmul(mm, dsg[ci], dsg[ci + 1], s->Fe + (ptrdiff_t)e * nc);
+            }
+            R[r] = v;
+            /* d(coefficient at k Omega)/dOmega = k times its derivative */
+            if (dRdw)
+                dRdw[r] = (ssi_real)k * dv;
+            r++;
+        }
+    }
+    if (!ssi_all_finite(n, R))
+        return SSI_ENONFINITE;
+    if (J == 0)
+        return SSI_SUCCESS;
+    for (r = 0; r < n * n; r++)
+        J[r] = SSI_C(0.0);
+    r = 0;
+    for (i = 0; i < ns; i++) {
+        for (mm = 0; mm < nc; mm++) {
+            const int k = ssi_hb_k(mm);
+            const ssi_real *sg = s->sg + (ptrdiff_t)k * nsig;
+            ssi_real *Jr = J + (ptrdiff_t)r * n;
+
+            if (!ssi_hb_active(s, mm))
+                continue;
+            /* linear part: block diagonal in the harmonics */
+            for (j = 0; j < ns; j++) {
+                const int h = SSI_DM_H(m, i, j);
+                ssi_real ca, cb;
+
+                ssi_hb_cmul_row(mm, sg[h], sg[h + 1], &ca, &cb);
+                c = j * s->na;
+                for (m2 = 0; m2 < nc; m2++) {
+                    if (!ssi_hb_active(s, m2))
+                        continue;
+                    if (ssi_hb_k(m2) == k) {
+                        /* the mean and the cosine take ca, the sine cb */
+                        Jr[c] += (m2 % 2 == 0 && m2 != 0) ? cb : ca;
+                    }
+                    c++;
+                }
+            }
+            /* elements: C_ie (row mm of dF_e) kappa_ej */
+            for (e = 0; e < ne; e++) {
+                const int ci = SSI_DM_C(m, i, e);
+                const ssi_real *dF = s->dFe + (ptrdiff_t)e * nc * nc;
+                ssi_real ca, cb;
+
+                ssi_hb_cmul_row(mm, sg[ci], sg[ci + 1], &ca, &cb);
+                for (m2 = 0; m2 < nc; m2++) {
+                    if (mm == 0)
+                        s->T[m2] = ca * dF[m2];
+                    else
+                        s->T[m2] = ca * dF[(2 * k - 1) * nc + m2] +
+                                   cb * dF[(2 * k) * nc + m2];
+                }
+                for (j = 0; j < ns; j++) {
+                    const ssi_real kap = s->kappa[e * ns + j];
+
+                    if (kap == SSI_C(0.0))
+                        continue;
+                    c = j * s->na;
+                    for (m2 = 0; m2 < nc; m2++) {
+                        if (!ssi_hb_active(s, m2))
+                            continue;
+                        Jr[c] += kap * s->T[m2];
+                        c++;
+                    }
+                }
+            }
+            r++;
+        }
+    }
+    return ssi_all_finite(n * n, J) ? SSI_SUCCESS : SSI_ENONFINITE;
+}
+
+void ssi_hb_from_kb(const ssi_hb *s, const ssi_real *z, ssi_real *X)
+{
+    const int ns = s->m->ns, nc = s->nc;
+    int j, mm;
+
+    for (j = 0; j < ns; j++) {
+        for (mm = 0; mm < nc; mm++)
+            X[j * nc + mm] = SSI_C(0.0);
+        X[(ptrdiff_t)j * nc + 1] = z[(ptrdiff_t)2 * j];
+        X[j * nc + 2] = -z[2 * j + 1];
+    }
+}
+
+void ssi_hb_first(const ssi_hb *s, const ssi_real *X, ssi_real *z)
+{
+    const int ns = s->m->ns, nc = s->nc;
+    int j;
+
+    for (j = 0; j < ns; j++) {
+        z[(ptrdiff_t)2 * j] = X[(ptrdiff_t)j * nc + 1];
+        z[2 * j + 1] = -X[j * nc + 2];
+    }
+}
+
+ssi_real ssi_hb_top_harmonic(const ssi_hb *s, const ssi_real *X)
+{
+    const int ns = s->m->ns, nc = s->nc;
+    int j, top = s->H;
+    ssi_real a1 = SSI_C(0.0), at = SSI_C(0.0);
+
+    if (s->odd && top % 2 == 0)
+        top--;
+    if (top <= 1)
+        return SSI_C(0.0);
+    for (j = 0; j < ns; j++) {
+        const ssi_real *x = X + (ptrdiff_t)j * nc;
+        ssi_real v1 = SSI_SQRT(x[1] * x[1] + x[2] * x[2]);
+        const int t = 2 * top;
+        ssi_real vt = SSI_SQRT(x[t - 1] * x[t - 1] + x[t] * x[t]);
+
+        if (v1 > a1)
+            a1 = v1;
+        if (vt > at)
+            at = vt;
+    }
+    return a1 > SSI_C(0.0) ? at / a1 : SSI_C(0.0);
+}
+
+/* |R/scale|^2 (scale keeps float builds from overflowing). */
+static ssi_real ssi_hb_merit(int n, const ssi_real *R, ssi_real scale)
+{
+    ssi_real v = SSI_C(0.0);
+    int i;
+
+    for (i = 0; i < n; i++)
+        v += (R[i] / scale) * (R[i] / scale);
+    return v;
+}
+
+/* Gather the active unknowns of X into a[n]. */
+static void ssi_hb_gather(const ssi_hb *s, const ssi_real *X, ssi_real *a)
+{
+    int t = 0, i;
+
+    for (i = 0; i < s->m->ns * s->nc; i++)
+        if (ssi_hb_active(s, i % s->nc))
+            a[t++] = X[i];
+}
+
+/* X += t dx[n] over the active unknowns, into Y. */
+static void ssi_hb_axpy(const ssi_hb *s, const ssi_real *X, ssi_real t,
+                        const ssi_real *dx, ssi_real *Y)
+{
+    int a = 0, i;
+
+    for (i = 0; i < s->m->ns * s->nc; i++) {
+        if (ssi_hb_active(s, i % s->nc))
+            Y[i] = X[i] + t * dx[a++];
+        else
+            Y[i] = SSI_C(0.0);
+    }
+}
+
+/* Symmetric eigenvectors of the ns x ns matrix A (destroyed: its diagonal
+ * ends as the eigenvalues) into V, by cyclic Jacobi rotations. */
+static void ssi_hb_jacobi(int ns, ssi_real *A, ssi_real *V)
+{
+    int sweep, p, q, k;
+
+    for (p = 0; p < ns * ns; p++)
+        V[p] = (p % (ns + 1)) == 0 ? SSI_C(1.0) : SSI_C(0.0);
+    for (sweep = 0; sweep < 32; sweep++) {
+        ssi_real off = SSI_C(0.0), diag = SSI_C(0.0);
+
+        for (p = 0; p < ns; p++) {
+            diag += A[p * ns + p] * A[p * ns + p];
+            for (q = p + 1; q < ns; q++)
+                off += A[p * ns + q] * A[p * ns + q];
+        }
+        if (!(off > SSI_HB_EPS * SSI_HB_EPS * diag))
+            return;
+        for (p = 0; p < ns; p++) {
+            for (q = p + 1; q < ns; q++) {
+                ssi_real apq = A[p * ns + q], th, t, c, sn;
+
+                if (apq == SSI_C(0.0))
+                    continue;
+                th = (A[q * ns + q] - A[p * ns + p]) / (SSI_C(2.0) * apq);
+                t = (th >= SSI_C(0.0) ? SSI_C(1.0) : SSI_C(-1.0)) /
+                    (SSI_FABS(th) + SSI_SQRT(th * th + SSI_C(1.0)));
+                c = SSI_C(1.0) / SSI_SQRT(t * t + SSI_C(1.0));
+                sn = t * c;
+                for (k = 0; k < ns; k++) {
+                    ssi_real akp = A[k * ns + p], akq = A[k * ns + q];
+
+                    A[k * ns + p] = c * akp - sn * akq;
+                    A[k * ns + q] = sn * akp + c * akq;
+                }
+                for (k = 0; k < ns; k++) {
+                    ssi_real apk = A[p * ns + k], aqk = A[q * ns + k];
+
+                    A[p * ns + k] = c * apk - sn * aqk;
+                    A[q * ns + k] = sn * apk + c * aqk;
+                }
+                for (k = 0; k < ns; k++) {
+                    ssi_real vkp = V[k * ns + p], vkq = V[k * ns + q];
+
+                    V[k * ns + p] = c * vkp - sn * vkq;
+                    V[k * ns + q] = sn * vkp + c * vkq;
+                }
+            }
+        }
+    }
+}
+
+/*
+ * The gauge of neutral means.  Where a combination v of the structure
+ * means changes no equation (the k = 0 columns of J are null along v:
+ * alpha = 0 elements that yield have a mean force independent of their
+ * mean deformation), the steady states form a family along v.  Adding
+ * mu (v . Gamma_0) v to the k = 0 rows pins the member with v . Gamma_0 = 0
+ * and leaves every solution of that member exact: the term vanishes there.
+ * ssi_hb_gauge_find reads the directions off J; ssi_hb_gauge_apply adds
+ * the term to R (and J when non-NULL).
+ */
+static void ssi_hb_gauge_find(ssi_hb *s, const ssi_real *J)
+{
+    const int ns = s->m->ns, na = s->na, n = s->n;
+    ssi_real G[SSI_HB_NS_MAX * SSI_HB_NS_MAX], V[SSI_HB_NS_MAX * SSI_HB_NS_MAX];
+    ssi_real jmax;
+    int a, b, r, q;
+
+    s->ngauge = 0;
+    if (s->odd)
+        return;
+    jmax = ssi_maxabs(n * n, J);
+    if (!(jmax > SSI_C(0.0)))
+        return;
+    for (a = 0; a < ns; a++)
+        for (b = 0; b < ns; b++) {
+            ssi_real v = SSI_C(0.0);
+
+            for (r = 0; r < n; r++)
+                v += (J[r * n + a * na] / jmax) * (J[r * n + b * na] / jmax);
+            G[a * ns + b] = v;
+        }
+    ssi_hb_jacobi(ns, G, V);
+    s->gmu = jmax;
+    for (q = 0; q < ns; q++) {
+        /* null to rounding: |J0 v| below 1e-9 of the largest entry */
+        if (!(G[q * ns + q] <= SSI_C(1e-18)))
+            continue;
+        for (a = 0; a < ns; a++)
+            s->gv[s->ngauge * ns + a] = V[a * ns + q];
+        s->ngauge++;
+    }
+}
+
+static void ssi_hb_gauge_apply(const ssi_hb *s, const ssi_real *X,
+                               ssi_real *R, ssi_real *J)
+{
+    const int ns = s->m->ns, na = s->na, n = s->n, nc = s->nc;
+    int q, a, b;
+
+    for (q = 0; q < s->ngauge; q++) {
+        const ssi_real *v = s->gv + (ptrdiff_t)q * ns;
+        ssi_real vg = SSI_C(0.0);
+
+        for (a = 0; a < ns; a++)
+            vg += v[a] * X[(ptrdiff_t)a * nc];
+        for (a = 0; a < ns; a++) {
+            R[(ptrdiff_t)a * na] += s->gmu * vg * v[a];
+            if (J)
+                for (b = 0; b < ns; b++)
+                    J[(a * na) * n + b * na] += s->gmu * v[a] * v[b];
+        }
+    }
+}
+
+int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
+                 int max_iter)
+{
+    int it, i, h, st, n;
+    ssi_real rn, scale, f0, ft, t;
+
+    if (s == 0 || X == 0 || !(ftol > SSI_C(0.0)) || max_iter < 1)
+        return SSI_EBADPARAM;
+    n = s->n;
+    s->iters = 0;
+    for (i = 0; i < s->m->ns * s->nc; i++)
+        if (!ssi_hb_active(s, i % s->nc))
+            X[i] = SSI_C(0.0);
+    for (it = 0; it <= max_iter; it++) {
+        st = ssi_hb_residual(s, omega, X, s->R, s->J, 0);
+        if (st != SSI_SUCCESS)
+            return st;
+        ssi_hb_gauge_find(s, s->J);
+        ssi_hb_gauge_apply(s, X, s->R, s->J);
+        rn = ssi_maxabs(n, s->R);
+        s->rnorm = rn;
+        if (rn <= ftol)
+            return SSI_SUCCESS;
+        ssi_hb_gather(s, X, s->X);
+        if (it > 0 && rn <= ssi_fround(n, s->X, s->R, s->J))
+            return SSI_SUCCESS;
+        if (it == max_iter)
+            break;
+        for (i = 0; i < n; i++)
+            s->dx[i] = -s->R[i];
+        st = ssi_lu_solve_w(n, s->J, s->dx, s->rdiag);
+        if (st != SSI_SUCCESS)
+            return st;
+        scale = rn;
+        f0 = ssi_hb_merit(n, s->R, scale);
+        t = SSI_C(1.0);
+        for (h = 0; h <= SSI_HB_HALVINGS; h++) {
+            ssi_hb_axpy(s, X, t, s->dx, s->Xt);
+            st = ssi_hb_residual(s, omega, s->Xt, s->R, 0, 0);
+            if (st == SSI_SUCCESS) {
+                ssi_hb_gauge_apply(s, s->Xt, s->R, 0);
+                ft = ssi_hb_merit(n, s->R, scale);
+                if (ft <= (SSI_C(1.0) - SSI_C(2.0) * SSI_HB_ARMIJO * t) * f0)
+                    break;
+            }
+            t *= SSI_C(0.5);
+        }
+        if (h > SSI_HB_HALVINGS)
+            return SSI_ENOPROG;
+        for (i = 0; i < s->m->ns * s->nc; i++)
+            X[i] = s->Xt[i];
+        s->iters = it + 1;
+        /* the line search evaluated R at the new X: a converged point needs
+         * no Jacobian there */
+        rn = ssi_maxabs(n, s->R);
+        s->rnorm = rn;
+        if (rn <= ftol)
+            return SSI_SUCCESS;
+    }
+    return SSI_EMAXITER;
+}

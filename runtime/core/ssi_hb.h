@@ -1,0 +1,116 @@
+/*
+ * ssi core: multi-harmonic balance (issue 11) of any declared model.  The
+ * unknowns are the harmonics 0..H of every structure DOF; the linear part
+ * at harmonic k is the model's generated reduced dynamic stiffness H(k
+ * Omega), forcing G and element coupling C(k Omega) (ssi_dmodel.h), so the
+ * foundation's elimination is reused per harmonic; the element forces are
+ * the exact periodic ones of their law (ssi_hb_law.h).  H = 1 is the
+ * Kryloff-Bogoliuboff approximation of eqs. (21)-(24).
+ *
+ * Layout.  Each structure DOF j is a trig polynomial of order H in
+ * theta = Omega tau (ssi_hb_law.h): Gamma_j(theta) = X[j nc] +
+ * sum_k X[j nc + 2k-1] cos k theta + X[j nc + 2k] sin k theta, nc = 2H + 1,
+ * so the complex amplitude of harmonic k is X[.. 2k-1] - i X[.. 2k] and the
+ * KB unknowns z = (Re Gamma_1, Im Gamma_1) are (X[2k-1], -X[2k]) at k = 1.
+ * With odd set only the odd harmonics are unknowns (half-wave symmetric
+ * response); the others stay 0.  The residual and Jacobian are over the
+ * active unknowns, in the order of the full layout.
+ *
+ * Freestanding: caller-owned workspace (ssi_hb_buf_len reals), no heap,
+ * bounded loops.
+ */
+#ifndef SSI_HB_H
+#define SSI_HB_H
+
+#include "ssi_core.h"
+#include "ssi_dmodel.h"
+#include "ssi_hb_law.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Structure DOFs and elements a harmonic-balance solve supports. */
+#ifndef SSI_HB_NS_MAX
+#define SSI_HB_NS_MAX 4
+#endif
+#ifndef SSI_HB_NE_MAX
+#define SSI_HB_NE_MAX 4
+#endif
+
+/* Reals of workspace for a model with ns DOFs, ne elements, nsigma
+ * coefficients at order H (a compile-time bound for static buffers). */
+#define SSI_HB_BUF_LEN(ns, ne, nsigma, H)                                     \
+    (2 * ((H) + 1) * (nsigma) + (ne) * (ns) + 5 * (ns) * SSI_HB_NC(H) +      \
+     (ns) * SSI_HB_NC(H) * (ns) * SSI_HB_NC(H) + 2 * (ne) * SSI_HB_NC(H) +   \
+     (ne) * SSI_HB_NC(H) * SSI_HB_NC(H) + (ne) + SSI_HB_NC(H) * SSI_HB_NC(H))
+
+typedef struct ssi_hb {
+    const ssi_dmodel *m;
+    const ssi_real *p;
+    int H, odd;
+    int nc;                /* 2H + 1 coefficients per DOF                   */
+    int na;                /* active coefficients per DOF                   */
+    int n;                 /* active unknowns, ns na                        */
+    ssi_real omega;        /* where the coefficients were last evaluated    */
+    int have_dsg;          /* they include d/dOmega                         */
+    /* views into the caller's buffer */
+    ssi_real *sg, *dsg;    /* (H+1) x nsigma, at k Omega                    */
+    ssi_real *kappa;       /* ne x ns: delta_e/yield_e = sum_j kappa Gamma_j */
+    ssi_real *X, *R, *dx, *Xt;  /* full layout ns nc (R, dx over n)         */
+    ssi_real *rdiag;       /* n, LU scratch                                 */
+    ssi_real *J;           /* n x n                                         */
+    ssi_real *ce, *Fe;     /* ne x nc: element deformation and force        */
+    ssi_real *dFe;         /* ne x nc x nc                                  */
+    ssi_real *lawp;        /* ne law parameters                             */
+    ssi_real *T;           /* nc x nc scratch                               */
+    ssi_hb_elem_ws ews;
+    ssi_hb_elem_info info[SSI_HB_NE_MAX];
+    int ngauge;            /* neutral mean directions pinned (gauge)        */
+    ssi_real gv[SSI_HB_NS_MAX * SSI_HB_NS_MAX]; /* their unit vectors (ns each) */
+    ssi_real gmu;          /* weight of the gauge rows                      */
+    int iters;             /* Newton iterations of the last solve           */
+    ssi_real rnorm;        /* max |R| at the last solve's end               */
+} ssi_hb;
+
+/* Reals the buffer of ssi_hb_init needs. */
+long ssi_hb_buf_len(const ssi_dmodel *m, int H);
+
+/* Bind the model, its constants p (ssi_dm_constants), the order H
+ * (1..SSI_HB_H_MAX), odd-only and the caller's buffer of buf_len reals.
+ * SSI_EBADPARAM for H out of range or a short buffer; SSI_EBADMODEL for a
+ * model with more DOFs or elements than compiled in, or without laws. */
+int ssi_hb_init(ssi_hb *s, const ssi_dmodel *m, const ssi_real *p, int H,
+                int odd, ssi_real *buf, long buf_len);
+
+/* Residual R[n] at X (full layout) and omega; J[n x n] = dR/dX over the
+ * active unknowns and dRdw[n] = dR/dOmega, each nullable.  Element states
+ * land in s->info.  The coefficients are evaluated once per omega. */
+int ssi_hb_residual(ssi_hb *s, ssi_real omega, const ssi_real *X,
+                    ssi_real *R, ssi_real *J, ssi_real *dRdw);
+
+/* The harmonic-balance start of a KB solution z[2 ns]: harmonic 1 only. */
+void ssi_hb_from_kb(const ssi_hb *s, const ssi_real *z, ssi_real *X);
+
+/* The KB-comparable unknowns z[2 ns] of X: its first harmonics. */
+void ssi_hb_first(const ssi_hb *s, const ssi_real *X, ssi_real *z);
+
+/* Damped Newton on the harmonic equations at omega from X (in/out, full
+ * layout) until max|R| <= ftol or the step stalls at the rounding level
+ * of R (as ssi_newton_test).  s->iters and s->rnorm report the solve and
+ * s->info the element states at X. */
+int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
+                 int max_iter);
+
+/* Relative size of the top harmonic: max_j |X_j,top| / max_j |X_j,1|,
+ * top = the highest active harmonic (0 for H = 1). */
+ssi_real ssi_hb_top_harmonic(const ssi_hb *s, const ssi_real *X);
+
+/* Element e's deformation coefficients (nc) at X. */
+void ssi_hb_element_coefs(const ssi_hb *s, const ssi_real *X, int e,
+                          ssi_real *c);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

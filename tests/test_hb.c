@@ -1,0 +1,370 @@
+/*
+ * Harmonic balance (runtime/core/ssi_hb.h) of every declared model, at its
+ * defaults, its check points and random inputs, at frequencies away from
+ * the defaults.  Adding a model file adds its cases.
+ *
+ *  - H = 1 is the KB solution: its residual at the KB point and the
+ *    solved first harmonics agree to rounding;
+ *  - every harmonic of an H = 5 solution satisfies the full, uneliminated
+ *    frequency-domain system (tests/full_system.h, GSL complex LU) with the
+ *    element forces as loads: an independent path around the elimination;
+ *  - J and dR/dOmega against central differences, at the solution and at
+ *    perturbed points, entries that straddle an element event excepted;
+ *  - odd-only against the full set (half-wave symmetry), the gauge of
+ *    alpha = 0, bad orders.
+ * The comparison with time histories is tests/verify/test_hb_th.c.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "full_system.h"
+#include "ssi_declared.h"
+#include "ssi_hb.h"
+#include "testutil.h"
+
+#define NS SSI_HB_NS_MAX
+#define NCMAX SSI_HB_NC(SSI_HB_H_MAX)
+#define NMAX (NS * NCMAX)
+
+static int failures, cases, skipped_kb;
+static double worst[6];
+static const char *const worst_name[6] = {
+    "H=1 vs KB", "full system per harmonic", "J vs FD", "dR/dOmega vs FD",
+    "odd vs full", "gauge neutrality"};
+
+static void record(int k, double err, double tol, const char *model, const char *where)
+{
+    if (err / tol > worst[k])
+        worst[k] = err / tol;
+    if (!(err <= tol)) {
+        failures++;
+        fprintf(stderr, "FAIL %s (%s): %s err %.3g > tol %.3g\n", model, where,
+                worst_name[k], err, tol);
+    }
+}
+
+static tu_rng rng_ = {0x4862};
+
+static ssi_real *buf;
+static long buflen;
+
+static double maxabs(int n, const double *v)
+{
+    double m = 0.0;
+    int i;
+
+    for (i = 0; i < n; i++)
+        m = fmax(m, fabs(v[i]));
+    return m;
+}
+
+/* KB solution at w from the elastic guess; 0 when Newton fails. */
+static int kb(const ssi_dmodel *m, const ssi_real *p, double w, ssi_real *z)
+{
+    int it;
+
+    if (ssi_dm_elastic_guess(m, p, w, z) != SSI_SUCCESS)
+        return 0;
+    /* ftol below rounding: the solve ends at the rounding level of F */
+    return ssi_newton_solve(&m->base, p, w, z, 1e-14, 60, &it) == SSI_SUCCESS;
+}
+
+/* Each harmonic k >= 1 of X solves the full system at k w with the element
+ * forces of X as loads; returns the worst relative structure mismatch. */
+static double full_check(ssi_hb *s, const full *f, double w, const ssi_real *X)
+{
+    const ssi_dmodel *m = s->m;
+    const int nc = s->nc;
+    double err = 0.0;
+    int k, i, j, e;
+
+    ssi_hb_residual(s, w, X, s->R, 0, 0);
+    for (k = 1; k <= s->H; k++) {
+        gsl_complex b[FS_NF], x[FS_NF];
+        double scale = 0.0;
+
+        if (s->odd && k % 2 == 0)
+            continue;
+        if (k == 1)
+            ground_rhs(f, w, b);
+        else
+            for (i = 0; i < f->nf; i++)
+                b[i] = gsl_complex_rect(0.0, 0.0);
+        for (i = 0; i < f->nf; i++)
+            for (e = 0; e < f->ne; e++) {
+                const ssi_real *F = s->Fe + e * nc;
+                double c = f->E[i * f->ne + e] * f->ky[e];
+
+                b[i] = gsl_complex_sub(b[i], gsl_complex_rect(c * F[2 * k - 1], -c * F[2 * k]));
+            }
+        full_solve(f, k * w, 0, b, x);
+        for (j = 0; j < m->ns; j++)
+            scale = fmax(scale, hypot(X[j * nc + 2 * k - 1], X[j * nc + 2 * k]));
+        for (j = 0; j < m->ns; j++) {
+            int q = m->structure[j];
+            gsl_complex g = gsl_complex_div_real(x[q], f->scale[q]);
+            double d = hypot(GSL_REAL(g) - X[j * nc + 2 * k - 1], GSL_IMAG(g) + X[j * nc + 2 * k]);
+
+            /* relative to the first harmonic's size: high harmonics are
+             * small and their absolute error is what the solve controls */
+            err = fmax(err, d / fmax(scale, 1e-3 * hypot(X[j * nc + 1], X[j * nc + 2])));
+        }
+    }
+    return err;
+}
+
+/* J and dR/dOmega against central differences at X. */
+static void fd_check(ssi_hb *s, double w, const ssi_real *X, const char *model,
+                     const char *where)
+{
+    static ssi_real J[NMAX * NMAX], R0[NMAX], Rp[NMAX], Rm[NMAX], Rp2[NMAX], Rm2[NMAX],
+        dw[NMAX], Y[NMAX];
+    const int n = s->n, nfull = s->m->ns * s->nc;
+    double jmax, err = 0.0, errw = 0.0, h, hw = 1e-6 * w;
+    int c, col = 0, r, skip = 0, tot = 0;
+
+    ssi_hb_residual(s, w, X, R0, J, dw);
+    jmax = maxabs(n * n, J);
+    h = 1e-6 * fmax(1.0, maxabs(nfull, X));
+    for (c = 0; c < nfull; c++) {
+        if (s->odd && ((c % s->nc + 1) / 2) % 2 == 0)
+            continue;
+        memcpy(Y, X, sizeof(ssi_real) * (size_t)nfull);
+        Y[c] = X[c] + h;
+        ssi_hb_residual(s, w, Y, Rp, 0, 0);
+        Y[c] = X[c] - h;
+        ssi_hb_residual(s, w, Y, Rm, 0, 0);
+        Y[c] = X[c] + 0.5 * h;
+        ssi_hb_residual(s, w, Y, Rp2, 0, 0);
+        Y[c] = X[c] - 0.5 * h;
+        ssi_hb_residual(s, w, Y, Rm2, 0, 0);
+        for (r = 0; r < n; r++) {
+            double fd = (Rp[r] - Rm[r]) / (2 * h), fd2 = (Rp2[r] - Rm2[r]) / h;
+
+            tot++;
+            /* an element event inside [X - h, X + h] makes the two
+             * differences disagree: the entry is not differentiable there */
+            if (fabs(fd - fd2) > 1e-7 * jmax) {
+                skip++;
+                continue;
+            }
+            err = fmax(err, fabs(fd - J[r * n + col]) / jmax);
+        }
+        col++;
+    }
+    ssi_hb_residual(s, w + hw, X, Rp, 0, 0);
+    ssi_hb_residual(s, w - hw, X, Rm, 0, 0);
+    for (r = 0; r < n; r++)
+        errw = fmax(errw, fabs((Rp[r] - Rm[r]) / (2 * hw) - dw[r]) /
+                              fmax(1.0, maxabs(n, dw)));
+    /* central differences: truncation h^2 |R'''| and rounding eps |R|/h,
+     * about 1e-10 of max|J| here; 1e-6 leaves room and still fails on a
+     * wrong entry (errors of order 1) */
+    record(2, err, 1e-6, model, where);
+    record(3, errw, 1e-6, model, where);
+    if (skip * 10 > tot) {
+        failures++;
+        fprintf(stderr, "FAIL %s (%s): %d of %d Jacobian entries straddle an event\n", model,
+                where, skip, tot);
+    }
+}
+
+static void check_omega(const ssi_dmodel *m, const ssi_real *p, double w, const char *where)
+{
+    ssi_hb s;
+    full f;
+    ssi_real z[2 * NS], z1[2 * NS], X[NMAX], Y[NMAX];
+    char at[256];
+    double zs;
+    int st, j, i;
+
+    snprintf(at, sizeof at, "%s, omega %g", where, w);
+    if (!kb(m, p, w, z)) {
+        skipped_kb++;
+        return;
+    }
+    cases++;
+    zs = maxabs(2 * m->ns, z);
+    /* H = 1 */
+    if (ssi_hb_init(&s, m, p, 1, 0, buf, buflen) != SSI_SUCCESS) {
+        failures++;
+        fprintf(stderr, "FAIL %s: ssi_hb_init\n", m->base.name);
+        return;
+    }
+    /* from a start 2 % off, so that the solve has work to do */
+    for (j = 0; j < 2 * m->ns; j++)
+        z1[j] = 1.02 * z[j];
+    ssi_hb_from_kb(&s, z1, X);
+    st = ssi_hb_solve(&s, w, X, 1e-14, 30);
+    ssi_hb_first(&s, X, z1);
+    {
+        double e = 0.0;
+
+        for (j = 0; j < 2 * m->ns; j++)
+            e = fmax(e, fabs(z1[j] - z[j]) / zs);
+        /* the same equations: describing function (closed form, eq. (25))
+         * against the exact element integrals, both to rounding */
+        record(0, st == SSI_SUCCESS ? e : 1.0, 1e-12, m->base.name, at);
+        record(0, maxabs(s.nc * m->ns, X) > 0 && fabs(X[0]) <= 1e-12 * zs ? 0.0 : 1.0, 1.0,
+               m->base.name, at);
+    }
+    /* H = 5 */
+    full_get(m, p, &f);
+    if (ssi_hb_init(&s, m, p, 5, 0, buf, buflen) != SSI_SUCCESS)
+        return;
+    ssi_hb_from_kb(&s, z, X);
+    st = ssi_hb_solve(&s, w, X, 1e-11, 60);
+    if (st != SSI_SUCCESS) {
+        failures++;
+        fprintf(stderr, "FAIL %s (%s): H = 5 solve %s\n", m->base.name, at, ssi_status_name(st));
+        return;
+    }
+    /* the full nf-DOF solve at k omega is conditioned like the soil
+     * (up to ~1e5 for soft soils): rounding there reaches ~1e-10 */
+    record(1, full_check(&s, &f, w, X), 1e-8, m->base.name, at);
+    fd_check(&s, w, X, m->base.name, at);
+    /* a perturbed, non-solution point with every harmonic present */
+    for (i = 0; i < m->ns * s.nc; i++)
+        Y[i] = X[i] + 0.05 * zs * tu_uniform(&rng_, -1.0, 1.0);
+    fd_check(&s, w, Y, m->base.name, at);
+}
+
+static void check_inputs(const ssi_dmodel *m, const double *in, const char *where)
+{
+    static const double ws[] = {0.6, 1.05, 1.7};
+    ssi_real p[SSI_DM_NP_MAX];
+    int bad, k;
+
+    if (ssi_dm_constants(m, in, p, &bad) != SSI_SUCCESS) {
+        failures++;
+        fprintf(stderr, "FAIL %s (%s): constants\n", m->base.name, where);
+        return;
+    }
+    for (k = 0; k < 3; k++)
+        check_omega(m, p, ws[k], where);
+}
+
+/* Paper at alpha = 0: the means are neutral; the gauge pins them at 0 and
+ * any shift of them leaves the (ungauged) residual unchanged. */
+static void check_gauge(void)
+{
+    const ssi_dmodel *m = ssi_dm_find("paper");
+    double in[SSI_DM_NIN_MAX];
+    ssi_real p[SSI_DM_NP_MAX], z[2 * NS], X[NMAX], R1[NMAX], R2[NMAX];
+    ssi_hb s;
+    int bad, r;
+    double e = 0.0;
+
+    ssi_dm_defaults(m, in);
+    in[ssi_dm_input_index(m, "alpha")] = 0.0;
+    ssi_dm_constants(m, in, p, &bad);
+    if (!kb(m, p, 0.9, z) || ssi_hb_init(&s, m, p, 7, 0, buf, buflen) != SSI_SUCCESS) {
+        failures++;
+        fprintf(stderr, "FAIL gauge: setup\n");
+        return;
+    }
+    ssi_hb_from_kb(&s, z, X);
+    if (ssi_hb_solve(&s, 0.9, X, 1e-11, 60) != SSI_SUCCESS || s.ngauge != 2) {
+        failures++;
+        fprintf(stderr, "FAIL gauge: solve or %d neutral directions (expected 2)\n", s.ngauge);
+        return;
+    }
+    record(5, fmax(fabs(X[0]), fabs(X[s.nc])), 1e-12, "paper", "alpha 0, gauge means");
+    ssi_hb_residual(&s, 0.9, X, R1, 0, 0);
+    X[0] += 0.3;
+    X[s.nc] -= 0.2;
+    ssi_hb_residual(&s, 0.9, X, R2, 0, 0);
+    for (r = 0; r < s.n; r++)
+        e = fmax(e, fabs(R1[r] - R2[r]));
+    record(5, e, 1e-13, "paper", "alpha 0, shifted means");
+}
+
+/* Half-wave symmetry: the full set's even harmonics vanish and its odd ones
+ * are the odd-only solution. */
+static void check_odd(const ssi_dmodel *m)
+{
+    double in[SSI_DM_NIN_MAX];
+    ssi_real p[SSI_DM_NP_MAX], z[2 * NS], X[NMAX], Xo[NMAX];
+    ssi_hb s;
+    int bad, i;
+    double e = 0.0, sc;
+
+    ssi_dm_defaults(m, in);
+    ssi_dm_constants(m, in, p, &bad);
+    if (!kb(m, p, 1.1, z))
+        return;
+    ssi_hb_init(&s, m, p, 7, 0, buf, buflen);
+    ssi_hb_from_kb(&s, z, X);
+    if (ssi_hb_solve(&s, 1.1, X, 1e-11, 60) != SSI_SUCCESS)
+        goto fail;
+    ssi_hb_init(&s, m, p, 7, 1, buf, buflen);
+    ssi_hb_from_kb(&s, z, Xo);
+    if (ssi_hb_solve(&s, 1.1, Xo, 1e-11, 60) != SSI_SUCCESS)
+        goto fail;
+    sc = maxabs(m->ns * s.nc, X);
+    for (i = 0; i < m->ns * s.nc; i++)
+        e = fmax(e, fabs(X[i] - Xo[i]) / sc);
+    record(4, e, 1e-9, m->base.name, "H 7, omega 1.1");
+    return;
+fail:
+    failures++;
+    fprintf(stderr, "FAIL %s: odd/full solve\n", m->base.name);
+}
+
+static void check_bad(void)
+{
+    const ssi_dmodel *m = ssi_dmodels[0];
+    ssi_real p[SSI_DM_NP_MAX];
+    double in[SSI_DM_NIN_MAX];
+    ssi_hb s;
+    int bad;
+
+    ssi_dm_defaults(m, in);
+    ssi_dm_constants(m, in, p, &bad);
+    if (ssi_hb_init(&s, m, p, 0, 0, buf, buflen) != SSI_EBADPARAM ||
+        ssi_hb_init(&s, m, p, SSI_HB_H_MAX + 1, 0, buf, buflen) != SSI_EBADPARAM ||
+        ssi_hb_init(&s, m, p, 3, 0, buf, ssi_hb_buf_len(m, 3) - 1) != SSI_EBADPARAM ||
+        ssi_hb_buf_len(m, 0) != -1) {
+        failures++;
+        fprintf(stderr, "FAIL bad orders or buffer accepted\n");
+    }
+}
+
+int main(void)
+{
+    int k, c, i;
+
+    buflen = SSI_HB_BUF_LEN((long)NS, (long)SSI_HB_NE_MAX, (long)SSI_DM_NSIGMA_MAX,
+                            (long)SSI_HB_H_MAX);
+    buf = malloc(sizeof *buf * (size_t)buflen);
+    if (!buf)
+        return 1;
+    for (k = 0; k < ssi_dmodel_count; k++) {
+        const ssi_dmodel *m = ssi_dmodels[k];
+        double in[SSI_DM_NIN_MAX];
+        char where[64];
+
+        if (m->ns > NS || m->base.ne > SSI_HB_NE_MAX)
+            continue;
+        ssi_dm_defaults(m, in);
+        check_inputs(m, in, "defaults");
+        for (c = 0; c < m->n_check; c++)
+            check_inputs(m, m->checks + c * m->n_in, m->check_names[c]);
+        for (i = 0; i < 2; i++) {
+            fs_random_inputs(&rng_, m, in);
+            snprintf(where, sizeof where, "random %d", i);
+            check_inputs(m, in, where);
+        }
+        check_odd(m);
+    }
+    check_gauge();
+    check_bad();
+    for (k = 0; k < 6; k++)
+        printf("  worst err/tol %-26s %.3g\n", worst_name[k], worst[k]);
+    printf("%d cases (%d skipped: no KB solution from the elastic guess), %d failures\n", cases,
+           skipped_kb, failures);
+    free(buf);
+    return failures ? 1 : (cases > 0 ? 0 : 1);
+}
