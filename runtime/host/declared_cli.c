@@ -12,17 +12,23 @@
 #include <string.h>
 
 #include "declared_cli.h"
+#include "hb_point.h"
 #include "options.h"
+#include "output.h"
 #include "spectrum.h"
 
 #define DM_OPT_INPUT 1000
-enum { DM_OPT_MODEL = 900, DM_OPT_OMEGA, DM_OPT_HELP, DM_OPT_OMIN, DM_OPT_OMAX };
+enum { DM_OPT_MODEL = 900, DM_OPT_OMEGA, DM_OPT_HELP, DM_OPT_OMIN, DM_OPT_OMAX,
+       DM_OPT_HARM, DM_OPT_ODD, DM_OPT_HOUT };
 
 /* What a subcommand takes besides the model's inputs. */
 typedef struct dm_args {
     const char *cmd;           /* "solve" or "peak"                          */
     int range;                 /* 1: --omega-min/--omega-max, 0: --omega     */
     double omega, omin, omax;
+    long harmonics;            /* solve: harmonic balance order (1 = KB)      */
+    int odd;                   /* solve: odd harmonics only                   */
+    const char *hout;          /* solve: --harmonics-out FILE, or NULL        */
 } dm_args;
 
 const char *ssi_dm_cli_model_arg(int argc, char **argv)
@@ -92,8 +98,12 @@ static void usage(const ssi_dmodel *m, const dm_args *a, FILE *fp)
                     "Steady-state named outputs of the declared model %s (%s),\n"
                     "from %s.\n\nOptions:\n"
                     "  --omega W                   frequency ratio w/w_x, in (0, inf); required\n"
+                    "  --harmonics H               harmonic balance with harmonics 0..H, integer in\n"
+                    "                              [1, %d]; default 1, the KB solution (eq. (24))\n"
+                    "  --odd                       odd harmonics only (half-wave symmetric response)\n"
+                    "  --harmonics-out FILE        with --harmonics: the harmonic content as CSV\n"
                     "  --model NAME                one of: ", m->base.name, m->base.name,
-                m->base.description, m->source);
+                m->base.description, m->source, SSI_HB_H_MAX);
     print_models(fp);
     fputs("\n  -h, --help                  print this help and exit\n\nModel options:\n", fp);
     for (i = 0; i < m->n_in; ++i) {
@@ -107,7 +117,7 @@ static void usage(const ssi_dmodel *m, const dm_args *a, FILE *fp)
  * exit status. */
 static int parse(const ssi_dmodel *m, int argc, char **argv, dm_args *a, double *in)
 {
-    struct option opts[SSI_DM_NIN_MAX + 6];
+    struct option opts[SSI_DM_NIN_MAX + 9];
     const char *given[SSI_DM_NIN_MAX];
     int i, code, have_omega = 0;
 
@@ -124,6 +134,9 @@ static int parse(const ssi_dmodel *m, int argc, char **argv, dm_args *a, double 
         opts[i++] = (struct option){"omega-max", required_argument, NULL, DM_OPT_OMAX};
     } else {
         opts[i++] = (struct option){"omega", required_argument, NULL, DM_OPT_OMEGA};
+        opts[i++] = (struct option){"harmonics", required_argument, NULL, DM_OPT_HARM};
+        opts[i++] = (struct option){"odd", no_argument, NULL, DM_OPT_ODD};
+        opts[i++] = (struct option){"harmonics-out", required_argument, NULL, DM_OPT_HOUT};
     }
     opts[i++] = (struct option){"help", no_argument, NULL, DM_OPT_HELP};
     opts[i] = (struct option){NULL, 0, NULL, 0};
@@ -141,6 +154,19 @@ static int parse(const ssi_dmodel *m, int argc, char **argv, dm_args *a, double 
             if (ssi_opt_number("omega", optarg, 0.0, 0, INFINITY, 0, &a->omega) != 0)
                 return SSI_EXIT_USAGE;
             have_omega = 1;
+            continue;
+        }
+        if (code == DM_OPT_HARM) {
+            if (ssi_opt_integer("harmonics", optarg, 1, SSI_HB_H_MAX, &a->harmonics) != 0)
+                return SSI_EXIT_USAGE;
+            continue;
+        }
+        if (code == DM_OPT_ODD) {
+            a->odd = 1;
+            continue;
+        }
+        if (code == DM_OPT_HOUT) {
+            a->hout = optarg;
             continue;
         }
         if (code == DM_OPT_OMIN || code == DM_OPT_OMAX) {
@@ -169,6 +195,14 @@ static int parse(const ssi_dmodel *m, int argc, char **argv, dm_args *a, double 
     }
     if (!a->range && !have_omega) {
         ssi_opt_error("solve: --omega is required (a frequency ratio in (0, inf))");
+        return SSI_EXIT_USAGE;
+    }
+    if (a->hout != NULL && a->harmonics < 2) {
+        ssi_opt_error("--harmonics-out: needs --harmonics H with H in [2, %d]", SSI_HB_H_MAX);
+        return SSI_EXIT_USAGE;
+    }
+    if (a->odd && a->harmonics < 2) {
+        ssi_opt_error("--odd: needs --harmonics H with H in [2, %d]", SSI_HB_H_MAX);
         return SSI_EXIT_USAGE;
     }
     if (a->range && !(a->omin < a->omax)) {
@@ -224,11 +258,55 @@ static void put_number(double x)
     fputs(buf, stdout);
 }
 
+/* The harmonic-balance rows of `ssi solve --harmonics H` from the KB
+ * solution z (status kb_st). */
+static int solve_hb(const ssi_dmodel *m, const ssi_real *p, const dm_args *a, int kb_st,
+                    const ssi_real *z)
+{
+    ssi_hb_host w;
+    ssi_hb_point r;
+    ssi_out ho;
+    int st = kb_st;
+
+    if (ssi_hb_host_alloc(&w) != 0) {
+        ssi_opt_error("solve: out of memory for the harmonic-balance workspace");
+        return SSI_EXIT_NOCONV;
+    }
+    memset(&r, 0, sizeof r);
+    r.m = m;
+    r.H = (int)a->harmonics;
+    r.odd = a->odd;
+    r.omega = a->omega;
+    r.status = st;
+    if (st == SSI_SUCCESS)
+        st = ssi_hb_point_solve(&w, m, p, a->omega, z, (int)a->harmonics, a->odd, &r);
+    ssi_hb_host_free(&w);
+    ssi_hb_csv_header(stdout, m);
+    ssi_hb_csv_row(stdout, &r);
+    if (st != SSI_SUCCESS) {
+        ssi_opt_error("solve: %s: harmonic balance with H = %ld %s: %s", ssi_status_name(st),
+                      a->harmonics, kb_st == SSI_SUCCESS ? "did not converge" : "has no KB start",
+                      ssi_strerror(st));
+        return SSI_EXIT_NOCONV;
+    }
+    if (r.top > SSI_HB_TOP_WARN)
+        ssi_opt_error("solve: warning: the top harmonic is %.3g of the first (above %g): "
+                      "raise --harmonics", r.top, SSI_HB_TOP_WARN);
+    if (a->hout != NULL) {
+        if (ssi_out_open(&ho, a->hout) != 0)
+            return SSI_EXIT_FAILURE;
+        ssi_hb_csv_harmonics(ho.fp, &r);
+        if (ssi_out_commit(&ho) != 0)
+            return SSI_EXIT_FAILURE;
+    }
+    return SSI_EXIT_OK;
+}
+
 int ssi_dm_cmd_solve(const char *name, int argc, char **argv)
 {
     const ssi_dmodel *m = find_or_complain(name);
     double in[SSI_DM_NIN_MAX], omega, reached;
-    dm_args a = {"solve", 0, 0.0, 0.0, 0.0};
+    dm_args a = {"solve", 0, 0.0, 0.0, 0.0, 1, 0, NULL};
     ssi_real p[SSI_DM_NP_MAX], z[SSI_NZ_MAX], out[SSI_DM_NOUT_MAX];
     int rc, bad = 0, halvings = 0, i, st;
 
@@ -244,6 +322,8 @@ int ssi_dm_cmd_solve(const char *name, int argc, char **argv)
         return SSI_EXIT_USAGE;
     }
     st = ssi_solve_continuation(&m->base, p, omega, z, &reached, &halvings);
+    if (a.harmonics > 1)
+        return solve_hb(m, p, &a, st, z);
     if (st == SSI_SUCCESS) {
         ssi_dm_outputs(m, z, p, out);
         for (i = 0; i < m->nout; ++i)
@@ -284,6 +364,8 @@ int ssi_dm_cmd_peak(const char *name, int argc, char **argv)
     if (m == NULL)
         return SSI_EXIT_USAGE;
     ssi_spec_opts_default(&so);
+    memset(&a, 0, sizeof a);
+    a.harmonics = 1;
     a.cmd = "peak";
     a.range = 1;
     a.omega = 0.0;

@@ -1,0 +1,191 @@
+/*
+ * ssi host: one harmonic-balance point of a declared model (hb_point.h).
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hb_point.h"
+#include "options.h"
+
+/* Newton tolerance of the harmonic equations: the KB solver's (units of the
+ * yield force; ssi_hb_solve also stops at the rounding level). */
+#define SSI_HB_FTOL 1e-10
+#define SSI_HB_MAX_ITER 60
+
+int ssi_hb_host_alloc(ssi_hb_host *w)
+{
+    w->len = SSI_HB_BUF_LEN((long)SSI_HB_NS_MAX, (long)SSI_HB_NE_MAX,
+                            (long)SSI_DM_NSIGMA_MAX, (long)SSI_HB_H_MAX);
+    w->buf = malloc((size_t)w->len * sizeof *w->buf);
+    return w->buf ? 0 : -1;
+}
+
+void ssi_hb_host_free(ssi_hb_host *w)
+{
+    free(w->buf);
+    w->buf = NULL;
+}
+
+/* Solve at order H from X (in/out, layout of order Hfrom), re-laid out. */
+static int solve_order(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
+                       double omega, int H, int odd, ssi_real *X, int Hfrom)
+{
+    ssi_real Y[SSI_HB_NS_MAX * SSI_HB_NC(SSI_HB_H_MAX)];
+    int st, j, mm, nc = SSI_HB_NC(H), ncf = SSI_HB_NC(Hfrom);
+
+    st = ssi_hb_init(&w->s, m, p, H, odd, w->buf, w->len);
+    if (st != SSI_SUCCESS)
+        return st;
+    for (j = 0; j < m->ns; j++)
+        for (mm = 0; mm < nc; mm++)
+            Y[j * nc + mm] = mm < ncf ? X[j * ncf + mm] : 0.0;
+    st = ssi_hb_solve(&w->s, omega, Y, SSI_HB_FTOL, SSI_HB_MAX_ITER);
+    memcpy(X, Y, sizeof(ssi_real) * (size_t)(m->ns * nc));
+    return st;
+}
+
+int ssi_hb_point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
+                       double omega, const ssi_real *z_kb, int H, int odd,
+                       ssi_hb_point *r)
+{
+    static const int ladder[] = {3, 7, 15, 31};
+    ssi_real z1[2 * SSI_HB_NS_MAX], c[SSI_HB_NC(SSI_HB_H_MAX)], alpha[SSI_HB_NE_MAX];
+    int st, e, k, Hprev;
+
+    memset(r, 0, sizeof *r);
+    r->m = m;
+    r->H = H;
+    r->odd = odd;
+    r->omega = omega;
+    st = ssi_hb_init(&w->s, m, p, H, odd, w->buf, w->len);
+    if (st == SSI_SUCCESS) {
+        ssi_hb_from_kb(&w->s, z_kb, r->X);
+        st = ssi_hb_solve(&w->s, omega, r->X, SSI_HB_FTOL, SSI_HB_MAX_ITER);
+    }
+    if (st != SSI_SUCCESS && st != SSI_EBADPARAM && st != SSI_EBADMODEL) {
+        /* the order ladder: each order starts from the last one's solution */
+        ssi_hb_init(&w->s, m, p, 1, odd, w->buf, w->len);
+        ssi_hb_from_kb(&w->s, z_kb, r->X);
+        Hprev = 1;
+        for (k = 0; k < 4 && ladder[k] < H; k++) {
+            if (solve_order(w, m, p, omega, ladder[k], odd, r->X, Hprev) != SSI_SUCCESS)
+                break;
+            Hprev = ladder[k];
+        }
+        st = solve_order(w, m, p, omega, H, odd, r->X, Hprev);
+    }
+    r->status = st;
+    r->iters = w->s.iters;
+    r->rnorm = w->s.rnorm;
+    r->ngauge = w->s.ngauge;
+    if (st != SSI_SUCCESS)
+        return st;
+    r->top = ssi_hb_top_harmonic(&w->s, r->X);
+    ssi_hb_first(&w->s, r->X, z1);
+    ssi_dm_outputs(m, z1, p, r->out);
+    if (m->base.ne > 0)
+        m->law_params(p, alpha);
+    /* the element states at the solution */
+    st = ssi_hb_residual(&w->s, omega, r->X, w->s.R, 0, 0);
+    for (e = 0; st == SSI_SUCCESS && e < m->base.ne; e++) {
+        const ssi_hb_elem_info *in = &w->s.info[e];
+
+        ssi_hb_element_coefs(&w->s, r->X, e, c);
+        r->mu[e] = in->peak;
+        r->mean[e] = c[0];
+        r->history[e] = alpha[e] < 1.0 && (!in->yielding || alpha[e] == 0.0);
+    }
+    r->status = st;
+    return st;
+}
+
+static int named_like_peak(const ssi_dmodel *m, const char *name)
+{
+    int e;
+    char buf[32];
+
+    for (e = 0; e < m->base.ne; e++) {
+        snprintf(buf, sizeof buf, "mu%d", e + 1);
+        if (strcmp(buf, name) == 0)
+            return 1;
+        snprintf(buf, sizeof buf, "mean%d", e + 1);
+        if (strcmp(buf, name) == 0)
+            return 1;
+    }
+    return 0;
+}
+
+void ssi_hb_csv_header(FILE *fp, const ssi_dmodel *m)
+{
+    int i, e;
+
+    fputs("omega", fp);
+    for (i = 0; i < m->nout; i++)
+        fprintf(fp, ",%s%s", m->outputs[i].name,
+                named_like_peak(m, m->outputs[i].name) ? "_h1" : "");
+    for (e = 0; e < m->base.ne; e++)
+        fprintf(fp, ",mu%d", e + 1);
+    for (e = 0; e < m->base.ne; e++)
+        fprintf(fp, ",mean%d", e + 1);
+    fputs(",top_harmonic,status,residual,neutral,history_dependent,warning\n", fp);
+}
+
+static void put(FILE *fp, double x)
+{
+    char buf[40];
+
+    ssi_opt_format_double(buf, sizeof buf, x);
+    fputc(',', fp);
+    fputs(buf, fp);
+}
+
+void ssi_hb_csv_row(FILE *fp, const ssi_hb_point *r)
+{
+    const ssi_dmodel *m = r->m;
+    const int ok = r->status == SSI_SUCCESS;
+    char buf[40];
+    int i, e, any = 0;
+
+    ssi_opt_format_double(buf, sizeof buf, r->omega);
+    fputs(buf, fp);
+    for (i = 0; i < m->nout; i++)
+        ok ? put(fp, r->out[i]) : (void)fputc(',', fp);
+    for (e = 0; e < m->base.ne; e++)
+        ok ? put(fp, r->mu[e]) : (void)fputc(',', fp);
+    for (e = 0; e < m->base.ne; e++)
+        ok ? put(fp, r->mean[e]) : (void)fputc(',', fp);
+    ok ? put(fp, r->top) : (void)fputc(',', fp);
+    fprintf(fp, ",%s", ssi_status_name(r->status));
+    put(fp, r->rnorm);
+    fprintf(fp, ",%d,", r->ngauge);
+    for (e = 0; ok && e < m->base.ne; e++)
+        if (r->history[e])
+            fprintf(fp, "%s%s", any++ ? ";" : "", m->element_names[e]);
+    if (!any)
+        fputc('-', fp);
+    fprintf(fp, ",%s\n", ok && r->top > SSI_HB_TOP_WARN ? "truncation" : "-");
+}
+
+void ssi_hb_csv_harmonics(FILE *fp, const ssi_hb_point *r)
+{
+    const ssi_dmodel *m = r->m;
+    const int nc = SSI_HB_NC(r->H);
+    int j, k;
+
+    fputs("dof,k,cos,sin,amplitude\n", fp);
+    for (j = 0; j < m->ns; j++) {
+        for (k = 0; k <= r->H; k++) {
+            const ssi_real *x = r->X + j * nc;
+            double a = k ? x[2 * k - 1] : x[0], b = k ? x[2 * k] : 0.0;
+
+            if (r->odd && k % 2 == 0)
+                continue;
+            fprintf(fp, "%s,%d", m->dof_names[m->structure[j]], k);
+            put(fp, a);
+            put(fp, b);
+            put(fp, k ? sqrt(a * a + b * b) : fabs(a));
+            fputc('\n', fp);
+        }
+    }
+}

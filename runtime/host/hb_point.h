@@ -1,0 +1,61 @@
+/*
+ * ssi host: one harmonic-balance point of a declared model (issue 11): the
+ * solve from the KB solution (with an order ladder when the direct solve
+ * fails), what a user reads off it (first harmonics as KB reports them,
+ * true element peaks and means, truncation, gauge) and its CSV columns.
+ */
+#ifndef SSI_HB_POINT_H
+#define SSI_HB_POINT_H
+
+#include <stdio.h>
+
+#include "ssi_declared.h"
+#include "ssi_hb.h"
+
+/* The top harmonic above this fraction of the first gets a warning. */
+#define SSI_HB_TOP_WARN 1e-3
+
+typedef struct ssi_hb_point {
+    const ssi_dmodel *m;
+    int H, odd;
+    double omega;
+    int status;                 /* ssi_status of the solve                  */
+    int iters;                  /* Newton iterations at the final order     */
+    ssi_real X[SSI_HB_NS_MAX * SSI_HB_NC(SSI_HB_H_MAX)];   /* full layout     */
+    double out[SSI_DM_NOUT_MAX];/* named outputs from the first harmonics   */
+    double mu[SSI_HB_NE_MAX];   /* true peak |delta_e|/yield_e              */
+    double mean[SSI_HB_NE_MAX]; /* mean of delta_e/yield_e                  */
+    int history[SSI_HB_NE_MAX]; /* 1: peak and mean not fixed by the steady
+                                   state (elastic, or alpha = 0 yielding)   */
+    double top;                 /* ssi_hb_top_harmonic                      */
+    double rnorm;               /* max |R| of the harmonic equations        */
+    int ngauge;                 /* neutral mean directions pinned           */
+} ssi_hb_point;
+
+/* Workspace for any compiled model at any order (host heap). */
+typedef struct ssi_hb_host {
+    ssi_hb s;
+    ssi_real *buf;
+    long len;
+} ssi_hb_host;
+
+int ssi_hb_host_alloc(ssi_hb_host *w);
+void ssi_hb_host_free(ssi_hb_host *w);
+
+/* Solve at omega from the KB solution z_kb (ssi_solve_continuation) with H
+ * harmonics (odd: odd ones only).  Returns r->status. */
+int ssi_hb_point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
+                       double omega, const ssi_real *z_kb, int H, int odd,
+                       ssi_hb_point *r);
+
+/* CSV: "omega,<named outputs>,mu1..,mean1..,top_harmonic,status,residual,
+ * neutral,history_dependent,warning" (a named output called like a peak
+ * column gets the suffix _h1). */
+void ssi_hb_csv_header(FILE *fp, const ssi_dmodel *m);
+void ssi_hb_csv_row(FILE *fp, const ssi_hb_point *r);
+
+/* The harmonic content: "dof,k,cos,sin,amplitude" per structure DOF and
+ * active harmonic. */
+void ssi_hb_csv_harmonics(FILE *fp, const ssi_hb_point *r);
+
+#endif
