@@ -25,6 +25,7 @@
 #include <gsl/gsl_multiroots.h>
 #include <gsl/gsl_vector.h>
 
+#include "bench_hb.h"
 #include "options.h"
 #include "output.h"
 
@@ -45,7 +46,8 @@ extern char **environ;
 enum {
     OPT_POINTS = SSI_OPT_USER, OPT_OMEGA_MIN, OPT_OMEGA_MAX, OPT_REPEATS,
     OPT_JSON, OPT_DERIVE, OPT_PREAMBLE, OPT_GEN_HEADER, OPT_NO_DERIVE,
-    OPT_DERIVE_REPEATS, OPT_ONLY, OPT_CLOCK, OPT_START, OPT_HELP = 'h'
+    OPT_DERIVE_REPEATS, OPT_ONLY, OPT_CLOCK, OPT_START, OPT_HB_POINTS,
+    OPT_TH_POINTS, OPT_HELP = 'h'
 };
 
 enum {
@@ -887,7 +889,7 @@ static void json_text(FILE *fp, const char *t)
 
 static void print_json(const bench *b, const contender_stats *cs,
                        const derive_info *di, const ops_info *oi,
-                       const run_info *ri)
+                       const run_info *ri, const ssi_bench_hb *hb)
 {
     int c;
 
@@ -946,9 +948,11 @@ static void print_json(const bench *b, const contender_stats *cs,
         fputs("null", stdout);
     fputs(",\n \"ops\": {\"with_cse\": ", stdout);
     if (oi->ok)
-        printf("%ld, \"without_cse\": %ld}}\n", oi->with_cse, oi->without_cse);
+        printf("%ld, \"without_cse\": %ld}", oi->with_cse, oi->without_cse);
     else
-        fputs("null, \"without_cse\": null}}\n", stdout);
+        fputs("null, \"without_cse\": null}", stdout);
+    ssi_bench_hb_json(stdout, hb);
+    fputs("}\n", stdout);
 }
 
 /* A table cell: the number, or "-" where it was not measured. */
@@ -1045,6 +1049,11 @@ static void usage(FILE *fp)
           "  --gen-header PATH   ssi_gen.h whose banner gives the op counts\n"
           "  --only LIST         comma list of contenders (ssi-newton always "
           "runs)\n"
+          "  --hb-points N       points of the harmonic-balance contenders, "
+          "1..100000\n                      (default 100, spread over the "
+          "sweep)\n"
+          "  --th-points N       points of the time-history contender, "
+          "1..10000 (default 8)\n"
           "  --clock cpu|wall    thread CPU time (default) or elapsed time\n"
           "  --start secant|previous  every contender's start at point i: "
           "the\n                      reference extrapolated through i-2 and "
@@ -1055,7 +1064,7 @@ static void usage(FILE *fp)
 
 /* --only a,b: the contenders to run (ssi-newton always runs: it is the
  * baseline of the ratios). */
-static int parse_only(const char *arg, int *wanted)
+static int parse_only(const char *arg, int *wanted, int *wanted_hb)
 {
     char buf[256], *tok, *save = NULL;
     int c, found;
@@ -1067,34 +1076,25 @@ static int parse_only(const char *arg, int *wanted)
     snprintf(buf, sizeof buf, "%s", arg);
     for (c = 0; c < C_COUNT; ++c)
         wanted[c] = c == C_SSI_NEWTON;
+    for (c = 0; c < BHB_COUNT; ++c)
+        wanted_hb[c] = 0;
     for (tok = strtok_r(buf, ",", &save); tok != NULL;
          tok = strtok_r(NULL, ",", &save)) {
         for (found = 0, c = 0; c < C_COUNT; ++c)
             if (strcmp(tok, contender_names[c]) == 0)
                 wanted[c] = found = 1;
+        for (c = 0; c < BHB_COUNT; ++c)
+            if (strcmp(tok, ssi_bench_hb_names[c]) == 0)
+                wanted_hb[c] = found = 1;
         if (!found) {
             ssi_opt_error("--only: invalid value '%s': expected a comma list "
                           "of ssi-newton, ssi-continuation, gsl-hybrids, "
-                          "gsl-hybrid, gsl-hybridsj, gsl-newton", tok);
+                          "gsl-hybrid, gsl-hybridsj, gsl-newton, ssi-hb-7, "
+                          "ssi-hb-15, ssi-hb-31, ssi-hb-15-odd, ssi-hb-31-odd, "
+                          "time-history", tok);
             return -1;
         }
     }
-    return 0;
-}
-
-static int parse_long(const char *name, const char *arg, long lo, long hi,
-                      long *out)
-{
-    double x;
-
-    if (ssi_opt_number(name, arg, (double)lo, 1, (double)hi, 1, &x) != 0)
-        return -1;
-    if (x != floor(x)) {
-        ssi_opt_error("--%s: invalid value '%s': expected an integer in "
-                      "[%ld, %ld]", name, arg, lo, hi);
-        return -1;
-    }
-    *out = (long)x;
     return 0;
 }
 
@@ -1114,11 +1114,15 @@ int main(int argc, char **argv)
         {"only", required_argument, NULL, OPT_ONLY},
         {"clock", required_argument, NULL, OPT_CLOCK},
         {"start", required_argument, NULL, OPT_START},
+        {"hb-points", required_argument, NULL, OPT_HB_POINTS},
+        {"th-points", required_argument, NULL, OPT_TH_POINTS},
         {"help", no_argument, NULL, OPT_HELP},
         {NULL, 0, NULL, 0}
     };
-    struct option longopts[SSI_OPT_MODEL_COUNT + 15];
-    int wanted[C_COUNT];
+    struct option longopts[SSI_OPT_MODEL_COUNT + 17];
+    int wanted[C_COUNT], wanted_hb[BHB_COUNT];
+    long hb_points = 100, th_points = 8;
+    ssi_bench_hb hb;
     ssi_cli_model mo;
     bench b;
     long npts = 10000, repeats = 11, drep = 3, i;
@@ -1139,6 +1143,8 @@ int main(int argc, char **argv)
     read_machine(&ri);
     for (c = 0; c < C_COUNT; ++c)
         wanted[c] = 1;
+    for (c = 0; c < BHB_COUNT; ++c)
+        wanted_hb[c] = 1;
     default_derive_path(derive_path, sizeof derive_path);
     snprintf(preamble, sizeof preamble, "%s/derive/preamble.h", SSI_SOURCE_DIR);
     snprintf(header, sizeof header, "%s/generated/ssi_gen.h", SSI_SOURCE_DIR);
@@ -1155,7 +1161,7 @@ int main(int argc, char **argv)
             usage(stdout);
             return ssi_stdout_finish("ssi-bench", 0);
         case OPT_POINTS:
-            if (parse_long("points", optarg, 2, 100000000L, &npts) != 0)
+            if (ssi_opt_integer("points", optarg, 2, 100000000L, &npts) != 0)
                 return SSI_EXIT_USAGE;
             break;
         case OPT_OMEGA_MIN:
@@ -1170,11 +1176,11 @@ int main(int argc, char **argv)
             omax_arg = optarg;
             break;
         case OPT_REPEATS:
-            if (parse_long("repeats", optarg, 1, 1000, &repeats) != 0)
+            if (ssi_opt_integer("repeats", optarg, 1, 1000, &repeats) != 0)
                 return SSI_EXIT_USAGE;
             break;
         case OPT_DERIVE_REPEATS:
-            if (parse_long("derive-repeats", optarg, 1, 64, &drep) != 0)
+            if (ssi_opt_integer("derive-repeats", optarg, 1, 64, &drep) != 0)
                 return SSI_EXIT_USAGE;
             break;
         case OPT_JSON:
@@ -1193,7 +1199,15 @@ int main(int argc, char **argv)
             snprintf(header, sizeof header, "%s", optarg);
             break;
         case OPT_ONLY:
-            if (parse_only(optarg, wanted) != 0)
+            if (parse_only(optarg, wanted, wanted_hb) != 0)
+                return SSI_EXIT_USAGE;
+            break;
+        case OPT_HB_POINTS:
+            if (ssi_opt_integer("hb-points", optarg, 1, 100000L, &hb_points) != 0)
+                return SSI_EXIT_USAGE;
+            break;
+        case OPT_TH_POINTS:
+            if (ssi_opt_integer("th-points", optarg, 1, 10000L, &th_points) != 0)
                 return SSI_EXIT_USAGE;
             break;
         case OPT_START:
@@ -1345,6 +1359,8 @@ int main(int argc, char **argv)
         cs[c].us_min = t[0];
         cs[c].us_max = t[repeats - 1];
     }
+    ssi_bench_hb_run(&mo, b.omega, b.ref, b.ref_ok, b.npts, hb_points, th_points,
+                     (int)repeats, wanted_hb, now_seconds, &hb);
     ri.repeats = (int)repeats;
     ri.omin = omin;
     ri.omax = omax;
@@ -1365,9 +1381,11 @@ int main(int argc, char **argv)
                 oi.without_cse, oi.with_cse);
 
     if (json)
-        print_json(&b, cs, &di, &oi, &ri);
-    else
+        print_json(&b, cs, &di, &oi, &ri, &hb);
+    else {
         print_table(&b, cs, &di, &oi, &ri);
+        ssi_bench_hb_table(stdout, &hb);
+    }
 
     free(b.omega);
     free(b.start);

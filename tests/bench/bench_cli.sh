@@ -26,7 +26,7 @@ printf '#!/bin/sh\nexit 1\n' >"$tmp/bad-derive"
 chmod +x "$tmp/bad-derive"
 
 common=(--points 300 --repeats 2 --derive-repeats 2 --gen-header "$tmp/gen.h"
-        --preamble /dev/null)
+        --preamble /dev/null --hb-points 20 --th-points 2)
 "$bench" "${common[@]}" --json --derive "$tmp/derive" >"$tmp/json" 2>"$tmp/err" \
     || fail "--json exit $? ($(cat "$tmp/err"))"
 cat "$tmp/json"
@@ -38,7 +38,26 @@ if command -v python3 >/dev/null; then
 import json, sys
 d = json.load(open(sys.argv[1]))
 assert set(d) == {"points", "setup", "machine", "contenders",
-                  "derive_seconds", "ops"}, d.keys()
+                  "derive_seconds", "ops", "harmonic_balance"}, d.keys()
+# Harmonic balance (issue 11): its contenders, timed from the KB solutions,
+# agree with the time history and beat it; the analytic Jacobian beats
+# forward differences.
+hb = d["harmonic_balance"]
+assert [c["name"] for c in hb["contenders"]] == ["ssi-hb-7", "ssi-hb-15", "ssi-hb-31",
+                                                 "ssi-hb-15-odd", "ssi-hb-31-odd",
+                                                 "time-history"], hb
+for c in hb["contenders"]:
+    assert set(c) == {"name", "points", "us_per_point", "us_per_point_min", "us_per_point_max",
+                      "iterations_per_point", "max_deviation_from_time_history"}, c
+    assert c["us_per_point_min"] <= c["us_per_point"] <= c["us_per_point_max"], c
+th = hb["contenders"][5]
+assert th["points"] == 2 and th["max_deviation_from_time_history"] is None, th
+for c in hb["contenders"][:5]:
+    assert c["points"] == 20 and c["us_per_point"] < th["us_per_point"], c
+    # H = 7 still errs by several per cent in the superharmonic region
+    assert c["max_deviation_from_time_history"] < (0.3 if c["name"] == "ssi-hb-7" else 0.01), c
+assert hb["jacobian"]["H"] == 15, hb
+assert hb["jacobian"]["analytic_us"] < hb["jacobian"]["forward_differences_us"], hb
 assert d["points"] == 300
 # The conditions are stated: every contender gets sigma once per point.
 assert d["setup"]["sigma_once_per_point"] is True, d["setup"]
@@ -79,6 +98,9 @@ grep -Eq '^ssi-newton +300 +[0-9.]+ +1\.00 ' "$tmp/table" || fail "table baselin
 grep -Eq '^gsl-hybrids +300 +[0-9.]+ +[0-9.]+ ' "$tmp/table" || fail "table gsl-hybrids row"
 grep -q 'derivation 0.250 s, CSE + emission 0.062 s, audit 0.125 s' "$tmp/table" || fail "derive breakdown"
 grep -q '12345 without CSE -> 678 with CSE' "$tmp/table" || fail "op counts"
+grep -Eq '^ssi-hb-15 +20 +[0-9.]+ ' "$tmp/table" || fail "table ssi-hb-15 row"
+grep -Eq '^time-history +2 +[0-9.]+ ' "$tmp/table" || fail "table time-history row"
+grep -q 'HB Jacobian at H = 15: analytic' "$tmp/table" || fail "table HB Jacobian line"
 
 # A failing derive is reported, not fatal; JSON gets null.
 "$bench" "${common[@]}" --only gsl-newton --json --derive "$tmp/bad-derive" >"$tmp/j2" 2>/dev/null \
