@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# cli_hb.sh SSI: `ssi solve --model M --harmonics H` end to end: the columns
+# issue 11 prescribes for paper, H = 1 against KB's own columns at a
+# non-default point, the harmonic content file, the gauge report at
+# alpha = 0, every declared model at a non-default point, and bad input
+# (exit 2, one line naming the option, the value and the range, no output).
+set -uo pipefail
+ssi=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+nfail=0
+fail() { echo "FAIL: $*"; nfail=$((nfail + 1)); }
+pt=(--chi 5 --ebar 0.35 --omega-theta 1.3 --alpha 0.05 --h-ratio 2)
+
+out=$("$ssi" solve --model paper --omega 1.1 "${pt[@]}" --harmonics 15) || fail "H=15 exit $?"
+[ "$(echo "$out" | head -1)" = \
+  "omega,A1,phi1,A2,phi2,A3,A4,mu1,mu2,mean1,mean2,top_harmonic,status,residual,neutral,history_dependent,warning" ] \
+    || fail "paper header: $(echo "$out" | head -1)"
+echo "$out" | tail -1 | awk -F, '$13 != "ok" || $12 <= 0 || $12 > 1e-3 || $14 > 1e-9 { exit 1 }' \
+    || fail "H=15 row: $(echo "$out" | tail -1)"
+
+# H = 1 is KB: the first seven columns of the KB solve to 1e-10
+kb=$("$ssi" solve --model paper --omega 1.1 "${pt[@]}" | tail -1)
+h1=$("$ssi" solve --model paper --omega 1.1 "${pt[@]}" --harmonics 2 --odd | tail -1)
+paste -d, <(echo "$kb" | cut -d, -f1-7) <(echo "$h1" | cut -d, -f1-7) | awk -F, '{
+    for (i = 1; i <= 7; i++) { d = $i - $(i + 7); if (d < 0) d = -d
+        if (d > 1e-10 * (1 + ($i < 0 ? -$i : $i))) exit 1 } }' \
+    || fail "H=1 (odd H=2) against KB: $kb / $h1"
+
+# the harmonic content: one row per DOF and harmonic, amplitudes consistent
+"$ssi" solve --model paper --omega 1.1 "${pt[@]}" --harmonics 7 --harmonics-out "$tmp/h.csv" >/dev/null \
+    || fail "harmonics-out exit $?"
+[ "$(head -1 "$tmp/h.csv")" = "dof,k,cos,sin,amplitude" ] || fail "harmonics header"
+[ "$(wc -l <"$tmp/h.csv")" = 17 ] || fail "harmonics rows $(wc -l <"$tmp/h.csv") (expected 1 + 2 x 8)"
+awk -F, 'NR > 1 && $2 > 0 { a = sqrt($3 * $3 + $4 * $4); d = a - $5; if (d < 0) d = -d; if (d > 1e-12 * (1 + a)) exit 1 }' \
+    "$tmp/h.csv" || fail "harmonic amplitudes"
+
+# alpha = 0: both means are neutral and pinned; peaks reported history-dependent
+row=$("$ssi" solve --model paper --omega 0.9 --alpha 0 --harmonics 7 | tail -1)
+echo "$row" | awk -F, '$15 != 2 || $16 != "R1;R2" { exit 1 }' || fail "alpha=0 gauge: $row"
+
+# every declared model solves at a non-default frequency
+for m in $("$ssi" solve --model nonexistent --omega 1 2>&1 | sed 's/.*expected one of: //; s/,//g'); do
+    r=$("$ssi" solve --model "$m" --omega 0.85 --harmonics 5 | tail -1)
+    case "$r" in *,ok,*) ;; *) fail "$m H=5: $r" ;; esac
+done
+
+expect_bad() {
+    local needle=$1; shift
+    "$ssi" "$@" >"$tmp/out" 2>"$tmp/err"
+    local rc=$?
+    if [ $rc -ne 2 ] || [ -s "$tmp/out" ] || [ "$(wc -l <"$tmp/err")" -ne 1 ] ||
+       ! grep -q -- "$needle" "$tmp/err"; then
+        fail "$* -> rc=$rc, out=$(head -c 200 "$tmp/out"), err=$(cat "$tmp/err")"
+    fi
+}
+expect_bad "invalid value '0': expected an integer in \[1, 31\]" solve --model paper --omega 1 --harmonics 0
+expect_bad "invalid value '-3': expected an integer in \[1, 31\]" solve --model paper --omega 1 --harmonics -3
+expect_bad "invalid value '2.5': expected an integer in \[1, 31\]" solve --model paper --omega 1 --harmonics 2.5
+expect_bad "invalid value '32': expected an integer in \[1, 31\]" solve --model paper --omega 1 --harmonics 32
+expect_bad "--odd: needs --harmonics" solve --model paper --omega 1 --odd
+expect_bad "--harmonics-out: needs --harmonics" solve --model paper --omega 1 --harmonics-out "$tmp/x"
+[ -e "$tmp/x" ] && fail "a refused run wrote its --harmonics-out file"
+
+[ $nfail -eq 0 ] && echo "PASS cli_hb" || echo "cli_hb: $nfail failure(s)"
+exit $((nfail > 0))
