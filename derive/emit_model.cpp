@@ -173,6 +173,7 @@ private:
     std::string residual_fns();
     std::string kinematics_fn();
     std::string forms_fn();
+    std::string laws_fn();
     std::string td_fn();
     std::string model_struct();
 };
@@ -384,6 +385,21 @@ std::string ModelEmitter::forms_fn() {
                   "(const ssi_real *z, const ssi_real *p, ssi_real *w)", os.str(), forms_name_);
 }
 
+std::string ModelEmitter::laws_fn() {
+    std::ostringstream os;
+    if (r_.ne == 0) return "";
+    os << "static const char *const " << pre_ << "_law_names[" << r_.ne << "] = {\n";
+    for (const ElementDecl &e : m_.elements) os << "    " << c_string(e.law) << ",\n";
+    os << "};\n\n/* a[e] = the argument of element e's law (bilinear(alpha): alpha). */\n"
+       << "static void " << pre_ << "_law_args(const ssi_real *p, ssi_real *a)\n{\n" << read_p(law_args_);
+    std::vector<std::string> t;
+    for (int e = 0; e < r_.ne; ++e) t.push_back("a[" + std::to_string(e) + "]");
+    FunctionWriter fw(os, names_, "t", st_);
+    fw.block({t, law_args_}, "    ");
+    os << "}\n\n";
+    return os.str();
+}
+
 std::string ModelEmitter::td_fn() {
     std::ostringstream os;
     const int nf = r_.nf, ne = r_.ne;
@@ -429,7 +445,9 @@ std::string ModelEmitter::model_struct() {
     for (const symbol &s : r_.psyms) os << "    \"" << s.get_name() << "\",\n";
     os << "};\n\nstatic const char *const " << pre_ << "_dof_names[" << r_.nf << "] = {\n";
     for (const DofDecl &d : m_.dofs) os << "    \"" << d.name << "\",\n";
-    os << "};\n\nstatic const int " << pre_ << "_structure[" << r_.ns << "] = {";
+    os << "};\n\nstatic const int " << pre_ << "_massless[" << r_.nf << "] = {";
+    for (size_t j = 0; j < m_.dofs.size(); ++j) os << (j ? ", " : " ") << (m_.dofs[j].massless ? 1 : 0);
+    os << " };\n\nstatic const int " << pre_ << "_structure[" << r_.ns << "] = {";
     for (int j = 0; j < r_.ns; ++j) os << (j ? ", " : " ") << r_.sidx[static_cast<size_t>(j)];
     os << " };\n\n";
     if (r_.ne > 0) {
@@ -481,7 +499,9 @@ std::string ModelEmitter::model_struct() {
        << "    " << m_.checks.size() << ", " << (m_.checks.empty() ? nul : pre_ + "_check_names") << ", "
        << (m_.checks.empty() ? nul : pre_ + "_checks") << ",\n"
        << "    " << (m_.reduces_to.empty() ? nul : c_string(m_.reduces_to)) << ", "
-       << (m_.reduces_to.empty() ? nul : pre_ + "_reduce_in") << "\n};\n";
+       << (m_.reduces_to.empty() ? nul : pre_ + "_reduce_in") << ",\n"
+       << "    " << (r_.ne > 0 ? pre_ + "_law_names" : nul) << ", " << (r_.ne > 0 ? pre_ + "_law_args" : nul)
+       << ", " << pre_ << "_massless\n};\n";
     return os.str();
 }
 
@@ -492,7 +512,7 @@ std::string ModelEmitter::run() {
         {"inputs", &ModelEmitter::inputs_table}, {"constants", &ModelEmitter::constants_fn},
         {"coefficients (H, G, C)", &ModelEmitter::coef_fn}, {"residual, J, dF/dOmega", &ModelEmitter::residual_fns},
         {"kinematics", &ModelEmitter::kinematics_fn}, {"output forms", &ModelEmitter::forms_fn},
-        {"uneliminated matrices", &ModelEmitter::td_fn}, {"model", &ModelEmitter::model_struct}};
+        {"element laws", &ModelEmitter::laws_fn}, {"uneliminated matrices", &ModelEmitter::td_fn}, {"model", &ModelEmitter::model_struct}};
     counts << "/* Operation counts (add + mul + div + call), as expression trees before\n"
               " * CSE and as emitted after CSE:\n";
     for (const auto &pt : parts) {

@@ -43,6 +43,49 @@ exmap check_point(const ReducedModel &r, int trial) {
     return pt;
 }
 
+// Exact rank of the columns cols of the mass matrix at a rational point.
+unsigned mass_rank(const ReducedModel &r, const std::vector<int> &cols, const exmap &pt) {
+    if (cols.empty()) return 0;
+    matrix a(static_cast<unsigned>(r.nf), static_cast<unsigned>(cols.size()));
+    for (int i = 0; i < r.nf; ++i)
+        for (size_t c = 0; c < cols.size(); ++c)
+            a(static_cast<unsigned>(i), static_cast<unsigned>(c)) =
+                r.Mm[static_cast<size_t>(i * r.nf + cols[c])].subs(pt);
+    return a.rank();
+}
+
+// A `massless` DOF carries no inertia of its own: its column of M (the
+// coefficients of its second derivative in every equation) is a combination
+// of the other DOFs' columns, the inertia of the bodies they describe.  So
+// each massless DOF lowers the rank of M by one and M's null space can be
+// parametrised by the massless DOFs: they obey first-order equations in the
+// time domain (runtime/host/dm_timedomain.c).  Checked exactly at a
+// generic rational point, where the rank is the largest over all inputs.
+void check_massless(const ReducedModel &r) {
+    const ModelDecl &m = *r.m;
+    const exmap pt = check_point(r, 0);
+    std::vector<int> massive;
+    for (int j = 0; j < r.nf; ++j)
+        if (!m.dofs[static_cast<size_t>(j)].massless) massive.push_back(j);
+    const unsigned base = mass_rank(r, massive, pt);
+    std::string bad;
+    int line = 0;
+    for (int j = 0; j < r.nf; ++j) {
+        const DofDecl &d = m.dofs[static_cast<size_t>(j)];
+        if (!d.massless) continue;
+        std::vector<int> cols = massive;
+        cols.push_back(j);
+        if (mass_rank(r, cols, pt) == base) continue;
+        bad += (bad.empty() ? "" : ", ") + d.name;
+        if (line == 0) line = d.line;
+    }
+    if (!bad.empty())
+        throw ModelError(m.path, line,
+                         "massless DOFs " + bad + " carry inertia of their own (their columns of the mass "
+                         "matrix are not combinations of the other DOFs' columns); expected 'massless' only "
+                         "on DOFs whose Dtt() terms are those of the other DOFs' bodies");
+}
+
 } // namespace
 
 ReducedModel reduce_model(const ModelDecl &m) {
@@ -105,6 +148,7 @@ ReducedModel reduce_model(const ModelDecl &m) {
     }
     for (int j = 0; j < nf; ++j)
         r.dofscale.push_back(m.dofs[static_cast<size_t>(j)].eliminate ? ex(0) : fx(m.dofs[static_cast<size_t>(j)].scale));
+    check_massless(r);
 
     // Opaque entries for every block that the elimination touches: the
     // eliminated rows (all columns) and the eliminated columns of the

@@ -279,6 +279,20 @@ static void ssi_dm_rigid_forms(const ssi_real *z, const ssi_real *p, ssi_real *w
     w[7] = z3;
 }
 
+static const char *const ssi_dm_rigid_law_names[2] = {
+    "bilinear",
+    "bilinear",
+};
+
+/* a[e] = the argument of element e's law (bilinear(alpha): alpha). */
+static void ssi_dm_rigid_law_args(const ssi_real *p, ssi_real *a)
+{
+    const ssi_real in_alpha = p[4];
+    /* intermediate terms (0) */
+    a[0] = in_alpha;
+    a[1] = in_alpha;
+}
+
 /* The uneliminated system (runtime/core/ssi_dmodel.h), nf = 2, ne = 2. */
 static void ssi_dm_rigid_td_matrices(const ssi_real *p, ssi_real *M, ssi_real *C,
     ssi_real *K, ssi_real *G0, ssi_real *G1, ssi_real *G2, ssi_real *E, ssi_real *D,
@@ -390,6 +404,8 @@ static const char *const ssi_dm_rigid_dof_names[2] = {
     "theta",
 };
 
+static const int ssi_dm_rigid_massless[2] = { 0, 0 };
+
 static const int ssi_dm_rigid_structure[2] = { 0, 1 };
 
 static const char *const ssi_dm_rigid_element_names[2] = {
@@ -428,5 +444,6 @@ const ssi_dmodel ssi_dmodel_rigid = {
     6, ssi_dm_rigid_outputs,
     ssi_dm_rigid_td_matrices,
     2, ssi_dm_rigid_check_names, ssi_dm_rigid_checks,
-    0, 0
+    0, 0,
+    ssi_dm_rigid_law_names, ssi_dm_rigid_law_args, ssi_dm_rigid_massless
 };

@@ -435,6 +435,20 @@ static void ssi_dm_rotary_forms(const ssi_real *z, const ssi_real *p, ssi_real *
     w[7] = z3;
 }
 
+static const char *const ssi_dm_rotary_law_names[2] = {
+    "bilinear",
+    "bilinear",
+};
+
+/* a[e] = the argument of element e's law (bilinear(alpha): alpha). */
+static void ssi_dm_rotary_law_args(const ssi_real *p, ssi_real *a)
+{
+    const ssi_real in_alpha = p[4];
+    /* intermediate terms (0) */
+    a[0] = in_alpha;
+    a[1] = in_alpha;
+}
+
 /* The uneliminated system (runtime/core/ssi_dmodel.h), nf = 5, ne = 2. */
 static void ssi_dm_rotary_td_matrices(const ssi_real *p, ssi_real *M, ssi_real *C,
     ssi_real *K, ssi_real *G0, ssi_real *G1, ssi_real *G2, ssi_real *E, ssi_real *D,
@@ -666,6 +680,8 @@ static const char *const ssi_dm_rotary_dof_names[5] = {
     "theta",
 };
 
+static const int ssi_dm_rotary_massless[5] = { 1, 0, 1, 0, 0 };
+
 static const int ssi_dm_rotary_structure[2] = { 3, 4 };
 
 static const char *const ssi_dm_rotary_element_names[2] = {
@@ -704,5 +720,6 @@ const ssi_dmodel ssi_dmodel_rotary = {
     6, ssi_dm_rotary_outputs,
     ssi_dm_rotary_td_matrices,
     2, ssi_dm_rotary_check_names, ssi_dm_rotary_checks,
-    0, 0
+    0, 0,
+    ssi_dm_rotary_law_names, ssi_dm_rotary_law_args, ssi_dm_rotary_massless
 };

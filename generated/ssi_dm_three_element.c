@@ -462,6 +462,22 @@ static void ssi_dm_three_element_forms(const ssi_real *z, const ssi_real *p, ssi
     w[7] = z3;
 }
 
+static const char *const ssi_dm_three_element_law_names[3] = {
+    "bilinear",
+    "bilinear",
+    "bilinear",
+};
+
+/* a[e] = the argument of element e's law (bilinear(alpha): alpha). */
+static void ssi_dm_three_element_law_args(const ssi_real *p, ssi_real *a)
+{
+    const ssi_real in_alpha = p[4];
+    /* intermediate terms (0) */
+    a[0] = in_alpha;
+    a[1] = in_alpha;
+    a[2] = in_alpha;
+}
+
 /* The uneliminated system (runtime/core/ssi_dmodel.h), nf = 5, ne = 3. */
 static void ssi_dm_three_element_td_matrices(const ssi_real *p, ssi_real *M, ssi_real *C,
     ssi_real *K, ssi_real *G0, ssi_real *G1, ssi_real *G2, ssi_real *E, ssi_real *D,
@@ -705,6 +721,8 @@ static const char *const ssi_dm_three_element_dof_names[5] = {
     "theta",
 };
 
+static const int ssi_dm_three_element_massless[5] = { 1, 1, 1, 0, 0 };
+
 static const int ssi_dm_three_element_structure[2] = { 3, 4 };
 
 static const char *const ssi_dm_three_element_element_names[3] = {
@@ -749,5 +767,6 @@ const ssi_dmodel ssi_dmodel_three_element = {
     7, ssi_dm_three_element_outputs,
     ssi_dm_three_element_td_matrices,
     2, ssi_dm_three_element_check_names, ssi_dm_three_element_checks,
-    "paper", ssi_dm_three_element_reduce_in
+    "paper", ssi_dm_three_element_reduce_in,
+    ssi_dm_three_element_law_names, ssi_dm_three_element_law_args, ssi_dm_three_element_massless
 };

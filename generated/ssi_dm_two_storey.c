@@ -781,6 +781,24 @@ static void ssi_dm_two_storey_forms(const ssi_real *z, const ssi_real *p, ssi_re
     w[11] = z7;
 }
 
+static const char *const ssi_dm_two_storey_law_names[4] = {
+    "bilinear",
+    "bilinear",
+    "bilinear",
+    "bilinear",
+};
+
+/* a[e] = the argument of element e's law (bilinear(alpha): alpha). */
+static void ssi_dm_two_storey_law_args(const ssi_real *p, ssi_real *a)
+{
+    const ssi_real in_alpha = p[4];
+    /* intermediate terms (0) */
+    a[0] = in_alpha;
+    a[1] = in_alpha;
+    a[2] = in_alpha;
+    a[3] = in_alpha;
+}
+
 /* The uneliminated system (runtime/core/ssi_dmodel.h), nf = 7, ne = 4. */
 static void ssi_dm_two_storey_td_matrices(const ssi_real *p, ssi_real *M, ssi_real *C,
     ssi_real *K, ssi_real *G0, ssi_real *G1, ssi_real *G2, ssi_real *E, ssi_real *D,
@@ -1163,6 +1181,8 @@ static const char *const ssi_dm_two_storey_dof_names[7] = {
     "theta_2",
 };
 
+static const int ssi_dm_two_storey_massless[7] = { 1, 1, 1, 0, 0, 0, 0 };
+
 static const int ssi_dm_two_storey_structure[4] = { 3, 4, 5, 6 };
 
 static const char *const ssi_dm_two_storey_element_names[4] = {
@@ -1207,5 +1227,6 @@ const ssi_dmodel ssi_dmodel_two_storey = {
     10, ssi_dm_two_storey_outputs,
     ssi_dm_two_storey_td_matrices,
     2, ssi_dm_two_storey_check_names, ssi_dm_two_storey_checks,
-    0, 0
+    0, 0,
+    ssi_dm_two_storey_law_names, ssi_dm_two_storey_law_args, ssi_dm_two_storey_massless
 };

@@ -80,6 +80,18 @@ typedef struct ssi_dmodel {
      * NULL; the inputs of that model take the values of the same name. */
     const char *reduces_to;
     const double *reduce_in;
+    /* Element laws, for the time-domain elements: law_names[base.ne] names
+     * each element's law (a row of the law table of derive/reduce.cpp, e.g.
+     * "bilinear"), law_args(p, a) gives a[base.ne], the argument of each
+     * (bilinear(alpha): the post-yield stiffness ratio alpha).  NULL when
+     * base.ne == 0. */
+    const char *const *law_names;
+    void (*law_args)(const ssi_real *p, ssi_real *a);
+    /* massless[nf]: 1 where the dof line says `massless`.  Such a DOF has
+     * no inertia of its own: ssi-derive checks (exactly, at a generic
+     * point) that its column of M is a combination of the other DOFs'
+     * columns, so each one lowers the rank of M by one at every input. */
+    const int *massless;
 } ssi_dmodel;
 
 /* Layout of the nsigma = 2 (ns^2 + ns + ns ne) coefficients (ne = base.ne): complex

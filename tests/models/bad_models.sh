@@ -53,6 +53,7 @@ case_ no-equation  '/^equation theta_0/d'                           "has no equa
 case_ bad-dim      's/^dof u_b     eliminate \[L\]/dof u_b eliminate [Q]/' "bad dimension"
 case_ bad-check    's/^check soft-short   chi=5/check soft-short   chi=-5/' "outside its range"
 case_ name         's/^model paper /model papers /'                  "file name"
+case_ massless     's/scale delta_y\/p /scale delta_y\/p massless /'   "massless DOFs theta_0, theta carry inertia"
 
 echo "$n bad model files"
 exit $fail
