@@ -1,9 +1,10 @@
 # Verification feature: `ssi verify` (KB steady state against time histories
 # of the generated time-domain equations with exact hysteretic elements),
 # the library behind it (ssi_th) and its tests under tests/verify/.
-add_library(ssi_th STATIC runtime/host/timehistory.c runtime/host/hysteresis.c)
+add_library(ssi_th STATIC runtime/host/timehistory.c runtime/host/th_harmonic.c
+                          runtime/host/th_kb.c runtime/host/hysteresis.c)
 target_include_directories(ssi_th PUBLIC runtime/host)
-target_link_libraries(ssi_th PUBLIC ssi_core PkgConfig::GSL m)
+target_link_libraries(ssi_th PUBLIC ssi_models ssi_core PkgConfig::GSL m)
 target_compile_options(ssi_th PRIVATE ${SSI_WARN})
 
 target_sources(ssi PRIVATE runtime/host/cmd_verify.c)
