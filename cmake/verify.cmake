@@ -1,8 +1,10 @@
 # Verification feature: `ssi verify` (KB steady state against time histories
-# of the generated time-domain equations with exact hysteretic elements),
-# the library behind it (ssi_th) and its tests under tests/verify/.
+# of the time-domain equations with exact hysteretic elements, for the
+# built-in variants and the declared models), the library behind it
+# (ssi_th) and its tests under tests/verify/.
 add_library(ssi_th STATIC runtime/host/timehistory.c runtime/host/th_harmonic.c
-                          runtime/host/th_kb.c runtime/host/hysteresis.c)
+                          runtime/host/th_kb.c runtime/host/dm_timedomain.c
+                          runtime/host/hysteresis.c)
 target_include_directories(ssi_th PUBLIC runtime/host)
 target_link_libraries(ssi_th PUBLIC ssi_models ssi_core PkgConfig::GSL m)
 target_compile_options(ssi_th PRIVATE ${SSI_WARN})
@@ -30,3 +32,4 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/tests/verify/cli_verify.sh)
   add_test(NAME verify_cli
     COMMAND bash ${CMAKE_SOURCE_DIR}/tests/verify/cli_verify.sh $<TARGET_FILE:ssi>)
 endif()
+
