@@ -32,4 +32,6 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/tests/verify/cli_verify.sh)
   add_test(NAME verify_cli
     COMMAND bash ${CMAKE_SOURCE_DIR}/tests/verify/cli_verify.sh $<TARGET_FILE:ssi>)
 endif()
+add_test(NAME verify_cli_model
+  COMMAND bash ${CMAKE_SOURCE_DIR}/tests/verify/cli_verify_model.sh $<TARGET_FILE:ssi>)
 

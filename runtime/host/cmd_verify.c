@@ -1,7 +1,9 @@
 /*
  * ssi host: `ssi verify`, the KB steady state (eqs. (21)-(25), continued up
- * the grid) against steady-state time histories of the generated
- * time-domain equations with exact hysteretic elements, as CSV.
+ * the grid) against steady-state time histories of the time-domain
+ * equations with exact hysteretic elements, as CSV: for the built-in
+ * variants (--variant, their generated td_* form) and for declared models
+ * (--model NAME, the first-order reduction of dm_timedomain.h).
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -12,6 +14,8 @@
 #include <string.h>
 
 #include "commands.h"
+#include "declared_cli.h"
+#include "dm_timedomain.h"
 #include "options.h"
 #include "output.h"
 #include "timehistory.h"
@@ -23,16 +27,27 @@
 
 enum {
     OPT_GRID = SSI_OPT_USER, OPT_OUTPUT, OPT_SEGMENTS, OPT_TOL, OPT_MAX_CYCLES,
-    OPT_START, OPT_STEPPER, OPT_RTOL, OPT_NO_LOCATE, OPT_HELP = 'h'
+    OPT_START, OPT_STEPPER, OPT_RTOL, OPT_NO_LOCATE, OPT_OMEGA, OPT_HELP = 'h'
 };
 
-static void usage(FILE *fp)
-{
-    fputs("Usage: ssi verify --grid a:b:n [options] [model options]\n"
-          "KB steady state against time histories of eqs. (1)-(7) with exact "
-          "hysteretic elements.\n\nOptions:\n"
-          "  --grid a:b:n                frequencies a + k (b - a)/(n - 1); "
-          "0 < a < b, 2 <= n <= 100000 (or a:a:1); required\n"
+/* The command's own options (help last): the variants take them as they
+ * are, declared models with --omega in place of --help. */
+static const struct option verify_opts[] = {
+    {"grid", required_argument, NULL, OPT_GRID},
+    {"output", required_argument, NULL, OPT_OUTPUT},
+    {"segments", required_argument, NULL, OPT_SEGMENTS},
+    {"tol", required_argument, NULL, OPT_TOL},
+    {"max-cycles", required_argument, NULL, OPT_MAX_CYCLES},
+    {"start", required_argument, NULL, OPT_START},
+    {"stepper", required_argument, NULL, OPT_STEPPER},
+    {"rtol", required_argument, NULL, OPT_RTOL},
+    {"no-locate", no_argument, NULL, OPT_NO_LOCATE},
+    {"help", no_argument, NULL, OPT_HELP},
+    {NULL, 0, NULL, 0}
+};
+
+/* The integration options both forms of the command take. */
+static const char verify_options_help[] =
           "  --output FILE               CSV destination (default -, stdout)\n"
           "  --segments N                segments per forcing period, integer "
           "in [16, 65536] (default 256)\n"
@@ -47,8 +62,19 @@ static void usage(FILE *fp)
           "  --rtol X                    odeiv2 relative tolerance, in "
           "[1e-14, 1e-4] (default 1e-10)\n"
           "  --no-locate                 do not locate element reversals "
-          "inside segments\n"
-          "  -h, --help                  print this help and exit\n", fp);
+          "inside segments\n";
+
+static void usage(FILE *fp)
+{
+    fputs("Usage: ssi verify --grid a:b:n [options] [model options]\n"
+          "       ssi verify --model NAME (--omega W | --grid a:b:n) [options] [NAME's options]\n"
+          "KB steady state against time histories of eqs. (1)-(7) with exact "
+          "hysteretic elements\n(ssi verify --model NAME --help for a declared "
+          "model's columns and options).\n\nOptions:\n"
+          "  --grid a:b:n                frequencies a + k (b - a)/(n - 1); "
+          "0 < a < b, 2 <= n <= 100000 (or a:a:1); required\n", fp);
+    fputs(verify_options_help, fp);
+    fputs("  -h, --help                  print this help and exit\n", fp);
     ssi_opt_model_usage(fp);
     fputs("\nColumns: A1..A4 are the first-harmonic amplitudes of Gamma_x, "
           "Gamma_theta,\ndelta_1, delta_2; mu1_th, mu2_th the true peaks "
@@ -160,103 +186,301 @@ static const char *kb_status_name(int st)
     }
 }
 
+/* What the options set, for both forms of the command. */
+typedef struct verify_cfg {
+    ssi_th_opts o;
+    vgrid g;
+    int have_grid, have_omega, start;
+    const char *output;
+} verify_cfg;
+
+static void verify_cfg_init(verify_cfg *c)
+{
+    ssi_th_opts_default(&c->o);
+    c->g.a = c->g.b = 0.0;
+    c->g.n = 0;
+    c->have_grid = c->have_omega = 0;
+    c->start = SSI_TH_START_KB;
+    c->output = "-";
+}
+
+/* One of the command's own options: 1 handled, 0 not one of them, -1 after
+ * a one-line error. */
+static int verify_option(verify_cfg *c, int code, const char *arg)
+{
+    long v;
+
+    switch (code) {
+    case OPT_GRID:
+        if (parse_grid(arg, &c->g) != 0)
+            return -1;
+        c->have_grid = 1;
+        return 1;
+    case OPT_OMEGA:
+        if (ssi_opt_number("omega", arg, 0.0, 0, INFINITY, 0, &c->g.a) != 0)
+            return -1;
+        c->g.b = c->g.a;
+        c->g.n = 1;
+        c->have_omega = 1;
+        return 1;
+    case OPT_OUTPUT:
+        if (arg[0] == '\0') {
+            ssi_opt_error("--output: invalid value '': expected a file "
+                          "path or -");
+            return -1;
+        }
+        c->output = arg;
+        return 1;
+    case OPT_SEGMENTS:
+        if (parse_int("segments", arg, 16, 65536, &v) != 0)
+            return -1;
+        c->o.segments = (int)v;
+        return 1;
+    case OPT_MAX_CYCLES:
+        if (parse_int("max-cycles", arg, 4, 1000000, &v) != 0)
+            return -1;
+        c->o.max_cycles = (int)v;
+        return 1;
+    case OPT_TOL:
+        return ssi_opt_number("tol", arg, 0.0, 0, 0.01, 1, &c->o.ss_tol) != 0 ? -1 : 1;
+    case OPT_RTOL:
+        return ssi_opt_number("rtol", arg, 1e-14, 1, 1e-4, 1, &c->o.rtol) != 0 ? -1 : 1;
+    case OPT_START:
+        if (strcmp(arg, "kb") == 0) {
+            c->start = SSI_TH_START_KB;
+        } else if (strcmp(arg, "rest") == 0) {
+            c->start = SSI_TH_START_REST;
+        } else {
+            ssi_opt_error("--start: invalid value '%s': expected kb or "
+                          "rest", arg);
+            return -1;
+        }
+        return 1;
+    case OPT_STEPPER: {
+        int st, found = -1;
+        for (st = 0; st < SSI_TH_STEPPER_COUNT; ++st)
+            if (strcmp(arg, ssi_th_stepper_name(st)) == 0)
+                found = st;
+        if (found < 0) {
+            ssi_opt_error("--stepper: invalid value '%s': expected "
+                          "rk4imp, bsimp or msbdf", arg);
+            return -1;
+        }
+        c->o.stepper = found;
+        return 1;
+    }
+    case OPT_NO_LOCATE:
+        c->o.locate = 0;
+        return 1;
+    default:
+        return 0;
+    }
+}
+
+static void put_omega(FILE *fp, double omega)
+{
+    char buf[40];
+
+    ssi_opt_format_double(buf, sizeof buf, omega);
+    fputs(buf, fp);
+}
+
+/* ---- declared models ---------------------------------------------------- */
+static int dm_handle(int code, const char *arg, void *ctx)
+{
+    return verify_option((verify_cfg *)ctx, code, arg) == 1 ? 0 : SSI_EXIT_USAGE;
+}
+
+static void dm_usage(const ssi_dmodel *m, FILE *fp)
+{
+    fprintf(fp, "Usage: ssi verify --model %s (--omega W | --grid a:b:n) [options] [model options]\n"
+                "KB steady state of the declared model %s (%s, from %s) against\n"
+                "time histories of its first-order form (docs/verification.md) with exact\n"
+                "hysteretic elements.\n\nOptions:\n"
+                "  --omega W                   one frequency ratio w/w_x, in (0, inf)\n"
+                "  --grid a:b:n                frequencies a + k (b - a)/(n - 1); "
+                "0 < a < b, 2 <= n <= 100000 (or a:a:1)\n",
+            m->base.name, m->base.name, m->base.description, m->source);
+    fputs(verify_options_help, fp);
+    fputs("\nColumns: per named output X, X_kb, X_th and err_X = (X_kb - X_th)/X_th;\n"
+          "amplitudes from the first harmonics of the time history, phases with\n"
+          "diff_X = X_kb - X_th in radians wrapped to (-pi, pi]; per ductility output\n"
+          "also X_peak_th, the true peak max|delta_e|/yield_e over a cycle, and\n"
+          "err_X_peak = (X_kb - X_peak_th)/X_peak_th; mean_E_th the cycle mean of\n"
+          "element E (plastic offset).  Exactly one of --omega, --grid.\n"
+          "Exit status: 0 all points ok, 2 bad input, 3 some point failed.\n", fp);
+}
+
+static double wrap_pi(double x)
+{
+    const double two_pi = 2.0 * 3.14159265358979323846;
+
+    x = fmod(x, two_pi);
+    if (x > 0.5 * two_pi)
+        x -= two_pi;
+    else if (x <= -0.5 * two_pi)
+        x += two_pi;
+    return x;
+}
+
+static int verify_declared(const char *name, int argc, char **argv)
+{
+    struct option extra[sizeof verify_opts / sizeof verify_opts[0] + 1];
+    const ssi_dmodel *m = ssi_dm_cli_find(name);
+    verify_cfg c;
+    ssi_dm_extra x;
+    double in[SSI_DM_NIN_MAX];
+    ssi_real p[SSI_DM_NP_MAX];
+    ssi_dm_td td;
+    ssi_th_kb kb;
+    ssi_out out;
+    long k;
+    int rc, bad = 0, i, kb_st, failures = 0;
+
+    if (m == NULL)
+        return SSI_EXIT_USAGE;
+    verify_cfg_init(&c);
+    /* The variants' options, with --omega in place of --help (the declared
+     * parser has its own). */
+    memcpy(extra, verify_opts, sizeof verify_opts);
+    i = (int)(sizeof verify_opts / sizeof verify_opts[0]) - 2;
+    extra[i] = (struct option){"omega", required_argument, NULL, OPT_OMEGA};
+    extra[i + 1] = (struct option){NULL, 0, NULL, 0};
+    x.opts = extra;
+    x.handle = dm_handle;
+    x.ctx = &c;
+    x.usage = dm_usage;
+    rc = ssi_dm_cli_parse(m, "verify", argc, argv, &x, in);
+    if (rc >= 0)
+        return rc == SSI_EXIT_OK && fflush(stdout) != 0 ? SSI_EXIT_FAILURE : rc;
+    if (c.have_grid == c.have_omega) {
+        ssi_opt_error("verify: expected exactly one of --omega W and --grid a:b:n");
+        return SSI_EXIT_USAGE;
+    }
+    if (ssi_dm_constants(m, in, p, &bad) != SSI_SUCCESS) {
+        ssi_opt_error("verify: the inputs of model %s give a non-finite model constant "
+                      "(an extreme combination of in-range inputs)", m->base.name);
+        return SSI_EXIT_USAGE;
+    }
+    rc = ssi_dm_td_build(m, p, &td);
+    if (rc != SSI_TH_OK) {
+        ssi_opt_error("verify: model %s has no time-domain form at these inputs: %s: %s",
+                      m->base.name, ssi_th_status_name(rc), td.msg);
+        return SSI_EXIT_NOCONV;
+    }
+    if (ssi_out_open(&out, c.output) != 0)
+        return SSI_EXIT_FAILURE;
+
+    fputs("omega", out.fp);
+    for (i = 0; i < m->nout; ++i) {
+        const char *o = m->outputs[i].name;
+        fprintf(out.fp, ",%s_kb,%s_th,%s_%s", o, o,
+                m->outputs[i].kind == SSI_OUT_PHASE ? "diff" : "err", o);
+    }
+    for (i = 0; i < m->nout; ++i)
+        if (m->outputs[i].kind == SSI_OUT_DUCTILITY)
+            fprintf(out.fp, ",%s_peak_th,err_%s_peak", m->outputs[i].name, m->outputs[i].name);
+    for (i = 0; i < m->base.ne; ++i)
+        fprintf(out.fp, ",mean_%s_th", m->element_names[i]);
+    fputs(",cycles,kb_jump,status\n", out.fp);
+
+    kb_st = ssi_th_kb_start(&kb, &m->base, p,
+                            c.g.a < VERIFY_OMEGA_START ? c.g.a : VERIFY_OMEGA_START);
+    for (k = 0; k < c.g.n; ++k) {
+        const double omega = grid_value(&c.g, k);
+        ssi_th_result r;
+        ssi_real okb[SSI_DM_NOUT_MAX], oth[SSI_DM_NOUT_MAX], zth[SSI_NZ_MAX];
+        int jumped = 0, th_ok, j;
+        const char *status;
+
+        if (kb_st == SSI_SUCCESS)
+            kb_st = ssi_th_kb_advance(&kb, omega, &jumped);
+        if (kb_st == SSI_SUCCESS)
+            ssi_dm_outputs(m, kb.z, p, okb);
+        ssi_th_verify_point_sys(&td.sys, &m->base, p, omega,
+                                kb_st == SSI_SUCCESS ? kb.z : NULL,
+                                kb_st == SSI_SUCCESS ? c.start : SSI_TH_START_REST,
+                                &c.o, &r);
+        th_ok = r.status == SSI_TH_OK || r.status == SSI_TH_NOSTEADY;
+        /* The time history's outputs: the model's own output forms on its
+         * first harmonics of the structure amplitudes. */
+        for (j = 0; j < m->ns; ++j) {
+            zth[2 * j] = (ssi_real)r.qr[j];
+            zth[2 * j + 1] = (ssi_real)r.qi[j];
+        }
+        ssi_dm_outputs(m, zth, p, oth);
+        status = kb_st != SSI_SUCCESS ? kb_status_name(kb_st) : ssi_th_status_name(r.status);
+        if (kb_st != SSI_SUCCESS || r.status != SSI_TH_OK)
+            ++failures;
+
+        put_omega(out.fp, omega);
+        for (i = 0; i < m->nout; ++i) {
+            const double kbv = kb_st == SSI_SUCCESS ? (double)okb[i] : NAN;
+            const double thv = th_ok ? (double)oth[i] : NAN;
+            put_field(out.fp, kbv);
+            put_field(out.fp, thv);
+            put_field(out.fp, m->outputs[i].kind == SSI_OUT_PHASE ? wrap_pi(kbv - thv)
+                                                                   : relerr(kbv, thv));
+        }
+        for (i = 0; i < m->nout; ++i)
+            if (m->outputs[i].kind == SSI_OUT_DUCTILITY) {
+                const double kbv = kb_st == SSI_SUCCESS ? (double)okb[i] : NAN;
+                const double pk = th_ok ? r.peak[m->outputs[i].index] : NAN;
+                put_field(out.fp, pk);
+                put_field(out.fp, relerr(kbv, pk));
+            }
+        for (i = 0; i < m->base.ne; ++i)
+            put_field(out.fp, th_ok ? r.mean[i] : NAN);
+        fprintf(out.fp, ",%d,%d,%s\n", r.cycles, jumped, status);
+        if (ferror(out.fp))
+            break;
+    }
+    if (ssi_out_commit(&out) != 0)
+        return SSI_EXIT_FAILURE;
+    if (failures > 0) {
+        ssi_opt_error("verify: %d of %ld points did not reach a steady state "
+                      "or KB solution (see the status column)", failures, c.g.n);
+        return SSI_EXIT_NOCONV;
+    }
+    return SSI_EXIT_OK;
+}
+
+/* ---- the built-in variants ---------------------------------------------- */
 int ssi_cmd_verify(int argc, char **argv)
 {
-    static const struct option extra[] = {
-        {"grid", required_argument, NULL, OPT_GRID},
-        {"output", required_argument, NULL, OPT_OUTPUT},
-        {"segments", required_argument, NULL, OPT_SEGMENTS},
-        {"tol", required_argument, NULL, OPT_TOL},
-        {"max-cycles", required_argument, NULL, OPT_MAX_CYCLES},
-        {"start", required_argument, NULL, OPT_START},
-        {"stepper", required_argument, NULL, OPT_STEPPER},
-        {"rtol", required_argument, NULL, OPT_RTOL},
-        {"no-locate", no_argument, NULL, OPT_NO_LOCATE},
-        {"help", no_argument, NULL, OPT_HELP},
-        {NULL, 0, NULL, 0}
-    };
     struct option longopts[SSI_OPT_MODEL_COUNT + 11];
+    const char *declared = ssi_dm_cli_model_arg(argc, argv);
     ssi_cli_model mo;
-    ssi_th_opts o;
-    vgrid g = {0.0, 0.0, 0};
+    verify_cfg cfg;
     ssi_out out;
     ssi_th_kb kb;
-    const char *output = "-";
-    int c, have_grid = 0, start = SSI_TH_START_KB, kb_st, failures = 0;
-    long k, v;
+    int c, kb_st, failures = 0;
+    long k;
+
+    if (declared != NULL)
+        return verify_declared(declared, argc, argv);
 
     if (ssi_opt_longopts(longopts, sizeof longopts / sizeof longopts[0],
-                         extra) < 0) {
+                         verify_opts) < 0) {
         ssi_opt_error("verify: internal error: option table too small");
         return SSI_EXIT_FAILURE;
     }
     ssi_opt_model_init(&mo);
-    ssi_th_opts_default(&o);
+    verify_cfg_init(&cfg);
     opterr = 0;
     optind = 1;
     while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
-        switch (c) {
-        case OPT_HELP:
+        int handled;
+        if (c == OPT_HELP) {
             usage(stdout);
             return fflush(stdout) == 0 ? SSI_EXIT_OK : SSI_EXIT_FAILURE;
-        case OPT_GRID:
-            if (parse_grid(optarg, &g) != 0)
-                return SSI_EXIT_USAGE;
-            have_grid = 1;
-            break;
-        case OPT_OUTPUT:
-            if (optarg[0] == '\0') {
-                ssi_opt_error("--output: invalid value '': expected a file "
-                              "path or -");
-                return SSI_EXIT_USAGE;
-            }
-            output = optarg;
-            break;
-        case OPT_SEGMENTS:
-            if (parse_int("segments", optarg, 16, 65536, &v) != 0)
-                return SSI_EXIT_USAGE;
-            o.segments = (int)v;
-            break;
-        case OPT_MAX_CYCLES:
-            if (parse_int("max-cycles", optarg, 4, 1000000, &v) != 0)
-                return SSI_EXIT_USAGE;
-            o.max_cycles = (int)v;
-            break;
-        case OPT_TOL:
-            if (ssi_opt_number("tol", optarg, 0.0, 0, 0.01, 1, &o.ss_tol) != 0)
-                return SSI_EXIT_USAGE;
-            break;
-        case OPT_RTOL:
-            if (ssi_opt_number("rtol", optarg, 1e-14, 1, 1e-4, 1, &o.rtol) != 0)
-                return SSI_EXIT_USAGE;
-            break;
-        case OPT_START:
-            if (strcmp(optarg, "kb") == 0) {
-                start = SSI_TH_START_KB;
-            } else if (strcmp(optarg, "rest") == 0) {
-                start = SSI_TH_START_REST;
-            } else {
-                ssi_opt_error("--start: invalid value '%s': expected kb or "
-                              "rest", optarg);
-                return SSI_EXIT_USAGE;
-            }
-            break;
-        case OPT_STEPPER: {
-            int s, found = -1;
-            for (s = 0; s < SSI_TH_STEPPER_COUNT; ++s)
-                if (strcmp(optarg, ssi_th_stepper_name(s)) == 0)
-                    found = s;
-            if (found < 0) {
-                ssi_opt_error("--stepper: invalid value '%s': expected "
-                              "rk4imp, bsimp or msbdf", optarg);
-                return SSI_EXIT_USAGE;
-            }
-            o.stepper = found;
-            break;
         }
-        case OPT_NO_LOCATE:
-            o.locate = 0;
-            break;
+        handled = verify_option(&cfg, c, optarg);
+        if (handled < 0)
+            return SSI_EXIT_USAGE;
+        if (handled > 0)
+            continue;
+        switch (c) {
         case '?':
         case ':':
             return ssi_opt_bad_getopt("verify", c, argv, longopts);
@@ -280,7 +504,7 @@ int ssi_cmd_verify(int argc, char **argv)
     }
     if (ssi_opt_model_finish(&mo) != 0)
         return SSI_EXIT_USAGE;
-    if (!have_grid) {
+    if (!cfg.have_grid) {
         ssi_opt_error("verify: missing required option --grid");
         return SSI_EXIT_USAGE;
     }
@@ -289,7 +513,7 @@ int ssi_cmd_verify(int argc, char **argv)
                       "model with a time-domain form", mo.model->name);
         return SSI_EXIT_USAGE;
     }
-    if (ssi_out_open(&out, output) != 0)
+    if (ssi_out_open(&out, cfg.output) != 0)
         return SSI_EXIT_FAILURE;
 
     fputs("omega,A1_kb,A1_th,err_A1,A2_kb,A2_th,err_A2,A3_kb,A3_th,err_A3,"
@@ -297,9 +521,9 @@ int ssi_cmd_verify(int argc, char **argv)
           "err_half1,half2_th,err_half2,mean1_th,"
           "mean2_th,cycles,kb_jump,status\n", out.fp);
     kb_st = ssi_th_kb_start(&kb, mo.model, mo.p,
-                            g.a < VERIFY_OMEGA_START ? g.a : VERIFY_OMEGA_START);
-    for (k = 0; k < g.n; ++k) {
-        const double omega = grid_value(&g, k);
+                            cfg.g.a < VERIFY_OMEGA_START ? cfg.g.a : VERIFY_OMEGA_START);
+    for (k = 0; k < cfg.g.n; ++k) {
+        const double omega = grid_value(&cfg.g, k);
         ssi_th_result r;
         ssi_real resp[6];
         double A[4] = {NAN, NAN, NAN, NAN};
@@ -319,8 +543,8 @@ int ssi_cmd_verify(int argc, char **argv)
         }
         ssi_th_verify_point(mo.model, mo.p, omega,
                             kb_st == SSI_SUCCESS ? kb.z : NULL,
-                            kb_st == SSI_SUCCESS ? start : SSI_TH_START_REST,
-                            &o, &r);
+                            kb_st == SSI_SUCCESS ? cfg.start : SSI_TH_START_REST,
+                            &cfg.o, &r);
         /* A run that stopped without a steady state still has its last
          * cycles; failures of the integration itself have no values. */
         th_ok = r.status == SSI_TH_OK || r.status == SSI_TH_NOSTEADY;
@@ -331,11 +555,7 @@ int ssi_cmd_verify(int argc, char **argv)
         if (kb_st != SSI_SUCCESS || r.status != SSI_TH_OK)
             ++failures;
 
-        {
-            char buf[40];
-            ssi_opt_format_double(buf, sizeof buf, omega);
-            fputs(buf, out.fp);
-        }
+        put_omega(out.fp, omega);
         for (j = 0; j < 4; ++j) {
             double th = th_ok ? r.amp[j] : NAN;
             put_field(out.fp, A[j]);
@@ -362,7 +582,7 @@ int ssi_cmd_verify(int argc, char **argv)
         return SSI_EXIT_FAILURE;
     if (failures > 0) {
         ssi_opt_error("verify: %d of %ld points did not reach a steady state "
-                      "or KB solution (see the status column)", failures, g.n);
+                      "or KB solution (see the status column)", failures, cfg.g.n);
         return SSI_EXIT_NOCONV;
     }
     return SSI_EXIT_OK;

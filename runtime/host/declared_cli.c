@@ -20,9 +20,11 @@ enum { DM_OPT_MODEL = 900, DM_OPT_OMEGA, DM_OPT_HELP, DM_OPT_OMIN, DM_OPT_OMAX }
 
 /* What a subcommand takes besides the model's inputs. */
 typedef struct dm_args {
-    const char *cmd;           /* "solve" or "peak"                          */
+    const char *cmd;           /* "solve", "peak" or the caller's            */
     int range;                 /* 1: --omega-min/--omega-max, 0: --omega     */
     double omega, omin, omax;
+    const ssi_dm_extra *x;     /* non-NULL: the caller's options instead of
+                                  --omega or the range                       */
 } dm_args;
 
 const char *ssi_dm_cli_model_arg(int argc, char **argv)
@@ -80,7 +82,9 @@ static void usage(const ssi_dmodel *m, const dm_args *a, FILE *fp)
     int i;
     char range[160], def[40];
 
-    if (a->range)
+    if (a->x != NULL)
+        a->x->usage(m, fp);
+    else if (a->range)
         fprintf(fp, "Usage: ssi peak --model %s [--omega-min A] [--omega-max B] [model options]\n"
                     "Peak ductility mu_e = max over Omega of |delta_e|/yield_e of every element of the\n"
                     "declared model %s (%s), from %s, by continuation over [A, B].\n\nOptions:\n"
@@ -107,9 +111,9 @@ static void usage(const ssi_dmodel *m, const dm_args *a, FILE *fp)
  * exit status. */
 static int parse(const ssi_dmodel *m, int argc, char **argv, dm_args *a, double *in)
 {
-    struct option opts[SSI_DM_NIN_MAX + 6];
+    struct option opts[SSI_DM_NIN_MAX + SSI_DM_EXTRA_MAX + 6];
     const char *given[SSI_DM_NIN_MAX];
-    int i, code, have_omega = 0;
+    int i, code, have_omega = 0, nx = 0;
 
     for (i = 0; i < m->n_in; ++i) {
         opts[i].name = m->inputs[i].name;
@@ -119,7 +123,10 @@ static int parse(const ssi_dmodel *m, int argc, char **argv, dm_args *a, double 
         given[i] = NULL;
     }
     opts[i++] = (struct option){"model", required_argument, NULL, DM_OPT_MODEL};
-    if (a->range) {
+    if (a->x != NULL) {
+        for (nx = 0; nx < SSI_DM_EXTRA_MAX && a->x->opts[nx].name != NULL; ++nx)
+            opts[i++] = a->x->opts[nx];
+    } else if (a->range) {
         opts[i++] = (struct option){"omega-min", required_argument, NULL, DM_OPT_OMIN};
         opts[i++] = (struct option){"omega-max", required_argument, NULL, DM_OPT_OMAX};
     } else {
@@ -137,6 +144,12 @@ static int parse(const ssi_dmodel *m, int argc, char **argv, dm_args *a, double 
         }
         if (code == DM_OPT_MODEL)
             continue;
+        if (a->x != NULL && code >= SSI_DM_OPT_EXTRA && code < DM_OPT_MODEL) {
+            int rc = a->x->handle(code, optarg, a->x->ctx);
+            if (rc != 0)
+                return rc;
+            continue;
+        }
         if (code == DM_OPT_OMEGA) {
             if (ssi_opt_number("omega", optarg, 0.0, 0, INFINITY, 0, &a->omega) != 0)
                 return SSI_EXIT_USAGE;
@@ -167,11 +180,11 @@ static int parse(const ssi_dmodel *m, int argc, char **argv, dm_args *a, double 
         ssi_opt_error("%s: unexpected argument '%s'", a->cmd, argv[optind]);
         return SSI_EXIT_USAGE;
     }
-    if (!a->range && !have_omega) {
+    if (a->x == NULL && !a->range && !have_omega) {
         ssi_opt_error("solve: --omega is required (a frequency ratio in (0, inf))");
         return SSI_EXIT_USAGE;
     }
-    if (a->range && !(a->omin < a->omax)) {
+    if (a->x == NULL && a->range && !(a->omin < a->omax)) {
         ssi_opt_error("--omega-max: invalid value %g: expected a number above --omega-min = %g",
                       a->omax, a->omin);
         return SSI_EXIT_USAGE;
@@ -198,7 +211,7 @@ static int parse(const ssi_dmodel *m, int argc, char **argv, dm_args *a, double 
 }
 
 /* The model, or NULL after a one-line error naming the valid ones. */
-static const ssi_dmodel *find_or_complain(const char *name)
+const ssi_dmodel *ssi_dm_cli_find(const char *name)
 {
     const ssi_dmodel *m = ssi_dm_find(name);
 
@@ -216,6 +229,19 @@ static const ssi_dmodel *find_or_complain(const char *name)
     return m;
 }
 
+int ssi_dm_cli_parse(const ssi_dmodel *m, const char *cmd, int argc, char **argv,
+                     const ssi_dm_extra *x, double *in)
+{
+    dm_args a = {cmd, 0, 0.0, 0.0, 0.0, x};
+
+    return parse(m, argc, argv, &a, in);
+}
+
+void ssi_dm_cli_model_names(FILE *fp)
+{
+    print_models(fp);
+}
+
 static void put_number(double x)
 {
     char buf[40];
@@ -226,9 +252,9 @@ static void put_number(double x)
 
 int ssi_dm_cmd_solve(const char *name, int argc, char **argv)
 {
-    const ssi_dmodel *m = find_or_complain(name);
+    const ssi_dmodel *m = ssi_dm_cli_find(name);
     double in[SSI_DM_NIN_MAX], omega, reached;
-    dm_args a = {"solve", 0, 0.0, 0.0, 0.0};
+    dm_args a = {"solve", 0, 0.0, 0.0, 0.0, NULL};
     ssi_real p[SSI_DM_NP_MAX], z[SSI_NZ_MAX], out[SSI_DM_NOUT_MAX];
     int rc, bad = 0, halvings = 0, i, st;
 
@@ -273,7 +299,7 @@ int ssi_dm_cmd_solve(const char *name, int argc, char **argv)
 
 int ssi_dm_cmd_peak(const char *name, int argc, char **argv)
 {
-    const ssi_dmodel *m = find_or_complain(name);
+    const ssi_dmodel *m = ssi_dm_cli_find(name);
     double in[SSI_DM_NIN_MAX];
     ssi_real p[SSI_DM_NP_MAX];
     ssi_spec_opts so;
@@ -289,6 +315,7 @@ int ssi_dm_cmd_peak(const char *name, int argc, char **argv)
     a.omega = 0.0;
     a.omin = so.omega_min;
     a.omax = so.omega_max;
+    a.x = NULL;
     rc = parse(m, argc, argv, &a, in);
     if (rc >= 0)
         return rc;

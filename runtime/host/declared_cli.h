@@ -6,6 +6,9 @@
 #ifndef SSI_DECLARED_CLI_H
 #define SSI_DECLARED_CLI_H
 
+#include <getopt.h>
+#include <stdio.h>
+
 #include "ssi_declared.h"
 
 /* The NAME of a --model NAME (or --model=NAME) in argv, else NULL. */
@@ -20,6 +23,34 @@ int ssi_dm_cmd_solve(const char *model, int argc, char **argv);
  * the peak ductility of every element over [A, B] (mu_e = max |delta_e|/
  * yield_e along the continuation curve, from the generated kinematics). */
 int ssi_dm_cmd_peak(const char *model, int argc, char **argv);
+
+/* The model named name ('-' and '_' alike), or NULL after a one-line error
+ * naming the valid ones (or saying it has more unknowns than this build). */
+const ssi_dmodel *ssi_dm_cli_find(const char *name);
+
+/* ", "-separated names of the declared models. */
+void ssi_dm_cli_model_names(FILE *fp);
+
+/* A subcommand's own options besides the model's inputs, for
+ * ssi_dm_cli_parse: codes from SSI_DM_OPT_EXTRA up (below 1000), at most
+ * SSI_DM_EXTRA_MAX entries. */
+#define SSI_DM_OPT_EXTRA 500
+#define SSI_DM_EXTRA_MAX 16
+typedef struct ssi_dm_extra {
+    const struct option *opts;   /* terminated by an entry with NULL name  */
+    /* One parsed option: 0, or an exit status after a one-line error. */
+    int (*handle)(int code, const char *arg, void *ctx);
+    void *ctx;
+    /* The usage lines before "--model NAME" and the model options. */
+    void (*usage)(const ssi_dmodel *m, FILE *fp);
+} ssi_dm_extra;
+
+/* Parse argv: --model, -h/--help, x's options and the model's inputs into
+ * in[m->n_in] (defaults first; the whole set validated, a bad value gets
+ * one line naming option, value and range).  Returns -1 to go on, else the
+ * exit status (SSI_EXIT_OK after --help). */
+int ssi_dm_cli_parse(const ssi_dmodel *m, const char *cmd, int argc, char **argv,
+                     const ssi_dm_extra *x, double *in);
 
 /* Continuation of `ssi solve` (ssi.c), for any model. */
 int ssi_solve_continuation(const ssi_model *m, const ssi_real *p, double omega,
