@@ -22,7 +22,7 @@ function(ssi_verify_test name)
   add_test(NAME verify_${name} COMMAND test_verify_${name})
 endfunction()
 
-foreach(t hysteresis harmonic linear bilinear)
+foreach(t hysteresis harmonic linear bilinear declared)
   if(EXISTS ${CMAKE_SOURCE_DIR}/tests/verify/test_${t}.c)
     ssi_verify_test(${t})
   endif()
@@ -32,6 +32,11 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/tests/verify/cli_verify.sh)
   add_test(NAME verify_cli
     COMMAND bash ${CMAKE_SOURCE_DIR}/tests/verify/cli_verify.sh $<TARGET_FILE:ssi>)
 endif()
-add_test(NAME verify_cli_model
-  COMMAND bash ${CMAKE_SOURCE_DIR}/tests/verify/cli_verify_model.sh $<TARGET_FILE:ssi>)
 
+# The long runs of verify_declared (every model and check point over an
+# Omega grid, linear runs from rest at every point): opt-in, ctest -L long.
+option(SSI_LONG_TESTS "register the long verification runs (ctest -L long)" OFF)
+if(SSI_LONG_TESTS)
+  add_test(NAME verify_declared_long COMMAND test_verify_declared --long)
+  set_tests_properties(verify_declared_long PROPERTIES LABELS long TIMEOUT 3600)
+endif()

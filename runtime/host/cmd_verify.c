@@ -277,6 +277,19 @@ static int verify_option(verify_cfg *c, int code, const char *arg)
     }
 }
 
+/* Commit the CSV; the exit status, with one line when points failed. */
+static int verify_finish(ssi_out *out, int failures, long n)
+{
+    if (ssi_out_commit(out) != 0)
+        return SSI_EXIT_FAILURE;
+    if (failures > 0) {
+        ssi_opt_error("verify: %d of %ld points did not reach a steady state "
+                      "or KB solution (see the status column)", failures, n);
+        return SSI_EXIT_NOCONV;
+    }
+    return SSI_EXIT_OK;
+}
+
 static void put_omega(FILE *fp, double omega)
 {
     char buf[40];
@@ -435,14 +448,7 @@ static int verify_declared(const char *name, int argc, char **argv)
         if (ferror(out.fp))
             break;
     }
-    if (ssi_out_commit(&out) != 0)
-        return SSI_EXIT_FAILURE;
-    if (failures > 0) {
-        ssi_opt_error("verify: %d of %ld points did not reach a steady state "
-                      "or KB solution (see the status column)", failures, c.g.n);
-        return SSI_EXIT_NOCONV;
-    }
-    return SSI_EXIT_OK;
+    return verify_finish(&out, failures, c.g.n);
 }
 
 /* ---- the built-in variants ---------------------------------------------- */
@@ -578,12 +584,5 @@ int ssi_cmd_verify(int argc, char **argv)
         if (ferror(out.fp))
             break;
     }
-    if (ssi_out_commit(&out) != 0)
-        return SSI_EXIT_FAILURE;
-    if (failures > 0) {
-        ssi_opt_error("verify: %d of %ld points did not reach a steady state "
-                      "or KB solution (see the status column)", failures, cfg.g.n);
-        return SSI_EXIT_NOCONV;
-    }
-    return SSI_EXIT_OK;
+    return verify_finish(&out, failures, cfg.g.n);
 }
