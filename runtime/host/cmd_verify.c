@@ -307,21 +307,23 @@ static int dm_handle(int code, const char *arg, void *ctx)
 static void dm_usage(const ssi_dmodel *m, FILE *fp)
 {
     fprintf(fp, "Usage: ssi verify --model %s (--omega W | --grid a:b:n) [options] [model options]\n"
-                "KB steady state of the declared model %s (%s, from %s) against\n"
-                "time histories of its first-order form (docs/verification.md) with exact\n"
-                "hysteretic elements.\n\nOptions:\n"
-                "  --omega W                   one frequency ratio w/w_x, in (0, inf)\n"
-                "  --grid a:b:n                frequencies a + k (b - a)/(n - 1); "
-                "0 < a < b, 2 <= n <= 100000 (or a:a:1)\n",
+                "KB steady state of the declared model %s (%s),\nfrom %s, against "
+                "time histories of its first-order form (docs/verification.md)\n"
+                "with exact hysteretic elements.\n\n",
             m->base.name, m->base.name, m->base.description, m->source);
-    fputs(verify_options_help, fp);
-    fputs("\nColumns: per named output X, X_kb, X_th and err_X = (X_kb - X_th)/X_th;\n"
+    fputs("Columns: per named output X, X_kb, X_th and err_X = (X_kb - X_th)/X_th;\n"
           "amplitudes from the first harmonics of the time history, phases with\n"
           "diff_X = X_kb - X_th in radians wrapped to (-pi, pi]; per ductility output\n"
           "also X_peak_th, the true peak max|delta_e|/yield_e over a cycle, and\n"
           "err_X_peak = (X_kb - X_peak_th)/X_peak_th; mean_E_th the cycle mean of\n"
-          "element E (plastic offset).  Exactly one of --omega, --grid.\n"
-          "Exit status: 0 all points ok, 2 bad input, 3 some point failed.\n", fp);
+          "element E (plastic offset).\n"
+          "Exit status: 0 all points ok, 2 bad input, 3 some point failed.\n\n"
+          "Options (exactly one of --omega, --grid):\n"
+          "  --omega W                   one frequency ratio w/w_x, in (0, inf)\n"
+          "  --grid a:b:n                frequencies a + k (b - a)/(n - 1); "
+          "0 < a < b, 2 <= n <= 100000 (or a:a:1)\n", fp);
+    fputs(verify_options_help, fp);
+    fputs("  --model NAME                one of: ", fp);
 }
 
 static double wrap_pi(double x)

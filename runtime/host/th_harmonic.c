@@ -61,11 +61,11 @@ int ssi_th_sys_variant(const ssi_model *m, const ssi_real *p, ssi_th_sys *s)
     for (i = 0; i < n; ++i)
         s->G2[i] = (double)dx[i];
     for (j = 0; j < n; ++j) {
-        x[j] = 1;
+        for (i = 0; i < n; ++i)
+            x[i] = (ssi_real)(i == j);
         m->td_delta(x, p, dl, gm);
         s->Qm[j] = (double)gm[0];
         s->Qm[n + j] = (double)gm[1];
-        x[j] = 0;
     }
     s->acc = (double)p[SSI_P_GA];
     s->alpha[0] = s->alpha[1] = (double)p[SSI_P_ALPHA];
