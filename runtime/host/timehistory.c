@@ -460,6 +460,9 @@ int ssi_th_run_sys(const ssi_th_sys *S, double omega, const ssi_th_opts *o,
         }
         prev_change = change;
     }
+    memcpy(r->x, R.y, sizeof r->x);
+    for (k = 0; k < R.ne; ++k)
+        r->xp[k] = R.c.el[k].xp;
     r->nfev = R.c.nfev;
     r->njev = R.c.njev;
     r->relocations = R.relocations;

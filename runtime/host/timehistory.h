@@ -155,6 +155,9 @@ typedef struct ssi_th_result {
     double half[SSI_TH_NE_MAX]; /* (max - min)/2 of delta_e over the last cycle      */
     double mean[SSI_TH_NE_MAX]; /* mean of delta_e over the last cycle (plastic drift) */
     double change;     /* steady-state measure of the last cycle            */
+    /* The state and the elements' plastic offsets at the end of the run,
+     * tau = cycles T: a start for ssi_th_run_sys that continues it. */
+    double x[SSI_TH_NY_MAX], xp[SSI_TH_NE_MAX];
     int cycles;        /* cycles run                                        */
     long nfev;         /* right-hand side evaluations                       */
     long njev;         /* Jacobian evaluations                              */

@@ -61,6 +61,11 @@
 /* A model at its reduces-to inputs against the target model: the same
  * equations, so only the steady-state tolerance (1e-7) and rounding. */
 #define TOL_REDUCE 1e-6
+/* A steady run continued from its end state: the accuracy of the reference
+ * (docs/verification.md, about 1e-5): the criterion stops at a change of
+ * 1e-7 per cycle, and a slowly contracting transient is farther than that
+ * from its limit (rigid torsional: 75 cycles, 2.6e-6). */
+#define TOL_RESTART 1e-5
 /* A footing mass of 1e-4 M1 (full rank, a stiff extra mode: its time
  * constant m0/C_v is ~1e-6 of the period) against the massless footing:
  * the motion differs by O(m0 Omega^2/K_v), far below the tolerance. */
@@ -82,7 +87,8 @@ static const double omega_nonlinear[] = {1.1};
 static int failures;
 /* CPU seconds per kind of check, for the summary. */
 static double t_linear, t_nonlinear, t_reduce;
-static double worst_freq, worst_harm, worst_lin, worst_band, worst_peak, worst_red;
+static double worst_freq, worst_harm, worst_lin, worst_band, worst_peak, worst_red,
+    worst_restart;
 
 static void fail(const char *fmt, const char *model, const char *where,
                  double err, double tol)
@@ -326,6 +332,31 @@ static void check_linear(const ssi_dmodel *m, const ssi_dm_td *td,
         }
 }
 
+static double result_diff(const ssi_dmodel *ma, const ssi_th_result *a,
+                          const ssi_dmodel *mb, const ssi_th_result *b);
+
+/* A steady state continued from the run's end state and plastic offsets
+ * (tau = cycles T, the forcing's phase 0) stays there: the start-from-a-
+ * state API that perturbation and stability runs use. */
+static void check_restart(const ssi_dmodel *m, const ssi_dm_td *td, double w,
+                          const ssi_th_result *r, const char *where)
+{
+    ssi_th_opts o;
+    ssi_th_init init;
+    ssi_th_result r2;
+    double e;
+
+    ssi_th_opts_default(&o);
+    memcpy(init.x, r->x, sizeof init.x);
+    memcpy(init.xp, r->xp, sizeof init.xp);
+    ssi_th_run_sys(&td->sys, w, &o, &init, &r2);
+    e = result_diff(m, &r2, m, r);
+    note(&worst_restart, e);
+    if (r2.status != SSI_TH_OK || r2.cycles > r->cycles || !(e >= 0.0 && e <= TOL_RESTART))
+        fail("restart from the end state: rel diff %.3g > %.3g (or slower than the first run)",
+             m->base.name, where, e, TOL_RESTART);
+}
+
 /* strict: the band and a steady state are required; else (the --long
  * survey over Omega, where no band is documented for every model and a
  * response need not be periodic) only a run without integration failure,
@@ -359,6 +390,8 @@ static void check_nonlinear(const ssi_dmodel *m, const ssi_dm_td *td,
         printf("  %-16s %-24s W=%g: KB error, first harmonics %.3g, true "
                "peaks %.3g (%d cycles, %s)\n", m->base.name, where, ws[wi], e,
                ep, r.cycles, ssi_th_status_name(r.status));
+        if (strict && wi == 0 && r.status == SSI_TH_OK)
+            check_restart(m, td, ws[wi], &r, where);
         if (r.status != SSI_TH_OK || !(e <= TOL_BAND) || !(ep <= TOL_BAND_PEAK)) {
             const int hard = strict || (r.status != SSI_TH_OK && r.status != SSI_TH_NOSTEADY);
             failures += hard;
@@ -605,9 +638,10 @@ int main(int argc, char **argv)
     printf("verify_declared: worst first-order vs direct %.2e (tol %g), "
            "harmonic vs KB %.2e (tol %g), linear time history %.2e (tol %g), "
            "KB vs nonlinear time history %.3g (band %g), vs true peaks %.3g "
-           "(band %g), reduces-to %.2e (tol %g)\n", worst_freq, TOL_FREQ,
-           worst_harm, TOL_HARM, worst_lin, TOL_LINEAR, worst_band, TOL_BAND,
-           worst_peak, TOL_BAND_PEAK, worst_red, TOL_REDUCE);
+           "(band %g), reduces-to %.2e (tol %g), restart %.2e (tol %g)\n",
+           worst_freq, TOL_FREQ, worst_harm, TOL_HARM, worst_lin, TOL_LINEAR,
+           worst_band, TOL_BAND, worst_peak, TOL_BAND_PEAK, worst_red,
+           TOL_REDUCE, worst_restart, TOL_RESTART);
     printf("verify_declared: CPU s: linear time histories %.1f, nonlinear %.1f, "
            "reduces-to %.1f\n", t_linear, t_nonlinear, t_reduce);
     printf("verify_declared: %s\n", failures == 0 ? "PASS" : "FAIL");
