@@ -1,9 +1,12 @@
 # Verification feature: `ssi verify` (KB steady state against time histories
-# of the generated time-domain equations with exact hysteretic elements),
-# the library behind it (ssi_th) and its tests under tests/verify/.
-add_library(ssi_th STATIC runtime/host/timehistory.c runtime/host/hysteresis.c)
+# of the time-domain equations with exact hysteretic elements, for the
+# built-in variants and the declared models), the library behind it
+# (ssi_th) and its tests under tests/verify/.
+add_library(ssi_th STATIC runtime/host/timehistory.c runtime/host/th_harmonic.c
+                          runtime/host/th_kb.c runtime/host/dm_timedomain.c
+                          runtime/host/hysteresis.c)
 target_include_directories(ssi_th PUBLIC runtime/host)
-target_link_libraries(ssi_th PUBLIC ssi_core PkgConfig::GSL m)
+target_link_libraries(ssi_th PUBLIC ssi_models ssi_core PkgConfig::GSL m)
 target_compile_options(ssi_th PRIVATE ${SSI_WARN})
 
 target_sources(ssi PRIVATE runtime/host/cmd_verify.c)
@@ -19,7 +22,7 @@ function(ssi_verify_test name)
   add_test(NAME verify_${name} COMMAND test_verify_${name})
 endfunction()
 
-foreach(t hysteresis harmonic linear bilinear)
+foreach(t hysteresis harmonic linear bilinear declared)
   if(EXISTS ${CMAKE_SOURCE_DIR}/tests/verify/test_${t}.c)
     ssi_verify_test(${t})
   endif()
@@ -28,4 +31,12 @@ endforeach()
 if(EXISTS ${CMAKE_SOURCE_DIR}/tests/verify/cli_verify.sh)
   add_test(NAME verify_cli
     COMMAND bash ${CMAKE_SOURCE_DIR}/tests/verify/cli_verify.sh $<TARGET_FILE:ssi>)
+endif()
+
+# The long runs of verify_declared (every model and check point over an
+# Omega grid, linear runs from rest at every point): opt-in, ctest -L long.
+option(SSI_LONG_TESTS "register the long verification runs (ctest -L long)" OFF)
+if(SSI_LONG_TESTS)
+  add_test(NAME verify_declared_long COMMAND test_verify_declared --long)
+  set_tests_properties(verify_declared_long PROPERTIES LABELS long TIMEOUT 3600)
 endif()

@@ -781,6 +781,24 @@ static void ssi_dm_two_storey_forms(const ssi_real *z, const ssi_real *p, ssi_re
     w[11] = z7;
 }
 
+static const char *const ssi_dm_two_storey_law_names[4] = {
+    "bilinear",
+    "bilinear",
+    "bilinear",
+    "bilinear",
+};
+
+/* a[e] = the argument of element e's law (bilinear(alpha): alpha). */
+static void ssi_dm_two_storey_law_args(const ssi_real *p, ssi_real *a)
+{
+    const ssi_real in_alpha = p[4];
+    /* intermediate terms (0) */
+    a[0] = in_alpha;
+    a[1] = in_alpha;
+    a[2] = in_alpha;
+    a[3] = in_alpha;
+}
+
 /* The uneliminated system (runtime/core/ssi_dmodel.h), nf = 7, ne = 4. */
 static void ssi_dm_two_storey_td_matrices(const ssi_real *p, ssi_real *M, ssi_real *C,
     ssi_real *K, ssi_real *G0, ssi_real *G1, ssi_real *G2, ssi_real *E, ssi_real *D,
@@ -1094,17 +1112,6 @@ static void ssi_dm_two_storey_td_matrices(const ssi_real *p, ssi_real *M, ssi_re
     }
 }
 
-/* Each element's law parameter (the argument of its law). */
-static void ssi_dm_two_storey_law_params(const ssi_real *p, ssi_real *a)
-{
-    const ssi_real in_alpha = p[4];
-    /* intermediate terms (0) */
-    a[0] = in_alpha;
-    a[1] = in_alpha;
-    a[2] = in_alpha;
-    a[3] = in_alpha;
-}
-
 static const int ssi_dm_two_storey_laws[4] = { SSI_LAW_BILINEAR, SSI_LAW_BILINEAR, SSI_LAW_BILINEAR, SSI_LAW_BILINEAR };
 
 static const char *const ssi_dm_two_storey_z_names[8] = {
@@ -1176,6 +1183,8 @@ static const char *const ssi_dm_two_storey_dof_names[7] = {
     "theta_2",
 };
 
+static const int ssi_dm_two_storey_massless[7] = { 1, 1, 1, 0, 0, 0, 0 };
+
 static const int ssi_dm_two_storey_structure[4] = { 3, 4, 5, 6 };
 
 static const char *const ssi_dm_two_storey_element_names[4] = {
@@ -1219,7 +1228,8 @@ const ssi_dmodel ssi_dmodel_two_storey = {
     6, ssi_dm_two_storey_forms,
     10, ssi_dm_two_storey_outputs,
     ssi_dm_two_storey_td_matrices,
-    ssi_dm_two_storey_laws, ssi_dm_two_storey_law_params,
+    ssi_dm_two_storey_laws,
     2, ssi_dm_two_storey_check_names, ssi_dm_two_storey_checks,
-    0, 0
+    0, 0,
+    ssi_dm_two_storey_law_names, ssi_dm_two_storey_law_args, ssi_dm_two_storey_massless
 };

@@ -58,7 +58,7 @@ int ssi_hb_init(ssi_hb *s, const ssi_dmodel *m, const ssi_real *p, int H,
     ne = m->base.ne;
     if (ns < 1 || ns > SSI_HB_NS_MAX || ne < 0 || ne > SSI_HB_NE_MAX ||
         m->base.sigma == 0 || m->base.kinematics == 0 ||
-        (ne > 0 && (m->laws == 0 || m->law_params == 0)))
+        (ne > 0 && (m->laws == 0 || m->law_args == 0)))
         return SSI_EBADMODEL;
     for (e = 0; e < ne; e++)
         if (m->laws[e] != SSI_LAW_BILINEAR)
@@ -117,7 +117,7 @@ int ssi_hb_init(ssi_hb *s, const ssi_dmodel *m, const ssi_real *p, int H,
         }
     }
     if (ne > 0) {
-        m->law_params(p, s->lawp);
+        m->law_args(p, s->lawp);
         for (e = 0; e < ne; e++)
             if (!(s->lawp[e] >= SSI_C(0.0) && s->lawp[e] <= SSI_C(1.0)))
                 return SSI_EBADPARAM;

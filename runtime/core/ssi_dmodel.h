@@ -77,12 +77,10 @@ typedef struct ssi_dmodel {
                         ssi_real *K, ssi_real *G0, ssi_real *G1, ssi_real *G2,
                         ssi_real *E, ssi_real *D, ssi_real *ky,
                         ssi_real *scale, ssi_real *acc);
-    /* The hysteretic law of each element (enum ssi_law; base.ne entries) and
-     * law_params(p, a): a[base.ne] = each element's law parameter, the
-     * argument of its law in the model file (alpha of bilinear(alpha)).
-     * NULL when base.ne == 0. */
+    /* The hysteretic law of each element (enum ssi_law; base.ne entries;
+     * NULL when base.ne == 0), for dispatch without names; law_names and
+     * law_args below give its name and argument. */
     const int *laws;
-    void (*law_params)(const ssi_real *p, ssi_real *a);
     /* Check points of the model file: n_check full input vectors. */
     int n_check;
     const char *const *check_names;
@@ -91,6 +89,18 @@ typedef struct ssi_dmodel {
      * NULL; the inputs of that model take the values of the same name. */
     const char *reduces_to;
     const double *reduce_in;
+    /* Element laws, for the time-domain elements: law_names[base.ne] names
+     * each element's law (a row of the law table of derive/reduce.cpp, e.g.
+     * "bilinear"), law_args(p, a) gives a[base.ne], the argument of each
+     * (bilinear(alpha): the post-yield stiffness ratio alpha).  NULL when
+     * base.ne == 0. */
+    const char *const *law_names;
+    void (*law_args)(const ssi_real *p, ssi_real *a);
+    /* massless[nf]: 1 where the dof line says `massless`.  Such a DOF has
+     * no inertia of its own: ssi-derive checks (exactly, at a generic
+     * point) that its column of M is a combination of the other DOFs'
+     * columns, so each one lowers the rank of M by one at every input. */
+    const int *massless;
 } ssi_dmodel;
 
 /* Layout of the nsigma = 2 (ns^2 + ns + ns ne) coefficients (ne = base.ne): complex

@@ -85,7 +85,7 @@ int ssi_hb_point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
     ssi_hb_first(&w->s, r->X, z1);
     ssi_dm_outputs(m, z1, p, r->out);
     if (m->base.ne > 0)
-        m->law_params(p, alpha);
+        m->law_args(p, alpha);
     /* the element states at the solution */
     st = ssi_hb_residual(&w->s, omega, r->X, w->s.R, 0, 0);
     for (e = 0; st == SSI_SUCCESS && e < m->base.ne; e++) {
