@@ -60,3 +60,11 @@ target_compile_options(hb_element_bench PRIVATE ${SSI_WARN} -Werror)
 
 # The command line of harmonic balance (tests/hb/cli_hb.sh).
 add_test(NAME hb_cli COMMAND bash ${CMAKE_SOURCE_DIR}/tests/hb/cli_hb.sh $<TARGET_FILE:ssi>)
+
+# Floquet stability of HB orbits (host, GSL) against perturbed time histories.
+target_sources(ssi_hb_host PRIVATE runtime/host/hb_floquet.c)
+target_link_libraries(ssi_hb_host PUBLIC ssi_th PkgConfig::GSL)
+add_executable(test_verify_hb_floquet tests/verify/test_hb_floquet.c)
+target_link_libraries(test_verify_hb_floquet PRIVATE ssi_hb_host m)
+target_compile_options(test_verify_hb_floquet PRIVATE ${SSI_WARN} -Werror)
+add_test(NAME verify_hb_floquet COMMAND test_verify_hb_floquet)

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "dm_timedomain.h"
 #include "hb_point.h"
 #include "options.h"
 
@@ -97,6 +98,19 @@ int ssi_hb_point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
         r->history[e] = alpha[e] < 1.0 && (!in->yielding || alpha[e] == 0.0);
     }
     r->status = st;
+    r->stable = -1;
+    r->rho = NAN;
+    if (st == SSI_SUCCESS) {
+        /* the verdict from the model's own time-domain equations */
+        static ssi_dm_td td;
+        ssi_floquet fl;
+
+        if (ssi_dm_td_build(m, p, &td) == SSI_TH_OK &&
+            ssi_hb_floquet(&td.sys, &w->s, omega, r->X, &fl) == SSI_SUCCESS) {
+            r->stable = fl.stable;
+            r->rho = fl.rho;
+        }
+    }
     return st;
 }
 
@@ -128,7 +142,8 @@ void ssi_hb_csv_header(FILE *fp, const ssi_dmodel *m)
         fprintf(fp, ",mu%d", e + 1);
     for (e = 0; e < m->base.ne; e++)
         fprintf(fp, ",mean%d", e + 1);
-    fputs(",top_harmonic,status,residual,neutral,history_dependent,warning\n", fp);
+    fputs(",top_harmonic,status,stable,floquet_rho,residual,neutral,history_dependent,warning\n",
+          fp);
 }
 
 static void put(FILE *fp, double x)
@@ -156,7 +171,9 @@ void ssi_hb_csv_row(FILE *fp, const ssi_hb_point *r)
     for (e = 0; e < m->base.ne; e++)
         ok ? put(fp, r->mean[e]) : (void)fputc(',', fp);
     ok ? put(fp, r->top) : (void)fputc(',', fp);
-    fprintf(fp, ",%s", ssi_status_name(r->status));
+    fprintf(fp, ",%s,%s", ssi_status_name(r->status),
+            !ok || r->stable < 0 ? "undetermined" : r->stable ? "stable" : "unstable");
+    ok && isfinite(r->rho) ? put(fp, r->rho) : (void)fputc(',', fp);
     put(fp, r->rnorm);
     fprintf(fp, ",%d,", r->ngauge);
     for (e = 0; ok && e < m->base.ne; e++)

@@ -10,6 +10,7 @@
 #include <stdio.h>
 
 #include "ssi_declared.h"
+#include "hb_floquet.h"
 #include "ssi_hb.h"
 
 /* The top harmonic above this fraction of the first gets a warning. */
@@ -30,6 +31,8 @@ typedef struct ssi_hb_point {
     double top;                 /* ssi_hb_top_harmonic                      */
     double rnorm;               /* max |R| of the harmonic equations        */
     int ngauge;                 /* neutral mean directions pinned           */
+    int stable;                 /* Floquet verdict (hb_floquet.h): 1, 0, -1 */
+    double rho;                 /* largest non-neutral |multiplier|         */
 } ssi_hb_point;
 
 /* Workspace for any compiled model at any order (host heap). */
@@ -48,9 +51,9 @@ int ssi_hb_point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
                        double omega, const ssi_real *z_kb, int H, int odd,
                        ssi_hb_point *r);
 
-/* CSV: "omega,<named outputs>,mu1..,mean1..,top_harmonic,status,residual,
- * neutral,history_dependent,warning" (a named output called like a peak
- * column gets the suffix _h1). */
+/* CSV: "omega,<named outputs>,mu1..,mean1..,top_harmonic,status,stable,
+ * floquet_rho,residual,neutral,history_dependent,warning" (a named output
+ * called like a peak column gets the suffix _h1). */
 void ssi_hb_csv_header(FILE *fp, const ssi_dmodel *m);
 void ssi_hb_csv_row(FILE *fp, const ssi_hb_point *r);
 

@@ -14,9 +14,9 @@ pt=(--chi 5 --ebar 0.35 --omega-theta 1.3 --alpha 0.05 --h-ratio 2)
 
 out=$("$ssi" solve --model paper --omega 1.1 "${pt[@]}" --harmonics 15) || fail "H=15 exit $?"
 [ "$(echo "$out" | head -1)" = \
-  "omega,A1,phi1,A2,phi2,A3,A4,mu1,mu2,mean1,mean2,top_harmonic,status,residual,neutral,history_dependent,warning" ] \
+  "omega,A1,phi1,A2,phi2,A3,A4,mu1,mu2,mean1,mean2,top_harmonic,status,stable,floquet_rho,residual,neutral,history_dependent,warning" ] \
     || fail "paper header: $(echo "$out" | head -1)"
-echo "$out" | tail -1 | awk -F, '$13 != "ok" || $12 <= 0 || $12 > 1e-3 || $14 > 1e-9 { exit 1 }' \
+echo "$out" | tail -1 | awk -F, '$13 != "ok" || $12 <= 0 || $12 > 1e-3 || $14 != "stable" || $15 >= 1 || $16 > 1e-9 { exit 1 }' \
     || fail "H=15 row: $(echo "$out" | tail -1)"
 
 # H = 1 is KB: the first seven columns of the KB solve to 1e-10
@@ -37,12 +37,12 @@ awk -F, 'NR > 1 && $2 > 0 { a = sqrt($3 * $3 + $4 * $4); d = a - $5; if (d < 0) 
 
 # alpha = 0: both means are neutral and pinned; peaks reported history-dependent
 row=$("$ssi" solve --model paper --omega 0.9 --alpha 0 --harmonics 7 | tail -1)
-echo "$row" | awk -F, '$15 != 2 || $16 != "R1;R2" { exit 1 }' || fail "alpha=0 gauge: $row"
+echo "$row" | awk -F, '$17 != 2 || $18 != "R1;R2" || $14 != "stable" { exit 1 }' || fail "alpha=0 gauge: $row"
 
 # every declared model solves at a non-default frequency
 for m in $("$ssi" solve --model nonexistent --omega 1 2>&1 | sed 's/.*expected one of: //; s/,//g'); do
     r=$("$ssi" solve --model "$m" --omega 0.85 --harmonics 5 | tail -1)
-    case "$r" in *,ok,*) ;; *) fail "$m H=5: $r" ;; esac
+    case "$r" in *,ok,stable,*) ;; *) fail "$m H=5: $r" ;; esac
 done
 
 expect_bad() {
