@@ -68,3 +68,9 @@ add_executable(test_verify_hb_floquet tests/verify/test_hb_floquet.c)
 target_link_libraries(test_verify_hb_floquet PRIVATE ssi_hb_host m)
 target_compile_options(test_verify_hb_floquet PRIVATE ${SSI_WARN} -Werror)
 add_test(NAME verify_hb_floquet COMMAND test_verify_hb_floquet)
+
+# The error-versus-H table of docs/harmonic-balance.md (not a test):
+#   build/hb_error_table
+add_executable(hb_error_table tests/verify/hb_error_table.c)
+target_link_libraries(hb_error_table PRIVATE ssi_hb ssi_th m)
+target_compile_options(hb_error_table PRIVATE ${SSI_WARN} -Werror)

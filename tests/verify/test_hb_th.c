@@ -48,7 +48,9 @@ static int hb(const ssi_dmodel *m, const ssi_real *p, double w, const ssi_real *
         ssi_hb_element_coefs(&s, X, e, c);
         q[4 + 2 * e] = c[1];
         q[5 + 2 * e] = -c[2];
-        peak[e] = s.info[e].peak;
+        /* an element that stays elastic has a history-dependent peak
+         * (docs/harmonic-balance.md, "Gauge"): its half range instead */
+        peak[e] = s.info[e].yielding ? s.info[e].peak : -0.5 * (s.info[e].dmax - s.info[e].dmin);
     }
     return 0;
 }
@@ -128,8 +130,11 @@ int main(void)
                     for (j = 0; j < 4; j++)
                         e = fmax(e, hypot(q[2 * j] - th[2 * j], q[2 * j + 1] - th[2 * j + 1]) /
                                         hypot(th[2 * j], th[2 * j + 1]));
-                    for (j = 0; j < 2; j++)
-                        e = fmax(e, fabs(pk[j] - thpk[j]) / thpk[j]);
+                    for (j = 0; j < 2; j++) {
+                        const double ref = pk[j] < 0.0 ? r.half[j] : thpk[j];
+
+                        e = fmax(e, fabs(fabs(pk[j]) - ref) / ref);
+                    }
                     if (e > worst[oi])
                         worst[oi] = e;
                     if (!(e <= tol[oi])) {
