@@ -149,15 +149,15 @@ int ssi_hurwitz_stable(int n, const ssi_real *c)
     return 1;
 }
 
-int ssi_slow_flow_stable(int nz, ssi_real omega, const ssi_real *J)
+int ssi_slow_flow_matrix(int nz, ssi_real omega, const ssi_real *J,
+                         ssi_real *S)
 {
-    ssi_real S[SSI_NZ_MAX * SSI_NZ_MAX], c[SSI_NZ_MAX];
     ssi_real f;
     int k, j;
 
-    if (J == 0 || nz < 2 || nz > SSI_NZ_MAX || (nz % 2) != 0 ||
+    if (J == 0 || S == 0 || nz < 2 || nz > SSI_NZ_MAX || (nz % 2) != 0 ||
         !(omega > SSI_C(0.0)) || !ssi_all_finite(nz * nz, J))
-        return -1;
+        return SSI_EBADPARAM;
     f = SSI_C(1.0) / (SSI_C(2.0) * omega);
     /* S = (1/(2 Omega)) R J, R = blockdiag([[0,-1],[1,0]]): from
      * X' = i E/(2 Omega), Xr' = -Im E/(2 Omega), Xi' = Re E/(2 Omega). */
@@ -166,7 +166,15 @@ int ssi_slow_flow_stable(int nz, ssi_real omega, const ssi_real *J)
             S[k * nz + j] = -f * J[(k + 1) * nz + j];
             S[(k + 1) * nz + j] = f * J[k * nz + j];
         }
-    if (ssi_charpoly(nz, S, c) != SSI_SUCCESS || !ssi_all_finite(nz, c))
+    return SSI_SUCCESS;
+}
+
+int ssi_slow_flow_stable(int nz, ssi_real omega, const ssi_real *J)
+{
+    ssi_real S[SSI_NZ_MAX * SSI_NZ_MAX], c[SSI_NZ_MAX];
+
+    if (ssi_slow_flow_matrix(nz, omega, J, S) != SSI_SUCCESS ||
+        ssi_charpoly(nz, S, c) != SSI_SUCCESS || !ssi_all_finite(nz, c))
         return -1;
     return ssi_hurwitz_stable(nz, c);
 }

@@ -164,6 +164,15 @@ int ssi_hurwitz_stable(int n, const ssi_real *c);
  */
 int ssi_slow_flow_stable(int nz, ssi_real omega, const ssi_real *J);
 
+/*
+ * The matrix S of the slow flow that ssi_slow_flow_stable tests, into
+ * S[nz*nz] (row-major), for diagnostics and the tests' comparison of its
+ * eigenvalues with an independent linearisation.  Returns SSI_SUCCESS, or
+ * SSI_EBADPARAM for the inputs ssi_slow_flow_stable calls undetermined.
+ */
+int ssi_slow_flow_matrix(int nz, ssi_real omega, const ssi_real *J,
+                         ssi_real *S);
+
 #ifdef __cplusplus
 }
 #endif
