@@ -27,6 +27,7 @@ function(ssi_spectrum_test name)
 endfunction()
 
 ssi_spectrum_test(stability)
+ssi_spectrum_test(slow_flow)
 ssi_spectrum_test(cont_fold)
 ssi_spectrum_test(cont_building host)
 ssi_spectrum_test(peak host)

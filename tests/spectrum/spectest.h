@@ -1,7 +1,7 @@
 /*
  * Shared helpers of the spectrum tests: the independent solvers and checks
- * the continuation is held against (GSL's MINPACK HYBRD root finder, GSL
- * nonsymmetric eigenvalues of the slow-flow Jacobian) and a pass/fail tally.
+ * the continuation is held against (GSL's MINPACK HYBRD root finder; the
+ * independent slow flow is slowflow.h) and a pass/fail tally.
  */
 #ifndef SSI_SPECTEST_H
 #define SSI_SPECTEST_H
@@ -11,7 +11,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#include <gsl/gsl_eigen.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_matrix.h>
 #include <gsl/gsl_multiroots.h>
@@ -116,38 +115,6 @@ static inline double st_maxdiff(int n, const double *a, const double *b)
         if (!(fabs(a[i] - b[i]) <= d))
             d = fabs(a[i] - b[i]);
     return d;
-}
-
-/* ---- stability by eigenvalues (GSL), independent of Routh-Hurwitz -------- */
-/* Largest real part of the eigenvalues of the slow-flow matrix
- * S = (1/(2 Omega)) R J (see ssi_continuation.h). */
-static inline double st_max_real_eig(int n, double omega, const double *J)
-{
-    gsl_matrix *S = gsl_matrix_alloc((size_t)n, (size_t)n);
-    gsl_vector_complex *ev = gsl_vector_complex_alloc((size_t)n);
-    gsl_eigen_nonsymm_workspace *w = gsl_eigen_nonsymm_alloc((size_t)n);
-    double mx = -INFINITY;
-    int k, j;
-
-    for (k = 0; k < n; k += 2)
-        for (j = 0; j < n; j++) {
-            gsl_matrix_set(S, (size_t)k, (size_t)j,
-                           -J[(k + 1) * n + j] / (2.0 * omega));
-            gsl_matrix_set(S, (size_t)k + 1, (size_t)j,
-                           J[k * n + j] / (2.0 * omega));
-        }
-    if (gsl_eigen_nonsymm(S, ev, w) == GSL_SUCCESS)
-        for (k = 0; k < n; k++) {
-            double re = GSL_REAL(gsl_vector_complex_get(ev, (size_t)k));
-            if (re > mx)
-                mx = re;
-        }
-    else
-        mx = NAN;
-    gsl_eigen_nonsymm_free(w);
-    gsl_vector_complex_free(ev);
-    gsl_matrix_free(S);
-    return mx;
 }
 
 #endif

@@ -6,6 +6,7 @@
  */
 #include <stdlib.h>
 
+#include "slowflow.h"
 #include "spectest.h"
 #include "spectrum.h"
 
@@ -50,9 +51,11 @@ static int run(const struct combo *cb, st_tally *t)
     struct collect col = {rows, 0, 20000}, gcol = {grows, 0, 4 * NGRID};
     ssi_grid g = {0.05, 3.0, NGRID};
     double worst_h = 0.0, worst_f = 0.0, worst_sweep = 0.0, zs[4];
-    int i, rc, below = 0, above = 0, eigbad = 0, hybrd_fail = 0;
+    int i, rc, below = 0, above = 0, hybrd_fail = 0;
+    sf_stats sfs;
     int f0 = t->failures;
 
+    sf_stats_init(&sfs);
     ssi_inputs_default(&in);
     in.alpha = cb->alpha;
     in.chi = cb->chi;
@@ -76,21 +79,19 @@ static int run(const struct combo *cb, st_tally *t)
 
     for (i = 0; i < col.n; i++) {
         const ssi_spec_row *r = &rows[i];
-        double z[4], F[4], J[16], zh[4], fn, d, ev;
+        double z[4], F[4], zh[4], fn, d;
         int j;
         if (r->status != SSI_SUCCESS)
             continue; /* counted by the continuation check above */
         for (j = 0; j < 4; j++)
             z[j] = r->z[j];
-        cb->m->residual(r->omega, z, p, F, J, NULL);
+        cb->m->residual(r->omega, z, p, F, NULL, NULL);
         for (j = 0; j < 4; j++)
             if (!(fabs(F[j]) <= worst_f))
                 worst_f = fabs(F[j]);
         below += r->resp[4] < 1.0 || r->resp[5] < 1.0;
         above += r->resp[4] > 1.0 || r->resp[5] > 1.0;
-        ev = st_max_real_eig(4, r->omega, J);
-        if (fabs(ev) > 1e-9 && (ev < 0.0) != (r->stable == 1))
-            eigbad++;
+        sf_check_point(cb->m, p, r->omega, z, r->stable, &sfs);
         /* HYBRD from the previous point (the start this step used). */
         if (i > 0)
             for (j = 0; j < 4; j++)
@@ -140,7 +141,7 @@ static int run(const struct combo *cb, st_tally *t)
            cb->m->name, cb->alpha, cb->chi, cb->h_ratio, cb->ebar, cb->ga,
            col.n, sum.folds, sum.retries, worst_f, worst_h, hybrd_fail,
            sum.folds == 0 ? worst_sweep : NAN,
-           below && above ? "crossed" : "not crossed", eigbad);
+           below && above ? "crossed" : "not crossed", sfs.mismatches);
     st_check(t, worst_f <= TOL_F, "residual %.2e > %.0e", worst_f, TOL_F);
     st_check(t, worst_h <= TOL_Z, "HYBRD difference %.2e > %.0e", worst_h,
              TOL_Z);
@@ -149,7 +150,13 @@ static int run(const struct combo *cb, st_tally *t)
              worst_sweep, TOL_Z);
     st_check(t, cb->alpha == 1.0 || (below && above),
              "nonlinear case did not cross the yield kink |delta| = 1");
-    st_check(t, eigbad == 0, "%d stability verdicts differ from GSL", eigbad);
+    st_check(t, sfs.mismatches == 0 && sfs.failed == 0,
+             "%d stability verdicts differ from the independent slow flow "
+             "(%d failed)", sfs.mismatches, sfs.failed);
+    st_check(t, sfs.compared >= col.n * 4 / 5, "slow flow: %d of %d compared",
+             sfs.compared, col.n);
+    st_check(t, sfs.worst_eig <= SF_TOL,
+             "slow-flow eigenvalues differ by %.2e kappa|A|", sfs.worst_eig);
     return t->failures == f0;
 }
 

@@ -8,6 +8,7 @@
 
 #include <gsl/gsl_poly.h>
 
+#include "slowflow.h"
 #include "spectest.h"
 
 /*
@@ -140,7 +141,8 @@ int main(void)
     ssi_cont_opts o;
     ssi_cont c;
     double wf[5], af[5], z0[2] = {0.0, 0.0};
-    double worst_g = 0.0, worst_h = 0.0, worst_eig = 0.0;
+    double worst_g = 0.0, worst_h = 0.0;
+    sf_stats sfs;
     int nf, n = 0, rc, i, k, nb[3] = {0, 0, 0}, badstab[3] = {0, 0, 0};
     int folds_seen = 0, hybrd_checked = 0;
     st_tally t = {0, 0};
@@ -149,6 +151,7 @@ int main(void)
     p[SSI_DUFFING_GAMMA] = GAMMA;
     p[SSI_DUFFING_F] = FAMP;
 
+    sf_stats_init(&sfs);
     nf = closed_form_folds(wf, af, 5);
     st_check(&t, nf == 2, "closed form: expected 2 folds, got %d", nf);
     if (nf != 2)
@@ -183,7 +186,7 @@ int main(void)
         double u = 1.0 + 0.75 * GAMMA * q - pt->omega * pt->omega;
         double G = q * (u * u + 4 * ZETA * ZETA * pt->omega * pt->omega) -
                    FAMP * FAMP;
-        double J[4], F[2], ev, zh[2], fnorm;
+        double zh[2], fnorm;
         const double *zs;
 
         if (fabs(G) / (FAMP * FAMP) > worst_g)
@@ -211,14 +214,14 @@ int main(void)
             if (pt->stable != want)
                 badstab[pt->branch]++;
         }
-        /* Routh-Hurwitz verdict vs GSL eigenvalues, away from the
-         * marginal case (|max Re lambda| > 1e-9). */
-        m->residual(pt->omega, pt->z, p, F, J, NULL);
-        ev = st_max_real_eig(2, pt->omega, J);
-        if (fabs(ev) > 1e-9 && (ev < 0.0) != (pt->stable == 1)) {
-            worst_eig = 1.0;
-            printf("stability mismatch at W = %.6f: RH %d, max Re %.3e\n",
-                   pt->omega, pt->stable, ev);
+        /* The core's verdict against the independent slow flow
+         * (slowflow.h: finite differences of the residual, GSL). */
+        {
+            int before = sfs.mismatches;
+            sf_check_point(m, p, pt->omega, pt->z, pt->stable, &sfs);
+            if (sfs.mismatches > before)
+                printf("stability mismatch at W = %.6f: core %d\n",
+                       pt->omega, pt->stable);
         }
         /* HYBRD from the previous point's z (the continuation's own start
          * for this step) at this point's W. */
@@ -272,7 +275,15 @@ int main(void)
              TOL_HYBRD);
     st_check(&t, hybrd_checked == n - folds_seen, "HYBRD checked %d of %d",
              hybrd_checked, n - folds_seen);
-    st_check(&t, worst_eig == 0.0, "Routh-Hurwitz disagrees with eigenvalues");
+    printf("slow flow: %d of %d points compared, %d mismatches, "
+           "eigenvalues within %.1e kappa|A|\n", sfs.compared, sfs.points,
+           sfs.mismatches, sfs.worst_eig);
+    st_check(&t, sfs.failed == 0 && sfs.mismatches == 0 &&
+                     sfs.compared >= sfs.points * 4 / 5,
+             "slow flow: %d mismatches, %d failed, %d of %d compared",
+             sfs.mismatches, sfs.failed, sfs.compared, sfs.points);
+    st_check(&t, sfs.worst_eig <= SF_TOL,
+             "slow-flow eigenvalues differ by %.2e kappa|A|", sfs.worst_eig);
 
     printf("test_cont_fold: %s (%d checks, %d failed)\n",
            t.failures ? "FAIL" : "PASS", t.checks, t.failures);

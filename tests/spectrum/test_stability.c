@@ -5,6 +5,7 @@
  */
 #include <stdint.h>
 
+#include <gsl/gsl_eigen.h>
 #include <gsl/gsl_poly.h>
 
 #include "spectest.h"
