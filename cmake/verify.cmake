@@ -19,11 +19,15 @@ function(ssi_verify_test name)
   add_test(NAME verify_${name} COMMAND test_verify_${name})
 endfunction()
 
-foreach(t hysteresis harmonic linear bilinear)
+foreach(t hysteresis harmonic linear bilinear stability)
   if(EXISTS ${CMAKE_SOURCE_DIR}/tests/verify/test_${t}.c)
     ssi_verify_test(${t})
   endif()
 endforeach()
+# The stability test uses the independent slow flow of the spectrum tests.
+if(TARGET test_verify_stability)
+  target_include_directories(test_verify_stability PRIVATE tests/spectrum)
+endif()
 
 if(EXISTS ${CMAKE_SOURCE_DIR}/tests/verify/cli_verify.sh)
   add_test(NAME verify_cli
