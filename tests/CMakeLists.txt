@@ -17,6 +17,7 @@ ssi_add_test(jacobian)
 ssi_add_test(linear)
 ssi_add_test(polar)
 ssi_add_test(sweep)
+ssi_add_test(linesearch)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh)
   add_test(NAME cli_bad_input
