@@ -2,14 +2,18 @@
 # .ci/hardening.sh: the hardening stage of CI (issue 6), run after the main
 # tests.  Installs nothing.  (1) a second build of the whole project with
 # AddressSanitizer + UndefinedBehaviorSanitizer and its ctest suite;
-# (2) bounded libFuzzer runs (~20 s per harness) with Debian clang.
-# Exits non-zero on any build failure, test failure, sanitizer report or
-# fuzzer crash.  Build trees: build-asan/ and build-fuzz/ (override with
-# SSI_ASAN_DIR / SSI_FUZZ_DIR); SSI_FUZZ_SECONDS sets the time per harness.
+# (2) bounded libFuzzer runs (~20 s per harness) with Debian clang;
+# (3) the mutation check of the test suite (scripts/mutation-score.sh --ci)
+# on the main stage's build tree, ~1 min.
+# Exits non-zero on any build failure, test failure, sanitizer report,
+# fuzzer crash or surviving mutation.  Build trees: build-asan/, build-fuzz/
+# and the main build/ (override with SSI_ASAN_DIR / SSI_FUZZ_DIR /
+# SSI_MAIN_DIR); SSI_FUZZ_SECONDS sets the time per harness.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 asan_dir=${SSI_ASAN_DIR:-$root/build-asan}
 fuzz_dir=${SSI_FUZZ_DIR:-$root/build-fuzz}
+main_dir=${SSI_MAIN_DIR:-$root/build}
 seconds=${SSI_FUZZ_SECONDS:-20}
 jobs=${SSI_JOBS:-2}
 
@@ -18,7 +22,7 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export LSAN_OPTIONS=suppressions=$root/.ci/lsan.supp:print_suppressions=0
 
-echo "== hardening 1/2: ASan + UBSan build and ctest ($asan_dir)"
+echo "== hardening 1/3: ASan + UBSan build and ctest ($asan_dir)"
 san="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 status=0
 cmake -S "$root" -B "$asan_dir" -DCMAKE_BUILD_TYPE=Debug \
@@ -43,7 +47,7 @@ else
     status=1
 fi
 
-echo "== hardening 2/2: libFuzzer, ${seconds} s per harness ($fuzz_dir)"
+echo "== hardening 2/3: libFuzzer, ${seconds} s per harness ($fuzz_dir)"
 command -v clang >/dev/null || { echo "FAIL: clang not installed"; exit 1; }
 cmake -S "$root/fuzz" -B "$fuzz_dir" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >/dev/null
 cmake --build "$fuzz_dir" -j"$jobs"
@@ -67,4 +71,17 @@ for h in options params solver models audit; do
     fi
     echo "fuzz_$h: $(grep -E '^stat::number_of_executed_units' "$fuzz_dir/fuzz_$h.log" | awk '{print $2}') executions in ${seconds} s"
 done
+
+echo "== hardening 3/3: mutation check of the test suite ($main_dir)"
+# Sanitizer variables off: this is the plain RelWithDebInfo tree.
+unset ASAN_OPTIONS UBSAN_OPTIONS LSAN_OPTIONS
+if [ ! -f "$main_dir/CMakeCache.txt" ]; then
+    # Run on its own (not after scripts/test.sh): build the main tree first.
+    cmake -S "$root" -B "$main_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+    cmake --build "$main_dir" -j"$jobs" >/dev/null
+fi
+# Each of the 12 mutations must still be killed; the script restores every
+# file it mutates, also when interrupted.
+SSI_JOBS=$jobs bash "$root/scripts/mutation-score.sh" --ci "$main_dir" ||
+    { echo "FAIL: a mutation survived the test suite (docs/verification.md)"; status=1; }
 exit $status

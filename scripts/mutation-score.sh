@@ -1,41 +1,104 @@
 #!/usr/bin/env bash
-# mutation-score.sh [WORKDIR]: applies one-token mutations to runtime/core,
-# generated/ and the model files, one at a time, in a copy of the source
-# tree, rebuilds incrementally and runs the fast ctest suite; a mutation is
-# killed when some test fails.  Prints one line per mutation and the score.
-# docs/verification.md records the last run and what each survivor means.
-# Takes about a minute per mutation on 2 cores (not part of CI).
+# mutation-score.sh: applies twelve one-token mutations to runtime/core,
+# generated/ and the model files, one at a time, and checks that the test
+# suite kills each one (some test fails, or the build does).  Prints one
+# line per mutation and the score; exits 1 when a mutation survives (every
+# one is expected to be killed: docs/verification.md, "Mutation score").
+#
+#   mutation-score.sh [WORKDIR]   full run, for the score in the docs: a
+#                                 copy of the tracked tree, its own build,
+#                                 and the whole fast ctest suite per
+#                                 mutation (~40 s each on 2 cores).
+#   mutation-score.sh --ci BUILD  CI's hardening stage: mutates this
+#                                 checkout in place (every file is restored
+#                                 on exit, also on SIGINT/SIGTERM), reuses
+#                                 its configured build tree BUILD, rebuilds
+#                                 only the targets of the tests listed for
+#                                 the mutation and runs those with
+#                                 --stop-on-failure; only if they all pass
+#                                 does it fall back to a full build and the
+#                                 whole fast suite.  The touched targets are
+#                                 rebuilt from the restored sources at the
+#                                 end, so BUILD matches the checkout again.
 set -euo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
-work=${1:-$(mktemp -d)}
-copy=$work/src
-build=$work/build
-rm -rf "$copy"
-mkdir -p "$copy"
-(cd "$src" && git ls-files -z | xargs -0 cp --parents -t "$copy")
-cmake -S "$copy" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build "$build" -j"$(nproc)" >/dev/null
+jobs=${SSI_JOBS:-$(nproc)}
+mode=full
+if [[ ${1:-} == --ci ]]; then
+    mode=ci
+    [[ -n ${2:-} && -f $2/CMakeCache.txt ]] || {
+        echo "usage: $0 --ci BUILD (a configured and built tree of this checkout)" >&2
+        exit 2
+    }
+    build=$(cd "$2" && pwd)
+    home=$(sed -n 's/^CMAKE_HOME_DIRECTORY:INTERNAL=//p' "$build/CMakeCache.txt")
+    [[ $home == "$src" ]] || {
+        echo "mutation-score: $build was configured for $home, not $src" >&2
+        exit 2
+    }
+    copy=$src
+    work=$(mktemp -d)
+else
+    work=${1:-$(mktemp -d)}
+    copy=$work/src
+    build=$work/build
+    rm -rf "$copy"
+    mkdir -p "$copy"
+    (cd "$src" && git ls-files -z | xargs -0 cp --parents -t "$copy")
+    cmake -S "$copy" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+    cmake --build "$build" -j"$jobs" >/dev/null
+fi
 
-# file | sed expression | what it breaks
+# The fast suite: everything but the cross and analysis labels and the
+# slowest output tests (none of which reads runtime/core numerics).
+fast_suite() {
+    ctest --test-dir "$build" -j"$jobs" -LE 'cross|analysis' \
+        -E '^(figures_output|output_interrupt|output_nodes|audit_mutated|fuzz_regress_audit)$' \
+        --timeout 300
+}
+
+# file | sed expression | what it breaks | tests that kill it (ctest names,
+# CI mode runs these first) | the build targets those tests need
 mutations=(
-  "runtime/core/foundation.c|s/dphi = 0.15 \//dphi = 0.30 \//|RHW rocking damping constant"
-  "runtime/core/foundation.c|s/dtheta = 0.5 \/ (1.0 + 2.0 \* btheta)/dtheta = 0.5 \/ (1.0 + 3.0 * btheta)/|RHW torsional damping"
-  "runtime/core/params.c|s/(2.0 \* in->ebar \//(3.0 * in->ebar \//|eta from ebar, eq. (27)"
-  "runtime/core/newton.c|s/dz\[i\] = -s->F\[i\];/dz[i] = s->F[i];/|sign of the Newton step"
-  "runtime/core/newton.c|s/#define SSI_ARMIJO SSI_C(1e-4)/#define SSI_ARMIJO SSI_C(1e-1)/|Armijo constant of the line search"
-  "runtime/core/declared.c|s/out\[k\] = SSI_SQRT(Q\[o->index\]);/out[k] = SSI_SQRT(Q[0]);/|element index of a ductility output"
-  "runtime/core/declared.c|s/(lc ? !(v >= lo) : !(v > lo))/(lc ? !(v > lo) : !(v > lo))/|closed lower end of an input range"
-  "runtime/core/response.c|s/out\[2\] = ssi_hypot(z\[2\], z\[3\]);/out[2] = ssi_hypot(z[2], z[1]);/|A2 of the response"
-  "generated/ssi_dm_paper.c|s/^    sigma\[0\] = s1 - er10/    sigma[0] = s1 + er10/|a sign in the declared paper's H"
-  "generated/ssi_gen_df.c|s/t4 = SSI_C(1.0)\/(SSI_C(2.0)\*SSI_PI/t4 = SSI_C(1.0)\/(SSI_C(2.5)*SSI_PI/|a constant of the describing function"
-  "derive/models/rhw.inc|s/0.288\/sqrt(Bv)/0.289\/sqrt(Bv)/|RHW horizontal damping in a model file"
-  "derive/models/paper.model|s/deformation u_1 + p\*theta /deformation u_1 + 0.9*p*theta /|an element position in a model file"
+  "runtime/core/foundation.c|s/dphi = 0.15 \//dphi = 0.30 \//|RHW rocking damping constant|foundation_pinned|test_foundation"
+  "runtime/core/foundation.c|s/dtheta = 0.5 \/ (1.0 + 2.0 \* btheta)/dtheta = 0.5 \/ (1.0 + 3.0 * btheta)/|RHW torsional damping|foundation_pinned|test_foundation"
+  "runtime/core/params.c|s/(2.0 \* in->ebar \//(3.0 * in->ebar \//|eta from ebar, eq. (27)|core|test_core"
+  "runtime/core/newton.c|s/dz\[i\] = -s->F\[i\];/dz[i] = s->F[i];/|sign of the Newton step|linesearch core|test_linesearch test_core"
+  "runtime/core/newton.c|s/#define SSI_ARMIJO SSI_C(1e-4)/#define SSI_ARMIJO SSI_C(1e-1)/|Armijo constant of the line search|linesearch|test_linesearch"
+  "runtime/core/declared.c|s/out\[k\] = SSI_SQRT(Q\[o->index\]);/out[k] = SSI_SQRT(Q[0]);/|element index of a ductility output|models_legacy|test_models_legacy"
+  "runtime/core/declared.c|s/(lc ? !(v >= lo) : !(v > lo))/(lc ? !(v > lo) : !(v > lo))/|closed lower end of an input range|models|test_models"
+  "runtime/core/response.c|s/out\[2\] = ssi_hypot(z\[2\], z\[3\]);/out[2] = ssi_hypot(z[2], z[1]);/|A2 of the response|polar|test_polar"
+  "generated/ssi_dm_paper.c|s/^    sigma\[0\] = s1 - er10/    sigma[0] = s1 + er10/|a sign in the declared paper's H|generated_up_to_date|ssi-generate"
+  "generated/ssi_gen_df.c|s/t4 = SSI_C(1.0)\/(SSI_C(2.0)\*SSI_PI/t4 = SSI_C(1.0)\/(SSI_C(2.5)*SSI_PI/|a constant of the describing function|generated_up_to_date|ssi-generate"
+  "derive/models/rhw.inc|s/0.288\/sqrt(Bv)/0.289\/sqrt(Bv)/|RHW horizontal damping in a model file|generated_up_to_date|ssi-generate"
+  "derive/models/paper.model|s/deformation u_1 + p\*theta /deformation u_1 + 0.9*p*theta /|an element position in a model file|generated_up_to_date|ssi-generate"
 )
+
+current=
+restore() {
+    if [[ -n $current ]]; then
+        cp "$work/orig" "$copy/$current"
+        current=
+    fi
+}
+trap 'restore; [[ $mode == ci ]] && rm -rf "$work"' EXIT
+trap 'restore; exit 130' INT
+trap 'restore; exit 143' TERM
+
+failed_tests() {
+    grep -E '^\s+[0-9]+ - ' "$1" | head -3 | awk '{print $3}' | tr '\n' ' '
+}
+
 killed=0
 total=0
+survivors=()
+touched=()
+start=$SECONDS
 for m in "${mutations[@]}"; do
-    IFS='|' read -r file expr what <<<"$m"
+    IFS='|' read -r file expr what tests targets <<<"$m"
+    t0=$SECONDS
     cp "$copy/$file" "$work/orig"
+    current=$file
     sed -i -e "$expr" "$copy/$file"
     if cmp -s "$copy/$file" "$work/orig"; then
         echo "NOT APPLIED  $file: $what"
@@ -43,16 +106,56 @@ for m in "${mutations[@]}"; do
     fi
     total=$((total + 1))
     verdict=survived
-    if ! cmake --build "$build" -j"$(nproc)" >/dev/null 2>&1; then
-        verdict="killed (build)"
-    elif ! ctest --test-dir "$build" -j"$(nproc)" -LE 'cross|analysis' \
-            -E '^(figures_output|output_interrupt|output_nodes|audit_mutated|fuzz_regress_audit)$' \
-            --timeout 300 >"$work/ctest.log" 2>&1; then
-        verdict="killed by $(grep -E '^\s+[0-9]+ - ' "$work/ctest.log" | head -3 | awk '{print $3}' | tr '\n' ' ')"
+    if [[ $mode == ci ]]; then
+        # shellcheck disable=SC2206
+        tg=($targets)
+        touched+=("${tg[@]}")
+        regex="^($(tr ' ' '|' <<<"$tests"))\$"
+        if ! cmake --build "$build" -j"$jobs" --target "${tg[@]}" >"$work/build.log" 2>&1; then
+            verdict="killed (build)"
+        elif ! ctest --test-dir "$build" -j"$jobs" -R "$regex" --stop-on-failure \
+                --timeout 300 >"$work/ctest.log" 2>&1; then
+            verdict="killed by $(failed_tests "$work/ctest.log")"
+        else
+            # The listed tests no longer kill it: try the whole suite.
+            echo "  (listed tests '$tests' pass: full build and suite)"
+            touched+=(all)
+            if ! cmake --build "$build" -j"$jobs" >"$work/build.log" 2>&1; then
+                verdict="killed (build)"
+            elif ! fast_suite >"$work/ctest.log" 2>&1; then
+                verdict="killed by $(failed_tests "$work/ctest.log")(not by the listed tests: update the table)"
+            fi
+        fi
+    else
+        if ! cmake --build "$build" -j"$jobs" >/dev/null 2>&1; then
+            verdict="killed (build)"
+        elif ! fast_suite >"$work/ctest.log" 2>&1; then
+            verdict="killed by $(failed_tests "$work/ctest.log")"
+        fi
     fi
-    [[ $verdict != survived ]] && killed=$((killed + 1))
-    printf '%-12s %s: %s\n' "${verdict%% *}" "$file" "$what  [$verdict]"
-    cp "$work/orig" "$copy/$file"
+    if [[ $verdict != survived ]]; then
+        killed=$((killed + 1))
+    else
+        survivors+=("$file: $what")
+    fi
+    printf '%-8s %3ds  %s: %s  [%s]\n' "${verdict%% *}" $((SECONDS - t0)) \
+        "$file" "$what" "$verdict"
+    restore
 done
-cmake --build "$build" -j"$(nproc)" >/dev/null
-echo "mutation score: $killed of $total killed"
+# Leave the build matching the restored sources.
+if [[ $mode == ci ]]; then
+    if [[ " ${touched[*]} " == *" all "* ]]; then
+        cmake --build "$build" -j"$jobs" >/dev/null
+    else
+        mapfile -t uniq < <(printf '%s\n' "${touched[@]}" | sort -u)
+        cmake --build "$build" -j"$jobs" --target "${uniq[@]}" >/dev/null
+    fi
+    rm -rf "$work"
+else
+    cmake --build "$build" -j"$jobs" >/dev/null
+fi
+echo "mutation score: $killed of $total killed ($((SECONDS - start)) s, $mode mode)"
+if (( ${#survivors[@]} > 0 )); then
+    printf 'FAIL: survived (every mutation is expected to be killed): %s\n' "${survivors[@]}"
+    exit 1
+fi
