@@ -9,16 +9,19 @@
 /*
  * Newton tolerances on max|F_i| (docs/embedded.md, "Tolerances").  The
  * residual's terms near resonance are O(1..10), so its round-off floor is a
- * few hundred ulps of 1: measured on these cases, float Newton stalls at
- * points once ftol <= 3e-7, so 2e-6 keeps a factor ~7 above the floor; in
- * double 1e-12 is ~1e3 above it.  Quadratic convergence means the solve
+ * few hundred ulps of 1: float 2e-6 stays above it without leaning on the
+ * stall test of ssi_newton_test (which lets 3e-7 and 1e-7 converge too),
+ * while 2e-5 would cost accuracy (2.8e-4 measured); in double 1e-12 is
+ * ~1e3 above the floor.  Quadratic convergence means the solve
  * that meets ftol has driven the error in z close to the floor, which is
  * what the host/target comparison needs.
  */
+#ifndef SSI_EMB_FTOL   /* -DSSI_EMB_FTOL=... for the tolerance study */
 #ifdef SSI_SINGLE
 #define SSI_EMB_FTOL SSI_C(2e-6)
 #else
 #define SSI_EMB_FTOL SSI_C(1e-12)
+#endif
 #endif
 
 void ssi_emb_sweep_default(ssi_emb_sweep *sw)
