@@ -25,11 +25,13 @@
  * branches: after FINAL cycles the 1 + SPLIT run is within FINAL_TOL of
  * the upper KB branch's amplitude and the 1 - SPLIT run within FINAL_TOL
  * of the lower one's.  SPLIT = 5 % exceeds the KB point's own distance
- * from the true saddle orbit (its one-harmonic error, ~1 %; with +-EPS
- * both runs fall the same way) and stays short of the other branches
- * (11 % above, 80 % below).  FINAL_TOL = 5 % covers the one-harmonic error of KB for
- * this Duffing oscillator (its third harmonic is ~ gamma A^3/(32 * 8 W^2)
- * ~ 1 % of A) and still separates the branches (A = 1.3 and 0.2).
+ * from the true saddle orbit, its one-harmonic error (with +-EPS both runs
+ * fall the same way), and stays short of the other branches (11 % above,
+ * 80 % below).  FINAL_TOL = 5 % covers that error for this Duffing
+ * oscillator: the cubic term forces a third harmonic of
+ * (gamma A^3/4)/(9 W^2 - 1), 2.5 % of A on the upper branch at W = 1.55
+ * (measured 1.4 % off), and 5 % still separates the branches (A = 1.4
+ * and 0.2).
  */
 #include <math.h>
 #include <stdio.h>
