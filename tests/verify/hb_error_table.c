@@ -123,15 +123,15 @@ int main(void)
                 }
                 printf("| %g | %g | %g | %d |", alphas[ai], hs[hi], chis[ci], points);
                 for (oi = 0; oi < NH; oi++)
-                    printf(" %.1e |", worst[oi]);
+                    printf(" %.2e |", worst[oi]);
                 printf("\n");
             }
     printf("| all | | | |");
     for (oi = 0; oi < NH; oi++)
-        printf(" %.1e |", all[oi]);
+        printf(" %.2e |", all[oi]);
     printf("\n| Omega >= 0.5 | | | |");
     for (oi = 0; oi < NH; oi++)
-        printf(" %.1e |", above[oi]);
+        printf(" %.2e |", above[oi]);
     printf("\n");
     free(buf);
     return 0;
