@@ -182,7 +182,7 @@ void ssi_bench_hb_run(const ssi_cli_model *mo, const double *omega, const double
             double dev = 0.0;
 
             for (i = 0; i < nt; i++) {
-                double q[8], pk[2];
+                double q[8] = {0}, pk[2] = {0};
                 int j;
 
                 if (!isfinite(thpk[2 * i]))
