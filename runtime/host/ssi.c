@@ -12,6 +12,7 @@
 
 #include "commands.h"
 #include "declared_cli.h"
+#include "ssi_declared.h"
 #include "options.h"
 #include "output.h"
 
@@ -308,6 +309,50 @@ int ssi_solve_continuation(const ssi_model *m, const ssi_real *p,
     return SSI_SUCCESS;
 }
 
+/* `ssi solve --variant V --harmonics H ...`: harmonic balance is a
+ * computation on the declared model (derive/models/V.model, the same
+ * equations and inputs as the built-in variant), so the command goes to
+ * `ssi solve --model V` with --variant taken out.  Returns -1 when argv has
+ * no harmonic-balance option. */
+static int solve_variant_hb(int argc, char **argv)
+{
+    char *args[256];
+    const char *variant = "paper";
+    int i, n = 0, hb = 0;
+
+    if (argc > 250)
+        return -1;
+    for (i = 1; i < argc; ++i) {
+        if (strcmp(argv[i], "--") == 0)
+            break;
+        if (strcmp(argv[i], "--harmonics") == 0 || strncmp(argv[i], "--harmonics=", 12) == 0 ||
+            strcmp(argv[i], "--odd") == 0 || strcmp(argv[i], "--harmonics-out") == 0 ||
+            strncmp(argv[i], "--harmonics-out=", 16) == 0)
+            hb = 1;
+    }
+    if (!hb)
+        return -1;
+    args[n++] = argv[0];
+    for (i = 1; i < argc; ++i) {
+        if (strcmp(argv[i], "--variant") == 0 && i + 1 < argc) {
+            variant = argv[++i];
+            continue;
+        }
+        if (strncmp(argv[i], "--variant=", 10) == 0) {
+            variant = argv[i] + 10;
+            continue;
+        }
+        args[n++] = argv[i];
+    }
+    args[n] = NULL;
+    if (ssi_dm_find(variant) == NULL) {
+        ssi_opt_error("--variant: invalid value '%s' with --harmonics: harmonic balance "
+                      "needs the declared model of that name (ssi solve --model NAME)", variant);
+        return SSI_EXIT_USAGE;
+    }
+    return ssi_dm_cmd_solve(variant, n, args);
+}
+
 static int cmd_solve(const subcommand *sc, int argc, char **argv)
 {
     ssi_cli_model mo;
@@ -319,6 +364,9 @@ static int cmd_solve(const subcommand *sc, int argc, char **argv)
 
     if (declared != NULL)
         return finish_output(ssi_dm_cmd_solve(declared, argc, argv));
+    rc = solve_variant_hb(argc, argv);
+    if (rc >= 0)
+        return finish_output(rc);
     rc = parse_omega_args(sc, argc, argv, &mo, &omega, &omega_arg);
     if (rc >= 0)
         return rc;

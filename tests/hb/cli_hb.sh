@@ -45,6 +45,10 @@ for m in $("$ssi" solve --model nonexistent --omega 1 2>&1 | sed 's/.*expected o
     case "$r" in *,ok,stable,*) ;; *) fail "$m H=5: $r" ;; esac
 done
 
+# the built-in variant's path goes to its declared model: the same row
+[ "$("$ssi" solve --variant paper --omega 1.1 "${pt[@]}" --harmonics 15)" = "$out" ] \
+    || fail "ssi solve --variant paper --harmonics differs from --model paper"
+
 expect_bad() {
     local needle=$1; shift
     "$ssi" "$@" >"$tmp/out" 2>"$tmp/err"
@@ -59,6 +63,7 @@ expect_bad "invalid value '-3': expected an integer in \[1, 31\]" solve --model 
 expect_bad "invalid value '2.5': expected an integer in \[1, 31\]" solve --model paper --omega 1 --harmonics 2.5
 expect_bad "invalid value '32': expected an integer in \[1, 31\]" solve --model paper --omega 1 --harmonics 32
 expect_bad "--odd: needs --harmonics" solve --model paper --omega 1 --odd
+expect_bad "--variant: invalid value 'nosuch' with --harmonics" solve --variant nosuch --omega 1 --harmonics 7
 expect_bad "--harmonics-out: needs --harmonics" solve --model paper --omega 1 --harmonics-out "$tmp/x"
 [ -e "$tmp/x" ] && fail "a refused run wrote its --harmonics-out file"
 
