@@ -8,6 +8,7 @@ if(NOT EXISTS ${CMAKE_SOURCE_DIR}/runtime/host/spectrum.c)
 endif()
 
 target_sources(ssi PRIVATE runtime/host/figures.c runtime/host/findings.c
+                           runtime/host/findings_hb.c
                            runtime/host/outdir.c
                            runtime/host/cmd_figures.c)
 target_compile_definitions(ssi PRIVATE SSI_HAVE_CMD_FIGURES=1

@@ -13,7 +13,8 @@ target_link_libraries(ssi_hb PUBLIC ssi_models ssi_core m)
 
 # Host: one HB point of a declared model and its CSV (ssi solve), the
 # declared model behind a built-in variant (ssi-bench, spectrum, verify).
-add_library(ssi_hb_host STATIC runtime/host/hb_point.c runtime/host/variant_model.c)
+add_library(ssi_hb_host STATIC runtime/host/hb_point.c runtime/host/variant_model.c
+            runtime/host/hb_commands.c runtime/host/peak_hb.c)
 target_include_directories(ssi_hb_host PUBLIC runtime/host)
 target_link_libraries(ssi_hb_host PUBLIC ssi_hb)
 target_compile_options(ssi_hb_host PRIVATE ${SSI_WARN})

@@ -17,6 +17,7 @@
 
 #include "commands.h"
 #include "findings.h"
+#include "hb_commands.h"
 #include "options.h"
 #include "outdir.h"
 #include "output.h"
@@ -32,6 +33,7 @@ enum {
     OPT_OUTPUT,
     OPT_CHECK,
     OPT_LIST,
+    OPT_HARMONICS,
     OPT_HELP = 'h'
 };
 
@@ -265,6 +267,7 @@ struct find_args {
     const char *output;
     const char *check;
     int list, partial;
+    long harmonics;          /* > 1: the hb_verdict,hb_numbers,hb_top columns */
 };
 
 static void usage_findings(FILE *fp)
@@ -283,6 +286,14 @@ static void usage_findings(FILE *fp)
           "check and exit\n"
           "  --allow-partial             exit 0 even if a check could not be "
           "computed\n"
+          "  --harmonics H               also re-evaluate every check under "
+          "harmonic balance\n"
+          "                              with harmonics 0..H (H = 15 is "
+          "converged; integer in\n"
+          "                              [1, 31]): adds hb_verdict,hb_numbers,"
+          "hb_top (A1, A2 the\n"
+          "                              first harmonics, ductility the true "
+          "peak; docs/findings.md)\n"
           "  -h, --help                  print this help and exit\n", fp);
     ssi_opt_model_usage(fp);
     fputs("\nExit status: 0 success, 1 output failed, 2 bad input, 3 a check "
@@ -314,6 +325,8 @@ static int find_handle(int code, const char *arg, void *user)
     case OPT_PARTIAL:
         a->partial = 1;
         return 0;
+    case OPT_HARMONICS:
+        return ssi_hb_opt_harmonics(arg, &a->harmonics) != 0 ? SSI_EXIT_USAGE + 1 : 0;
     default:
         return -1;
     }
@@ -344,6 +357,7 @@ int ssi_cmd_findings(int argc, char **argv)
         {"check", required_argument, NULL, OPT_CHECK},
         {"list", no_argument, NULL, OPT_LIST},
         {"allow-partial", no_argument, NULL, OPT_PARTIAL},
+        {"harmonics", required_argument, NULL, OPT_HARMONICS},
         {"help", no_argument, NULL, OPT_HELP},
         {NULL, 0, NULL, 0}
     };
@@ -354,7 +368,8 @@ int ssi_cmd_findings(int argc, char **argv)
     int rc, i, n = ssi_findings_count(), only = -1, missing = 0;
 
     memset(&a, 0, sizeof a);
-    rc = parse("findings", argc, argv, extra, 5, find_handle, &a, &mo);
+    a.harmonics = 1;
+    rc = parse("findings", argc, argv, extra, 6, find_handle, &a, &mo);
     if (rc >= 0)
         return rc;
     f = calloc((size_t)n, sizeof *f);
@@ -396,10 +411,12 @@ int ssi_cmd_findings(int argc, char **argv)
             fputc('\n', out.fp);
         }
     } else {
-        fputs("name,verdict,numbers\n", out.fp);
+        fputs(a.harmonics > 1 ? "name,verdict,numbers,hb_verdict,hb_numbers,hb_top\n"
+                              : "name,verdict,numbers\n", out.fp);
         for (i = 0; i < n; ++i) {
             if (only >= 0 && i != only)
                 continue;
+            ssi_findings_set_harmonics(1);
             if (ssi_findings_check(i, mo.model, &mo.in, &f[i]) !=
                 SSI_SUCCESS)
                 ++missing;
@@ -408,6 +425,22 @@ int ssi_cmd_findings(int argc, char **argv)
             csv_field(out.fp, ssi_verdict_name(f[i].verdict));
             fputc(',', out.fp);
             csv_field(out.fp, f[i].numbers);
+            if (a.harmonics > 1) {
+                /* the same check on the exact periodic steady state */
+                ssi_finding fh;
+                char top[40];
+
+                ssi_findings_set_harmonics((int)a.harmonics);
+                if (ssi_findings_check(i, mo.model, &mo.in, &fh) != SSI_SUCCESS)
+                    ++missing;
+                ssi_findings_set_harmonics(1);
+                fputc(',', out.fp);
+                csv_field(out.fp, ssi_verdict_name(fh.verdict));
+                fputc(',', out.fp);
+                csv_field(out.fp, fh.numbers);
+                ssi_opt_format_double(top, sizeof top, ssi_findings_hb_top());
+                fprintf(out.fp, ",%s", top);
+            }
             fputc('\n', out.fp);
         }
     }

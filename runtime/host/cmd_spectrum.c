@@ -13,6 +13,7 @@
 #include "options.h"
 #include "output.h"
 #include "declared_cli.h"
+#include "hb_commands.h"
 #include "spectrum.h"
 
 enum {
@@ -22,6 +23,8 @@ enum {
     OPT_OUTPUT,
     OPT_ALLOW_PARTIAL,
     OPT_VARY,
+    OPT_HARMONICS,
+    OPT_ODD,
     OPT_HELP = 'h'
 };
 
@@ -29,6 +32,7 @@ static void usage_spectrum(FILE *fp)
 {
     fputs("Usage: ssi spectrum [model options] [--omega-min a] [--omega-max b]\n"
           "                    [--grid a:b:n] [--output FILE] [--allow-partial]\n"
+          "                    [--harmonics H [--odd]]\n"
           "Steady-state response spectrum by pseudo-arclength continuation in\n"
           "Omega (folds located, stability from the slow flow).  CSV columns:\n"
           "omega,A1,phi1,A2,phi2,A3,A4,sigma1..4,stable,status,branch[,kind].\n\n"
@@ -41,6 +45,12 @@ static void usage_spectrum(FILE *fp)
           "                              row per branch where multivalued\n"
           "  --output FILE               write CSV to FILE (default stdout '-')\n"
           "  --allow-partial             exit 0 even if some points failed\n"
+          "  --harmonics H               harmonic balance with harmonics 0..H of\n"
+          "                              the variant's declared model at every\n"
+          "                              row, from its KB solution; the columns\n"
+          "                              of `ssi solve --harmonics` plus branch\n"
+          "                              [,kind]; integer in [1, 31], 1 = KB\n"
+          "  --odd                       with --harmonics: odd harmonics only\n"
           "  -h, --help                  print this help and exit\n"
           "Exit status: 0 ok, 1 output error, 2 bad input, 3 a point did not\n"
           "converge (its status column says why).\n", fp);
@@ -51,7 +61,7 @@ static void usage_peak(FILE *fp)
 {
     fputs("Usage: ssi peak [model options] [--vary NAME=a:b:n | NAME=v1,v2,...]\n"
           "                [--omega-min a] [--omega-max b] [--output FILE]\n"
-          "                [--allow-partial]\n"
+          "                [--allow-partial] [--harmonics H [--odd]]\n"
           "Peak ductility of both elements: mu1 = max A3, mu2 = max A4 over\n"
           "Omega in [a, b], refined at the extremum along the continuation\n"
           "curve.  CSV columns: [NAME,]mu1,omega_mu1,mu2,omega_mu2,status.\n\n"
@@ -64,6 +74,13 @@ static void usage_peak(FILE *fp)
           "default 3\n"
           "  --output FILE               write CSV to FILE (default stdout '-')\n"
           "  --allow-partial             exit 0 even if some values failed\n"
+          "  --harmonics H               mu_e = max over Omega of the true peak\n"
+          "                              |delta_e|/delta_y of the harmonic-balance\n"
+          "                              orbit with harmonics 0..H (HB at every\n"
+          "                              continuation point, golden section in\n"
+          "                              Omega to 1e-9 around the best); adds the\n"
+          "                              column top_harmonic; integer in [1, 31]\n"
+          "  --odd                       with --harmonics: odd harmonics only\n"
           "  -h, --help                  print this help and exit\n", fp);
     ssi_opt_model_usage(fp);
 }
@@ -80,6 +97,8 @@ typedef struct cmd_args {
     ssi_vary vary;
     const char *output;
     int allow_partial;
+    long harmonics;      /* 1: KB only                                   */
+    int odd;
 } cmd_args;
 
 static int parse_args(const char *cmd, int argc, char **argv, int is_peak,
@@ -91,6 +110,8 @@ static int parse_args(const char *cmd, int argc, char **argv, int is_peak,
         {"grid", required_argument, NULL, OPT_GRID},
         {"output", required_argument, NULL, OPT_OUTPUT},
         {"allow-partial", no_argument, NULL, OPT_ALLOW_PARTIAL},
+        {"harmonics", required_argument, NULL, OPT_HARMONICS},
+        {"odd", no_argument, NULL, OPT_ODD},
         {"help", no_argument, NULL, OPT_HELP},
         {NULL, 0, NULL, 0}
     };
@@ -100,16 +121,19 @@ static int parse_args(const char *cmd, int argc, char **argv, int is_peak,
         {"vary", required_argument, NULL, OPT_VARY},
         {"output", required_argument, NULL, OPT_OUTPUT},
         {"allow-partial", no_argument, NULL, OPT_ALLOW_PARTIAL},
+        {"harmonics", required_argument, NULL, OPT_HARMONICS},
+        {"odd", no_argument, NULL, OPT_ODD},
         {"help", no_argument, NULL, OPT_HELP},
         {NULL, 0, NULL, 0}
     };
-    struct option longopts[SSI_OPT_MODEL_COUNT + 8];
+    struct option longopts[SSI_OPT_MODEL_COUNT + 10];
     int c;
 
     memset(a, 0, sizeof *a);
     a->omega_min = SSI_SPEC_OMEGA_MIN;
     a->omega_max = SSI_SPEC_OMEGA_MAX;
     a->output = "-";
+    a->harmonics = 1;
     if (ssi_opt_longopts(longopts, sizeof longopts / sizeof longopts[0],
                          is_peak ? extra_peak : extra_spec) < 0) {
         ssi_opt_error("%s: internal error: option table too small", cmd);
@@ -160,6 +184,13 @@ static int parse_args(const char *cmd, int argc, char **argv, int is_peak,
         case OPT_ALLOW_PARTIAL:
             a->allow_partial = 1;
             break;
+        case OPT_HARMONICS:
+            if (ssi_hb_opt_harmonics(optarg, &a->harmonics) != 0)
+                return SSI_EXIT_USAGE;
+            break;
+        case OPT_ODD:
+            a->odd = 1;
+            break;
         case '?':
         case ':':
             return ssi_opt_bad_getopt(cmd, c, argv, longopts);
@@ -181,6 +212,8 @@ static int parse_args(const char *cmd, int argc, char **argv, int is_peak,
         ssi_opt_error("%s: unexpected argument '%s'", cmd, argv[optind]);
         return SSI_EXIT_USAGE;
     }
+    if (ssi_hb_opt_check(cmd, a->harmonics, a->odd) != 0)
+        return SSI_EXIT_USAGE;
     if (ssi_spec_check_range(a->have_grid, a->grid_arg, a->omin_arg, a->omax_arg,
                              a->omega_min, a->omega_max) != SSI_EXIT_OK)
         return SSI_EXIT_USAGE;
@@ -199,12 +232,15 @@ static int parse_args(const char *cmd, int argc, char **argv, int is_peak,
 struct write_ctx {
     FILE *fp;
     int flags;
+    ssi_hb_spec *hb;     /* non-NULL: HB rows instead of KB rows */
 };
 
 static int write_cb(const ssi_spec_row *r, void *user)
 {
     struct write_ctx *w = (struct write_ctx *)user;
 
+    if (w->hb != NULL)
+        return ssi_hb_spec_row(w->hb, r);
     ssi_spec_write_row(w->fp, r, w->flags);
     return ferror(w->fp) ? 1 : 0;
 }
@@ -216,11 +252,16 @@ int ssi_cmd_spectrum(int argc, char **argv)
     ssi_spec_summary sum;
     ssi_out out;
     struct write_ctx w;
+    ssi_hb_spec hb;
+    const ssi_dmodel *dm = NULL;
+    ssi_real dp[SSI_DM_NP_MAX];
     int rc;
 
     rc = parse_args("spectrum", argc, argv, 0, &a);
     if (rc >= 0)
         return rc;
+    if (a.harmonics > 1 && ssi_hb_variant_model("spectrum", &a.mo, &dm, dp) != 0)
+        return SSI_EXIT_USAGE;
     ssi_spec_opts_default(&so);
     so.omega_min = a.omega_min;
     so.omega_max = a.omega_max;
@@ -228,13 +269,26 @@ int ssi_cmd_spectrum(int argc, char **argv)
         return SSI_EXIT_FAILURE;
     w.fp = out.fp;
     w.flags = a.have_grid ? SSI_CSV_BRANCH : (SSI_CSV_BRANCH | SSI_CSV_KIND);
-    ssi_spec_write_header(w.fp, a.mo.model, w.flags);
+    w.hb = NULL;
+    if (dm != NULL) {
+        if (ssi_hb_spec_open(&hb, w.fp, dm, dp, (int)a.harmonics, a.odd, w.flags) != 0) {
+            ssi_out_abort(&out);
+            ssi_opt_error("spectrum: out of memory for the harmonic-balance workspace");
+            return SSI_EXIT_FAILURE;
+        }
+        w.hb = &hb;
+        ssi_hb_spec_header(&hb);
+    } else {
+        ssi_spec_write_header(w.fp, a.mo.model, w.flags);
+    }
     if (a.have_grid)
         rc = ssi_spectrum_grid(a.mo.model, a.mo.p, &so, NULL, &a.grid,
                                write_cb, &w, &sum);
     else
         rc = ssi_spectrum_cont(a.mo.model, a.mo.p, &so, NULL, write_cb, &w,
                                &sum);
+    if (w.hb != NULL)
+        ssi_hb_spec_close(&hb);
     if (rc == SSI_CONTINUE || ferror(w.fp)) {
         ssi_out_fail(&out);
         return SSI_EXIT_FAILURE;
@@ -254,6 +308,16 @@ int ssi_cmd_spectrum(int argc, char **argv)
                       a.allow_partial ? "" : "; see the status column");
         return a.allow_partial ? SSI_EXIT_OK : SSI_EXIT_NOCONV;
     }
+    if (w.hb != NULL && hb.failures > 0) {
+        ssi_opt_error("spectrum: harmonic balance with H = %ld did not converge at %d of %d "
+                      "points (first: %s at omega %.10g)%s", a.harmonics, hb.failures,
+                      sum.points, ssi_status_name(hb.first_status), hb.omega_failed,
+                      a.allow_partial ? "" : "; see the status column");
+        return a.allow_partial ? SSI_EXIT_OK : SSI_EXIT_NOCONV;
+    }
+    if (w.hb != NULL && hb.truncated > 0)
+        ssi_opt_error("spectrum: warning: at %d of %d points the top harmonic is above %g of "
+                      "the first: raise --harmonics", hb.truncated, sum.points, SSI_HB_TOP_WARN);
     return SSI_EXIT_OK;
 }
 
@@ -295,15 +359,24 @@ int ssi_cmd_peak(int argc, char **argv)
         if (ssi_vary_apply(&a.vary, k, &a.mo, &mk) != 0)
             return SSI_EXIT_USAGE;
     }
+    if (a.harmonics > 1) {
+        const ssi_dmodel *dm;
+        ssi_real dp[SSI_DM_NP_MAX];
+
+        if (ssi_hb_variant_model("peak", &a.mo, &dm, dp) != 0)
+            return SSI_EXIT_USAGE;
+    }
     if (ssi_out_open(&out, a.output) != 0)
         return SSI_EXIT_FAILURE;
     if (a.have_vary)
         fprintf(out.fp, "%s,", a.vary.name);
-    fputs("mu1,omega_mu1,mu2,omega_mu2,status\n", out.fp);
+    fputs(a.harmonics > 1 ? "mu1,omega_mu1,mu2,omega_mu2,top_harmonic,status\n"
+                          : "mu1,omega_mu1,mu2,omega_mu2,status\n", out.fp);
     for (k = 0; k < nval; k++) {
         ssi_cli_model mk;
         const ssi_cli_model *use = &a.mo;
         ssi_peak pk;
+        double top = NAN;
         int ok;
 
         if (a.have_vary) {
@@ -315,7 +388,25 @@ int ssi_cmd_peak(int argc, char **argv)
             put_num(out.fp, ssi_vary_value(&a.vary, k), 1);
             fputc(',', out.fp);
         }
-        rc = ssi_peak_ductility(use->model, use->p, &so, &pk);
+        if (a.harmonics > 1) {
+            /* the true peaks of the HB orbits (hb_commands.h) */
+            const ssi_dmodel *dm;
+            ssi_real dp[SSI_DM_NP_MAX];
+            ssi_peak_hb ph;
+
+            rc = ssi_hb_variant_model("peak", use, &dm, dp) != 0
+                     ? SSI_EBADMODEL
+                     : ssi_peak_hb_ductility(use->model, use->p, dm, dp, &so, (int)a.harmonics,
+                                             a.odd, &ph);
+            memset(&pk, 0, sizeof pk);
+            pk.mu[0] = ph.mu[0];
+            pk.mu[1] = ph.mu[1];
+            pk.omega[0] = ph.omega[0];
+            pk.omega[1] = ph.omega[1];
+            top = fmax(ph.top[0], ph.top[1]);
+        } else {
+            rc = ssi_peak_ductility(use->model, use->p, &so, &pk);
+        }
         ok = rc == SSI_SUCCESS && isfinite(pk.mu[0]) && isfinite(pk.mu[1]) &&
              isfinite(pk.omega[0]) && isfinite(pk.omega[1]);
         if (ok && rc == SSI_SUCCESS) {
@@ -323,10 +414,12 @@ int ssi_cmd_peak(int argc, char **argv)
             put_num(out.fp, pk.omega[0], 0);
             put_num(out.fp, pk.mu[1], 0);
             put_num(out.fp, pk.omega[1], 0);
+            if (a.harmonics > 1)
+                put_num(out.fp, top, 0);
         } else {
             if (rc == SSI_SUCCESS)
                 rc = SSI_ENONFINITE;
-            fputs(",,,", out.fp);
+            fputs(a.harmonics > 1 ? ",,,," : ",,,", out.fp);
             if (nfail++ == 0)
                 first_fail = rc;
         }

@@ -16,6 +16,7 @@
 #include "commands.h"
 #include "declared_cli.h"
 #include "dm_timedomain.h"
+#include "hb_commands.h"
 #include "options.h"
 #include "output.h"
 #include "timehistory.h"
@@ -27,7 +28,8 @@
 
 enum {
     OPT_GRID = SSI_OPT_USER, OPT_OUTPUT, OPT_SEGMENTS, OPT_TOL, OPT_MAX_CYCLES,
-    OPT_START, OPT_STEPPER, OPT_RTOL, OPT_NO_LOCATE, OPT_OMEGA, OPT_HELP = 'h'
+    OPT_START, OPT_STEPPER, OPT_RTOL, OPT_NO_LOCATE, OPT_OMEGA, OPT_HARMONICS, OPT_ODD,
+    OPT_HELP = 'h'
 };
 
 /* The command's own options (help last): the variants take them as they
@@ -42,6 +44,8 @@ static const struct option verify_opts[] = {
     {"stepper", required_argument, NULL, OPT_STEPPER},
     {"rtol", required_argument, NULL, OPT_RTOL},
     {"no-locate", no_argument, NULL, OPT_NO_LOCATE},
+    {"harmonics", required_argument, NULL, OPT_HARMONICS},
+    {"odd", no_argument, NULL, OPT_ODD},
     {"help", no_argument, NULL, OPT_HELP},
     {NULL, 0, NULL, 0}
 };
@@ -62,7 +66,15 @@ static const char verify_options_help[] =
           "  --rtol X                    odeiv2 relative tolerance, in "
           "[1e-14, 1e-4] (default 1e-10)\n"
           "  --no-locate                 do not locate element reversals "
-          "inside segments\n";
+          "inside segments\n"
+          "  --harmonics H               add harmonic balance with harmonics 0..H "
+          "(integer in [1, 31]):\n"
+          "                              X_hb beside X_kb, err_X_hb beside err_X, "
+          "the true peaks\n"
+          "                              mu_hb (err_mu_hb against mu_th), "
+          "mean_hb, top_harmonic,\n"
+          "                              hb_stable, hb_status\n"
+          "  --odd                       with --harmonics: odd harmonics only\n";
 
 static void usage(FILE *fp)
 {
@@ -192,6 +204,8 @@ typedef struct verify_cfg {
     vgrid g;
     int have_grid, have_omega, start;
     const char *output;
+    long harmonics;          /* > 1: harmonic balance columns            */
+    int odd;
 } verify_cfg;
 
 static void verify_cfg_init(verify_cfg *c)
@@ -202,6 +216,8 @@ static void verify_cfg_init(verify_cfg *c)
     c->have_grid = c->have_omega = 0;
     c->start = SSI_TH_START_KB;
     c->output = "-";
+    c->harmonics = 1;
+    c->odd = 0;
 }
 
 /* One of the command's own options: 1 handled, 0 not one of them, -1 after
@@ -272,6 +288,11 @@ static int verify_option(verify_cfg *c, int code, const char *arg)
     case OPT_NO_LOCATE:
         c->o.locate = 0;
         return 1;
+    case OPT_HARMONICS:
+        return ssi_hb_opt_harmonics(arg, &c->harmonics) != 0 ? -1 : 1;
+    case OPT_ODD:
+        c->odd = 1;
+        return 1;
     default:
         return 0;
     }
@@ -296,6 +317,32 @@ static void put_omega(FILE *fp, double omega)
 
     ssi_opt_format_double(buf, sizeof buf, omega);
     fputs(buf, fp);
+}
+
+/* ---- harmonic balance (--harmonics) -------------------------------------- */
+/* HB(H) at omega from the KB solution z (status kb_st); r->status is the KB
+ * status when there is no KB start. */
+static int verify_hb(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
+                     const verify_cfg *c, double omega, int kb_st, const ssi_real *z,
+                     ssi_hb_point *r)
+{
+    memset(r, 0, sizeof *r);
+    r->m = m;
+    r->omega = omega;
+    r->status = kb_st;
+    r->stable = -1;
+    if (kb_st != SSI_SUCCESS)
+        return kb_st;
+    return ssi_hb_point_solve(w, m, p, omega, z, (int)c->harmonics, c->odd, r);
+}
+
+static void put_hb_tail(FILE *fp, const ssi_hb_point *r)
+{
+    const int ok = r->status == SSI_SUCCESS;
+
+    put_field(fp, ok ? r->top : NAN);
+    fprintf(fp, ",%s,%s", !ok || r->stable < 0 ? "undetermined" : r->stable ? "stable" : "unstable",
+            ssi_status_name(r->status));
 }
 
 /* ---- declared models ---------------------------------------------------- */
@@ -349,8 +396,10 @@ static int verify_declared(const char *name, int argc, char **argv)
     ssi_dm_td td;
     ssi_th_kb kb;
     ssi_out out;
+    ssi_hb_host hw;
     long k;
     int rc, bad = 0, i, kb_st, failures = 0;
+    int hb;
 
     if (m == NULL)
         return SSI_EXIT_USAGE;
@@ -372,6 +421,9 @@ static int verify_declared(const char *name, int argc, char **argv)
         ssi_opt_error("verify: expected exactly one of --omega W and --grid a:b:n");
         return SSI_EXIT_USAGE;
     }
+    if (ssi_hb_opt_check("verify", c.harmonics, c.odd) != 0)
+        return SSI_EXIT_USAGE;
+    hb = c.harmonics > 1;
     if (ssi_dm_constants(m, in, p, &bad) != SSI_SUCCESS) {
         ssi_opt_error("verify: the inputs of model %s give a non-finite model constant "
                       "(an extreme combination of in-range inputs)", m->base.name);
@@ -383,21 +435,39 @@ static int verify_declared(const char *name, int argc, char **argv)
                       m->base.name, ssi_th_status_name(rc), td.msg);
         return SSI_EXIT_NOCONV;
     }
-    if (ssi_out_open(&out, c.output) != 0)
+    if (hb && ssi_hb_host_alloc(&hw) != 0) {
+        ssi_opt_error("verify: out of memory for the harmonic-balance workspace");
         return SSI_EXIT_FAILURE;
+    }
+    if (ssi_out_open(&out, c.output) != 0) {
+        if (hb)
+            ssi_hb_host_free(&hw);
+        return SSI_EXIT_FAILURE;
+    }
 
     fputs("omega", out.fp);
     for (i = 0; i < m->nout; ++i) {
-        const char *o = m->outputs[i].name;
-        fprintf(out.fp, ",%s_kb,%s_th,%s_%s", o, o,
-                m->outputs[i].kind == SSI_OUT_PHASE ? "diff" : "err", o);
+        const char *o = m->outputs[i].name, *d = m->outputs[i].kind == SSI_OUT_PHASE ? "diff" : "err";
+        if (hb)
+            fprintf(out.fp, ",%s_kb,%s_hb,%s_th,%s_%s,%s_%s_hb", o, o, o, d, o, d, o);
+        else
+            fprintf(out.fp, ",%s_kb,%s_th,%s_%s", o, o, d, o);
     }
     for (i = 0; i < m->nout; ++i)
-        if (m->outputs[i].kind == SSI_OUT_DUCTILITY)
-            fprintf(out.fp, ",%s_peak_th,err_%s_peak", m->outputs[i].name, m->outputs[i].name);
-    for (i = 0; i < m->base.ne; ++i)
+        if (m->outputs[i].kind == SSI_OUT_DUCTILITY) {
+            const char *o = m->outputs[i].name;
+            if (hb)
+                fprintf(out.fp, ",%s_peak_hb,%s_peak_th,err_%s_peak,err_%s_peak_hb", o, o, o, o);
+            else
+                fprintf(out.fp, ",%s_peak_th,err_%s_peak", o, o);
+        }
+    for (i = 0; i < m->base.ne; ++i) {
+        if (hb)
+            fprintf(out.fp, ",mean_%s_hb", m->element_names[i]);
         fprintf(out.fp, ",mean_%s_th", m->element_names[i]);
-    fputs(",cycles,kb_jump,status\n", out.fp);
+    }
+    fputs(hb ? ",top_harmonic,hb_stable,hb_status,cycles,kb_jump,status\n"
+             : ",cycles,kb_jump,status\n", out.fp);
 
     kb_st = ssi_th_kb_start(&kb, &m->base, p,
                             c.g.a < VERIFY_OMEGA_START ? c.g.a : VERIFY_OMEGA_START);
@@ -405,7 +475,8 @@ static int verify_declared(const char *name, int argc, char **argv)
         const double omega = grid_value(&c.g, k);
         ssi_th_result r;
         ssi_real okb[SSI_DM_NOUT_MAX], oth[SSI_DM_NOUT_MAX], zth[SSI_NZ_MAX];
-        int jumped = 0, th_ok, j;
+        ssi_hb_point h;
+        int jumped = 0, th_ok, j, hb_ok = 0;
         const char *status;
 
         if (kb_st == SSI_SUCCESS)
@@ -427,43 +498,68 @@ static int verify_declared(const char *name, int argc, char **argv)
         status = kb_st != SSI_SUCCESS ? kb_status_name(kb_st) : ssi_th_status_name(r.status);
         if (kb_st != SSI_SUCCESS || r.status != SSI_TH_OK)
             ++failures;
+        if (hb) {
+            hb_ok = verify_hb(&hw, m, p, &c, omega, kb_st, kb.z, &h) == SSI_SUCCESS;
+            if (!hb_ok && kb_st == SSI_SUCCESS && r.status == SSI_TH_OK)
+                ++failures;
+        }
 
         put_omega(out.fp, omega);
         for (i = 0; i < m->nout; ++i) {
             const double kbv = kb_st == SSI_SUCCESS ? (double)okb[i] : NAN;
             const double thv = th_ok ? (double)oth[i] : NAN;
+            const double hbv = hb_ok ? h.out[i] : NAN;
+            const int ph = m->outputs[i].kind == SSI_OUT_PHASE;
             put_field(out.fp, kbv);
+            if (hb)
+                put_field(out.fp, hbv);
             put_field(out.fp, thv);
-            put_field(out.fp, m->outputs[i].kind == SSI_OUT_PHASE ? wrap_pi(kbv - thv)
-                                                                   : relerr(kbv, thv));
+            put_field(out.fp, ph ? wrap_pi(kbv - thv) : relerr(kbv, thv));
+            if (hb)
+                put_field(out.fp, ph ? wrap_pi(hbv - thv) : relerr(hbv, thv));
         }
         for (i = 0; i < m->nout; ++i)
             if (m->outputs[i].kind == SSI_OUT_DUCTILITY) {
                 const double kbv = kb_st == SSI_SUCCESS ? (double)okb[i] : NAN;
                 const double pk = th_ok ? r.peak[m->outputs[i].index] : NAN;
+                const double hbv = hb_ok ? h.mu[m->outputs[i].index] : NAN;
+                if (hb)
+                    put_field(out.fp, hbv);
                 put_field(out.fp, pk);
                 put_field(out.fp, relerr(kbv, pk));
+                if (hb)
+                    put_field(out.fp, relerr(hbv, pk));
             }
-        for (i = 0; i < m->base.ne; ++i)
+        for (i = 0; i < m->base.ne; ++i) {
+            if (hb)
+                put_field(out.fp, hb_ok ? h.mean[i] : NAN);
             put_field(out.fp, th_ok ? r.mean[i] : NAN);
+        }
+        if (hb)
+            put_hb_tail(out.fp, &h);
         fprintf(out.fp, ",%d,%d,%s\n", r.cycles, jumped, status);
         if (ferror(out.fp))
             break;
     }
+    if (hb)
+        ssi_hb_host_free(&hw);
     return verify_finish(&out, failures, c.g.n);
 }
 
 /* ---- the built-in variants ---------------------------------------------- */
 int ssi_cmd_verify(int argc, char **argv)
 {
-    struct option longopts[SSI_OPT_MODEL_COUNT + 11];
+    struct option longopts[SSI_OPT_MODEL_COUNT + 13];
     const char *declared = ssi_dm_cli_model_arg(argc, argv);
     ssi_cli_model mo;
     verify_cfg cfg;
     ssi_out out;
     ssi_th_kb kb;
-    int c, kb_st, failures = 0;
+    int c, kb_st, failures = 0, hb, hidx[4], j;
     long k;
+    const ssi_dmodel *dm = NULL;
+    ssi_real dp[SSI_DM_NP_MAX];
+    ssi_hb_host hw;
 
     if (declared != NULL)
         return verify_declared(declared, argc, argv);
@@ -521,21 +617,58 @@ int ssi_cmd_verify(int argc, char **argv)
                       "model with a time-domain form", mo.model->name);
         return SSI_EXIT_USAGE;
     }
-    if (ssi_out_open(&out, cfg.output) != 0)
+    if (ssi_hb_opt_check("verify", cfg.harmonics, cfg.odd) != 0)
+        return SSI_EXIT_USAGE;
+    hb = cfg.harmonics > 1;
+    if (hb) {
+        /* HB of the variant's declared model; A1..A4 are its outputs of
+         * those names (the first harmonics, as KB's) */
+        static const char *const an[4] = {"A1", "A2", "A3", "A4"};
+        if (ssi_hb_variant_model("verify", &mo, &dm, dp) != 0)
+            return SSI_EXIT_USAGE;
+        for (j = 0; j < 4; ++j) {
+            int i;
+            hidx[j] = -1;
+            for (i = 0; i < dm->nout; ++i)
+                if (strcmp(dm->outputs[i].name, an[j]) == 0)
+                    hidx[j] = i;
+        }
+        if (dm->base.ne != 2) {
+            ssi_opt_error("verify: --harmonics: the declared model %s has %d elements, not 2",
+                          dm->base.name, dm->base.ne);
+            return SSI_EXIT_USAGE;
+        }
+        if (ssi_hb_host_alloc(&hw) != 0) {
+            ssi_opt_error("verify: out of memory for the harmonic-balance workspace");
+            return SSI_EXIT_FAILURE;
+        }
+    }
+    if (ssi_out_open(&out, cfg.output) != 0) {
+        if (hb)
+            ssi_hb_host_free(&hw);
         return SSI_EXIT_FAILURE;
+    }
 
-    fputs("omega,A1_kb,A1_th,err_A1,A2_kb,A2_th,err_A2,A3_kb,A3_th,err_A3,"
-          "A4_kb,A4_th,err_A4,mu1_th,err_mu1,mu2_th,err_mu2,half1_th,"
-          "err_half1,half2_th,err_half2,mean1_th,"
-          "mean2_th,cycles,kb_jump,status\n", out.fp);
+    if (hb)
+        fputs("omega,A1_kb,A1_hb,A1_th,err_A1,err_A1_hb,A2_kb,A2_hb,A2_th,err_A2,err_A2_hb,"
+              "A3_kb,A3_hb,A3_th,err_A3,err_A3_hb,A4_kb,A4_hb,A4_th,err_A4,err_A4_hb,"
+              "mu1_hb,mu1_th,err_mu1,err_mu1_hb,mu2_hb,mu2_th,err_mu2,err_mu2_hb,"
+              "half1_th,err_half1,half2_th,err_half2,mean1_hb,mean1_th,mean2_hb,mean2_th,"
+              "top_harmonic,hb_stable,hb_status,cycles,kb_jump,status\n", out.fp);
+    else
+        fputs("omega,A1_kb,A1_th,err_A1,A2_kb,A2_th,err_A2,A3_kb,A3_th,err_A3,"
+              "A4_kb,A4_th,err_A4,mu1_th,err_mu1,mu2_th,err_mu2,half1_th,"
+              "err_half1,half2_th,err_half2,mean1_th,"
+              "mean2_th,cycles,kb_jump,status\n", out.fp);
     kb_st = ssi_th_kb_start(&kb, mo.model, mo.p,
                             cfg.g.a < VERIFY_OMEGA_START ? cfg.g.a : VERIFY_OMEGA_START);
     for (k = 0; k < cfg.g.n; ++k) {
         const double omega = grid_value(&cfg.g, k);
         ssi_th_result r;
         ssi_real resp[6];
-        double A[4] = {NAN, NAN, NAN, NAN};
-        int jumped = 0, th_ok, j;
+        double A[4] = {NAN, NAN, NAN, NAN}, Ah[4] = {NAN, NAN, NAN, NAN};
+        ssi_hb_point h;
+        int jumped = 0, th_ok, hb_ok = 0;
         const char *status;
 
         /* After a KB failure the sweep cannot go on from a solution: the
@@ -562,29 +695,51 @@ int ssi_cmd_verify(int argc, char **argv)
             status = ssi_th_status_name(r.status);
         if (kb_st != SSI_SUCCESS || r.status != SSI_TH_OK)
             ++failures;
+        if (hb) {
+            hb_ok = verify_hb(&hw, dm, dp, &cfg, omega, kb_st, kb.z, &h) == SSI_SUCCESS;
+            if (!hb_ok && kb_st == SSI_SUCCESS && r.status == SSI_TH_OK)
+                ++failures;
+            for (j = 0; hb_ok && j < 4; ++j)
+                Ah[j] = hidx[j] >= 0 ? h.out[hidx[j]] : NAN;
+        }
 
         put_omega(out.fp, omega);
         for (j = 0; j < 4; ++j) {
             double th = th_ok ? r.amp[j] : NAN;
             put_field(out.fp, A[j]);
+            if (hb)
+                put_field(out.fp, Ah[j]);
             put_field(out.fp, th);
             put_field(out.fp, relerr(A[j], th));
+            if (hb)
+                put_field(out.fp, relerr(Ah[j], th));
         }
         for (j = 0; j < 2; ++j) {
-            double th = th_ok ? r.peak[j] : NAN;
+            double th = th_ok ? r.peak[j] : NAN, mh = hb_ok ? h.mu[j] : NAN;
+            if (hb)
+                put_field(out.fp, mh);
             put_field(out.fp, th);
             put_field(out.fp, relerr(A[2 + j], th));
+            if (hb)
+                put_field(out.fp, relerr(mh, th));
         }
         for (j = 0; j < 2; ++j) {
             double th = th_ok ? r.half[j] : NAN;
             put_field(out.fp, th);
             put_field(out.fp, relerr(A[2 + j], th));
         }
-        put_field(out.fp, th_ok ? r.mean[0] : NAN);
-        put_field(out.fp, th_ok ? r.mean[1] : NAN);
+        for (j = 0; j < 2; ++j) {
+            if (hb)
+                put_field(out.fp, hb_ok ? h.mean[j] : NAN);
+            put_field(out.fp, th_ok ? r.mean[j] : NAN);
+        }
+        if (hb)
+            put_hb_tail(out.fp, &h);
         fprintf(out.fp, ",%d,%d,%s\n", r.cycles, jumped, status);
         if (ferror(out.fp))
             break;
     }
+    if (hb)
+        ssi_hb_host_free(&hw);
     return verify_finish(&out, failures, cfg.g.n);
 }

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "declared_cli.h"
+#include "hb_commands.h"
 #include "hb_point.h"
 #include "options.h"
 #include "output.h"
@@ -26,8 +27,8 @@ typedef struct dm_args {
     const char *cmd;           /* "solve", "peak" or the caller's            */
     int range;                 /* 1: --omega-min/--omega-max, 0: --omega     */
     double omega, omin, omax;
-    long harmonics;            /* solve: harmonic balance order (1 = KB)      */
-    int odd;                   /* solve: odd harmonics only                   */
+    long harmonics;            /* solve, peak: harmonic balance order (1 = KB) */
+    int odd;                   /* solve, peak: odd harmonics only             */
     const char *hout;          /* solve: --harmonics-out FILE, or NULL        */
     const ssi_dm_extra *x;     /* non-NULL: the caller's options instead of
                                   --omega or the range                       */
@@ -91,12 +92,19 @@ static void usage(const ssi_dmodel *m, const dm_args *a, FILE *fp)
     if (a->x != NULL)
         a->x->usage(m, fp);
     else if (a->range)
-        fprintf(fp, "Usage: ssi peak --model %s [--omega-min A] [--omega-max B] [model options]\n"
+        fprintf(fp, "Usage: ssi peak --model %s [--omega-min A] [--omega-max B] [--harmonics H [--odd]]\n"
+                    "                [model options]\n"
                     "Peak ductility mu_e = max over Omega of |delta_e|/yield_e of every element of the\n"
                     "declared model %s (%s), from %s, by continuation over [A, B].\n\nOptions:\n"
                     "  --omega-min A, --omega-max B  the range, 0 < A < B (default %g, %g)\n"
+                    "  --harmonics H               the true peak of the harmonic-balance orbit with\n"
+                    "                              harmonics 0..H at every continuation point, refined\n"
+                    "                              by golden section in Omega (to %g); adds the column\n"
+                    "                              top_harmonic; integer in [1, %d], 1 = KB\n"
+                    "  --odd                       with --harmonics: odd harmonics only\n"
                     "  --model NAME                one of: ", m->base.name, m->base.name,
-                m->base.description, m->source, a->omin, a->omax);
+                m->base.description, m->source, a->omin, a->omax, SSI_PEAK_HB_OMEGA_TOL,
+                SSI_HB_H_MAX);
     else
         fprintf(fp, "Usage: ssi solve --model %s --omega W [model options]\n"
                     "Steady-state named outputs of the declared model %s (%s),\n"
@@ -139,6 +147,8 @@ static int parse(const ssi_dmodel *m, int argc, char **argv, dm_args *a, double 
     } else if (a->range) {
         opts[i++] = (struct option){"omega-min", required_argument, NULL, DM_OPT_OMIN};
         opts[i++] = (struct option){"omega-max", required_argument, NULL, DM_OPT_OMAX};
+        opts[i++] = (struct option){"harmonics", required_argument, NULL, DM_OPT_HARM};
+        opts[i++] = (struct option){"odd", no_argument, NULL, DM_OPT_ODD};
     } else {
         opts[i++] = (struct option){"omega", required_argument, NULL, DM_OPT_OMEGA};
         opts[i++] = (struct option){"harmonics", required_argument, NULL, DM_OPT_HARM};
@@ -384,8 +394,10 @@ int ssi_dm_cmd_peak(const char *name, int argc, char **argv)
     ssi_real p[SSI_DM_NP_MAX];
     ssi_spec_opts so;
     ssi_peak pk;
+    ssi_peak_hb ph;
     dm_args a;
     int rc, e, bad = 0, ok;
+    double top = NAN;
 
     if (m == NULL)
         return SSI_EXIT_USAGE;
@@ -413,13 +425,24 @@ int ssi_dm_cmd_peak(const char *name, int argc, char **argv)
     }
     so.omega_min = a.omin;
     so.omega_max = a.omax;
-    rc = ssi_peak_ductility(&m->base, p, &so, &pk);
+    if (a.harmonics > 1) {
+        /* the true peaks of the HB orbits (hb_commands.h) */
+        rc = ssi_peak_hb_ductility(&m->base, p, m, p, &so, (int)a.harmonics, a.odd, &ph);
+        memset(&pk, 0, sizeof pk);
+        for (e = 0; e < m->base.ne; e++) {
+            pk.mu[e] = ph.mu[e];
+            pk.omega[e] = ph.omega[e];
+            top = e ? fmax(top, ph.top[e]) : ph.top[e];
+        }
+    } else {
+        rc = ssi_peak_ductility(&m->base, p, &so, &pk);
+    }
     ok = rc == SSI_SUCCESS;
     for (e = 0; ok && e < m->base.ne; e++)
         ok = isfinite(pk.mu[e]) && isfinite(pk.omega[e]);
     for (e = 0; e < m->base.ne; e++)
         printf("%smu%d,omega_mu%d", e ? "," : "", e + 1, e + 1);
-    puts(",status");
+    puts(a.harmonics > 1 ? ",top_harmonic,status" : ",status");
     for (e = 0; e < m->base.ne; e++) {
         if (e)
             fputc(',', stdout);
@@ -428,6 +451,11 @@ int ssi_dm_cmd_peak(const char *name, int argc, char **argv)
         fputc(',', stdout);
         if (ok)
             put_number(pk.omega[e]);
+    }
+    if (a.harmonics > 1) {
+        fputc(',', stdout);
+        if (ok && isfinite(top))
+            put_number(top);
     }
     if (rc == SSI_SUCCESS && !ok)
         rc = SSI_ENONFINITE;

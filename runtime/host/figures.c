@@ -45,8 +45,7 @@ void ssi_fig_curve_free(ssi_fig_curve *c)
     ssi_fig_curve_init(c);
 }
 
-/* Grow every array of c to hold at least need points; 0 or -1. */
-static int curve_reserve(ssi_fig_curve *c, size_t need)
+int ssi_fig_curve_reserve(ssi_fig_curve *c, size_t need)
 {
     size_t cap = c->cap ? c->cap : 256;
     int q;
@@ -96,7 +95,7 @@ static int collect_row(const ssi_spec_row *r, void *user)
             ++c->failures;
             return 0;
         }
-    if (!isfinite(r->omega) || curve_reserve(c, c->n + 1) != 0) {
+    if (!isfinite(r->omega) || ssi_fig_curve_reserve(c, c->n + 1) != 0) {
         if (isfinite(r->omega))
             col->oom = 1;
         else

@@ -43,6 +43,33 @@
 #define OT_K_10 5
 #define OT_K_15 10
 
+/* Harmonic-balance order of the computations (1: KB) and the largest
+ * top-harmonic indicator of the current check (ssi_findings_set_harmonics). */
+static int fd_H = 1;
+static double fd_top;
+
+void ssi_findings_set_harmonics(int H)
+{
+    fd_H = H;
+}
+
+double ssi_findings_hb_top(void)
+{
+    return fd_top;
+}
+
+static int fd_curve(const ssi_model *m, const ssi_inputs *in, ssi_fig_curve *c)
+{
+    return fd_H > 1 ? ssi_fig_curve_compute_hb(m, in, OMIN, OMAX, fd_H, c, &fd_top)
+                    : ssi_fig_curve_compute(m, in, OMIN, OMAX, c);
+}
+
+static int fd_ductility(const ssi_model *m, const ssi_inputs *in, ssi_peak *out, double *top)
+{
+    return fd_H > 1 ? ssi_fig_ductility_hb(m, in, OMIN, OMAX, fd_H, out, top)
+                    : ssi_fig_ductility(m, in, OMIN, OMAX, out);
+}
+
 const char *ssi_verdict_name(int v)
 {
     switch (v) {
@@ -164,7 +191,7 @@ static int spectra(const ssi_model *m, const ssi_inputs *in, int n,
     for (i = 0; i < n; ++i)
         ssi_fig_curve_init(&c[i]);
     for (i = 0; i < n; ++i) {
-        int s = ssi_fig_curve_compute(m, &in[i], OMIN, OMAX, &c[i]);
+        int s = fd_curve(m, &in[i], &c[i]);
         if (s != SSI_SUCCESS && st == SSI_SUCCESS)
             st = s;
     }
@@ -187,7 +214,8 @@ static const double eb_ebar[3] = {0.1, 0.2, 0.3};
 static const double heights[2] = {4.0, 1.0};
 
 typedef struct duct_cache {
-    int ready, status;
+    int ready, status, H;
+    double top;              /* largest top-harmonic indicator (HB)     */
     const ssi_model *m;
     ssi_inputs base;
     /* soil[h][chi][ot] (Fig. 5) and ecc[h][chi][ebar][ot] (Fig. 8) */
@@ -205,9 +233,14 @@ static duct_cache *cache_get(const ssi_model *m, const ssi_inputs *base)
         if (dc == NULL)
             return NULL;
     }
-    if (dc->ready && dc->m == m && memcmp(&dc->base, base, sizeof *base) == 0)
+    if (dc->ready && dc->m == m && dc->H == fd_H &&
+        memcmp(&dc->base, base, sizeof *base) == 0) {
+        fd_top = fmax(fd_top, dc->top);
         return dc;
+    }
     dc->m = m;
+    dc->H = fd_H;
+    dc->top = 0.0;
     dc->base = *base;
     dc->status = SSI_SUCCESS;
     for (h = 0; h < 2; ++h)
@@ -217,7 +250,7 @@ static duct_cache *cache_get(const ssi_model *m, const ssi_inputs *base)
                 in.h_ratio = heights[h];
                 in.chi = soil_chi[c];
                 in.omega_theta = OT_AT(k);
-                st = ssi_fig_ductility(m, &in, OMIN, OMAX, &dc->soil[h][c][k]);
+                st = fd_ductility(m, &in, &dc->soil[h][c][k], &dc->top);
                 if (st != SSI_SUCCESS && dc->status == SSI_SUCCESS)
                     dc->status = st;
             }
@@ -228,13 +261,13 @@ static duct_cache *cache_get(const ssi_model *m, const ssi_inputs *base)
                     in.chi = eb_chi[c];
                     in.ebar = eb_ebar[e];
                     in.omega_theta = OT_AT(k);
-                    st = ssi_fig_ductility(m, &in, OMIN, OMAX,
-                                           &dc->ecc[h][c][e][k]);
+                    st = fd_ductility(m, &in, &dc->ecc[h][c][e][k], &dc->top);
                     if (st != SSI_SUCCESS && dc->status == SSI_SUCCESS)
                         dc->status = st;
                 }
         }
     dc->ready = 1;
+    fd_top = fmax(fd_top, dc->top);
     return dc;
 }
 
@@ -1074,6 +1107,7 @@ int ssi_findings_check(int i, const ssi_model *m, const ssi_inputs *base,
     f->criterion = checks[i].criterion;
     if (m == NULL || base == NULL)
         return SSI_SUCCESS;
+    fd_top = 0.0;
     st = checks[i].fn(m, base, f);
     if (st != SSI_SUCCESS) {
         f->verdict = SSI_NOT_COMPUTED;

@@ -41,6 +41,8 @@ typedef struct ssi_fig_curve {
 
 void ssi_fig_curve_init(ssi_fig_curve *c);
 void ssi_fig_curve_free(ssi_fig_curve *c);
+/* Grow every array of c to hold at least need points; 0 or -1. */
+int ssi_fig_curve_reserve(ssi_fig_curve *c, size_t need);
 
 /* Spectrum of model m at inputs in over [omega_min, omega_max] by the
  * continuation of runtime/host/spectrum.h.  Returns SSI_SUCCESS, or an
@@ -75,6 +77,18 @@ int ssi_fig_curve_max(const ssi_fig_curve *c, int q, ssi_fig_peak *out);
  * omega_max].  Returns SSI_SUCCESS or the failure status. */
 int ssi_fig_ductility(const ssi_model *m, const ssi_inputs *in,
                       double omega_min, double omega_max, ssi_peak *out);
+
+/* The same two under harmonic balance with harmonics 0..H (findings_hb.c)
+ * of the declared model behind m: the curve's A1, A2 are the first
+ * harmonics of the HB orbit at every KB continuation point, its A3, A4 the
+ * true element peaks max|delta_e|/delta_y (what the findings read as
+ * ductility); stable is -1.  The ductility is hb_commands.h's
+ * ssi_peak_hb_ductility.  *top (nullable) is raised to the largest
+ * top-harmonic indicator met. */
+int ssi_fig_curve_compute_hb(const ssi_model *m, const ssi_inputs *in, double omega_min,
+                             double omega_max, int H, ssi_fig_curve *c, double *top);
+int ssi_fig_ductility_hb(const ssi_model *m, const ssi_inputs *in, double omega_min,
+                         double omega_max, int H, ssi_peak *out, double *top);
 
 /* Options of `ssi figures`. */
 typedef struct ssi_figures_opts {
@@ -120,6 +134,13 @@ typedef struct ssi_finding {
     int verdict;
     char numbers[2048];      /* the computed quantities, "k=v; k=v; ..."  */
 } ssi_finding;
+
+/* Evaluate the checks that follow under harmonic balance with harmonics
+ * 0..H (H >= 2; 1 restores KB): every spectrum and peak ductility comes
+ * from ssi_fig_curve_compute_hb / ssi_fig_ductility_hb.  The largest
+ * top-harmonic indicator met by the last check is ssi_findings_hb_top(). */
+void ssi_findings_set_harmonics(int H);
+double ssi_findings_hb_top(void);
 
 /* Number of findings checks. */
 int ssi_findings_count(void);

@@ -46,9 +46,9 @@ static int solve_order(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
     return st;
 }
 
-int ssi_hb_point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
+static int point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
                        double omega, const ssi_real *z_kb, int H, int odd,
-                       ssi_hb_point *r)
+                       ssi_hb_point *r, int floquet)
 {
     static const int ladder[] = {3, 7, 15, 31};
     ssi_real z1[2 * SSI_HB_NS_MAX], c[SSI_HB_NC(SSI_HB_H_MAX)], alpha[SSI_HB_NE_MAX];
@@ -100,7 +100,7 @@ int ssi_hb_point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
     r->status = st;
     r->stable = -1;
     r->rho = NAN;
-    if (st == SSI_SUCCESS) {
+    if (st == SSI_SUCCESS && floquet) {
         /* the verdict from the model's own time-domain equations */
         static ssi_dm_td td;
         ssi_floquet fl;
@@ -112,6 +112,20 @@ int ssi_hb_point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
         }
     }
     return st;
+}
+
+int ssi_hb_point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
+                       double omega, const ssi_real *z_kb, int H, int odd,
+                       ssi_hb_point *r)
+{
+    return point_solve(w, m, p, omega, z_kb, H, odd, r, 1);
+}
+
+int ssi_hb_point_peaks(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
+                       double omega, const ssi_real *z_kb, int H, int odd,
+                       ssi_hb_point *r)
+{
+    return point_solve(w, m, p, omega, z_kb, H, odd, r, 0);
 }
 
 static int named_like_peak(const ssi_dmodel *m, const char *name)

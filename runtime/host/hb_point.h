@@ -51,6 +51,13 @@ int ssi_hb_point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
                        double omega, const ssi_real *z_kb, int H, int odd,
                        ssi_hb_point *r);
 
+/* The same without the Floquet verdict (stable = -1, rho = NAN): the
+ * solution, outputs, peaks and truncation only, for the sweeps of
+ * `ssi peak` and `ssi findings` that read peaks off many points. */
+int ssi_hb_point_peaks(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
+                       double omega, const ssi_real *z_kb, int H, int odd,
+                       ssi_hb_point *r);
+
 /* CSV: "omega,<named outputs>,mu1..,mean1..,top_harmonic,status,stable,
  * floquet_rho,residual,neutral,history_dependent,warning" (a named output
  * called like a peak column gets the suffix _h1). */

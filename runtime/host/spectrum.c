@@ -612,7 +612,7 @@ static void put_num(FILE *fp, double x)
     }
 }
 
-static const char *kind_name(int kind)
+const char *ssi_spec_kind_name(int kind)
 {
     switch (kind) {
     case SSI_CONT_START: return "start";
@@ -665,7 +665,7 @@ void ssi_spec_write_row(FILE *fp, const ssi_spec_row *r, int flags)
     if (flags & SSI_CSV_BRANCH)
         fprintf(fp, ",%d", r->branch);
     if (flags & SSI_CSV_KIND)
-        fprintf(fp, ",%s", ok ? kind_name(r->kind) : "");
+        fprintf(fp, ",%s", ok ? ssi_spec_kind_name(r->kind) : "");
     fputc('\n', fp);
 }
 

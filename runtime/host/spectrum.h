@@ -136,6 +136,8 @@ enum { SSI_CSV_BRANCH = 1, SSI_CSV_KIND = 2 };
  * stable is 1 or 0 (empty if undetermined); kind is start, point, fold
  * or end. */
 void ssi_spec_write_header(FILE *fp, const ssi_model *m, int flags);
+/* The kind column's word for enum ssi_cont_kind. */
+const char *ssi_spec_kind_name(int kind);
 /* One row; failed rows leave the number fields empty (never NaN). */
 void ssi_spec_write_row(FILE *fp, const ssi_spec_row *r, int flags);
 

@@ -1,0 +1,207 @@
+/*
+ * ssi host: peak ductility under harmonic balance (hb_commands.h), for
+ * `ssi peak --harmonics H` and `ssi findings --harmonics H`: the true peak
+ * max|delta_e|/yield_e of the HB orbit, maximised over Omega -- sampled at
+ * every KB continuation point, then refined by golden section in Omega
+ * around the best sample.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hb_commands.h"
+
+typedef struct kb_pt {
+    double omega;
+    ssi_real z[SSI_NZ_MAX];
+    int branch, ok;
+    double mu[SSI_PEAK_NE_MAX], top;
+} kb_pt;
+
+typedef struct kb_curve {
+    kb_pt *pt;
+    int n, cap, nz;
+} kb_curve;
+
+static int collect(const ssi_spec_row *r, void *user)
+{
+    kb_curve *c = user;
+    int i;
+
+    if (c->n == c->cap) {
+        int cap = c->cap ? 2 * c->cap : 256;
+        kb_pt *np = realloc(c->pt, sizeof *np * (size_t)cap);
+        if (np == NULL)
+            return 1;
+        c->pt = np;
+        c->cap = cap;
+    }
+    memset(&c->pt[c->n], 0, sizeof c->pt[c->n]);
+    c->pt[c->n].omega = r->omega;
+    c->pt[c->n].branch = r->branch;
+    c->pt[c->n].ok = r->status == SSI_SUCCESS;
+    for (i = 0; i < c->nz; i++)
+        c->pt[c->n].z[i] = (ssi_real)r->z[i];
+    c->n++;
+    return 0;
+}
+
+/* Context of one element's refinement. */
+typedef struct refine {
+    const ssi_model *km;
+    const ssi_real *kp;
+    const ssi_spec_opts *o;
+    const ssi_dmodel *m;
+    const ssi_real *p;
+    int H, odd, e, nz;
+    ssi_hb_host *w;
+    const kb_pt *a, *b;       /* bracket ends, on one branch            */
+    int evals;
+} refine;
+
+/* HB true peak of element e at omega in [a, b]: the KB start polished at
+ * omega from the ends' interpolation.  NAN when a solve fails. */
+static double mu_at(refine *x, double omega, double *top)
+{
+    ssi_real z[SSI_NZ_MAX];
+    ssi_cont_point pt;
+    ssi_hb_point r;
+    double t = (omega - x->a->omega) / (x->b->omega - x->a->omega);
+    int i;
+
+    for (i = 0; i < x->nz; i++)
+        z[i] = (ssi_real)((1.0 - t) * (double)x->a->z[i] + t * (double)x->b->z[i]);
+    if (ssi_cont_point_fixed(x->km, x->kp, &x->o->cont, (ssi_real)omega, z, 1, &pt) !=
+        SSI_SUCCESS)
+        return NAN;
+    x->evals++;
+    if (ssi_hb_point_peaks(x->w, x->m, x->p, omega, pt.z, x->H, x->odd, &r) != SSI_SUCCESS)
+        return NAN;
+    *top = r.top;
+    return r.mu[x->e];
+}
+
+int ssi_peak_hb_ductility(const ssi_model *km, const ssi_real *kp, const ssi_dmodel *m,
+                          const ssi_real *p, const ssi_spec_opts *o, int H, int odd,
+                          ssi_peak_hb *out)
+{
+    static const double gr = 0.61803398874989484820;
+    kb_curve c;
+    ssi_hb_host w;
+    ssi_spec_summary sum;
+    int i, e, st;
+
+    memset(out, 0, sizeof *out);
+    for (e = 0; e < SSI_PEAK_NE_MAX; e++)
+        out->mu[e] = out->omega[e] = out->top[e] = NAN;
+    if (m->base.ne < 1 || m->base.ne > SSI_PEAK_NE_MAX || km->nz != m->base.nz) {
+        out->status = SSI_EBADMODEL;
+        return out->status;
+    }
+    memset(&c, 0, sizeof c);
+    c.nz = km->nz;
+    if (ssi_hb_host_alloc(&w) != 0) {
+        out->status = SSI_ENONFINITE;
+        return out->status;
+    }
+    st = ssi_spectrum_cont(km, kp, o, NULL, collect, &c, &sum);
+    if (st == SSI_CONTINUE)
+        st = SSI_ENONFINITE; /* only collect stops: no memory */
+    out->ne = m->base.ne;
+    for (i = 0; st == SSI_SUCCESS && i < c.n; i++) {
+        ssi_hb_point r;
+
+        if (!c.pt[i].ok)
+            continue;
+        out->points++;
+        if (ssi_hb_point_peaks(&w, m, p, c.pt[i].omega, c.pt[i].z, H, odd, &r) != SSI_SUCCESS) {
+            c.pt[i].ok = 0;
+            out->hb_failures++;
+            continue;
+        }
+        for (e = 0; e < m->base.ne; e++)
+            c.pt[i].mu[e] = r.mu[e];
+        c.pt[i].top = r.top;
+    }
+    if (st == SSI_SUCCESS && out->hb_failures > 0)
+        st = SSI_EMAXITER;
+    for (e = 0; st == SSI_SUCCESS && e < m->base.ne; e++) {
+        int imax = -1, side;
+        double best = -1.0;
+
+        for (i = 0; i < c.n; i++)
+            if (c.pt[i].ok && c.pt[i].mu[e] > best) {
+                best = c.pt[i].mu[e];
+                imax = i;
+            }
+        if (imax < 0) {
+            st = SSI_EMAXITER;
+            break;
+        }
+        out->mu[e] = best;
+        out->omega[e] = c.pt[imax].omega;
+        out->top[e] = c.pt[imax].top;
+        out->at_end[e] = imax == 0 || imax == c.n - 1;
+        /* golden section on each side's segment that stays on the branch */
+        for (side = -1; !out->at_end[e] && side <= 1; side += 2) {
+            const kb_pt *q = &c.pt[imax + side];
+            refine x;
+            double lo, hi, x1, x2, f1, f2, t1 = NAN, t2 = NAN;
+
+            if (!q->ok || q->branch != c.pt[imax].branch || q->omega == c.pt[imax].omega)
+                continue;
+            x.km = km;
+            x.kp = kp;
+            x.o = o;
+            x.m = m;
+            x.p = p;
+            x.H = H;
+            x.odd = odd;
+            x.e = e;
+            x.nz = c.nz;
+            x.w = &w;
+            x.a = &c.pt[imax];
+            x.b = q;
+            x.evals = 0;
+            lo = fmin(q->omega, c.pt[imax].omega);
+            hi = fmax(q->omega, c.pt[imax].omega);
+            x1 = hi - gr * (hi - lo);
+            x2 = lo + gr * (hi - lo);
+            f1 = mu_at(&x, x1, &t1);
+            f2 = mu_at(&x, x2, &t2);
+            while (isfinite(f1) && isfinite(f2) &&
+                   hi - lo > SSI_PEAK_HB_OMEGA_TOL * (1.0 + hi)) {
+                if (f1 >= f2) {
+                    hi = x2;
+                    x2 = x1;
+                    f2 = f1;
+                    t2 = t1;
+                    x1 = hi - gr * (hi - lo);
+                    f1 = mu_at(&x, x1, &t1);
+                } else {
+                    lo = x1;
+                    x1 = x2;
+                    f1 = f2;
+                    t1 = t2;
+                    x2 = lo + gr * (hi - lo);
+                    f2 = mu_at(&x, x2, &t2);
+                }
+            }
+            out->evals += x.evals;
+            if (isfinite(f1) && f1 > out->mu[e]) {
+                out->mu[e] = f1;
+                out->omega[e] = x1;
+                out->top[e] = t1;
+            }
+            if (isfinite(f2) && f2 > out->mu[e]) {
+                out->mu[e] = f2;
+                out->omega[e] = x2;
+                out->top[e] = t2;
+            }
+        }
+    }
+    ssi_hb_host_free(&w);
+    free(c.pt);
+    out->status = st;
+    return st;
+}
