@@ -288,12 +288,16 @@ static void usage_findings(FILE *fp)
           "computed\n"
           "  --harmonics H               also re-evaluate every check under "
           "harmonic balance\n"
-          "                              with harmonics 0..H (H = 15 is "
-          "converged; integer in\n"
-          "                              [1, 31]): adds hb_verdict,hb_numbers,"
-          "hb_top (A1, A2 the\n"
-          "                              first harmonics, ductility the true "
-          "peak; docs/findings.md)\n"
+          "                              with harmonics 0..H (integer in [1, 31]; "
+          "15 is\n"
+          "                              converged): adds hb_verdict, hb_numbers, "
+          "hb_top (the\n"
+          "                              largest top-harmonic indicator) and "
+          "hb_dropped (HB\n"
+          "                              points that failed, left out); A1, A2 "
+          "are first\n"
+          "                              harmonics, ductility the true peak "
+          "(docs/findings.md)\n"
           "  -h, --help                  print this help and exit\n", fp);
     ssi_opt_model_usage(fp);
     fputs("\nExit status: 0 success, 1 output failed, 2 bad input, 3 a check "
@@ -411,7 +415,7 @@ int ssi_cmd_findings(int argc, char **argv)
             fputc('\n', out.fp);
         }
     } else {
-        fputs(a.harmonics > 1 ? "name,verdict,numbers,hb_verdict,hb_numbers,hb_top\n"
+        fputs(a.harmonics > 1 ? "name,verdict,numbers,hb_verdict,hb_numbers,hb_top,hb_dropped\n"
                               : "name,verdict,numbers\n", out.fp);
         for (i = 0; i < n; ++i) {
             if (only >= 0 && i != only)
@@ -439,7 +443,7 @@ int ssi_cmd_findings(int argc, char **argv)
                 fputc(',', out.fp);
                 csv_field(out.fp, fh.numbers);
                 ssi_opt_format_double(top, sizeof top, ssi_findings_hb_top());
-                fprintf(out.fp, ",%s", top);
+                fprintf(out.fp, ",%s,%ld", top, ssi_findings_hb_dropped());
             }
             fputc('\n', out.fp);
         }

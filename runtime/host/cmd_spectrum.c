@@ -370,14 +370,14 @@ int ssi_cmd_peak(int argc, char **argv)
         return SSI_EXIT_FAILURE;
     if (a.have_vary)
         fprintf(out.fp, "%s,", a.vary.name);
-    fputs(a.harmonics > 1 ? "mu1,omega_mu1,mu2,omega_mu2,top_harmonic,status\n"
+    fputs(a.harmonics > 1 ? "mu1,omega_mu1,mu2,omega_mu2,top_harmonic,hb_failed,status\n"
                           : "mu1,omega_mu1,mu2,omega_mu2,status\n", out.fp);
     for (k = 0; k < nval; k++) {
         ssi_cli_model mk;
         const ssi_cli_model *use = &a.mo;
         ssi_peak pk;
         double top = NAN;
-        int ok;
+        int ok, hb_failed = 0;
 
         if (a.have_vary) {
             if (ssi_vary_apply(&a.vary, k, &a.mo, &mk) != 0) {
@@ -404,6 +404,7 @@ int ssi_cmd_peak(int argc, char **argv)
             pk.omega[0] = ph.omega[0];
             pk.omega[1] = ph.omega[1];
             top = fmax(ph.top[0], ph.top[1]);
+            hb_failed = ph.hb_failures;
         } else {
             rc = ssi_peak_ductility(use->model, use->p, &so, &pk);
         }
@@ -414,12 +415,14 @@ int ssi_cmd_peak(int argc, char **argv)
             put_num(out.fp, pk.omega[0], 0);
             put_num(out.fp, pk.mu[1], 0);
             put_num(out.fp, pk.omega[1], 0);
-            if (a.harmonics > 1)
+            if (a.harmonics > 1) {
                 put_num(out.fp, top, 0);
+                fprintf(out.fp, ",%d", hb_failed);
+            }
         } else {
             if (rc == SSI_SUCCESS)
                 rc = SSI_ENONFINITE;
-            fputs(a.harmonics > 1 ? ",,,," : ",,,", out.fp);
+            fputs(a.harmonics > 1 ? ",,,,," : ",,,", out.fp);
             if (nfail++ == 0)
                 first_fail = rc;
         }

@@ -442,7 +442,7 @@ int ssi_dm_cmd_peak(const char *name, int argc, char **argv)
         ok = isfinite(pk.mu[e]) && isfinite(pk.omega[e]);
     for (e = 0; e < m->base.ne; e++)
         printf("%smu%d,omega_mu%d", e ? "," : "", e + 1, e + 1);
-    puts(a.harmonics > 1 ? ",top_harmonic,status" : ",status");
+    puts(a.harmonics > 1 ? ",top_harmonic,hb_failed,status" : ",status");
     for (e = 0; e < m->base.ne; e++) {
         if (e)
             fputc(',', stdout);
@@ -456,6 +456,9 @@ int ssi_dm_cmd_peak(const char *name, int argc, char **argv)
         fputc(',', stdout);
         if (ok && isfinite(top))
             put_number(top);
+        fputc(',', stdout);
+        if (ok)
+            printf("%d", ph.hb_failures);
     }
     if (rc == SSI_SUCCESS && !ok)
         rc = SSI_ENONFINITE;

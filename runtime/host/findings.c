@@ -47,6 +47,7 @@
  * top-harmonic indicator of the current check (ssi_findings_set_harmonics). */
 static int fd_H = 1;
 static double fd_top;
+static long fd_dropped;
 
 void ssi_findings_set_harmonics(int H)
 {
@@ -58,15 +59,21 @@ double ssi_findings_hb_top(void)
     return fd_top;
 }
 
+long ssi_findings_hb_dropped(void)
+{
+    return fd_dropped;
+}
+
 static int fd_curve(const ssi_model *m, const ssi_inputs *in, ssi_fig_curve *c)
 {
-    return fd_H > 1 ? ssi_fig_curve_compute_hb(m, in, OMIN, OMAX, fd_H, c, &fd_top)
+    return fd_H > 1 ? ssi_fig_curve_compute_hb(m, in, OMIN, OMAX, fd_H, c, &fd_top, &fd_dropped)
                     : ssi_fig_curve_compute(m, in, OMIN, OMAX, c);
 }
 
-static int fd_ductility(const ssi_model *m, const ssi_inputs *in, ssi_peak *out, double *top)
+static int fd_ductility(const ssi_model *m, const ssi_inputs *in, ssi_peak *out, double *top,
+                        long *dropped)
 {
-    return fd_H > 1 ? ssi_fig_ductility_hb(m, in, OMIN, OMAX, fd_H, out, top)
+    return fd_H > 1 ? ssi_fig_ductility_hb(m, in, OMIN, OMAX, fd_H, out, top, dropped)
                     : ssi_fig_ductility(m, in, OMIN, OMAX, out);
 }
 
@@ -216,6 +223,7 @@ static const double heights[2] = {4.0, 1.0};
 typedef struct duct_cache {
     int ready, status, H;
     double top;              /* largest top-harmonic indicator (HB)     */
+    long dropped;            /* HB points dropped                       */
     const ssi_model *m;
     ssi_inputs base;
     /* soil[h][chi][ot] (Fig. 5) and ecc[h][chi][ebar][ot] (Fig. 8) */
@@ -225,22 +233,26 @@ typedef struct duct_cache {
 
 static duct_cache *cache_get(const ssi_model *m, const ssi_inputs *base)
 {
-    static duct_cache *dc;
+    static duct_cache *cache[2];   /* KB, harmonic balance */
+    duct_cache *dc;
     int h, c, e, k, st;
 
-    if (dc == NULL) {
-        dc = calloc(1, sizeof *dc);
-        if (dc == NULL)
+    if (cache[fd_H > 1] == NULL) {
+        cache[fd_H > 1] = calloc(1, sizeof *cache[0]);
+        if (cache[fd_H > 1] == NULL)
             return NULL;
     }
+    dc = cache[fd_H > 1];
     if (dc->ready && dc->m == m && dc->H == fd_H &&
         memcmp(&dc->base, base, sizeof *base) == 0) {
         fd_top = fmax(fd_top, dc->top);
+        fd_dropped += dc->dropped;
         return dc;
     }
     dc->m = m;
     dc->H = fd_H;
     dc->top = 0.0;
+    dc->dropped = 0;
     dc->base = *base;
     dc->status = SSI_SUCCESS;
     for (h = 0; h < 2; ++h)
@@ -250,7 +262,7 @@ static duct_cache *cache_get(const ssi_model *m, const ssi_inputs *base)
                 in.h_ratio = heights[h];
                 in.chi = soil_chi[c];
                 in.omega_theta = OT_AT(k);
-                st = fd_ductility(m, &in, &dc->soil[h][c][k], &dc->top);
+                st = fd_ductility(m, &in, &dc->soil[h][c][k], &dc->top, &dc->dropped);
                 if (st != SSI_SUCCESS && dc->status == SSI_SUCCESS)
                     dc->status = st;
             }
@@ -261,13 +273,15 @@ static duct_cache *cache_get(const ssi_model *m, const ssi_inputs *base)
                     in.chi = eb_chi[c];
                     in.ebar = eb_ebar[e];
                     in.omega_theta = OT_AT(k);
-                    st = fd_ductility(m, &in, &dc->ecc[h][c][e][k], &dc->top);
+                    st = fd_ductility(m, &in, &dc->ecc[h][c][e][k], &dc->top,
+                                      &dc->dropped);
                     if (st != SSI_SUCCESS && dc->status == SSI_SUCCESS)
                         dc->status = st;
                 }
         }
     dc->ready = 1;
     fd_top = fmax(fd_top, dc->top);
+    fd_dropped += dc->dropped;
     return dc;
 }
 
@@ -1108,6 +1122,7 @@ int ssi_findings_check(int i, const ssi_model *m, const ssi_inputs *base,
     if (m == NULL || base == NULL)
         return SSI_SUCCESS;
     fd_top = 0.0;
+    fd_dropped = 0;
     st = checks[i].fn(m, base, f);
     if (st != SSI_SUCCESS) {
         f->verdict = SSI_NOT_COMPUTED;

@@ -83,12 +83,15 @@ int ssi_fig_ductility(const ssi_model *m, const ssi_inputs *in,
  * harmonics of the HB orbit at every KB continuation point, its A3, A4 the
  * true element peaks max|delta_e|/delta_y (what the findings read as
  * ductility); stable is -1.  The ductility is hb_commands.h's
- * ssi_peak_hb_ductility.  *top (nullable) is raised to the largest
- * top-harmonic indicator met. */
+ * ssi_peak_hb_ductility.  *top is raised to the largest top-harmonic
+ * indicator met; *dropped counts the continuation points where the HB
+ * solve failed, left out of the curve or the maximum (KB failures still
+ * fail the computation). */
 int ssi_fig_curve_compute_hb(const ssi_model *m, const ssi_inputs *in, double omega_min,
-                             double omega_max, int H, ssi_fig_curve *c, double *top);
+                             double omega_max, int H, ssi_fig_curve *c, double *top,
+                             long *dropped);
 int ssi_fig_ductility_hb(const ssi_model *m, const ssi_inputs *in, double omega_min,
-                         double omega_max, int H, ssi_peak *out, double *top);
+                         double omega_max, int H, ssi_peak *out, double *top, long *dropped);
 
 /* Options of `ssi figures`. */
 typedef struct ssi_figures_opts {
@@ -138,9 +141,11 @@ typedef struct ssi_finding {
 /* Evaluate the checks that follow under harmonic balance with harmonics
  * 0..H (H >= 2; 1 restores KB): every spectrum and peak ductility comes
  * from ssi_fig_curve_compute_hb / ssi_fig_ductility_hb.  The largest
- * top-harmonic indicator met by the last check is ssi_findings_hb_top(). */
+ * top-harmonic indicator met by the last check is ssi_findings_hb_top(), the
+ * HB points it dropped ssi_findings_hb_dropped(). */
 void ssi_findings_set_harmonics(int H);
 double ssi_findings_hb_top(void);
+long ssi_findings_hb_dropped(void);
 
 /* Number of findings checks. */
 int ssi_findings_count(void);

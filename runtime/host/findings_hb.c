@@ -33,6 +33,7 @@ struct hb_collect {
     int H, ia[2], oom;
     ssi_hb_host w;
     double top;
+    long dropped;
 };
 
 /* spectrum.h callback: HB at every converged continuation point. */
@@ -52,7 +53,7 @@ static int hb_row(const ssi_spec_row *r, void *user)
     for (i = 0; i < r->nz; i++)
         z[i] = (ssi_real)r->z[i];
     if (ssi_hb_point_peaks(&x->w, x->dm, x->dp, r->omega, z, x->H, 0, &h) != SSI_SUCCESS) {
-        ++c->failures;
+        ++x->dropped;
         return 0;
     }
     a[SSI_Q_A1] = h.out[x->ia[0]];
@@ -79,7 +80,8 @@ static int hb_row(const ssi_spec_row *r, void *user)
 }
 
 int ssi_fig_curve_compute_hb(const ssi_model *m, const ssi_inputs *in, double omega_min,
-                             double omega_max, int H, ssi_fig_curve *c, double *top)
+                             double omega_max, int H, ssi_fig_curve *c, double *top,
+                             long *dropped)
 {
     ssi_real p[SSI_NP], dp[SSI_DM_NP_MAX];
     ssi_spec_opts o;
@@ -112,20 +114,21 @@ int ssi_fig_curve_compute_hb(const ssi_model *m, const ssi_inputs *in, double om
     x.H = H;
     x.oom = 0;
     x.top = 0.0;
+    x.dropped = 0;
     st = ssi_spectrum_cont(m, p, &o, NULL, hb_row, &x, NULL);
     ssi_hb_host_free(&x.w);
     if (x.oom)
         st = SSI_FIG_ENOMEM;
     if (st == SSI_SUCCESS && c->failures > 0)
         st = SSI_EMAXITER;
-    if (top != NULL)
-        *top = fmax(*top, x.top);
+    *top = fmax(*top, x.top);
+    *dropped += x.dropped;
     c->status = st;
     return st;
 }
 
 int ssi_fig_ductility_hb(const ssi_model *m, const ssi_inputs *in, double omega_min,
-                         double omega_max, int H, ssi_peak *out, double *top)
+                         double omega_max, int H, ssi_peak *out, double *top, long *dropped)
 {
     ssi_real p[SSI_NP], dp[SSI_DM_NP_MAX];
     const ssi_dmodel *dm;
@@ -151,9 +154,10 @@ int ssi_fig_ductility_hb(const ssi_model *m, const ssi_inputs *in, double omega_
         out->omega[e] = ph.omega[e];
         out->at_end[e] = ph.at_end[e];
         out->stable[e] = -1;
-        if (top != NULL && st == SSI_SUCCESS)
+        if (st == SSI_SUCCESS)
             *top = fmax(*top, ph.top[e]);
     }
+    *dropped += ph.hb_failures;
     out->points = ph.points;
     if (st == SSI_SUCCESS && !(isfinite(out->mu[0]) && isfinite(out->mu[1]) &&
                                isfinite(out->omega[0]) && isfinite(out->omega[1])))

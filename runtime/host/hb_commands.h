@@ -58,7 +58,9 @@ typedef struct ssi_peak_hb {
     double top[SSI_PEAK_NE_MAX];    /* top-harmonic indicator there         */
     int at_end[SSI_PEAK_NE_MAX];    /* maximum at a range end (unrefined)   */
     int points;                     /* continuation points solved by HB     */
-    int hb_failures;                /* of them, HB solves that failed       */
+    int hb_failures;                /* of them, HB solves that failed (left
+                                       out of the maximum; the caller says
+                                       so)                                 */
     int evals;                      /* HB solves of the refinement          */
     int status;
 } ssi_peak_hb;

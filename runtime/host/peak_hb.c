@@ -123,8 +123,6 @@ int ssi_peak_hb_ductility(const ssi_model *km, const ssi_real *kp, const ssi_dmo
             c.pt[i].mu[e] = r.mu[e];
         c.pt[i].top = r.top;
     }
-    if (st == SSI_SUCCESS && out->hb_failures > 0)
-        st = SSI_EMAXITER;
     for (e = 0; st == SSI_SUCCESS && e < m->base.ne; e++) {
         int imax = -1, side;
         double best = -1.0;
