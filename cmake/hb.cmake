@@ -69,3 +69,7 @@ add_executable(test_verify_hb_floquet tests/verify/test_hb_floquet.c)
 target_link_libraries(test_verify_hb_floquet PRIVATE ssi_hb_host m)
 target_compile_options(test_verify_hb_floquet PRIVATE ${SSI_WARN} -Werror)
 add_test(NAME verify_hb_floquet COMMAND test_verify_hb_floquet)
+
+# --harmonics on spectrum, verify, peak and findings (tests/hb/cli_hb_commands.sh).
+add_test(NAME hb_cli_commands
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/hb/cli_hb_commands.sh $<TARGET_FILE:ssi>)

@@ -1,0 +1,114 @@
+#!/usr/bin/env bash
+# cli_hb_commands.sh SSI: `--harmonics H [--odd]` on spectrum, verify, peak
+# and findings (issue 11, "Interface"): the columns, odd-only H = 2 (which
+# is H = 1) against KB's own columns, HB errors against the time history
+# below KB's, the HB peak as the maximum of the true peak (variant and
+# --model agree, a fine HB grid does not exceed it), the findings columns
+# and a finding HB overturns, and bad input (exit 2, one line, no output).
+set -uo pipefail
+ssi=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+nfail=0
+fail() { echo "FAIL: $*"; nfail=$((nfail + 1)); }
+hbcols="omega,A1,phi1,A2,phi2,A3,A4,mu1,mu2,mean1,mean2,top_harmonic,status,stable,floquet_rho,residual,neutral,history_dependent,warning"
+
+# ---- spectrum ----------------------------------------------------------------
+"$ssi" spectrum --grid 0.3:2:5 --chi 5 --ebar 0.2 --harmonics 15 >"$tmp/s15.csv" || fail "spectrum H=15 exit $?"
+[ "$(head -1 "$tmp/s15.csv")" = "$hbcols,branch" ] || fail "spectrum header: $(head -1 "$tmp/s15.csv")"
+[ "$(wc -l <"$tmp/s15.csv")" = 6 ] || fail "spectrum rows: $(wc -l <"$tmp/s15.csv")"
+awk -F, 'NR > 1 && ($13 != "ok" || $12 > 1e-2 || $16 > 1e-9 || $20 != 0) { exit 1 }' "$tmp/s15.csv" ||
+    fail "spectrum H=15 rows: $(cat "$tmp/s15.csv")"
+# odd-only H = 2 is H = 1: KB's first seven columns to 1e-10
+"$ssi" spectrum --grid 0.3:2:5 --chi 5 --ebar 0.2 >"$tmp/kb.csv"
+"$ssi" spectrum --grid 0.3:2:5 --chi 5 --ebar 0.2 --harmonics 2 --odd >"$tmp/h1.csv" || fail "spectrum odd H=2 exit $?"
+paste -d, <(tail -n +2 "$tmp/kb.csv" | cut -d, -f1-7) <(tail -n +2 "$tmp/h1.csv" | cut -d, -f1-7) | awk -F, '{
+    for (i = 1; i <= 7; i++) { d = $i - $(i + 7); if (d < 0) d = -d
+        if (d > 1e-10 * (1 + ($i < 0 ? -$i : $i))) exit 1 } } END { if (NR != 5) exit 1 }' ||
+    fail "spectrum odd H=2 against KB: $(paste -d'|' "$tmp/kb.csv" "$tmp/h1.csv")"
+# ... and H = 15 is not KB where the elements yield (omega 0.725: A2 differs)
+paste -d, <(sed -n 3p "$tmp/kb.csv" | cut -d, -f4) <(sed -n 3p "$tmp/s15.csv" | cut -d, -f4) |
+    awk -F, '{ d = ($1 - $2) / $2; if (d < 0) d = -d; if (d < 1e-3) exit 1 }' || fail "H=15 equals KB at 0.725"
+# continuation: one HB row per KB continuation point, with branch and kind
+"$ssi" spectrum --chi 5 --harmonics 5 >"$tmp/c.csv" 2>"$tmp/c.err" || fail "continuation H=5 exit $?"
+[ "$(head -1 "$tmp/c.csv")" = "$hbcols,branch,kind" ] || fail "continuation header: $(head -1 "$tmp/c.csv")"
+[ "$(wc -l <"$tmp/c.csv")" = "$("$ssi" spectrum --chi 5 | wc -l)" ] || fail "continuation rows differ from KB's"
+[ "$(tail -1 "$tmp/c.csv" | awk -F, '{ print $13 "," $NF }')" = "ok,end" ] || fail "continuation last row: $(tail -1 "$tmp/c.csv")"
+
+# ---- verify: HB against the time history, beside KB ---------------------------
+"$ssi" verify --grid 0.5:1.5:3 --chi 5 --harmonics 15 >"$tmp/v.csv" || fail "verify H=15 exit $?"
+head -1 "$tmp/v.csv" | grep -q '^omega,A1_kb,A1_hb,A1_th,err_A1,err_A1_hb,A2_kb,' || fail "verify header: $(head -1 "$tmp/v.csv")"
+# at omega 0.5 and 1 (yielding): every HB error (amplitudes, true peaks) below
+# 5e-3, KB's largest above 1e-2
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    NR <= 3 { hb = 0; kb = 0
+        split("A1 A2 A3 A4 mu1 mu2", q, " ")
+        for (k = 1; k <= 6; k++) { e = $c["err_" q[k] "_hb"]; if (e < 0) e = -e; if (e > hb) hb = e
+                                   e = $c["err_" q[k]]; if (e < 0) e = -e; if (e > kb) kb = e }
+        if (hb >= 5e-3 || kb <= 1e-2 || $c["hb_status"] != "ok" || $c["status"] != "ok") exit 1 }' "$tmp/v.csv" ||
+    fail "verify HB errors: $(cat "$tmp/v.csv")"
+"$ssi" verify --model paper --omega 0.5 --chi 5 --harmonics 15 >"$tmp/vd.csv" || fail "verify --model H=15 exit $?"
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { e = $c["err_A4_peak_hb"]; k = $c["err_A4_peak"]; if (e < 0) e = -e; if (k < 0) k = -k
+      if (e >= 5e-3 || k <= 1e-2 || $c["hb_status"] != "ok") exit 1 }' "$tmp/vd.csv" ||
+    fail "verify --model HB peak error: $(cat "$tmp/vd.csv")"
+
+# ---- peak: the true peak maximised over Omega ----------------------------------
+pv=$("$ssi" peak --chi 5 --ebar 0.2 --harmonics 15 | tail -1) || fail "peak H=15 exit $?"
+pm=$("$ssi" peak --model paper --chi 5 --ebar 0.2 --harmonics 15 | tail -1) || fail "peak --model H=15 exit $?"
+pk=$("$ssi" peak --chi 5 --ebar 0.2 | tail -1)
+[ "$(echo "$pv" | cut -d, -f7)" = "ok" ] || fail "peak row: $pv"
+paste -d, <(echo "$pv" | cut -d, -f1,3) <(echo "$pm" | cut -d, -f1,3) | awk -F, '{
+    for (i = 1; i <= 2; i++) { d = ($i - $(i + 2)) / $i; if (d < 0) d = -d; if (d > 1e-9) exit 1 } }' ||
+    fail "peak variant $pv against --model $pm"
+# the true peak differs from KB's first-harmonic amplitude by more than 1%
+paste -d, <(echo "$pv" | cut -d, -f1) <(echo "$pk" | cut -d, -f1) | awk -F, '{ d = ($1 - $2) / $2; if (d < 0) d = -d; if (d < 1e-2) exit 1 }' ||
+    fail "peak HB $pv equals KB $pk"
+# no point of a fine HB grid around omega_mu1 (40 points, omega_mu1 not among
+# them) exceeds mu1, and the best is within 1e-6
+read -r mu1 om1 < <(echo "$pv" | awk -F, '{ print $1, $2 }')
+"$ssi" spectrum --chi 5 --ebar 0.2 --harmonics 15 \
+    --grid "$(awk -v o="$om1" 'BEGIN { printf "%.10g:%.10g:40", o - 0.002, o + 0.002 }')" >"$tmp/g.csv"
+awk -F, -v mu="$mu1" 'NR > 1 && $13 == "ok" && $8 > m { m = $8 } END { if (m > mu * (1 + 1e-12) || m < mu * (1 - 1e-6)) exit 1 }' "$tmp/g.csv" ||
+    fail "peak mu1 $mu1 against the fine grid max $(awk -F, 'NR > 1 && $8 > m { m = $8 } END { print m }' "$tmp/g.csv")"
+out=$("$ssi" peak --vary chi=5,100 --harmonics 7) || fail "peak --vary H=7 exit $?"
+[ "$(echo "$out" | head -1)" = "chi,mu1,omega_mu1,mu2,omega_mu2,top_harmonic,hb_failed,status" ] || fail "peak --vary header: $out"
+[ "$(echo "$out" | tail -n +2 | cut -d, -f8 | sort -u)" = "ok" ] || fail "peak --vary rows: $out"
+
+# ---- findings: the HB columns, and a finding HB overturns ----------------------
+out=$("$ssi" findings --harmonics 15 --check alpha_lowers_peak_frequency_and_amplitude) || fail "findings H=15 exit $?"
+[ "$(echo "$out" | head -1)" = "name,verdict,numbers,hb_verdict,hb_numbers,hb_top,hb_dropped" ] || fail "findings header: $out"
+echo "$out" | tail -1 | grep -q '^alpha_lowers_peak_frequency_and_amplitude,holds,.*,does not hold,' ||
+    fail "findings alpha under HB: $out"
+out=$("$ssi" findings --harmonics 15 --check short_elastic_less_on_soft_soil | tail -1)
+case "$out" in *,holds,*,holds,*,0,0) ;; *) fail "findings elastic under HB: $out" ;; esac
+
+# ---- bad input -----------------------------------------------------------------
+expect_bad() {
+    local needle=$1; shift
+    "$ssi" "$@" >"$tmp/out" 2>"$tmp/err"
+    local rc=$?
+    if [ $rc -ne 2 ] || [ -s "$tmp/out" ] || [ "$(wc -l <"$tmp/err")" -ne 1 ] ||
+       ! grep -q -- "$needle" "$tmp/err"; then
+        fail "$* -> rc=$rc, out=$(head -c 200 "$tmp/out"), err=$(cat "$tmp/err")"
+    fi
+}
+range="expected an integer in \[1, 31\]"
+expect_bad "--harmonics: invalid value '0': $range" spectrum --grid 1:2:3 --harmonics 0
+expect_bad "--harmonics: invalid value '-2': $range" spectrum --harmonics -2
+expect_bad "--harmonics: invalid value '2.5': $range" peak --harmonics 2.5
+expect_bad "--harmonics: invalid value '32': $range" peak --model paper --harmonics 32
+expect_bad "--harmonics: invalid value 'x': $range" verify --grid 1:2:2 --harmonics x
+expect_bad "--harmonics: invalid value '0': $range" verify --model paper --omega 1 --harmonics 0
+expect_bad "--harmonics: invalid value '99': $range" findings --harmonics 99
+expect_bad "--odd: needs --harmonics" spectrum --grid 1:2:3 --odd
+expect_bad "--odd: needs --harmonics" spectrum --grid 1:2:3 --harmonics 1 --odd
+expect_bad "--odd: needs --harmonics" peak --odd
+expect_bad "--odd: needs --harmonics" peak --model paper --odd
+expect_bad "--odd: needs --harmonics" verify --grid 1:2:2 --odd
+expect_bad "--odd: needs --harmonics" verify --model paper --omega 1 --odd
+"$ssi" spectrum --grid 1:2:3 --harmonics 0 --output "$tmp/x.csv" 2>/dev/null
+[ -e "$tmp/x.csv" ] && fail "a refused spectrum wrote its --output file"
+
+[ $nfail -eq 0 ] && echo "PASS cli_hb_commands" || echo "cli_hb_commands: $nfail failure(s)"
+exit $((nfail > 0))
