@@ -479,6 +479,7 @@ static int verify_declared(const char *name, int argc, char **argv)
         int jumped = 0, th_ok, j, hb_ok = 0;
         const char *status;
 
+        memset(&h, 0, sizeof h);
         if (kb_st == SSI_SUCCESS)
             kb_st = ssi_th_kb_advance(&kb, omega, &jumped);
         if (kb_st == SSI_SUCCESS)
@@ -671,6 +672,7 @@ int ssi_cmd_verify(int argc, char **argv)
         int jumped = 0, th_ok, hb_ok = 0;
         const char *status;
 
+        memset(&h, 0, sizeof h);
         /* After a KB failure the sweep cannot go on from a solution: the
          * remaining points keep that status (and start from rest). */
         if (kb_st == SSI_SUCCESS)

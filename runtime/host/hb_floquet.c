@@ -212,6 +212,8 @@ int ssi_hb_floquet(const ssi_th_sys *sys, ssi_hb *s, double omega, const ssi_rea
         for (k = 0; k < n; k++)
             if (!neutral[k] && (best < 0 || dist[k] < dist[best]))
                 best = k;
+        if (best < 0) /* nneutral <= n: not reached */
+            break;
         neutral[best] = 1;
         if (dist[best] > fl->neutral_dev)
             fl->neutral_dev = dist[best];
