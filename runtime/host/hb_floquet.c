@@ -201,6 +201,14 @@ int ssi_hb_floquet(const ssi_th_sys *sys, ssi_hb *s, double omega, const ssi_rea
     /* the neutral multipliers: elastic elements with alpha < 1 and the
      * gauge's directions */
     fl->nneutral = s->ngauge;
+    if (s->odd) {
+        /* odd harmonics hold the means at 0, so the solve pinned no
+         * direction; the family of the time-domain equations is the same:
+         * one direction per alpha = 0 yielding element, at most ns */
+        for (e = 0; e < ne && fl->nneutral < s->m->ns; e++)
+            if (yielding[e] && sys->alpha[e] == 0.0)
+                fl->nneutral++;
+    }
     for (e = 0; e < ne; e++)
         if (!yielding[e] && sys->alpha[e] < 1.0)
             fl->nneutral++;

@@ -39,6 +39,11 @@ awk -F, 'NR > 1 && $2 > 0 { a = sqrt($3 * $3 + $4 * $4); d = a - $5; if (d < 0) 
 row=$("$ssi" solve --model paper --omega 0.9 --alpha 0 --harmonics 7 | tail -1)
 echo "$row" | awk -F, '$17 != 2 || $18 != "R1;R2" || $14 != "stable" { exit 1 }' || fail "alpha=0 gauge: $row"
 
+# the same with odd harmonics only: no mean to pin, but the time-domain
+# family is the same, so the verdict is still stable (not undetermined)
+row=$("$ssi" solve --model paper --omega 0.9 --alpha 0 --harmonics 7 --odd | tail -1)
+echo "$row" | awk -F, '$14 != "stable" || $15 >= 1 { exit 1 }' || fail "alpha=0 odd Floquet: $row"
+
 # every declared model solves at a non-default frequency
 for m in $("$ssi" solve --model nonexistent --omega 1 2>&1 | sed 's/.*expected one of: //; s/,//g'); do
     r=$("$ssi" solve --model "$m" --omega 0.85 --harmonics 5 | tail -1)
