@@ -19,13 +19,20 @@ int ssi_hb_host_alloc(ssi_hb_host *w)
     w->len = SSI_HB_BUF_LEN((long)SSI_HB_NS_MAX, (long)SSI_HB_NE_MAX,
                             (long)SSI_DM_NSIGMA_MAX, (long)SSI_HB_H_MAX);
     w->buf = malloc((size_t)w->len * sizeof *w->buf);
-    return w->buf ? 0 : -1;
+    w->td = malloc(sizeof *w->td);
+    if (w->buf == NULL || w->td == NULL) {
+        ssi_hb_host_free(w);
+        return -1;
+    }
+    return 0;
 }
 
 void ssi_hb_host_free(ssi_hb_host *w)
 {
     free(w->buf);
+    free(w->td);
     w->buf = NULL;
+    w->td = NULL;
 }
 
 /* Solve at order H from X (in/out, layout of order Hfrom), re-laid out. */
@@ -102,11 +109,10 @@ static int point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
     r->rho = NAN;
     if (st == SSI_SUCCESS && floquet) {
         /* the verdict from the model's own time-domain equations */
-        static ssi_dm_td td;
         ssi_floquet fl;
 
-        if (ssi_dm_td_build(m, p, &td) == SSI_TH_OK &&
-            ssi_hb_floquet(&td.sys, &w->s, omega, r->X, &fl) == SSI_SUCCESS) {
+        if (ssi_dm_td_build(m, p, w->td) == SSI_TH_OK &&
+            ssi_hb_floquet(&w->td->sys, &w->s, omega, r->X, &fl) == SSI_SUCCESS) {
             r->stable = fl.stable;
             r->rho = fl.rho;
         }

@@ -35,11 +35,14 @@ typedef struct ssi_hb_point {
     double rho;                 /* largest non-neutral |multiplier|         */
 } ssi_hb_point;
 
-/* Workspace for any compiled model at any order (host heap). */
+/* Workspace for any compiled model at any order (host heap); one per
+ * thread. */
+struct ssi_dm_td;
 typedef struct ssi_hb_host {
     ssi_hb s;
     ssi_real *buf;
     long len;
+    struct ssi_dm_td *td;       /* the time-domain form, for Floquet        */
 } ssi_hb_host;
 
 int ssi_hb_host_alloc(ssi_hb_host *w);
