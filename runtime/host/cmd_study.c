@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "commands.h"
+#include "hb_commands.h"
 #include "options.h"
 #include "output.h"
 #include "spectrum.h"
@@ -29,6 +30,8 @@ enum {
     OPT_ALLOW_PARTIAL,
     OPT_THREADS,
     OPT_WINDOW,
+    OPT_HARMONICS,
+    OPT_ODD,
     OPT_HELP = 'h'
 };
 
@@ -42,7 +45,8 @@ static void usage(FILE *fp)
     fputs("Usage: ssi study --vary NAME=a:b:n|NAME=v1,v2,... [--vary ...]\n"
           "                 [--what peak|spectrum] [--grid a:b:n]\n"
           "                 [--omega-min a] [--omega-max b] [--shard k/N]\n"
-          "                 [--output FILE] [--allow-partial] [model options]\n"
+          "                 [--output FILE] [--allow-partial] [--harmonics H [--odd]]\n"
+          "                 [model options]\n"
           "Parameter study: every combination of the --vary values (the last\n"
           "--vary varies fastest), computed on all cores (OMP_NUM_THREADS or\n"
           "--threads), written in case order, so the output does not depend\n"
@@ -65,6 +69,13 @@ static void usage(FILE *fp)
           "                              1..1000000 (default 16 per thread)\n"
           "  --output FILE               CSV to FILE (default stdout '-')\n"
           "  --allow-partial             exit 0 even if some cases failed\n"
+          "  --harmonics H               harmonic balance with harmonics 0..H of the\n"
+          "                              declared model of the variant (docs/\n"
+          "                              harmonic-balance.md): peak gives the true\n"
+          "                              peaks (+ top_harmonic, hb_failed), spectrum\n"
+          "                              the columns of `ssi spectrum --harmonics`;\n"
+          "                              integer in [1, 31], default 1 (KB)\n"
+          "  --odd                       with --harmonics: odd harmonics only\n"
           "  -h, --help                  print this help and exit\n"
           "A progress bar goes to stderr when it is a terminal.\n"
           "Exit status: 0 ok, 1 output error, 2 bad input, 3 a case did not\n"
@@ -86,6 +97,8 @@ typedef struct study_args {
     const char *output;
     int allow_partial;
     long threads, window;
+    long harmonics;          /* > 1: harmonic balance (hb_commands.h)      */
+    int odd;
 } study_args;
 
 /* Returns -1 to go on, else the exit status. */
@@ -98,6 +111,8 @@ static int parse_args(int argc, char **argv, study_args *a)
         {"omega-min", required_argument, NULL, OPT_OMEGA_MIN},
         {"omega-max", required_argument, NULL, OPT_OMEGA_MAX},
         {"shard", required_argument, NULL, OPT_SHARD},
+        {"harmonics", required_argument, NULL, OPT_HARMONICS},
+        {"odd", no_argument, NULL, OPT_ODD},
         {"output", required_argument, NULL, OPT_OUTPUT},
         {"allow-partial", no_argument, NULL, OPT_ALLOW_PARTIAL},
         {"threads", required_argument, NULL, OPT_THREADS},
@@ -105,7 +120,7 @@ static int parse_args(int argc, char **argv, study_args *a)
         {"help", no_argument, NULL, OPT_HELP},
         {NULL, 0, NULL, 0}
     };
-    struct option longopts[SSI_OPT_MODEL_COUNT + 12];
+    struct option longopts[SSI_OPT_MODEL_COUNT + 14];
     /* --vary texts are checked against the model options only after the
      * loop (a --chi may follow a --vary chi=...). */
     const char *vary_arg[SSI_STUDY_MAX_VARY + 1];
@@ -115,6 +130,7 @@ static int parse_args(int argc, char **argv, study_args *a)
 
     memset(a, 0, sizeof *a);
     a->what = WHAT_PEAK;
+    a->harmonics = 1;
     a->omega_min = SSI_SPEC_OMEGA_MIN;
     a->omega_max = SSI_SPEC_OMEGA_MAX;
     a->output = "-";
@@ -194,6 +210,15 @@ static int parse_args(int argc, char **argv, study_args *a)
             }
             a->have_shard = 1;
             break;
+        case OPT_HARMONICS:
+            if (ssi_hb_opt_harmonics(optarg, &a->harmonics) != 0) {
+                free(vary);
+                return SSI_EXIT_USAGE;
+            }
+            break;
+        case OPT_ODD:
+            a->odd = 1;
+            break;
         case OPT_THREADS:
             if (ssi_opt_integer("threads", optarg, 1, 1024, &a->threads) != 0) {
                 free(vary);
@@ -249,6 +274,8 @@ static int parse_args(int argc, char **argv, study_args *a)
             return SSI_EXIT_USAGE;
         }
     free(vary);
+    if (ssi_hb_opt_check("study", a->harmonics, a->odd) != 0)
+        return SSI_EXIT_USAGE;
     if (a->have_grid && a->what != WHAT_SPECTRUM) {
         ssi_opt_error("--grid: invalid value '%s': only with --what spectrum",
                       a->grid_arg);
@@ -323,6 +350,74 @@ static int spec_row_cb(const ssi_spec_row *r, void *user)
     return ferror(x->fp) ? 1 : 0;
 }
 
+/* Harmonic balance of a case (--harmonics H > 1): the HB rows of each KB
+ * spectrum row behind the case's key columns. */
+struct hb_row_ctx {
+    ssi_hb_spec hs;
+    const ssi_study *st;
+    long c;
+};
+
+static int hb_row_cb(const ssi_spec_row *r, void *user)
+{
+    struct hb_row_ctx *x = (struct hb_row_ctx *)user;
+
+    put_key(x->hs.fp, x->st, x->c);
+    return ssi_hb_spec_row(&x->hs, r);
+}
+
+/* "case,<vary>," is written by the caller; the HB spectrum columns. */
+static void hb_header(const study_args *a, FILE *fp, int flags)
+{
+    const ssi_dmodel *dm;
+    ssi_real dp[SSI_DM_NP_MAX];
+    ssi_cli_model mk = a->mo;
+    ssi_hb_spec hs;
+
+    /* validated in ssi_cmd_study: the variant has its declared model */
+    if (ssi_opt_model_finish(&mk) != 0 || ssi_hb_variant_model("study", &mk, &dm, dp) != 0 ||
+        ssi_hb_spec_open(&hs, fp, dm, dp, (int)a->harmonics, a->odd, flags) != 0)
+        return;
+    ssi_hb_spec_header(&hs);
+    ssi_hb_spec_close(&hs);
+}
+
+/* The HB true peaks of a case, as `ssi peak --harmonics`. */
+static int hb_peak_case(const study_args *a, const ssi_cli_model *mk, const ssi_spec_opts *so,
+                        FILE *fp)
+{
+    const ssi_dmodel *dm;
+    ssi_real dp[SSI_DM_NP_MAX];
+    ssi_peak_hb ph;
+    int rc, e, ok;
+
+    rc = ssi_hb_variant_model("study", mk, &dm, dp) != 0
+             ? SSI_EBADMODEL
+             : ssi_peak_hb_ductility(mk->model, mk->p, dm, dp, so, (int)a->harmonics, a->odd,
+                                     &ph);
+    ok = rc == SSI_SUCCESS;
+    for (e = 0; ok && e < 2; e++)
+        ok = isfinite(ph.mu[e]) && isfinite(ph.omega[e]);
+    if (rc == SSI_SUCCESS && !ok)
+        rc = SSI_ENONFINITE;
+    if (ok) {
+        put_num(fp, ph.mu[0]);
+        fputc(',', fp);
+        put_num(fp, ph.omega[0]);
+        fputc(',', fp);
+        put_num(fp, ph.mu[1]);
+        fputc(',', fp);
+        put_num(fp, ph.omega[1]);
+        fputc(',', fp);
+        put_num(fp, fmax(ph.top[0], ph.top[1]));
+        fprintf(fp, ",%d", ph.hb_failures);
+    } else {
+        fputs(",,,,,", fp);
+    }
+    fprintf(fp, ",%s\n", ssi_status_name(rc));
+    return rc;
+}
+
 /* Case status: SSI_SUCCESS, or why it failed (its rows say so too). */
 static int work_case(long j, char **buf, size_t *len, void *user)
 {
@@ -344,7 +439,32 @@ static int work_case(long j, char **buf, size_t *len, void *user)
         fclose(fp);
         return SSI_EBADPARAM;
     }
-    if (a->what == WHAT_PEAK) {
+    if (a->what == WHAT_PEAK && a->harmonics > 1) {
+        put_key(fp, &a->st, c);
+        rc = hb_peak_case(a, &mk, &x->so, fp);
+    } else if (a->what == WHAT_SPECTRUM && a->harmonics > 1) {
+        struct hb_row_ctx hx;
+        const ssi_dmodel *dm;
+        ssi_real dp[SSI_DM_NP_MAX];
+        ssi_spec_summary sum;
+
+        hx.st = &a->st;
+        hx.c = c;
+        if (ssi_hb_variant_model("study", &mk, &dm, dp) != 0 ||
+            ssi_hb_spec_open(&hx.hs, fp, dm, dp, (int)a->harmonics, a->odd, x->csv_flags) != 0) {
+            fclose(fp);
+            return SSI_EBADMODEL;
+        }
+        if (a->have_grid)
+            rc = ssi_spectrum_grid(mk.model, mk.p, &x->so, NULL, &a->grid, hb_row_cb, &hx, &sum);
+        else
+            rc = ssi_spectrum_cont(mk.model, mk.p, &x->so, NULL, hb_row_cb, &hx, &sum);
+        if (rc == SSI_SUCCESS && sum.failures > 0)
+            rc = sum.status != SSI_SUCCESS ? sum.status : SSI_ENONFINITE;
+        if (rc == SSI_SUCCESS && hx.hs.failures > 0)
+            rc = hx.hs.first_status;
+        ssi_hb_spec_close(&hx.hs);
+    } else if (a->what == WHAT_PEAK) {
         ssi_peak pk;
         int ok;
 
@@ -459,7 +579,12 @@ int ssi_cmd_study(int argc, char **argv)
     for (c = 0; c < a.st.ncases; c++) {
         ssi_cli_model mk;
         ssi_study_text text;
+        const ssi_dmodel *dm;
+        ssi_real dp[SSI_DM_NP_MAX];
+
         if (ssi_study_case_model(&a.st, c, &a.mo, &mk, &text) != 0)
+            return SSI_EXIT_USAGE;
+        if (a.harmonics > 1 && ssi_hb_variant_model("study", &mk, &dm, dp) != 0)
             return SSI_EXIT_USAGE;
     }
     count = a.have_shard ? ssi_shard_size(&a.shard, a.st.ncases)
@@ -485,7 +610,10 @@ int ssi_cmd_study(int argc, char **argv)
     for (i = 0; i < a.st.nvary; i++)
         fprintf(x.fp, "%s,", a.st.vary[i].name);
     if (a.what == WHAT_PEAK)
-        fputs("mu1,omega_mu1,mu2,omega_mu2,status\n", x.fp);
+        fputs(a.harmonics > 1 ? "mu1,omega_mu1,mu2,omega_mu2,top_harmonic,hb_failed,status\n"
+                              : "mu1,omega_mu1,mu2,omega_mu2,status\n", x.fp);
+    else if (a.harmonics > 1)
+        hb_header(&a, x.fp, x.csv_flags);
     else
         ssi_spec_write_header(x.fp, a.mo.model, x.csv_flags);
 

@@ -54,6 +54,18 @@ done
 [ "$("$ssi" solve --variant paper --omega 1.1 "${pt[@]}" --harmonics 15)" = "$out" ] \
     || fail "ssi solve --variant paper --harmonics differs from --model paper"
 
+# ssi study --harmonics: each case equals `ssi peak --harmonics` (and a
+# spectrum case `ssi spectrum --harmonics`), whatever the thread count
+st1=$("$ssi" study --vary chi=5,30 --harmonics 7 --threads 1)
+st2=$("$ssi" study --vary chi=5,30 --harmonics 7 --threads 2)
+[ "$st1" = "$st2" ] || fail "study --harmonics depends on the thread count"
+pk=$("$ssi" peak --chi 30 --harmonics 7 | tail -1)
+[ "$(echo "$st1" | awk -F, '$1 == 1' | cut -d, -f3-)" = "$pk" ] \
+    || fail "study case chi=30 differs from ssi peak --harmonics: $(echo "$st1" | tail -1) / $pk"
+sp=$("$ssi" spectrum --grid 0.5:1.5:3 --chi 30 --harmonics 7 | tail -n +2)
+[ "$("$ssi" study --vary chi=5,30 --what spectrum --grid 0.5:1.5:3 --harmonics 7 | awk -F, '$1 == 1' | cut -d, -f3-)" = "$sp" ] \
+    || fail "study spectrum case differs from ssi spectrum --harmonics"
+
 expect_bad() {
     local needle=$1; shift
     "$ssi" "$@" >"$tmp/out" 2>"$tmp/err"
@@ -68,6 +80,8 @@ expect_bad "invalid value '-3': expected an integer in \[1, 31\]" solve --model 
 expect_bad "invalid value '2.5': expected an integer in \[1, 31\]" solve --model paper --omega 1 --harmonics 2.5
 expect_bad "invalid value '32': expected an integer in \[1, 31\]" solve --model paper --omega 1 --harmonics 32
 expect_bad "--odd: needs --harmonics" solve --model paper --omega 1 --odd
+expect_bad "invalid value '0': expected an integer in \[1, 31\]" study --vary chi=5,30 --harmonics 0
+expect_bad "--odd: needs --harmonics" study --vary chi=5,30 --odd
 expect_bad "--variant: invalid value 'nosuch' with --harmonics" solve --variant nosuch --omega 1 --harmonics 7
 expect_bad "--harmonics-out: needs --harmonics" solve --model paper --omega 1 --harmonics-out "$tmp/x"
 [ -e "$tmp/x" ] && fail "a refused run wrote its --harmonics-out file"
