@@ -4,8 +4,14 @@
 # tall (h-ratio 4) and short (h-ratio 1) structures on stiff (chi 100) and
 # soft (chi 5) soil; paper variant, defaults otherwise.
 #
-# Usage: scripts/verification-plots.sh [SSI]     (SSI default: build/ssi of
-# this repository)
+# Usage: scripts/verification-plots.sh [SSI] [H]     (SSI default: build/ssi
+# of this repository)
+#
+# With H (>= 2), the harmonic-balance overlays instead (`ssi verify
+# --harmonics H`, docs/harmonic-balance.md): docs/img/verification-hb<H>-...
+# .csv and .png, left panel KB as thin lines, HB(H) as dashed lines and the
+# time history as points; right panel the errors of KB (solid) and of
+# HB (dashed) against the time history.
 #
 # Writes, per case, docs/img/verification-a<alpha>-<tall|short>-<stiff|soft>
 # .csv (the `ssi verify` CSV) and .png (gnuplot, pngcairo 900x500): left
@@ -18,6 +24,7 @@ set -euo pipefail
 
 # SSI relative to the caller's directory; the default relative to the repo.
 ssi=${1:-}
+H=${2:-}
 case $ssi in
   '' | /*) ;;
   *) ssi=$(pwd)/$ssi ;;
@@ -34,6 +41,12 @@ command -v gnuplot >/dev/null || {
 }
 
 grid=0.2:2.4:45
+hbopt=()
+prefix=verification
+if [ -n "$H" ]; then
+  hbopt=(--harmonics "$H")
+  prefix=verification-hb$H
+fi
 jobs=${SSI_JOBS:-$(nproc 2>/dev/null || echo 2)}
 outdir=docs/img
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/verification-plots.XXXXXX")
@@ -46,7 +59,7 @@ for a in 1 0.1 0; do
     for soil in "100 stiff" "5 soft"; do
       read -r h struct <<<"$s"
       read -r chi soilname <<<"$soil"
-      cases+=("$a $h $chi verification-a$a-$struct-$soilname $struct (h-ratio $h), $soilname soil (χ = $chi)")
+      cases+=("$a $h $chi $prefix-a$a-$struct-$soilname $struct (h-ratio $h), $soilname soil (χ = $chi)")
     done
   done
 done
@@ -61,7 +74,7 @@ for c in "${cases[@]}"; do
     running=$((running - 1))
   fi
   "$ssi" verify --alpha "$a" --h-ratio "$h" --chi "$chi" --grid "$grid" \
-    --output "$tmp/$name.csv" &
+    "${hbopt[@]}" --output "$tmp/$name.csv" &
   pids+=($!)
   running=$((running + 1))
 done
@@ -126,10 +139,57 @@ plot 0.1 with lines lw 1 dt 2 lc rgb "#555555" title "10 %", \
 unset multiplot
 unset output
 EOF
+cat >"$tmp/plot-hb.gp" <<'EOF'
+# gnuplot -e "csv='...'; png='...'; ttl='...'; H='15'" plot-hb.gp
+# columns of `ssi verify --harmonics H`: omega, then per A1..A4 the five
+# X_kb, X_hb, X_th, err_X, err_X_hb (A1 from column 2)
+set encoding utf8
+set datafile separator ","
+set terminal pngcairo size 900,500 enhanced font "Sans,10"
+set output png
+cols = "#1f77b4 #d62728 #2ca02c #9467bd"
+set multiplot layout 1,2 title ttl font "Sans,12"
+set xrange [0.2:2.4]
+set xtics 0.4
+set mxtics 2
+set grid xtics ytics
+set xlabel "Ω = ω/ω_x"
+set ylabel "first-harmonic amplitude"
+set yrange [0:*]
+set key top right box opaque samplen 2 spacing 1.1 font "Sans,9"
+set label 1 sprintf("thin: KB\ndashed: HB, H = %s\npoints: time history", H) \
+    at graph 0.97, graph 0.58 right font "Sans,9"
+plot for [q=0:3] csv every ::1 using 1:(column(2+5*q)) with lines lw 1 \
+         lc rgb word(cols, q+1) notitle, \
+     for [q=0:3] '' every ::1 using 1:(column(3+5*q)) with lines lw 2 dt 2 \
+         lc rgb word(cols, q+1) title word("A1 A2 A3 A4", q+1), \
+     for [q=0:3] '' every ::1 using 1:(column(4+5*q)) with points pt 7 ps 0.5 \
+         lc rgb word(cols, q+1) notitle
+unset label 1
+set ylabel "|X − X_{th}| / X_{th}"
+set logscale y
+set yrange [1e-14:10]
+set format y "10^{%L}"
+set ytics 100
+set mytics 10
+set key bottom left box opaque samplen 2 font "Sans,8" maxrows 5
+plot 0.1 with lines lw 1 dt 3 lc rgb "#555555" title "10 %", \
+     for [q=0:3] csv every ::1 using 1:(abs(column(5+5*q))) with lines lw 1.5 \
+         lc rgb word(cols, q+1) title "KB ".word("A1 A2 A3 A4", q+1), \
+     for [q=0:3] '' every ::1 using 1:(abs(column(6+5*q))) with lines lw 1.5 dt 2 \
+         lc rgb word(cols, q+1) title "HB ".word("A1 A2 A3 A4", q+1)
+unset multiplot
+unset output
+EOF
 for c in "${cases[@]}"; do
   read -r a h chi name label <<<"$c"
-  gnuplot -e "csv='$tmp/$name.csv'; png='$tmp/$name.png'; ttl='α = $a, $label'" \
-    "$tmp/plot.gp"
+  if [ -n "$H" ]; then
+    gnuplot -e "csv='$tmp/$name.csv'; png='$tmp/$name.png'; ttl='α = $a, $label'; H='$H'" \
+      "$tmp/plot-hb.gp"
+  else
+    gnuplot -e "csv='$tmp/$name.csv'; png='$tmp/$name.png'; ttl='α = $a, $label'" \
+      "$tmp/plot.gp"
+  fi
   if [ ! -s "$tmp/$name.png" ]; then
     echo "verification-plots: gnuplot wrote no $name.png" >&2
     exit 3
