@@ -345,6 +345,62 @@ void ssi_hb_from_kb(const ssi_hb *s, const ssi_real *z, ssi_real *X)
     }
 }
 
+int ssi_hb_predict(ssi_hb *s, ssi_real omega, ssi_real *X)
+{
+    const ssi_dmodel *m;
+    ssi_real A[4 * SSI_HB_NS_MAX * SSI_HB_NS_MAX], b[2 * SSI_HB_NS_MAX];
+    ssi_real rd[2 * SSI_HB_NS_MAX];
+    int ns, ne, nc, nsig, k, i, j, e, q, st;
+
+    if (s == 0 || X == 0)
+        return SSI_EBADPARAM;
+    m = s->m;
+    ns = m->ns;
+    ne = m->base.ne;
+    nc = s->nc;
+    nsig = m->base.nsigma;
+    /* the element forces of X (its first harmonics) */
+    st = ssi_hb_residual(s, omega, X, s->R, 0, 0);
+    if (st != SSI_SUCCESS)
+        return st;
+    for (k = 2; k <= s->H; k++) {
+        const ssi_real *sg = s->sg + (ptrdiff_t)k * nsig;
+        const int ma = 2 * k - 1;
+
+        if (!ssi_hb_active(s, ma))
+            continue;
+        /* rows (Re, -Im) of harmonic k for each DOF i; unknowns (a, b) */
+        for (i = 0; i < ns; i++) {
+            for (q = 0; q < 2; q++) {
+                const int row = 2 * i + q, mm = ma + q;
+                ssi_real v = SSI_C(0.0);
+
+                for (j = 0; j < ns; j++) {
+                    const int h = SSI_DM_H(m, i, j);
+                    ssi_real ca, cb;
+
+                    ssi_hb_cmul_row(mm, sg[h], sg[h + 1], &ca, &cb);
+                    A[row * 2 * ns + 2 * j] = ca;
+                    A[row * 2 * ns + 2 * j + 1] = cb;
+                }
+                for (e = 0; e < ne; e++) {
+                    const int ci = SSI_DM_C(m, i, e);
+
+                    v += ssi_hb_cmul(mm, sg[ci], sg[ci + 1], s->Fe + (ptrdiff_t)e * nc);
+                }
+                b[row] = -v;
+            }
+        }
+        if (ssi_lu_solve_w(2 * ns, A, b, rd) != SSI_SUCCESS)
+            continue;
+        for (j = 0; j < ns; j++) {
+            X[(ptrdiff_t)j * nc + ma] = b[(ptrdiff_t)2 * j];
+            X[(ptrdiff_t)j * nc + ma + 1] = b[2 * j + 1];
+        }
+    }
+    return SSI_SUCCESS;
+}
+
 void ssi_hb_first(const ssi_hb *s, const ssi_real *X, ssi_real *z)
 {
     const int ns = s->m->ns, nc = s->nc;

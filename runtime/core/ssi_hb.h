@@ -92,6 +92,13 @@ int ssi_hb_residual(ssi_hb *s, ssi_real omega, const ssi_real *X,
 /* The harmonic-balance start of a KB solution z[2 ns]: harmonic 1 only. */
 void ssi_hb_from_kb(const ssi_hb *s, const ssi_real *z, ssi_real *X);
 
+/* A start for the higher harmonics: with the element forces of X (e.g.
+ * from ssi_hb_from_kb), each active harmonic k >= 2 of X is set to the
+ * linear response H(k Omega)^-1 (-C(k Omega) F_k) to those forces; the
+ * mean and the first harmonic are kept.  One residual evaluation and a
+ * 2 ns solve per harmonic.  Returns an ssi_status. */
+int ssi_hb_predict(ssi_hb *s, ssi_real omega, ssi_real *X);
+
 /* The KB-comparable unknowns z[2 ns] of X: its first harmonics. */
 void ssi_hb_first(const ssi_hb *s, const ssi_real *X, ssi_real *z);
 

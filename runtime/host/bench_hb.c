@@ -19,9 +19,9 @@
 const char *const ssi_bench_hb_names[BHB_COUNT] = {
     "ssi-hb-7", "ssi-hb-15", "ssi-hb-31", "ssi-hb-15-odd", "ssi-hb-31-odd", "time-history"};
 const char *const ssi_bench_hb_help[BHB_COUNT] = {
-    "harmonic balance, harmonics 0..7, from KB",
-    "harmonic balance, harmonics 0..15, from KB",
-    "harmonic balance, harmonics 0..31, from KB",
+    "harmonic balance, harmonics 0..7, from KB (+ predict)",
+    "harmonic balance, harmonics 0..15, from KB (+ predict)",
+    "harmonic balance, harmonics 0..31, from KB (+ predict)",
     "odd harmonics 1..15 only (--odd)",
     "odd harmonics 1..31 only (--odd)",
     "ssi's integrator to steady state (ssi verify)"};
@@ -165,6 +165,7 @@ void ssi_bench_hb_run(const ssi_cli_model *mo, const double *omega, const double
             for (i = 0; i < nh; i++) {
                 ssi_hb_init(&s, dm, p, H, odd, buf, len);
                 ssi_hb_from_kb(&s, kb + 4 * hidx[i], X);
+                ssi_hb_predict(&s, omega[hidx[i]], X);
                 if (ssi_hb_solve(&s, omega[hidx[i]], X, BHB_FTOL, BHB_MAX_ITER) == SSI_SUCCESS)
                     conv++;
                 iters += s.iters;
@@ -189,6 +190,7 @@ void ssi_bench_hb_run(const ssi_cli_model *mo, const double *omega, const double
                     continue;
                 ssi_hb_init(&s, dm, p, H, odd, buf, len);
                 ssi_hb_from_kb(&s, kb + 4 * tidx[i], X);
+                ssi_hb_predict(&s, omega[tidx[i]], X);
                 if (ssi_hb_solve(&s, omega[tidx[i]], X, BHB_FTOL, BHB_MAX_ITER) != SSI_SUCCESS)
                     continue;
                 hb_observe(&s, omega[tidx[i]], X, q, pk);
@@ -213,6 +215,7 @@ void ssi_bench_hb_run(const ssi_cli_model *mo, const double *omega, const double
 
         ssi_hb_init(&s, dm, p, 15, 0, buf, len);
         ssi_hb_from_kb(&s, kb + 4 * k, X);
+        ssi_hb_predict(&s, omega[k], X);
         ssi_hb_solve(&s, omega[k], X, BHB_FTOL, BHB_MAX_ITER);
         n = dm->ns * s.nc;
         out->jac_H = 15;
