@@ -111,8 +111,10 @@ static int th_cycle(const ssi_model *m, const ssi_real *p, double omega,
     o.avg_cycles = 1;
     o.ss_tol = 1e-300;   /* never steady early: run all n cycles */
     ssi_th_run(m, p, omega, &o, init, &r);
-    memcpy(qr, r.qr, sizeof r.qr);
-    memcpy(qi, r.qi, sizeof r.qi);
+    /* (Gamma_x, Gamma_theta, delta_1, delta_2); r.qr holds up to
+     * SSI_TH_NH_MAX for larger models */
+    memcpy(qr, r.qr, 4 * sizeof *qr);
+    memcpy(qi, r.qi, 4 * sizeof *qi);
     return r.status == SSI_TH_OK || r.status == SSI_TH_NOSTEADY ? 0 : -1;
 }
 
