@@ -2,7 +2,8 @@
 # (runtime/core/continuation.c), the host spectrum library, the `ssi
 # spectrum` and `ssi peak` commands, and their tests under tests/spectrum/.
 target_sources(ssi_core PRIVATE runtime/core/continuation.c)
-target_sources(ssi PRIVATE runtime/host/cmd_spectrum.c runtime/host/spectrum.c)
+target_sources(ssi PRIVATE runtime/host/cmd_spectrum.c runtime/host/spectrum.c
+                           runtime/host/dm_spectrum.c)
 target_compile_definitions(ssi PRIVATE SSI_HAVE_CMD_SPECTRUM=1 SSI_HAVE_CMD_PEAK=1)
 
 # The continuation must also build as float (embedded targets): compile it

@@ -13,6 +13,7 @@
 #include "options.h"
 #include "output.h"
 #include "declared_cli.h"
+#include "dm_spectrum.h"
 #include "hb_commands.h"
 #include "spectrum.h"
 
@@ -256,6 +257,10 @@ int ssi_cmd_spectrum(int argc, char **argv)
     const ssi_dmodel *dm = NULL;
     ssi_real dp[SSI_DM_NP_MAX];
     int rc;
+    const char *declared = ssi_dm_cli_model_arg(argc, argv);
+
+    if (declared != NULL)
+        return ssi_stdout_finish("ssi", ssi_dm_cmd_spectrum(declared, argc, argv));
 
     rc = parse_args("spectrum", argc, argv, 0, &a);
     if (rc >= 0)
