@@ -326,11 +326,7 @@ static int verify_hb(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
                      const verify_cfg *c, double omega, int kb_st, const ssi_real *z,
                      ssi_hb_point *r)
 {
-    memset(r, 0, sizeof *r);
-    r->m = m;
-    r->omega = omega;
-    r->status = kb_st;
-    r->stable = -1;
+    ssi_hb_point_start(r, m, (int)c->harmonics, c->odd, omega, kb_st);
     if (kb_st != SSI_SUCCESS)
         return kb_st;
     return ssi_hb_point_solve(w, m, p, omega, z, (int)c->harmonics, c->odd, r);

@@ -308,12 +308,7 @@ static int solve_hb(const ssi_dmodel *m, const ssi_real *p, const dm_args *a, in
         ssi_opt_error("solve: out of memory for the harmonic-balance workspace");
         return SSI_EXIT_NOCONV;
     }
-    memset(&r, 0, sizeof r);
-    r.m = m;
-    r.H = (int)a->harmonics;
-    r.odd = a->odd;
-    r.omega = a->omega;
-    r.status = st;
+    ssi_hb_point_start(&r, m, (int)a->harmonics, a->odd, a->omega, st);
     if (st == SSI_SUCCESS)
         st = ssi_hb_point_solve(&w, m, p, a->omega, z, (int)a->harmonics, a->odd, &r);
     ssi_hb_host_free(&w);

@@ -165,12 +165,7 @@ int ssi_dm_cmd_spectrum(const char *name, int argc, char **argv)
         if (a.harmonics > 1) {
             ssi_hb_point r;
 
-            memset(&r, 0, sizeof r);
-            r.m = m;
-            r.H = (int)a.harmonics;
-            r.odd = a.odd;
-            r.omega = omega;
-            r.status = pst;
+            ssi_hb_point_start(&r, m, (int)a.harmonics, a.odd, omega, pst);
             if (pst == SSI_SUCCESS)
                 pst = ssi_hb_point_solve(&w, m, p, omega, kb.z, (int)a.harmonics, a.odd, &r);
             ssi_hb_csv_row(o.fp, &r);

@@ -99,12 +99,7 @@ int ssi_hb_spec_row(ssi_hb_spec *s, const ssi_spec_row *r)
     ssi_real z[SSI_NZ_MAX];
     int i;
 
-    memset(&h, 0, sizeof h);
-    h.m = s->m;
-    h.H = s->H;
-    h.odd = s->odd;
-    h.omega = r->omega;
-    h.status = r->status;
+    ssi_hb_point_start(&h, s->m, s->H, s->odd, r->omega, r->status);
     if (r->status == SSI_SUCCESS) {
         for (i = 0; i < r->nz && i < SSI_NZ_MAX; i++)
             z[i] = (ssi_real)r->z[i];

@@ -64,7 +64,7 @@ static int cmp_order(const void *a, const void *b)
 int ssi_hb_floquet(const ssi_th_sys *sys, ssi_hb *s, double omega, const ssi_real *X,
                    ssi_floquet *fl)
 {
-    const int ny = sys->ny, ne = sys->ne, n = ny + ne, nc = s->nc;
+    const int ny = sys->ny, ne = sys->ne, n = ny + ne;
     ssi_hb_elem_ws *ws = NULL;
     ssi_real c[SSI_HB_NC(SSI_HB_H_MAX)], F[SSI_HB_NC(SSI_HB_H_MAX)];
     double bnd[FLQ_NB_MAX], dist[SSI_FLQ_N_MAX];
@@ -111,7 +111,6 @@ int ssi_hb_floquet(const ssi_th_sys *sys, ssi_hb *s, double omega, const ssi_rea
             bnd[k++] = bnd[i];
     nb = k;
     bnd[nb++] = FLQ_TWO_PI;
-    (void)nc;
 
     gsl_matrix_set_identity(Phi);
     for (e = 0; e < ne; e++)

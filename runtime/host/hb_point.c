@@ -14,6 +14,19 @@
 #define SSI_HB_FTOL 1e-10
 #define SSI_HB_MAX_ITER 60
 
+void ssi_hb_point_start(ssi_hb_point *r, const ssi_dmodel *m, int H, int odd, double omega,
+                        int status)
+{
+    memset(r, 0, sizeof *r);
+    r->m = m;
+    r->H = H;
+    r->odd = odd;
+    r->omega = omega;
+    r->status = status;
+    r->stable = -1;
+    r->rho = NAN;
+}
+
 int ssi_hb_host_alloc(ssi_hb_host *w)
 {
     w->len = SSI_HB_BUF_LEN((long)SSI_HB_NS_MAX, (long)SSI_HB_NE_MAX,
@@ -61,11 +74,7 @@ static int point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
     ssi_real z1[2 * SSI_HB_NS_MAX], c[SSI_HB_NC(SSI_HB_H_MAX)], alpha[SSI_HB_NE_MAX];
     int st, e, k, Hprev;
 
-    memset(r, 0, sizeof *r);
-    r->m = m;
-    r->H = H;
-    r->odd = odd;
-    r->omega = omega;
+    ssi_hb_point_start(r, m, H, odd, omega, SSI_SUCCESS);
     st = ssi_hb_init(&w->s, m, p, H, odd, w->buf, w->len);
     if (st == SSI_SUCCESS) {
         /* KB's first harmonics and the linear response of the higher ones
@@ -109,8 +118,6 @@ static int point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
         r->history[e] = alpha[e] < 1.0 && (!in->yielding || alpha[e] == 0.0);
     }
     r->status = st;
-    r->stable = -1;
-    r->rho = NAN;
     if (st == SSI_SUCCESS && floquet) {
         /* the verdict from the model's own time-domain equations */
         ssi_floquet fl;

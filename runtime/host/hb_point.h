@@ -48,6 +48,11 @@ typedef struct ssi_hb_host {
 int ssi_hb_host_alloc(ssi_hb_host *w);
 void ssi_hb_host_free(ssi_hb_host *w);
 
+/* r as a point of m at omega not (yet) solved: status, no outputs, no
+ * verdict (stable -1, rho NAN).  The start of every HB row. */
+void ssi_hb_point_start(ssi_hb_point *r, const ssi_dmodel *m, int H, int odd, double omega,
+                        int status);
+
 /* Solve at omega from the KB solution z_kb (ssi_solve_continuation) with H
  * harmonics (odd: odd ones only).  Returns r->status. */
 int ssi_hb_point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
