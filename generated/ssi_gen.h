@@ -8,33 +8,12 @@
 #define SSI_GEN_H
 
 /*
- * Fixed part of generated/ssi_gen.h: the scalar type, the math macros the
- * generated bodies use, the parameter layout and the model interface.
- * ssi-derive copies this text verbatim ahead of the generated declarations.
+ * Fixed part of generated/ssi_gen.h: the compile-time maxima of the built-in
+ * variants and their parameter layout.  The scalar type and the model
+ * interface are the ABI in runtime/core/ssi_model.h.  ssi-derive copies this
+ * text verbatim ahead of the generated declarations.
  */
-#include <math.h>
-
-/* Precision: define SSI_SINGLE for a float build (literals and libm calls
- * follow, so -Wdouble-promotion stays clean). */
-#ifdef SSI_SINGLE
-typedef float ssi_real;
-#define SSI_C(x) x##f
-#define SSI_SQRT sqrtf
-#define SSI_ATAN2 atan2f
-#define SSI_SIN sinf
-#define SSI_COS cosf
-#define SSI_FABS fabsf
-#else
-typedef double ssi_real;
-#define SSI_C(x) x
-#define SSI_SQRT sqrt
-#define SSI_ATAN2 atan2
-#define SSI_SIN sin
-#define SSI_COS cos
-#define SSI_FABS fabs
-#endif
-
-#define SSI_PI SSI_C(3.14159265358979323846)
+#include "ssi_model.h"
 
 /* Largest unknown and time-domain state counts of any model (size caller
  * workspaces with these). */
@@ -71,61 +50,6 @@ enum ssi_param {
     SSI_P_GA,          /* G_a = u_g/(delta_y w_x^2)                       */
     SSI_NP
 };
-
-/*
- * One model variant.  All arrays are flat; matrices are row-major.
- * Nullable outputs are skipped when NULL.
- */
-typedef struct ssi_model {
-    const char *name;              /* "paper", "rotary", ...                 */
-    const char *description;       /* one line                               */
-    int nz;                        /* unknowns                               */
-    int np;                        /* parameters read from p[]               */
-    int nsigma;                    /* 4 for building models, 0 otherwise     */
-    const char *const *z_names;    /* nz names of the unknowns               */
-    const char *const *param_names;/* np names, in the order of p[]          */
-    /* sigma[nsigma] at omega; dsigma (d sigma/d omega) nullable.
-     * NULL when nsigma == 0. */
-    void (*sigma)(ssi_real omega, const ssi_real *p, ssi_real *sigma,
-                  ssi_real *dsigma);
-    /* Production residual F[nz]; J[nz*nz] = dF/dz and dFdomega[nz] nullable. */
-    void (*residual)(ssi_real omega, const ssi_real *z, const ssi_real *p,
-                     ssi_real *F, ssi_real *J, ssi_real *dFdomega);
-    /* The paper's polar form, eqs. (24a-d) with (23), unknowns
-     * y = (A1, Phi1, A2, Phi2); NULL where the model has no polar form. */
-    void (*residual_polar)(ssi_real omega, const ssi_real *y,
-                           const ssi_real *p, ssi_real *F);
-    /* Time-domain form of eqs. (1)-(7), first order in the state x[ny]
-     * (ny == 0 and NULL functions where the model has none).  tau = w_x t;
-     * ug_acc = ground acceleration u_g''(tau)/(delta_y w_x^2); f = (f1, f2)
-     * the normalised element forces of eq. (6), R_ix = k_ix delta_y f_i. */
-    int ny;
-    const char *const *x_names;
-    void (*td_rhs)(const ssi_real *x, ssi_real ug_acc, const ssi_real *f,
-                   const ssi_real *p, ssi_real *dxdt);
-    /* Constant Jacobians: dfdx[ny*ny] = d rhs/dx at fixed f,
-     * dfdf[ny*2] = d rhs/d f, ddelta[2*ny] = d delta/dx; each nullable. */
-    void (*td_jac)(const ssi_real *p, ssi_real *dfdx, ssi_real *dfdf,
-                   ssi_real *ddelta);
-    /* delta[2] = element displacements delta_i/delta_y, eq. (7);
-     * gam[2] = (Gamma_x, Gamma_theta), eq. (14); gam nullable. */
-    void (*td_delta)(const ssi_real *x, const ssi_real *p, ssi_real *delta,
-                     ssi_real *gam);
-    /* The production residual with sigma[nsigma] (and dsigma, read only
-     * when dFdomega is non-NULL) supplied by the caller, so a solve at
-     * fixed omega evaluates sigma once; residual == sigma + residual_sg.
-     * NULL where the model has no sigma. */
-    void (*residual_sg)(ssi_real omega, const ssi_real *sg, const ssi_real *dsg,
-                        const ssi_real *z, const ssi_real *p, ssi_real *F,
-                        ssi_real *J, ssi_real *dFdomega);
-    /* Hysteretic elements (0 and NULL where the model has none) and their
-     * kinematics, generated from the model's element deformations:
-     * delta[2 ne] = delta_e/delta_y (re, im) at z, Q[ne] = |delta_e/delta_y|^2,
-     * dQ[ne * nz] = dQ/dz; each output nullable. */
-    int ne;
-    void (*kinematics)(const ssi_real *z, const ssi_real *p, ssi_real *delta,
-                       ssi_real *Q, ssi_real *dQ);
-} ssi_model;
 
 /* Operation counts of the generated bodies (add + mul + div + call),
  * as expression trees before CSE and as emitted after CSE:

@@ -4,12 +4,12 @@
  * embeds the ssi_model the Newton and continuation solvers take, and adds
  * its input table, constants, element kinematics, named outputs, check
  * points and the uneliminated time-domain matrices (for independent tests).
- * Depends on ssi_gen.h for ssi_real and ssi_model only.
+ * Depends on generated/ssi_gen.h only.
  */
 #ifndef SSI_DMODEL_H
 #define SSI_DMODEL_H
 
-#include "ssi_gen.h"
+#include "ssi_gen.h" /* ssi_model.h (the ABI) and the laws' generated describing functions */
 
 #ifdef __cplusplus
 extern "C" {
