@@ -100,11 +100,6 @@ endif()
 # Absolute paths: a relative "generated/x.c" would resolve to the custom
 # command's output of the same name in the build tree instead.
 set(G ${CMAKE_SOURCE_DIR}/generated)
-add_library(ssi_core STATIC
-  ${G}/ssi_gen_df.c ${G}/ssi_gen_paper.c ${G}/ssi_gen_rotary.c
-  ${G}/ssi_gen_rigid.c ${G}/ssi_gen_registry.c ${G}/ssi_gen_duffing.c
-  runtime/core/status.c runtime/core/params.c runtime/core/foundation.c
-  runtime/core/response.c runtime/core/newton.c)
 # The declared models, built from the committed generated/ like the rest.
 # A model file that generated/ does not have yet (a new model before
 # `update-generated`) switches the whole model set to the copy ssi-derive
@@ -126,14 +121,18 @@ if(NOT SSI_MODEL_DIR STREQUAL G)
 endif()
 list(TRANSFORM SSI_MODEL_GENERATED PREPEND ${SSI_MODEL_DIR}/ OUTPUT_VARIABLE SSI_MODEL_SOURCES)
 list(FILTER SSI_MODEL_SOURCES INCLUDE REGEX "\\.c$")
-add_library(ssi_models STATIC ${SSI_MODEL_SOURCES} runtime/core/declared.c)
+# One library: the built-in variants take their constants from the model
+# files (m->source), so the core and the declared models link together.
+add_library(ssi_core STATIC
+  ${G}/ssi_gen_df.c ${G}/ssi_gen_paper.c ${G}/ssi_gen_rotary.c
+  ${G}/ssi_gen_rigid.c ${G}/ssi_gen_registry.c ${G}/ssi_gen_duffing.c
+  runtime/core/status.c runtime/core/params.c
+  runtime/core/response.c runtime/core/newton.c
+  ${SSI_MODEL_SOURCES} runtime/core/declared.c)
 if(NOT SSI_MODEL_DIR STREQUAL G)
-  add_dependencies(ssi_models ssi-generate)
+  add_dependencies(ssi_core ssi-generate)
 endif()
-target_include_directories(ssi_models BEFORE PUBLIC ${SSI_MODEL_DIR})
-target_include_directories(ssi_models PUBLIC ${G} runtime/core)
-target_compile_options(ssi_models PRIVATE ${SSI_CORE_WARN})
-target_link_libraries(ssi_models PUBLIC ssi_core m)
+target_include_directories(ssi_core BEFORE PUBLIC ${SSI_MODEL_DIR})
 target_include_directories(ssi_core PUBLIC ${G} runtime/core)
 target_compile_options(ssi_core PRIVATE ${SSI_CORE_WARN})
 target_link_libraries(ssi_core PUBLIC m)
@@ -142,7 +141,7 @@ target_link_libraries(ssi_core PUBLIC m)
 add_executable(ssi runtime/host/ssi.c runtime/host/options.c runtime/host/output.c
                    runtime/host/declared_cli.c)
 target_include_directories(ssi PRIVATE runtime/host)
-target_link_libraries(ssi PRIVATE ssi_models ssi_core PkgConfig::GSL)
+target_link_libraries(ssi PRIVATE ssi_core PkgConfig::GSL)
 target_compile_options(ssi PRIVATE ${SSI_WARN})
 target_compile_definitions(ssi PRIVATE SSI_VERSION="${PROJECT_VERSION}")
 

@@ -9,7 +9,7 @@ add_library(ssi_hb STATIC ${SSI_HB_SOURCES})
 target_include_directories(ssi_hb PUBLIC ${CMAKE_SOURCE_DIR}/generated
                            ${CMAKE_SOURCE_DIR}/runtime/core)
 target_compile_options(ssi_hb PRIVATE ${SSI_CORE_WARN})
-target_link_libraries(ssi_hb PUBLIC ssi_models ssi_core m)
+target_link_libraries(ssi_hb PUBLIC ssi_core m)
 
 # Host: one HB point of a declared model and its CSV (ssi solve), the
 # declared model behind a built-in variant (ssi-bench, spectrum, verify).

@@ -6,7 +6,7 @@ add_library(ssi_th STATIC runtime/host/timehistory.c runtime/host/th_harmonic.c
                           runtime/host/th_kb.c runtime/host/dm_timedomain.c
                           runtime/host/hysteresis.c)
 target_include_directories(ssi_th PUBLIC runtime/host)
-target_link_libraries(ssi_th PUBLIC ssi_models ssi_core PkgConfig::GSL m)
+target_link_libraries(ssi_th PUBLIC ssi_core PkgConfig::GSL m)
 target_compile_options(ssi_th PRIVATE ${SSI_WARN})
 
 target_sources(ssi PRIVATE runtime/host/cmd_verify.c)

@@ -317,7 +317,7 @@ Refs build_refs(const std::vector<Derived> &ds, const std::vector<Node> &printed
     // D_x = 0.288/sqrt(B_x); k_psi = 8GR^3/(3(1-nu)), B_psi = 3(1-nu)I_psi/(8 rho R^5),
     // D_psi = 0.15/((1+B_psi) sqrt(B_psi)); k_theta = 16GR^3/3, B_theta = I_theta/(rho R^5),
     // D_theta = 0.5/(1+2B_theta); c = 2D sqrt(k m).  I_psi is the rocking inertia
-    // about the base (M1 h1^2 + I1), I_theta = J1 (runtime/core/foundation.c).
+    // about the base (M1 h1^2 + I1), I_theta = J1 (derive/models/rhw.inc).
     {
         Ctx c;
         for (const char *n : {"G", "R", "rho", "nu", "M1", "I1", "J1", "Iphi", "Kv", "Cv", "Dv", "Bv",

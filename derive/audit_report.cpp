@@ -101,7 +101,7 @@ std::string markdown(const std::vector<Verdict> &vs, const std::vector<std::stri
     o << "  The (A3) checks close the loop: with these auxiliaries the corrected sigma_k equal the derived ones.\n"
          "- In (28), I_phi (`Iphi`) is the rocking inertia about the base, M1 h1^2 + I1 (M1 h1^2 in the paper\n"
          "  variant), the inertia of Richart-Hall-Woods' rocking mass ratio; the reference coefficients are\n"
-         "  those of Richart, Hall & Woods (1970), as in runtime/core/foundation.c.\n"
+         "  those of Richart, Hall & Woods (1970), as in derive/models/rhw.inc.\n"
          "- Variant: the Appendix corresponds to the `paper` variant (eq. (2) without the floor's rotary\n"
          "  inertia I1); see the variant notes under (A2a), (A2b) and (A3a).\n"
          "- Detectors, in order: overall sign; symbol swap within confusable sets ({K_phi, K_theta, K_v},\n"

@@ -348,7 +348,7 @@ std::string emit_variant(const Derived &d, EmitStats &st,
        << "    ssi_" << v << "_sigma, ssi_" << v << "_residual, ssi_" << v << "_residual_polar,\n"
        << "    " << ny << ", ssi_" << v << "_x_names, ssi_" << v << "_td_rhs, ssi_" << v
        << "_td_jac, ssi_" << v << "_td_delta,\n    " << rsg_name
-       << ",\n    2, ssi_building_kinematics};\n";
+       << ",\n    2, ssi_building_kinematics, &ssi_dm_" << v << "_source};\n";
     return os.str();
 }
 
@@ -421,7 +421,7 @@ std::string emit_duffing(const DerivedDuffing &d, EmitStats &st) {
           "    \"duffing\",\n"
           "    \"test model: Duffing oscillator in first-harmonic balance (folds)\",\n"
           "    2, SSI_DUFFING_NP, 0, ssi_duffing_z_names, ssi_duffing_param_names,\n"
-          "    0, ssi_duffing_residual, 0, 0, 0, 0, 0, 0, 0, 0, 0};\n";
+          "    0, ssi_duffing_residual, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};\n";
     return os.str();
 }
 
@@ -492,6 +492,8 @@ EmitStats emit_all(const std::string &dir, const std::vector<Derived> &ds,
     for (const Derived &d : ds) {
         const std::string v = d.v.name;
         h << "/* " << v << ": " << d.v.description << " */\n"
+          << "/* Its inputs and constants: derive/models/" << v << ".model. */\n"
+          << "extern const ssi_model_source ssi_dm_" << v << "_source;\n"
           << "void ssi_" << v << "_sigma(ssi_real omega, const ssi_real *p, ssi_real *sigma,\n"
           << "    ssi_real *dsigma);\n"
           << "void ssi_" << v << "_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,\n"

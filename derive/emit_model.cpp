@@ -489,12 +489,15 @@ std::string ModelEmitter::model_struct() {
     if (!m_.reduces_to.empty())
         os << "static const double " << pre_ << "_reduce_in[" << m_.inputs.size() << "] = {\n" << full(m_.reduce_set) << "\n};\n\n";
     const std::string nul = "0";
+    os << "const ssi_model_source " << pre_ << "_source = {\n"
+       << "    " << c_string(rel_) << ", " << m_.inputs.size() << ", " << pre_ << "_inputs, " << r_.psyms.size()
+       << ", " << pre_ << "_param_names,\n    " << pre_ << "_constants\n};\n\n";
     os << "const ssi_dmodel ssi_dmodel_" << m_.name << " = {\n"
        << "    { " << c_string(m_.name) << ", " << c_string(m_.description) << ",\n"
        << "      " << nz << ", " << r_.psyms.size() << ", " << nsig_ << ", " << pre_ << "_z_names, "
        << pre_ << "_param_names,\n"
        << "      " << pre_ << "_coef, " << pre_ << "_residual, 0, 0, 0, 0, 0, 0, " << rsg_name_ << ",\n"
-       << "      " << r_.ne << ", " << kin_name_ << " },\n"
+       << "      " << r_.ne << ", " << kin_name_ << ", &" << pre_ << "_source },\n"
        << "    " << c_string(rel_) << ",\n"
        << "    " << m_.inputs.size() << ", " << pre_ << "_inputs, " << pre_ << "_constants,\n"
        << "    " << r_.ns << ", " << r_.nf << ", " << pre_ << "_dof_names, " << pre_ << "_structure, "
@@ -617,6 +620,10 @@ assemble_models(const std::vector<ModelText> &ms, EmitStats &st) {
       << "\n\n#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n";
     for (const ModelText &t : ms)
         h << "extern const ssi_dmodel ssi_dmodel_" << t.name << ";   /* " << t.description << " */\n";
+    h << "\n/* The model files' input tables and constants alone (the built-in\n"
+         " * variants of generated/ssi_gen.h take theirs from these). */\n";
+    for (const ModelText &t : ms)
+        h << "extern const ssi_model_source ssi_dm_" << t.name << "_source;\n";
     h << "\n/* Every declared model, in file-name order. */\n"
       << "extern const ssi_dmodel *const ssi_dmodels[];\nextern const int ssi_dmodel_count;\n\n"
       << "#ifdef __cplusplus\n}\n#endif\n#endif\n";

@@ -1,7 +1,8 @@
 /*
  * fuzz_params: libFuzzer harness for the core's parameter validation:
- * ssi_inputs_validate, ssi_input_range, ssi_foundation_rhw and
- * ssi_constants on inputs with NaN, inf, denormals and extremes.  Success
+ * ssi_inputs_validate, ssi_input_range and ssi_constants (which takes
+ * the constants, the foundation of eq. (28) among them, from the model
+ * files) on inputs with NaN, inf, denormals and extremes.  Success
  * must mean in-range inputs and finite outputs.
  */
 #include "fuzz_common.h"
@@ -11,7 +12,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     fz_reader r = {data, size};
     ssi_inputs in, def;
-    ssi_foundation f;
     ssi_real p[SSI_NP];
     double *v[SSI_IN_COUNT];
     double lo, hi;
@@ -20,18 +20,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
     ssi_inputs_default(&def);
     in = def;
-    v[SSI_IN_H_RATIO] = &in.h_ratio;
-    v[SSI_IN_CHI] = &in.chi;
-    v[SSI_IN_NU] = &in.nu;
-    v[SSI_IN_DENSITY_RATIO] = &in.density_ratio;
-    v[SSI_IN_EBAR] = &in.ebar;
-    v[SSI_IN_OMEGA_THETA] = &in.omega_theta;
-    v[SSI_IN_ZETA_X] = &in.zeta_x;
-    v[SSI_IN_ZETA_THETA] = &in.zeta_theta;
-    v[SSI_IN_ALPHA] = &in.alpha;
-    v[SSI_IN_GA] = &in.ga;
-    v[SSI_IN_GYRATION_RATIO] = &in.gyration_ratio;
-    v[SSI_IN_FLOOR_GYRATION_RATIO] = &in.floor_gyration_ratio;
+    for (id = 0; id < SSI_IN_COUNT; id++)
+        v[id] = ssi_inputs_at(&in, id);
     /* A mask byte pair chooses which inputs the fuzzer replaces. */
     k = (int)(fz_byte(&r) | (fz_byte(&r) << 8));
     for (id = 0; id < SSI_IN_COUNT; id++)
@@ -71,18 +61,5 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     CHECK(ssi_constants(NULL, &in, p) != SSI_SUCCESS, "NULL model refused");
 
-    {
-        double nu = fz_double(&r, 0.3), rho = fz_double(&r, 0.5);
-        double vs = fz_double(&r, 60.0), ip = fz_double(&r, 16.0);
-        double j = fz_double(&r, 0.5);
-        rc = ssi_foundation_rhw(nu, rho, vs, ip, j, &f);
-        if (rc == SSI_SUCCESS)
-            CHECK(isfinite(f.kv) && isfinite(f.cv) && isfinite(f.kphi) &&
-                      isfinite(f.cphi) && isfinite(f.ktheta) &&
-                      isfinite(f.ctheta),
-                  "foundation finite");
-        else
-            CHECK(rc == SSI_EBADPARAM, "foundation status");
-    }
     return 0;
 }

@@ -734,11 +734,16 @@ static const double ssi_dm_massive_footing_reduce_in[14] = {
     1.0,    0.20000000000000001,    0.050000000000000003,    0.050000000000000003,    0.10000000000000001,    1.0,    0.70710678118654757,    4.0,    100.0,    0.33000000000000002,    0.14999999999999999,    0.0,    0.5,    0.70710678118654757,
 };
 
+const ssi_model_source ssi_dm_massive_footing_source = {
+    "derive/models/massive-footing.model", 14, ssi_dm_massive_footing_inputs, 44, ssi_dm_massive_footing_param_names,
+    ssi_dm_massive_footing_constants
+};
+
 const ssi_dmodel ssi_dmodel_massive_footing = {
     { "massive_footing", "paper with a footing of mass m0, rocking inertia I0 and torsional inertia J0",
       4, 44, 20, ssi_dm_massive_footing_z_names, ssi_dm_massive_footing_param_names,
       ssi_dm_massive_footing_coef, ssi_dm_massive_footing_residual, 0, 0, 0, 0, 0, 0, ssi_dm_massive_footing_residual_sg,
-      2, ssi_dm_massive_footing_kinematics },
+      2, ssi_dm_massive_footing_kinematics, &ssi_dm_massive_footing_source },
     "derive/models/massive-footing.model",
     14, ssi_dm_massive_footing_inputs, ssi_dm_massive_footing_constants,
     2, 5, ssi_dm_massive_footing_dof_names, ssi_dm_massive_footing_structure, ssi_dm_massive_footing_element_names,

@@ -700,11 +700,16 @@ static const double ssi_dm_paper_checks[22] = {
     0.80000000000000004,    0.10000000000000001,    0.02,    0.080000000000000002,    0.10000000000000001,    2.5,    0.70710678118654757,    5.0,    30.0,    0.33000000000000002,    0.29999999999999999,
 };
 
+const ssi_model_source ssi_dm_paper_source = {
+    "derive/models/paper.model", 11, ssi_dm_paper_inputs, 38, ssi_dm_paper_param_names,
+    ssi_dm_paper_constants
+};
+
 const ssi_dmodel ssi_dmodel_paper = {
     { "paper", "eq. (2) without the floor's rotary inertia I1, as the Appendix assumes",
       4, 38, 20, ssi_dm_paper_z_names, ssi_dm_paper_param_names,
       ssi_dm_paper_coef, ssi_dm_paper_residual, 0, 0, 0, 0, 0, 0, ssi_dm_paper_residual_sg,
-      2, ssi_dm_paper_kinematics },
+      2, ssi_dm_paper_kinematics, &ssi_dm_paper_source },
     "derive/models/paper.model",
     11, ssi_dm_paper_inputs, ssi_dm_paper_constants,
     2, 5, ssi_dm_paper_dof_names, ssi_dm_paper_structure, ssi_dm_paper_element_names,

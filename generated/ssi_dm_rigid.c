@@ -434,11 +434,16 @@ static const double ssi_dm_rigid_checks[14] = {
     1.6000000000000001,    0.01,    0.01,    0.050000000000000003,    0.10000000000000001,    3.0,    0.70710678118654757,
 };
 
+const ssi_model_source ssi_dm_rigid_source = {
+    "derive/models/rigid.model", 7, ssi_dm_rigid_inputs, 18, ssi_dm_rigid_param_names,
+    ssi_dm_rigid_constants
+};
+
 const ssi_dmodel ssi_dmodel_rigid = {
     { "rigid", "rigid base: no soil-structure interaction",
       4, 18, 20, ssi_dm_rigid_z_names, ssi_dm_rigid_param_names,
       ssi_dm_rigid_coef, ssi_dm_rigid_residual, 0, 0, 0, 0, 0, 0, ssi_dm_rigid_residual_sg,
-      2, ssi_dm_rigid_kinematics },
+      2, ssi_dm_rigid_kinematics, &ssi_dm_rigid_source },
     "derive/models/rigid.model",
     7, ssi_dm_rigid_inputs, ssi_dm_rigid_constants,
     2, 2, ssi_dm_rigid_dof_names, ssi_dm_rigid_structure, ssi_dm_rigid_element_names,

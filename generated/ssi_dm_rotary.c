@@ -710,11 +710,16 @@ static const double ssi_dm_rotary_checks[24] = {
     0.80000000000000004,    0.10000000000000001,    0.02,    0.080000000000000002,    0.10000000000000001,    2.5,    0.70710678118654757,    5.0,    30.0,    0.33000000000000002,    0.29999999999999999,    0.5,
 };
 
+const ssi_model_source ssi_dm_rotary_source = {
+    "derive/models/rotary.model", 12, ssi_dm_rotary_inputs, 40, ssi_dm_rotary_param_names,
+    ssi_dm_rotary_constants
+};
+
 const ssi_dmodel ssi_dmodel_rotary = {
     { "rotary", "eq. (2) with the floor's rotary inertia I1",
       4, 40, 20, ssi_dm_rotary_z_names, ssi_dm_rotary_param_names,
       ssi_dm_rotary_coef, ssi_dm_rotary_residual, 0, 0, 0, 0, 0, 0, ssi_dm_rotary_residual_sg,
-      2, ssi_dm_rotary_kinematics },
+      2, ssi_dm_rotary_kinematics, &ssi_dm_rotary_source },
     "derive/models/rotary.model",
     12, ssi_dm_rotary_inputs, ssi_dm_rotary_constants,
     2, 5, ssi_dm_rotary_dof_names, ssi_dm_rotary_structure, ssi_dm_rotary_element_names,

@@ -757,11 +757,16 @@ static const double ssi_dm_three_element_reduce_in[12] = {
     1.0,    0.20000000000000001,    0.050000000000000003,    0.050000000000000003,    0.10000000000000001,    1.0,    0.70710678118654757,    4.0,    100.0,    0.33000000000000002,    0.14999999999999999,    0.0,
 };
 
+const ssi_model_source ssi_dm_three_element_source = {
+    "derive/models/three-element.model", 12, ssi_dm_three_element_inputs, 40, ssi_dm_three_element_param_names,
+    ssi_dm_three_element_constants
+};
+
 const ssi_dmodel ssi_dmodel_three_element = {
     { "three_element", "paper with a third bilinear element at the mass centre",
       4, 40, 24, ssi_dm_three_element_z_names, ssi_dm_three_element_param_names,
       ssi_dm_three_element_coef, ssi_dm_three_element_residual, 0, 0, 0, 0, 0, 0, ssi_dm_three_element_residual_sg,
-      3, ssi_dm_three_element_kinematics },
+      3, ssi_dm_three_element_kinematics, &ssi_dm_three_element_source },
     "derive/models/three-element.model",
     12, ssi_dm_three_element_inputs, ssi_dm_three_element_constants,
     2, 5, ssi_dm_three_element_dof_names, ssi_dm_three_element_structure, ssi_dm_three_element_element_names,

@@ -1217,11 +1217,16 @@ static const double ssi_dm_two_storey_checks[28] = {
     1.3999999999999999,    0.20000000000000001,    0.050000000000000003,    0.050000000000000003,    0.050000000000000003,    1.0,    0.70710678118654757,    2.5,    40.0,    0.33000000000000002,    0.14999999999999999,    0.40000000000000002,    1.0,    1.3,
 };
 
+const ssi_model_source ssi_dm_two_storey_source = {
+    "derive/models/two-storey.model", 14, ssi_dm_two_storey_inputs, 49, ssi_dm_two_storey_param_names,
+    ssi_dm_two_storey_constants
+};
+
 const ssi_dmodel ssi_dmodel_two_storey = {
     { "two_storey", "two-storey monosymmetric building, two bilinear elements per storey, on the paper's foundation",
       8, 49, 72, ssi_dm_two_storey_z_names, ssi_dm_two_storey_param_names,
       ssi_dm_two_storey_coef, ssi_dm_two_storey_residual, 0, 0, 0, 0, 0, 0, ssi_dm_two_storey_residual_sg,
-      4, ssi_dm_two_storey_kinematics },
+      4, ssi_dm_two_storey_kinematics, &ssi_dm_two_storey_source },
     "derive/models/two-storey.model",
     14, ssi_dm_two_storey_inputs, ssi_dm_two_storey_constants,
     4, 7, ssi_dm_two_storey_dof_names, ssi_dm_two_storey_structure, ssi_dm_two_storey_element_names,

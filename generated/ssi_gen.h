@@ -75,6 +75,8 @@ void ssi_building_kinematics(const ssi_real *z, const ssi_real *p, ssi_real *del
     ssi_real *Q, ssi_real *dQ);
 
 /* paper: eq. (2) without the floor's rotary inertia I1, as the Appendix assumes */
+/* Its inputs and constants: derive/models/paper.model. */
+extern const ssi_model_source ssi_dm_paper_source;
 void ssi_paper_sigma(ssi_real omega, const ssi_real *p, ssi_real *sigma,
     ssi_real *dsigma);
 void ssi_paper_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
@@ -95,6 +97,8 @@ void ssi_paper_td_delta(const ssi_real *x, const ssi_real *p, ssi_real *delta,
 extern const ssi_model ssi_model_paper;
 
 /* rotary: eq. (2) with the floor's rotary inertia I1 */
+/* Its inputs and constants: derive/models/rotary.model. */
+extern const ssi_model_source ssi_dm_rotary_source;
 void ssi_rotary_sigma(ssi_real omega, const ssi_real *p, ssi_real *sigma,
     ssi_real *dsigma);
 void ssi_rotary_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,
@@ -110,6 +114,8 @@ void ssi_rotary_td_delta(const ssi_real *x, const ssi_real *p, ssi_real *delta,
 extern const ssi_model ssi_model_rotary;
 
 /* rigid: rigid base: no soil-structure interaction (sigma = 0) */
+/* Its inputs and constants: derive/models/rigid.model. */
+extern const ssi_model_source ssi_dm_rigid_source;
 void ssi_rigid_sigma(ssi_real omega, const ssi_real *p, ssi_real *sigma,
     ssi_real *dsigma);
 void ssi_rigid_residual(ssi_real omega, const ssi_real *z, const ssi_real *p,

@@ -48,4 +48,4 @@ const ssi_model ssi_model_duffing = {
     "duffing",
     "test model: Duffing oscillator in first-harmonic balance (folds)",
     2, SSI_DUFFING_NP, 0, ssi_duffing_z_names, ssi_duffing_param_names,
-    0, ssi_duffing_residual, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+    0, ssi_duffing_residual, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};

@@ -419,4 +419,4 @@ const ssi_model ssi_model_paper = {
     ssi_paper_sigma, ssi_paper_residual, ssi_paper_residual_polar,
     7, ssi_paper_x_names, ssi_paper_td_rhs, ssi_paper_td_jac, ssi_paper_td_delta,
     ssi_paper_residual_sg,
-    2, ssi_building_kinematics};
+    2, ssi_building_kinematics, &ssi_dm_paper_source};

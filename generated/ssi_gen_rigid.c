@@ -149,4 +149,4 @@ const ssi_model ssi_model_rigid = {
     ssi_rigid_sigma, ssi_rigid_residual, ssi_rigid_residual_polar,
     4, ssi_rigid_x_names, ssi_rigid_td_rhs, ssi_rigid_td_jac, ssi_rigid_td_delta,
     ssi_paper_residual_sg,
-    2, ssi_building_kinematics};
+    2, ssi_building_kinematics, &ssi_dm_rigid_source};

@@ -293,4 +293,4 @@ const ssi_model ssi_model_rotary = {
     ssi_rotary_sigma, ssi_rotary_residual, ssi_rotary_residual_polar,
     8, ssi_rotary_x_names, ssi_rotary_td_rhs, ssi_rotary_td_jac, ssi_rotary_td_delta,
     ssi_paper_residual_sg,
-    2, ssi_building_kinematics};
+    2, ssi_building_kinematics, &ssi_dm_rotary_source};

@@ -40,6 +40,15 @@ extern const ssi_dmodel ssi_dmodel_rotary;   /* eq. (2) with the floor's rotary 
 extern const ssi_dmodel ssi_dmodel_three_element;   /* paper with a third bilinear element at the mass centre */
 extern const ssi_dmodel ssi_dmodel_two_storey;   /* two-storey monosymmetric building, two bilinear elements per storey, on the paper's foundation */
 
+/* The model files' input tables and constants alone (the built-in
+ * variants of generated/ssi_gen.h take theirs from these). */
+extern const ssi_model_source ssi_dm_massive_footing_source;
+extern const ssi_model_source ssi_dm_paper_source;
+extern const ssi_model_source ssi_dm_rigid_source;
+extern const ssi_model_source ssi_dm_rotary_source;
+extern const ssi_model_source ssi_dm_three_element_source;
+extern const ssi_model_source ssi_dm_two_storey_source;
+
 /* Every declared model, in file-name order. */
 extern const ssi_dmodel *const ssi_dmodels[];
 extern const int ssi_dmodel_count;

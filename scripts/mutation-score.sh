@@ -60,9 +60,9 @@ fast_suite() {
 # file | sed expression | what it breaks | tests that kill it (ctest names,
 # CI mode runs these first) | the build targets those tests need
 mutations=(
-  "runtime/core/foundation.c|s/dphi = 0.15 \//dphi = 0.30 \//|RHW rocking damping constant|foundation_pinned|test_foundation"
-  "runtime/core/foundation.c|s/dtheta = 0.5 \/ (1.0 + 2.0 \* btheta)/dtheta = 0.5 \/ (1.0 + 3.0 * btheta)/|RHW torsional damping|foundation_pinned|test_foundation"
-  "runtime/core/params.c|s/(2.0 \* in->ebar \//(3.0 * in->ebar \//|eta from ebar, eq. (27)|core|test_core"
+  "generated/ssi_dm_paper.c|s/SSI_C(0.29999999999999999)\*SSI_SQRT(k_Iphi\*k_Kphi)/SSI_C(0.59999999999999998)*SSI_SQRT(k_Iphi*k_Kphi)/|RHW rocking damping constant (from rhw.inc)|foundation_pinned|test_foundation"
+  "generated/ssi_dm_paper.c|s/\/(SSI_C(1.0) + SSI_C(2.0)\*k_Btheta)/\/(SSI_C(1.0) + SSI_C(3.0)*k_Btheta)/|RHW torsional damping (from rhw.inc)|foundation_pinned|test_foundation"
+  "generated/ssi_dm_paper.c|s/k_eta = SSI_C(2.0)\*in_ebar/k_eta = SSI_C(3.0)*in_ebar/|eta from ebar, eq. (27) (from building.inc)|core|test_core"
   "runtime/core/newton.c|s/dz\[i\] = -s->F\[i\];/dz[i] = s->F[i];/|sign of the Newton step|linesearch core|test_linesearch test_core"
   "runtime/core/newton.c|s/#define SSI_ARMIJO SSI_C(1e-4)/#define SSI_ARMIJO SSI_C(1e-1)/|Armijo constant of the line search|linesearch|test_linesearch"
   "runtime/core/declared.c|s/out\[k\] = SSI_SQRT(Q\[o->index\]);/out[k] = SSI_SQRT(Q[0]);/|element index of a ductility output|models_legacy|test_models_legacy"

@@ -27,11 +27,11 @@ ssi_add_test(df)
 
 # Declared models (derive/models/): one generic test over every model file.
 add_executable(test_models test_models.c)
-target_link_libraries(test_models PRIVATE ssi_models PkgConfig::GSL m)
+target_link_libraries(test_models PRIVATE ssi_core PkgConfig::GSL m)
 target_compile_options(test_models PRIVATE ${SSI_WARN} -Werror)
 add_test(NAME models COMMAND test_models)
 add_executable(test_models_legacy test_models_legacy.c)
-target_link_libraries(test_models_legacy PRIVATE ssi_models PkgConfig::GSL m)
+target_link_libraries(test_models_legacy PRIVATE ssi_core PkgConfig::GSL m)
 target_compile_options(test_models_legacy PRIVATE ${SSI_WARN} -Werror)
 add_test(NAME models_legacy COMMAND test_models_legacy)
 
@@ -66,7 +66,7 @@ endif()
 
 # Foundation coefficients pinned against the published RHW forms (issue 12).
 add_executable(test_foundation test_foundation.c)
-target_link_libraries(test_foundation PRIVATE ssi_models m)
+target_link_libraries(test_foundation PRIVATE ssi_core m)
 target_compile_options(test_foundation PRIVATE ${SSI_WARN} -Werror)
 add_test(NAME foundation_pinned COMMAND test_foundation)
 add_test(NAME models_spectrum_cli

@@ -3,6 +3,8 @@
  * validation (every bound, NaN, inf), the model registry, ssi_lu_solve, the
  * Richart-Hall-Woods foundation, ssi_constants, ssi_response, Newton errors.
  */
+#include <strings.h>
+
 #include "testutil.h"
 
 static int failures;
@@ -51,23 +53,29 @@ static void test_strerror(void)
 }
 
 /* ---- inputs --------------------------------------------------------------- */
-static double *field(ssi_inputs *in, int id)
+static double *field(ssi_inputs *in, int id) { return ssi_inputs_at(in, id); }
+
+/* ssi_inputs_at is the only id -> field map: each id a distinct double of
+ * the struct, together all of it, NULL outside the ids. */
+static void test_inputs_at(void)
 {
-    switch (id) {
-    case SSI_IN_H_RATIO: return &in->h_ratio;
-    case SSI_IN_CHI: return &in->chi;
-    case SSI_IN_NU: return &in->nu;
-    case SSI_IN_DENSITY_RATIO: return &in->density_ratio;
-    case SSI_IN_EBAR: return &in->ebar;
-    case SSI_IN_OMEGA_THETA: return &in->omega_theta;
-    case SSI_IN_ZETA_X: return &in->zeta_x;
-    case SSI_IN_ZETA_THETA: return &in->zeta_theta;
-    case SSI_IN_ALPHA: return &in->alpha;
-    case SSI_IN_GA: return &in->ga;
-    case SSI_IN_GYRATION_RATIO: return &in->gyration_ratio;
-    case SSI_IN_FLOOR_GYRATION_RATIO: return &in->floor_gyration_ratio;
-    default: return NULL;
+    ssi_inputs in;
+    int id, k;
+
+    CHECK(sizeof in == SSI_IN_COUNT * sizeof(double), "ssi_inputs holds %zu bytes, %d ids",
+          sizeof in, SSI_IN_COUNT);
+    for (id = 0; id < SSI_IN_COUNT; ++id) {
+        const double *v = ssi_inputs_at(&in, id);
+
+        CHECK(v != NULL && (const char *)v >= (const char *)&in &&
+                  (const char *)v < (const char *)&in + sizeof in,
+              "id %d outside the struct", id);
+        for (k = 0; k < id; ++k)
+            CHECK(ssi_inputs_at(&in, k) != v, "ids %d and %d share a field", k, id);
     }
+    CHECK(ssi_inputs_at(&in, -1) == NULL && ssi_inputs_at(&in, SSI_IN_COUNT) == NULL &&
+              ssi_inputs_at(NULL, 0) == NULL,
+          "ssi_inputs_at outside the ids");
 }
 
 /* Expect validation of `in` to fail on input `id`. */
@@ -276,6 +284,9 @@ static void test_lu(void)
 }
 
 /* ---- Richart-Hall-Woods foundation -------------------------------------- */
+/* The foundation constants of derive/models/rhw.inc, as ssi_constants hands
+ * them over from the model file, against the closed forms of eq. (28) with
+ * R = 1, rho = 1/(pi h1 density_ratio) and Vs = chi h1/(2 pi) (Table 1). */
 static void test_foundation(void)
 {
     static const double nus[] = {0.0, 0.25, 0.33, 0.45, 0.49};
@@ -283,20 +294,27 @@ static void test_foundation(void)
     int i, rc;
 
     for (i = 0; i < (int)(sizeof nus / sizeof nus[0]); ++i) {
-        const double nu = nus[i], rho = 1.7, vs = 23.0, iphi = 18.0, j = 0.6;
-        const double g = rho * vs * vs;
-        ssi_foundation f;
-        double cv_exact, cv_rhw;
+        ssi_inputs in;
+        ssi_real p[SSI_NP];
+        double nu, rho, vs, g, cv_exact, cv_rhw;
 
-        rc = ssi_foundation_rhw(nu, rho, vs, iphi, j, &f);
-        CHECK(rc == SSI_SUCCESS, "rhw nu=%g: %s", nu, ssi_strerror(rc));
-        /* Stiffnesses, eq. (28) with R = 1: exact closed forms. */
-        CHECK(close_rel(f.kv, 32.0 * (1.0 - nu) * g / (7.0 - 8.0 * nu), 1e-14),
-              "Kv nu=%g: %.17g", nu, f.kv);
-        CHECK(close_rel(f.kphi, 8.0 * g / (3.0 * (1.0 - nu)), 1e-14),
-              "Kphi nu=%g: %.17g vs %.17g", nu, f.kphi, 8.0 * g / (3.0 * (1.0 - nu)));
-        CHECK(close_rel(f.ktheta, 16.0 * g / 3.0, 1e-14), "Ktheta nu=%g: %.17g", nu,
-              f.ktheta);
+        ssi_inputs_default(&in);
+        in.nu = nus[i];
+        in.h_ratio = 2.5;
+        in.chi = 37.0;
+        in.density_ratio = 0.21;
+        nu = in.nu;
+        rho = 1.0 / (M_PI * in.h_ratio * in.density_ratio);
+        vs = in.chi * in.h_ratio / (2.0 * M_PI);
+        g = rho * vs * vs;
+        rc = ssi_constants(&ssi_model_paper, &in, p);
+        CHECK(rc == SSI_SUCCESS, "constants nu=%g: %s", nu, ssi_strerror(rc));
+        CHECK(close_rel(p[SSI_P_KV], 32.0 * (1.0 - nu) * g / (7.0 - 8.0 * nu), 1e-14),
+              "Kv nu=%g: %.17g", nu, p[SSI_P_KV]);
+        CHECK(close_rel(p[SSI_P_KPHI], 8.0 * g / (3.0 * (1.0 - nu)), 1e-14),
+              "Kphi nu=%g: %.17g vs %.17g", nu, p[SSI_P_KPHI], 8.0 * g / (3.0 * (1.0 - nu)));
+        CHECK(close_rel(p[SSI_P_KTHETA], 16.0 * g / 3.0, 1e-14), "Ktheta nu=%g: %.17g", nu,
+              p[SSI_P_KTHETA]);
         /*
          * Cv: with D_v = 0.288/sqrt(B_v) and C_v = 2 D_v sqrt(K_v M1) the
          * dashpot is exactly 0.576 * 32 (1-nu) rho Vs / (7-8nu) =
@@ -307,27 +325,56 @@ static void test_foundation(void)
          */
         cv_exact = 0.576 * 32.0 * (1.0 - nu) * rho * vs / (7.0 - 8.0 * nu);
         cv_rhw = 18.4 * (1.0 - nu) * rho * vs / (7.0 - 8.0 * nu);
-        worst_exact = fmax(worst_exact, fabs(f.cv / cv_exact - 1.0));
-        worst_rhw = fmax(worst_rhw, fabs(f.cv / cv_rhw - 1.0));
-        CHECK(close_rel(f.cv, cv_exact, 1e-14), "Cv nu=%g: %.17g vs %.17g", nu, f.cv,
-              cv_exact);
-        CHECK(fabs(f.cv / cv_rhw - 1.0) <= 0.05 / 18.4,
-              "Cv nu=%g: %.17g vs RHW 18.4 form %.17g", nu, f.cv, cv_rhw);
-        CHECK(f.cphi > 0.0 && f.ctheta > 0.0 && isfinite(f.cphi) && isfinite(f.ctheta),
-              "Cphi, Ctheta nu=%g: %g %g", nu, f.cphi, f.ctheta);
+        worst_exact = fmax(worst_exact, fabs(p[SSI_P_CV] / cv_exact - 1.0));
+        worst_rhw = fmax(worst_rhw, fabs(p[SSI_P_CV] / cv_rhw - 1.0));
+        CHECK(close_rel(p[SSI_P_CV], cv_exact, 1e-14), "Cv nu=%g: %.17g vs %.17g", nu,
+              p[SSI_P_CV], cv_exact);
+        CHECK(fabs(p[SSI_P_CV] / cv_rhw - 1.0) <= 0.05 / 18.4,
+              "Cv nu=%g: %.17g vs RHW 18.4 form %.17g", nu, p[SSI_P_CV], cv_rhw);
+        CHECK(p[SSI_P_CPHI] > 0.0 && p[SSI_P_CTHETA] > 0.0 && isfinite(p[SSI_P_CPHI]) &&
+                  isfinite(p[SSI_P_CTHETA]),
+              "Cphi, Ctheta nu=%g: %g %g", nu, p[SSI_P_CPHI], p[SSI_P_CTHETA]);
     }
     printf("RHW Cv: rel. diff. vs 0.576*32 form %.3g (tol 1e-14), vs printed 18.4 form "
            "%.3g (tol %.3g, three-figure rounding)\n", worst_exact, worst_rhw,
            0.05 / 18.4);
-    {
-        ssi_foundation f;
-        CHECK(ssi_foundation_rhw(0.5, 1.0, 1.0, 1.0, 1.0, &f) == SSI_EBADPARAM, "nu = 0.5");
-        CHECK(ssi_foundation_rhw(0.3, 0.0, 1.0, 1.0, 1.0, &f) == SSI_EBADPARAM, "rho = 0");
-        CHECK(ssi_foundation_rhw(0.3, 1.0, -1.0, 1.0, 1.0, &f) == SSI_EBADPARAM, "vs < 0");
-        CHECK(ssi_foundation_rhw(0.3, 1.0, 1.0, NAN, 1.0, &f) == SSI_EBADPARAM, "i_phi NaN");
-        CHECK(ssi_foundation_rhw(0.3, 1.0, 1.0, 1.0, HUGE_VAL, &f) == SSI_EBADPARAM, "j inf");
-        CHECK(ssi_foundation_rhw(0.3, 1.0, 1.0, 1.0, 1.0, NULL) == SSI_EBADPARAM, "out NULL");
+}
+
+/* ---- the Table 1 struct against the model files' input tables ------------- */
+/* ssi_inputs' names, defaults and ranges must be those of the model files
+ * that the built-in variants take their constants from (rotary.model has
+ * every one of them): a default or range edited in one place only fails. */
+static void test_inputs_match_model_files(void)
+{
+    const ssi_model_source *src = &ssi_dm_rotary_source;
+    ssi_inputs def;
+    int id, k, found;
+
+    ssi_inputs_default(&def);
+    for (id = 0; id < SSI_IN_COUNT; id++) {
+        double lo, hi;
+        int lo_c, hi_c;
+        const char *name = ssi_input_range(id, &lo, &lo_c, &hi, &hi_c);
+
+        found = 0;
+        for (k = 0; k < src->n_in; k++) {
+            const ssi_input_spec *s = &src->inputs[k];
+
+            if (strcmp(s->name, name) != 0)
+                continue;
+            found = 1;
+            CHECK(*ssi_inputs_at(&def, id) == s->def, "%s default %.17g vs %s %.17g", name,
+                  *ssi_inputs_at(&def, id), src->file, s->def);
+            CHECK(lo == s->lo && lo_c == s->lo_closed, "%s lower end", name);
+            /* ebar's upper end is another input in the file, checked by
+             * ssi_inputs_validate here. */
+            CHECK(s->hi_ref >= 0 || (hi == s->hi && hi_c == s->hi_closed), "%s upper end",
+                  name);
+        }
+        CHECK(found, "input %s is not in %s", name, src->file);
     }
+    CHECK(src->n_in == SSI_IN_COUNT, "%s has %d inputs, ssi_inputs %d", src->file, src->n_in,
+          SSI_IN_COUNT);
 }
 
 /* ---- ssi_constants: Table 1 -> p[] ---------------------------------------- */
@@ -361,7 +408,8 @@ static void test_constants(void)
             CHECK(close_rel(p[SSI_P_ETA] * in.omega_theta / (p[SSI_P_ETA] + 2.0), in.ebar,
                             1e-13) || in.ebar == 0.0,
                   "%s: eta does not reproduce ebar", m->name);
-            CHECK(p[SSI_P_H1] == in.h_ratio, "%s: h1", m->name);
+            /* rigid.model has no storey height: nothing of rigid reads h1 */
+            CHECK(p[SSI_P_H1] == (tu_is(m, "rigid") ? 0.0 : in.h_ratio), "%s: h1", m->name);
             CHECK(close_rel(p[SSI_P_J1], in.gyration_ratio * in.gyration_ratio, 1e-15),
                   "%s: J1 %.17g", m->name, p[SSI_P_J1]);
             if (tu_is(m, "rotary"))
@@ -390,6 +438,61 @@ static void test_constants(void)
                   "%s: Cv %.17g", m->name, p[SSI_P_CV]);
             CHECK(p[SSI_P_CPHI] > 0.0 && p[SSI_P_CTHETA] > 0.0, "%s: dashpots", m->name);
         }
+    /* A constant of p[] that the variant's model file lacks is 0 (I1 in
+     * paper, the foundation and h1 in rigid): the variant must not read it.
+     * Set to 7 instead, sigma, the residual with J and dF/dOmega and the
+     * time-domain right-hand side must not change. */
+    for (im = 0; im < 3; ++im) {
+        const ssi_model *m = models[im];
+        ssi_inputs in;
+        ssi_real p[SSI_NP], q[SSI_NP];
+        int i, j, absent = 0;
+
+        ssi_inputs_default(&in);
+        in.chi = 7.0;
+        in.ebar = 0.3;
+        rc = ssi_constants(m, &in, p);
+        CHECK(rc == SSI_SUCCESS && m->source != NULL, "%s: constants", m->name);
+        if (rc != SSI_SUCCESS || m->source == NULL)
+            continue;
+        memcpy(q, p, sizeof p);
+        for (i = 0; i < SSI_NP; ++i) {
+            int found = 0;
+            for (j = 0; j < m->source->np; ++j)
+                if (strcmp(m->param_names[i], m->source->param_names[j]) == 0 ||
+                    strcasecmp(m->param_names[i], m->source->param_names[j]) == 0)
+                    found = 1;
+            if (!found) {
+                CHECK(p[i] == 0.0, "%s: %s absent from %s but %g", m->name, m->param_names[i],
+                      m->source->file, p[i]);
+                q[i] = 7.0;
+                absent++;
+            }
+        }
+        {
+            double s0[4], s1[4], ds0[4], ds1[4], F0[4], F1[4], J0[16], J1[16], d0[4], d1[4];
+            double z[4] = {0.9, -0.4, 0.3, 0.2}, x[SSI_NY_MAX] = {0}, dx0[SSI_NY_MAX],
+                   dx1[SSI_NY_MAX], f[2] = {0.3, -0.2};
+            m->sigma(0.8, p, s0, ds0);
+            m->sigma(0.8, q, s1, ds1);
+            m->residual(0.8, z, p, F0, J0, d0);
+            m->residual(0.8, z, q, F1, J1, d1);
+            CHECK(memcmp(s0, s1, sizeof s0) == 0 && memcmp(ds0, ds1, sizeof ds0) == 0 &&
+                      memcmp(F0, F1, sizeof F0) == 0 && memcmp(J0, J1, sizeof J0) == 0 &&
+                      memcmp(d0, d1, sizeof d0) == 0,
+                  "%s reads a constant its model file lacks", m->name);
+            if (m->td_rhs != NULL) {
+                for (i = 0; i < m->ny; ++i)
+                    x[i] = 0.1 * (i + 1);
+                m->td_rhs(x, 0.5, f, p, dx0);
+                m->td_rhs(x, 0.5, f, q, dx1);
+                CHECK(memcmp(dx0, dx1, sizeof(double) * (size_t)m->ny) == 0,
+                      "%s's time domain reads a constant its model file lacks", m->name);
+            }
+        }
+        printf("%s: %d constant(s) of p[] not in %s, none read\n", m->name, absent,
+               m->source->file);
+    }
     {
         ssi_inputs in;
         ssi_real p[SSI_NP];
@@ -502,7 +605,9 @@ int main(void)
     test_inputs();
     test_registry();
     test_lu();
+    test_inputs_at();
     test_foundation();
+    test_inputs_match_model_files();
     test_constants();
     test_response();
     test_newton();

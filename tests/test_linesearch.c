@@ -39,7 +39,7 @@ static const char *const z_names[] = {"z"};
 
 static const ssi_model power_model = {
     "power", "test model: F = sign(z) |z|^a", 1, 0, 0, z_names, NULL,
-    NULL, power_residual, NULL, 0, NULL, NULL, NULL, NULL, NULL, 0, NULL};
+    NULL, power_residual, NULL, 0, NULL, NULL, NULL, NULL, NULL, 0, NULL, NULL};
 
 static int failures;
 

@@ -1,8 +1,8 @@
 /*
  * ssi core: the freestanding solver around the generated model code.
  * Exports the status codes, the parameter set (Table 1 inputs -> model
- * constants), the Richart-Hall-Woods foundation, response amplitudes and
- * the damped Newton solver.  Depends on <math.h> and generated/ssi_gen.h only.
+ * constants, through the model file), response amplitudes and the damped
+ * Newton solver.  Depends on <math.h> and generated/ssi_gen.h only.
  */
 #ifndef SSI_CORE_H
 #define SSI_CORE_H
@@ -58,6 +58,10 @@ typedef struct ssi_inputs {
 /* Fill with the defaults above. */
 void ssi_inputs_default(ssi_inputs *in);
 
+/* The field of input id (enum ssi_input_id), NULL for an unknown id: the
+ * one map from ids to fields, so that callers loop over ids. */
+double *ssi_inputs_at(ssi_inputs *in, int id);
+
 /* Valid range of one input, for error messages: lo/hi and whether each end
  * is included (every output nullable; unbounded ends are HUGE_VAL).  For
  * ebar the upper bound is omega_theta, which validate checks; hi is
@@ -70,21 +74,11 @@ const char *ssi_input_range(int id, double *lo, int *lo_closed, double *hi,
  * first offending input (bad nullable). */
 int ssi_inputs_validate(const ssi_inputs *in, int *bad);
 
-/* Richart-Hall-Woods lumped coefficients of a rigid circular footing,
- * nondimensional (M1 = w_x = R = 1).  I_phi is the rocking inertia about the
- * base, J the torsional inertia.  See docs/model.md for the formulas. */
-typedef struct ssi_foundation {
-    double kv, cv, kphi, cphi, ktheta, ctheta;
-} ssi_foundation;
-int ssi_foundation_rhw(double nu, double rho, double vs, double i_phi,
-                       double j, ssi_foundation *out);
-
 /* Inputs -> model constants p[SSI_NP] for the building model m.  Validates
- * first.  p[SSI_P_I1] is always floor_gyration_ratio^2; variants without I1
- * in eq. (2) ignore it.  The rocking inertia of the foundation is
- * h1^2 + I1 exactly when m's sigma reads p[SSI_P_I1] (probed, so the core
- * never switches on variant names), else h1^2.  SSI_EBADMODEL if m is not
- * a building model. */
+ * first.  The constants come from m's model file (m->source, generated
+ * from derive/models/<name>.model): the core holds no model physics.  A
+ * constant of p[] that the file lacks (I1 in paper) is 0, because the
+ * variant does not read it.  SSI_EBADMODEL if m has no model file. */
 int ssi_constants(const ssi_model *m, const ssi_inputs *in, ssi_real *p);
 
 /* Response quantities of a building model from the production unknowns

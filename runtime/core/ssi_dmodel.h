@@ -15,18 +15,6 @@
 extern "C" {
 #endif
 
-/* One input of a model: its CLI option, default and valid range.  A range
- * end is the number lo/hi, or, when lo_ref/hi_ref >= 0, the value of that
- * other input (e.g. ebar < omega-theta). */
-typedef struct ssi_input_spec {
-    const char *name;   /* option name, e.g. "h-ratio"         */
-    const char *doc;    /* one line                             */
-    double def;
-    double lo, hi;      /* +-HUGE_VAL for an infinite end       */
-    int lo_ref, hi_ref; /* index of the bounding input, or -1   */
-    int lo_closed, hi_closed;
-} ssi_input_spec;
-
 /* Kinds of named outputs. */
 enum ssi_output_kind {
     SSI_OUT_AMP = 0,       /* modulus of a linear form in the DOFs     */

@@ -32,6 +32,32 @@ typedef double ssi_real;
 
 #define SSI_PI SSI_C(3.14159265358979323846)
 
+/* One input of a model file: its CLI option, default and valid range.  A
+ * range end is the number lo/hi, or, when lo_ref/hi_ref >= 0, the value of
+ * that other input (e.g. ebar < omega-theta). */
+typedef struct ssi_input_spec {
+    const char *name;   /* option name, e.g. "h-ratio"         */
+    const char *doc;    /* one line                             */
+    double def;
+    double lo, hi;      /* +-HUGE_VAL for an infinite end       */
+    int lo_ref, hi_ref; /* index of the bounding input, or -1   */
+    int lo_closed, hi_closed;
+} ssi_input_spec;
+
+/* The physics of a model file that a model's constants come from: its
+ * input table and constants(in[n_in]) -> p[np] (the inputs, then the
+ * constants in declaration order, named by param_names).  Every declared
+ * model has one (generated/ssi_dm_<name>.c); a built-in variant points at
+ * the model file of the same name, so the runtime holds no model physics. */
+typedef struct ssi_model_source {
+    const char *file;                    /* e.g. "derive/models/paper.model" */
+    int n_in;
+    const ssi_input_spec *inputs;
+    int np;
+    const char *const *param_names;
+    void (*constants)(const double *in, ssi_real *p);
+} ssi_model_source;
+
 /*
  * One model variant.  All arrays are flat; matrices are row-major.
  * Nullable outputs are skipped when NULL.
@@ -85,6 +111,9 @@ typedef struct ssi_model {
     int ne;
     void (*kinematics)(const ssi_real *z, const ssi_real *p, ssi_real *delta,
                        ssi_real *Q, ssi_real *dQ);
+    /* The model file its constants come from (NULL for the test models,
+     * which take p directly). */
+    const ssi_model_source *source;
 } ssi_model;
 
 #endif

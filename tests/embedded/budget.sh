@@ -26,7 +26,8 @@ read -r lt ld lb < <(arm-none-eabi-size -t "$lib" | awk '/TOTALS/ { print $1, $2
 # function and the largest single model it would link.  The harmonic-balance
 # objects (hb.c and hb_*.c, issue 11) are an optional module a KB firmware does not
 # link; they are listed apart and not counted in the budget.  Two configurations:
-# a built-in variant (with the Table 1 inputs of params.c and foundation.c)
+# a built-in variant (with the Table 1 inputs of params.c; its constants are
+# computed by the model file's source object in ssi_dm_<m>.o, not counted here)
 # or a declared model (with declared.c; its constants come with the model).
 # Declared models a firmware built with SSI_NZ_MAX=4 can solve: nz <= 4
 # (the third field of the model struct in generated/ssi_dm_<m>.c).
@@ -47,7 +48,7 @@ read -r st std < <(arm-none-eabi-size "$lib" | awk -v solvable="$solvable" '
         bestd = 0
         for (k in sz) if (k ~ /^ssi_dm_/ && (k in solvable_) && sz[k] > bestd) bestd = sz[k]
         print core - sz["declared"] + sz["ssi_gen_df"] + best,
-              core - sz["params"] - sz["foundation"] + sz["ssi_gen_df"] + bestd
+              core - sz["params"] + sz["ssi_gen_df"] + bestd
     }')
 read -r _ et _ ed _ eb < <(awk -v archive="libssi_core_$t.a" -f "$here/map_sizes.awk" "$bin/ssi_example_$t.map")
 echo "SIZE $t library(all variants) text=$lt data=$ld bss=$lb"

@@ -58,7 +58,13 @@ static int fd_monodromy(const ssi_th_sys *sys, double w, const ssi_th_result *st
     memcpy(in.xp, steady->xp, sizeof(double) * (size_t)ne);
     ssi_th_run_sys(sys, w, &o, &in, &r0);
     for (j = 0; j < n; j++) {
-        double h = 1e-6 * fmax(1.0, j < ny ? fabs(in.x[j]) : 1.0);
+        /* The step balances the O(h) error of the non-smooth flow against
+         * the integrator's noise, rtol/h, which a near-defective cluster of
+         * multipliers (alpha = 0.1, chi = 5, Omega = 0.6: 0.205, 0.205,
+         * 0.196) amplifies like its square root.  Worst difference over the
+         * 12 points, measured: 0.013 at h = 1e-4, 0.021 at 1e-5, 0.051 at
+         * 1e-6, 0.6 at 1e-8. */
+        double h = 1e-4 * fmax(1.0, j < ny ? fabs(in.x[j]) : 1.0);
         ssi_th_init p = in;
 
         if (j < ny)
@@ -151,7 +157,7 @@ int main(void)
                  * the finite differences of the non-smooth flow err by up
                  * to 1e-2 at alpha = 0 (its neutral multipliers come out as
                  * 1.010 and 0.998).  Measured: 1e-4 for alpha = 0.1 on stiff
-                 * soil, 3.2e-2 at worst (alpha = 0, chi = 5, Omega = 0.6);
+                 * soil, 1.3e-2 at worst;
                  * a wrong piece matrix or saltation gives errors of order
                  * the multipliers themselves. */
                 for (k = 0; k < 3 && k < n; k++)
