@@ -175,7 +175,9 @@ private:
     std::string forms_fn();
     std::string laws_fn();
     std::string td_fn();
+    std::string sigmas_fn();
     std::string model_struct();
+    std::string sigmas_name_;
 };
 
 std::string ModelEmitter::inputs_table() {
@@ -439,6 +441,41 @@ std::string ModelEmitter::td_fn() {
     return os.str();
 }
 
+std::string ModelEmitter::sigmas_fn() {
+    if (m_.sigmas.empty()) return "";
+    std::ostringstream os, body;
+    std::vector<ex> v;
+    std::vector<std::string> t;
+    exmap sub;
+    sub[m_.omega_s] = r_.Omega;
+    for (size_t k = 0; k < m_.sigmas.size(); ++k) {
+        v.push_back(m_.sigmas[k].expr.subs(sub).subs(inl_));
+        t.push_back("s[" + std::to_string(k) + "]");
+    }
+    os << "static const char *const " << pre_ << "_sigma_names[" << m_.sigmas.size() << "] = {\n";
+    for (const SigmaDecl &sd : m_.sigmas) os << "    " << c_string(sd.name) << ",\n";
+    os << "};\n\nstatic const char *const " << pre_ << "_sigma_docs[" << m_.sigmas.size() << "] = {\n";
+    for (const SigmaDecl &sd : m_.sigmas) os << "    " << c_string(sd.doc) << ",\n";
+    os << "};\n\n";
+    std::string rp = read_p(v), rp8;
+    for (size_t a = 0; a < rp.size();) {   // into the inner block
+        size_t e = rp.find('\n', a);
+        rp8 += "    " + rp.substr(a, e + 1 - a);
+        a = e + 1;
+    }
+    body << "{\n    ssi_real c[" << nsig_ << "];\n\n    " << pre_ << "_coef(omega, p, c, 0);\n    {\n" << rp8;
+    for (const HPart &hp : m_.hparts) {
+        names_[hp.s] = hp.s.get_name();
+        body << "        const ssi_real " << hp.s.get_name() << " = c[" << 2 * (hp.i * r_.ns + hp.j) + (hp.imag ? 1 : 0)
+             << "];\n";
+    }
+    FunctionWriter fw(body, names_, "t", st_);
+    fw.block({t, v}, "        ");
+    body << "    }\n}\n";
+    return os.str() + define("sigmas", "/* The model file's sigma lines at omega, read off H (coef). */\n",
+                             "(ssi_real omega, const ssi_real *p, ssi_real *s)", body.str(), sigmas_name_);
+}
+
 std::string ModelEmitter::model_struct() {
     std::ostringstream os;
     const int nz = 2 * r_.ns;
@@ -511,7 +548,10 @@ std::string ModelEmitter::model_struct() {
        << "    " << (m_.reduces_to.empty() ? nul : c_string(m_.reduces_to)) << ", "
        << (m_.reduces_to.empty() ? nul : pre_ + "_reduce_in") << ",\n"
        << "    " << (r_.ne > 0 ? pre_ + "_law_names" : nul) << ", " << (r_.ne > 0 ? pre_ + "_law_args" : nul)
-       << ", " << pre_ << "_massless\n};\n";
+       << ", " << pre_ << "_massless,\n"
+       << "    " << m_.sigmas.size() << ", " << (m_.sigmas.empty() ? nul : pre_ + "_sigma_names") << ", "
+       << (m_.sigmas.empty() ? nul : pre_ + "_sigma_docs") << ", " << (m_.sigmas.empty() ? nul : sigmas_name_)
+       << "\n};\n";
     return os.str();
 }
 
@@ -522,7 +562,8 @@ std::string ModelEmitter::run() {
         {"inputs", &ModelEmitter::inputs_table}, {"constants", &ModelEmitter::constants_fn},
         {"coefficients (H, G, C)", &ModelEmitter::coef_fn}, {"residual, J, dF/dOmega", &ModelEmitter::residual_fns},
         {"kinematics", &ModelEmitter::kinematics_fn}, {"output forms", &ModelEmitter::forms_fn},
-        {"element laws", &ModelEmitter::laws_fn}, {"uneliminated matrices", &ModelEmitter::td_fn}, {"model", &ModelEmitter::model_struct}};
+        {"element laws", &ModelEmitter::laws_fn}, {"uneliminated matrices", &ModelEmitter::td_fn},
+        {"sigma lines", &ModelEmitter::sigmas_fn}, {"model", &ModelEmitter::model_struct}};
     counts << "/* Operation counts (add + mul + div + call), as expression trees before\n"
               " * CSE and as emitted after CSE:\n";
     for (const auto &pt : parts) {

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -210,6 +211,7 @@ private:
     void element(std::string rest);
     void equation(std::string rest);
     void output(std::string rest);
+    void sigma(std::string rest);
     InputSet input_set(const std::string &name, const std::string &rest);
     ex resolve_time(const ex &e, const std::string &what);
     void check_all();
@@ -635,6 +637,72 @@ void Reader::output(std::string rest) {
     m_.outputs.push_back(o);
 }
 
+// sigma NAME = EXPR "doc": EXPR in Omega, inputs, constants and re(H(a, b)),
+// im(H(a, b)) for structure DOFs a, b; real by construction.
+void Reader::sigma(std::string rest) {
+    SigmaDecl sd;
+    sd.line = cur_->no;
+    sd.doc = quoted_tail(rest);
+    size_t eq = rest.find('=');
+    std::vector<std::string> w = words(rest.substr(0, eq == std::string::npos ? 0 : eq));
+    if (eq == std::string::npos || w.size() != 1)
+        fail("expected 'sigma NAME = EXPR' with EXPR in Omega, inputs, constants, re(H(a, b)) and im(H(a, b))");
+    sd.name = w[0];
+    for (const SigmaDecl &o : m_.sigmas)
+        if (o.name == sd.name) fail("sigma " + sd.name + " declared twice");
+    std::vector<int> sidx;   // dof index -> structure index
+    int ns = 0;
+    for (const DofDecl &d : m_.dofs) sidx.push_back(d.eliminate ? -1 : ns++);
+    auto structure = [&](const std::string &name) {
+        for (size_t k = 0; k < m_.dofs.size(); ++k)
+            if (m_.dofs[k].name == name) {
+                if (sidx[k] < 0) fail("H(" + name + ", .) in sigma " + sd.name + ": " + name
+                                      + " is eliminated; expected a structure DOF");
+                return sidx[k];
+            }
+        fail("'" + name + "' in H(.) of sigma " + sd.name + " is not a DOF declared above");
+    };
+    // re(H(a, b)) -> a symbol of m_.hparts; the parser sees plain names.
+    static const std::regex part(R"((re|im)\s*\(\s*H\s*\(\s*([A-Za-z_]\w*)\s*,\s*([A-Za-z_]\w*)\s*\)\s*\))");
+    std::string text = trim(rest.substr(eq + 1)), out;
+    symtab tab = tab_;
+    tab["Omega"] = m_.omega_s;
+    std::smatch mt;
+    while (std::regex_search(text, mt, part)) {
+        HPart hp;
+        hp.imag = mt[1] == "im";
+        hp.i = structure(mt[2]);
+        hp.j = structure(mt[3]);
+        std::string name = std::string("H_") + (hp.imag ? "im" : "re") + "_" + std::to_string(hp.i) + "_"
+                           + std::to_string(hp.j);
+        bool have = false;
+        for (const HPart &o : m_.hparts)
+            if (o.i == hp.i && o.j == hp.j && o.imag == hp.imag) { have = true; hp.s = o.s; }
+        if (!have) {
+            hp.s = symbol(name);
+            m_.hparts.push_back(hp);
+        }
+        tab[name] = hp.s;
+        out += mt.prefix().str() + name;
+        text = mt.suffix().str();
+    }
+    out += text;
+    if (out.find("H(") != std::string::npos || out.find("H (") != std::string::npos)
+        fail("sigma " + sd.name + ": H(a, b) only inside re(...) or im(...)");
+    parser p(tab, true);
+    try {
+        sd.expr = p(exact_literals(out));
+    } catch (const std::exception &e) {
+        std::string m = e.what();
+        fail("cannot parse sigma " + sd.name + ": " + m.substr(0, m.find('\n'))
+             + "; expected Omega, inputs, constants, re(H(a, b)) and im(H(a, b))");
+    }
+    for (const DofDecl &d : m_.dofs)
+        for (const symbol &x : d.s)
+            if (sd.expr.has(x)) fail("sigma " + sd.name + " uses DOF " + d.name + "; expected it through H(a, b)");
+    m_.sigmas.push_back(sd);
+}
+
 InputSet Reader::input_set(const std::string &name, const std::string &rest) {
     InputSet s;
     s.name = name;
@@ -719,6 +787,8 @@ ModelDecl Reader::run() {
             equation(rest);
         } else if (kw == "output") {
             output(rest);
+        } else if (kw == "sigma") {
+            sigma(rest);
         } else if (kw == "check") {
             std::vector<std::string> w = words(rest);
             if (w.empty()) fail("expected 'check NAME INPUT=VALUE ...'");
@@ -735,7 +805,7 @@ ModelDecl Reader::run() {
             m_.reduce_set = input_set("reduces-to " + head, kv["when"]);
         } else {
             fail("unknown statement '" + kw
-                 + "'; expected model, input, const, dof, ground, element, equation, output, check, reduces-to or include");
+                 + "'; expected model, input, const, dof, ground, element, equation, output, sigma, check, reduces-to or include");
         }
     }
     check_all();

@@ -116,6 +116,23 @@ struct OutputDecl {
     int line = 0;
 };
 
+// A named real function of the frequency read off the reduced dynamic
+// stiffness, e.g. the paper's sigma_1..4 of eqs. (9)-(10).  expr is in
+// Omega (omega_s), inputs, constants and the symbols of hsyms, each the
+// real or imaginary part of one entry H(a, b) of the structure DOFs.
+struct SigmaDecl {
+    std::string name, doc;
+    ex expr;
+    int line = 0;
+};
+
+// re/im part of H(i, j), i, j structure indices in declaration order.
+struct HPart {
+    int i = 0, j = 0;
+    bool imag = false;
+    symbol s;
+};
+
 struct InputSet {
     std::string name;
     std::vector<std::pair<int, double>> set;   // input index, value
@@ -132,6 +149,9 @@ struct ModelDecl {
     std::vector<ElementDecl> elements;
     std::vector<EquationDecl> equations;   // one per DOF, in DOF order
     std::vector<OutputDecl> outputs;
+    std::vector<SigmaDecl> sigmas;
+    std::vector<HPart> hparts;             // the H parts the sigmas read
+    symbol omega_s{"Omega"};               // Omega in the sigmas
     std::vector<InputSet> checks;
     std::string reduces_to;                // "" or a model name
     InputSet reduce_set;

@@ -6,6 +6,7 @@
  *   derive/models/soil.inc
  *   derive/models/rhw.inc
  *   derive/models/outputs.inc
+ *   derive/models/sigma.inc
  * Regenerate with: cmake --build build --target update-generated
  */
 /* Model "massive_footing": paper with a footing of mass m0, rocking inertia I0 and torsional inertia J0. */
@@ -16,6 +17,7 @@
  *   residual, J, dF/dOmega         376 ->    334
  *   kinematics                      38 ->     32
  *   uneliminated matrices           12 ->     12
+ *   sigma lines                     15 ->     15
  */
 #include "ssi_models.h"
 
@@ -71,7 +73,7 @@ static void ssi_dm_massive_footing_constants(const double *in, ssi_real *p)
     const ssi_real k_w_x = SSI_C(1.0);
     const ssi_real k_delta_y = SSI_C(1.0);
     const ssi_real k_J1 = in_gyration_ratio*in_gyration_ratio;
-    const ssi_real k_eta = SSI_C(2.0)*in_ebar/(in_omega_theta - in_ebar);
+    const ssi_real k_eta = -SSI_C(2.0)*in_ebar/(in_ebar - in_omega_theta);
     const ssi_real k_k1x = SSI_C(1.0)/(SSI_C(2.0) + k_eta);
     const ssi_real k_k2x = (SSI_C(1.0) + k_eta)/(SSI_C(2.0) + k_eta);
     const ssi_real k_C1 = SSI_C(2.0)*in_zeta_x;
@@ -195,14 +197,14 @@ static void ssi_dm_massive_footing_coef(ssi_real omega, const ssi_real *p, ssi_r
     /* intermediate terms (4) */
     const ssi_real s4 = er1*er6 - er2*er5;
     const ssi_real s5 = er2*er4 - er0*er6;
-    const ssi_real s6 = er1*er7 - er3*er5;
+    const ssi_real s6 = er3*er5 - er1*er7;
     const ssi_real s7 = er0*er7 - er3*er4;
     const ssi_real yr0_0 = (Di1*ei5*er2 - Dr1*s4)*iD1;
     const ssi_real yi0_0 = (Di1*s4 + Dr1*ei5*er2)*iD1;
     const ssi_real yr1_0 = (Di1*ei0*er6 - Dr1*s5)*iD1;
     const ssi_real yi1_0 = (Di1*s5 + Dr1*ei0*er6)*iD1;
-    const ssi_real yr0_2 = (Di1*ei5*er3 - Dr1*s6)*iD1;
-    const ssi_real yi0_2 = (Di1*s6 + Dr1*ei5*er3)*iD1;
+    const ssi_real yr0_2 = (Di1*ei5*er3 + Dr1*s6)*iD1;
+    const ssi_real yi0_2 = (Dr1*ei5*er3 - Di1*s6)*iD1;
     const ssi_real yr1_2 = (Di1*ei0*er7 + Dr1*s7)*iD1;
     const ssi_real yi1_2 = (Dr1*ei0*er7 - Di1*s7)*iD1;
     const ssi_real Dr2 = er8;
@@ -264,18 +266,18 @@ static void ssi_dm_massive_footing_coef(ssi_real omega, const ssi_real *p, ssi_r
         const ssi_real s14 = dei5*er2 + der2*ei5 - dDi1*yr0_0 - dDr1*yi0_0;
         const ssi_real s15 = dDr1*yr1_0 + der2*er4 + der4*er2 - dDi1*yi1_0 - der0*er6 - der6*er0;
         const ssi_real s16 = dDi1*yr1_0 + dDr1*yi1_0 - dei0*er6 - der6*ei0;
-        const ssi_real s17 = dDr1*yr0_2 + der1*er7 + der7*er1 - dDi1*yi0_2 - der3*er5 - der5*er3;
-        const ssi_real s18 = dei5*er3 + der3*ei5 - dDi1*yr0_2 - dDr1*yi0_2;
-        const ssi_real s19 = dDr1*yr1_2 + der3*er4 + der4*er3 - dDi1*yi1_2 - der0*er7 - der7*er0;
-        const ssi_real s20 = dei0*er7 + der7*ei0 - dDi1*yr1_2 - dDr1*yi1_2;
-        const ssi_real dyr0_0 = (Di1*s14 - Dr1*s13)*iD1;
+        const ssi_real s17 = dDi1*yi0_2 + der3*er5 + der5*er3 - dDr1*yr0_2 - der1*er7 - der7*er1;
+        const ssi_real s18 = dDi1*yr0_2 + dDr1*yi0_2 - dei5*er3 - der3*ei5;
+        const ssi_real s19 = dei0*er7 + der7*ei0 - dDi1*yr1_2 - dDr1*yi1_2;
+        const ssi_real s20 = dDi1*yi1_2 + der0*er7 + der7*er0 - dDr1*yr1_2 - der3*er4 - der4*er3;
+        const ssi_real dyr0_0 = -(Dr1*s13 - Di1*s14)*iD1;
         const ssi_real dyi0_0 = (Di1*s13 + Dr1*s14)*iD1;
         const ssi_real dyr1_0 = -(Di1*s16 + Dr1*s15)*iD1;
-        const ssi_real dyi1_0 = -(Dr1*s16 - Di1*s15)*iD1;
-        const ssi_real dyr0_2 = -(Dr1*s17 - Di1*s18)*iD1;
-        const ssi_real dyi0_2 = (Di1*s17 + Dr1*s18)*iD1;
-        const ssi_real dyr1_2 = (Di1*s20 - Dr1*s19)*iD1;
-        const ssi_real dyi1_2 = (Di1*s19 + Dr1*s20)*iD1;
+        const ssi_real dyi1_0 = (Di1*s15 - Dr1*s16)*iD1;
+        const ssi_real dyr0_2 = (Dr1*s17 - Di1*s18)*iD1;
+        const ssi_real dyi0_2 = -(Di1*s17 + Dr1*s18)*iD1;
+        const ssi_real dyr1_2 = (Di1*s19 + Dr1*s20)*iD1;
+        const ssi_real dyi1_2 = (Dr1*s19 - Di1*s20)*iD1;
         const ssi_real dDr2 = der8;
         const ssi_real dDi2 = dei8;
         /* intermediate terms (2) */
@@ -321,7 +323,7 @@ static void ssi_dm_massive_footing_residual_sg(ssi_real omega, const ssi_real *s
     const ssi_real z2 = z[2];
     const ssi_real z3 = z[3];
     const ssi_real Q0 = (z0 + z2)*(z0 + z2) + (z1 + z3)*(z1 + z3);
-    const ssi_real Q1 = (z2 - z0)*(z2 - z0) + (z3 - z1)*(z3 - z1);
+    const ssi_real Q1 = (z0 - z2)*(z0 - z2) + (z3 - z1)*(z3 - z1);
     ssi_gen_df(Q0, in_alpha, d[0]);
     ssi_gen_df(Q1, in_alpha, d[1]);
     (void)omega;
@@ -329,12 +331,12 @@ static void ssi_dm_massive_footing_residual_sg(ssi_real omega, const ssi_real *s
     /* intermediate terms (4) */
     const ssi_real t0 = z0 + z2;
     const ssi_real t1 = z1 + z3;
-    const ssi_real t2 = z2 - z0;
-    const ssi_real t3 = z3 - z1;
+    const ssi_real t2 = z3 - z1;
+    const ssi_real t3 = z0 - z2;
     const ssi_real fr0 = d[0][0]*t0 + d[0][1]*t1;
     const ssi_real fi0 = d[0][0]*t1 - d[0][1]*t0;
-    const ssi_real fr1 = -d[1][0]*t2 - d[1][1]*t3;
-    const ssi_real fi1 = d[1][1]*t2 - d[1][0]*t3;
+    const ssi_real fr1 = d[1][0]*t3 - d[1][1]*t2;
+    const ssi_real fi1 = -d[1][0]*t2 - d[1][1]*t3;
     /* intermediate terms (0) */
     F[0] = fr0*sg[12] + fr1*sg[14] + sg[0]*z0 + sg[8] - fi0*sg[13] - fi1*sg[15] - sg[1]*z1;
     F[1] = fi0*sg[12] + fi1*sg[14] + fr0*sg[13] + fr1*sg[15] + sg[0]*z1 + sg[1]*z0 + sg[9];
@@ -343,21 +345,21 @@ static void ssi_dm_massive_footing_residual_sg(ssi_real omega, const ssi_real *s
     if (J) {
         /* intermediate terms (0) */
         const ssi_real pr0_0 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t0 + d[0][0];
-        const ssi_real pi0_0 = -SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t0 - d[0][1];
+        const ssi_real pi0_0 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t0 - d[0][1];
         const ssi_real pr0_1 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t1 + d[0][1];
-        const ssi_real pi0_1 = d[0][0] - SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t1;
+        const ssi_real pi0_1 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t1 + d[0][0];
         const ssi_real pr0_2 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t0 + d[0][0];
-        const ssi_real pi0_2 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t0 - d[0][1];
+        const ssi_real pi0_2 = -SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t0 - d[0][1];
         const ssi_real pr0_3 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t1 + d[0][1];
-        const ssi_real pi0_3 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t1 + d[0][0];
-        const ssi_real pr1_0 = SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t2 + d[1][0];
-        const ssi_real pi1_0 = SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t2 - d[1][1];
-        const ssi_real pr1_1 = SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t3 + d[1][1];
-        const ssi_real pi1_1 = SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t3 + d[1][0];
-        const ssi_real pr1_2 = -SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t2 - d[1][0];
-        const ssi_real pi1_2 = SSI_C(2.0)*(d[1][3]*t2 - d[1][2]*t3)*t2 + d[1][1];
-        const ssi_real pr1_3 = -SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t3 - d[1][1];
-        const ssi_real pi1_3 = SSI_C(2.0)*(d[1][3]*t2 - d[1][2]*t3)*t3 - d[1][0];
+        const ssi_real pi0_3 = d[0][0] - SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t1;
+        const ssi_real pr1_0 = d[1][0] - SSI_C(2.0)*(d[1][3]*t2 - d[1][2]*t3)*t3;
+        const ssi_real pi1_0 = -SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t3 - d[1][1];
+        const ssi_real pr1_1 = d[1][1] - SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t2;
+        const ssi_real pi1_1 = SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t2 + d[1][0];
+        const ssi_real pr1_2 = -SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t3 - d[1][0];
+        const ssi_real pi1_2 = SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t3 + d[1][1];
+        const ssi_real pr1_3 = -SSI_C(2.0)*(d[1][3]*t2 - d[1][2]*t3)*t2 - d[1][1];
+        const ssi_real pi1_3 = -SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t2 - d[1][0];
         /* intermediate terms (0) */
         J[0] = pr0_0*sg[12] + pr1_0*sg[14] + sg[0] - pi0_0*sg[13] - pi1_0*sg[15];
         J[1] = pr0_1*sg[12] + pr1_1*sg[14] - pi0_1*sg[13] - pi1_1*sg[15] - sg[1];
@@ -406,7 +408,7 @@ static void ssi_dm_massive_footing_kinematics(const ssi_real *z, const ssi_real 
     if (Q) {
         /* intermediate terms (0) */
         Q[0] = (z0 + z2)*(z0 + z2) + (z1 + z3)*(z1 + z3);
-        Q[1] = (z2 - z0)*(z2 - z0) + (z3 - z1)*(z3 - z1);
+        Q[1] = (z0 - z2)*(z0 - z2) + (z3 - z1)*(z3 - z1);
     }
     if (delta) {
         /* intermediate terms (0) */
@@ -642,6 +644,45 @@ static void ssi_dm_massive_footing_td_matrices(const ssi_real *p, ssi_real *M, s
 
 static const int ssi_dm_massive_footing_laws[2] = { SSI_LAW_BILINEAR, SSI_LAW_BILINEAR };
 
+static const char *const ssi_dm_massive_footing_sigma_names[4] = {
+    "sigma1",
+    "sigma2",
+    "sigma3",
+    "sigma4",
+};
+
+static const char *const ssi_dm_massive_footing_sigma_docs[4] = {
+    "sigma_1, eq. (10): lateral, damping part",
+    "sigma_2, eq. (10): lateral, stiffness part",
+    "sigma_3, eq. (10): torsional, damping part",
+    "sigma_4, eq. (10): torsional, stiffness part",
+};
+
+/* The model file's sigma lines at omega, read off H (coef). */
+static void ssi_dm_massive_footing_sigmas(ssi_real omega, const ssi_real *p, ssi_real *s)
+{
+    ssi_real c[20];
+
+    ssi_dm_massive_footing_coef(omega, p, c, 0);
+    {
+        const ssi_real in_omega_theta = p[0];
+        const ssi_real in_zeta_x = p[2];
+        const ssi_real in_zeta_theta = p[3];
+        const ssi_real H_im_0_0 = c[1];
+        const ssi_real H_re_0_0 = c[0];
+        const ssi_real H_im_1_1 = c[7];
+        const ssi_real H_re_1_1 = c[6];
+        /* intermediate terms (3) */
+        const ssi_real t0 = SSI_C(1.0)/omega;
+        const ssi_real t1 = SSI_C(1.0)/(omega*omega);
+        const ssi_real t2 = omega*omega;
+        s[0] = (H_im_0_0*t0 - SSI_C(2.0)*in_zeta_x)*t1;
+        s[1] = (H_re_0_0 + t2)*t1;
+        s[2] = H_im_1_1*t0 - SSI_C(2.0)*in_omega_theta*in_zeta_theta;
+        s[3] = H_re_1_1 + t2;
+    }
+}
+
 static const char *const ssi_dm_massive_footing_z_names[4] = {
     "re(u_1)", "im(u_1)",
     "re(theta)", "im(theta)",
@@ -753,5 +794,6 @@ const ssi_dmodel ssi_dmodel_massive_footing = {
     ssi_dm_massive_footing_laws,
     2, ssi_dm_massive_footing_check_names, ssi_dm_massive_footing_checks,
     "paper", ssi_dm_massive_footing_reduce_in,
-    ssi_dm_massive_footing_law_names, ssi_dm_massive_footing_law_args, ssi_dm_massive_footing_massless
+    ssi_dm_massive_footing_law_names, ssi_dm_massive_footing_law_args, ssi_dm_massive_footing_massless,
+    4, ssi_dm_massive_footing_sigma_names, ssi_dm_massive_footing_sigma_docs, ssi_dm_massive_footing_sigmas
 };

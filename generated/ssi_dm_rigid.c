@@ -4,6 +4,7 @@
  *   derive/models/rigid.model
  *   derive/models/building.inc
  *   derive/models/outputs.inc
+ *   derive/models/sigma.inc
  * Regenerate with: cmake --build build --target update-generated
  */
 /* Model "rigid": rigid base: no soil-structure interaction. */
@@ -14,6 +15,7 @@
  *   residual, J, dF/dOmega         376 ->    334
  *   kinematics                      38 ->     32
  *   uneliminated matrices            7 ->      7
+ *   sigma lines                     15 ->     15
  */
 #include "ssi_models.h"
 
@@ -48,7 +50,7 @@ static void ssi_dm_rigid_constants(const double *in, ssi_real *p)
     const ssi_real k_w_x = SSI_C(1.0);
     const ssi_real k_delta_y = SSI_C(1.0);
     const ssi_real k_J1 = in_gyration_ratio*in_gyration_ratio;
-    const ssi_real k_eta = SSI_C(2.0)*in_ebar/(in_omega_theta - in_ebar);
+    const ssi_real k_eta = -SSI_C(2.0)*in_ebar/(in_ebar - in_omega_theta);
     const ssi_real k_k1x = SSI_C(1.0)/(SSI_C(2.0) + k_eta);
     const ssi_real k_k2x = (SSI_C(1.0) + k_eta)/(SSI_C(2.0) + k_eta);
     const ssi_real k_C1 = SSI_C(2.0)*in_zeta_x;
@@ -173,17 +175,17 @@ static void ssi_dm_rigid_residual_sg(ssi_real omega, const ssi_real *sg,
     if (J) {
         /* intermediate terms (0) */
         const ssi_real pr0_0 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t0 + d[0][0];
-        const ssi_real pi0_0 = -SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t0 - d[0][1];
+        const ssi_real pi0_0 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t0 - d[0][1];
         const ssi_real pr0_1 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t1 + d[0][1];
         const ssi_real pi0_1 = d[0][0] - SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t1;
         const ssi_real pr0_2 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t0 + d[0][0];
-        const ssi_real pi0_2 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t0 - d[0][1];
+        const ssi_real pi0_2 = -SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t0 - d[0][1];
         const ssi_real pr0_3 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t1 + d[0][1];
         const ssi_real pi0_3 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t1 + d[0][0];
         const ssi_real pr1_0 = SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t2 + d[1][0];
-        const ssi_real pi1_0 = SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t2 - d[1][1];
+        const ssi_real pi1_0 = -SSI_C(2.0)*(d[1][3]*t2 - d[1][2]*t3)*t2 - d[1][1];
         const ssi_real pr1_1 = SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t3 + d[1][1];
-        const ssi_real pi1_1 = d[1][0] - SSI_C(2.0)*(d[1][3]*t2 - d[1][2]*t3)*t3;
+        const ssi_real pi1_1 = SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t3 + d[1][0];
         const ssi_real pr1_2 = -SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t2 - d[1][0];
         const ssi_real pi1_2 = d[1][1] - SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t2;
         const ssi_real pr1_3 = -SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t3 - d[1][1];
@@ -375,6 +377,45 @@ static void ssi_dm_rigid_td_matrices(const ssi_real *p, ssi_real *M, ssi_real *C
 
 static const int ssi_dm_rigid_laws[2] = { SSI_LAW_BILINEAR, SSI_LAW_BILINEAR };
 
+static const char *const ssi_dm_rigid_sigma_names[4] = {
+    "sigma1",
+    "sigma2",
+    "sigma3",
+    "sigma4",
+};
+
+static const char *const ssi_dm_rigid_sigma_docs[4] = {
+    "sigma_1, eq. (10): lateral, damping part",
+    "sigma_2, eq. (10): lateral, stiffness part",
+    "sigma_3, eq. (10): torsional, damping part",
+    "sigma_4, eq. (10): torsional, stiffness part",
+};
+
+/* The model file's sigma lines at omega, read off H (coef). */
+static void ssi_dm_rigid_sigmas(ssi_real omega, const ssi_real *p, ssi_real *s)
+{
+    ssi_real c[20];
+
+    ssi_dm_rigid_coef(omega, p, c, 0);
+    {
+        const ssi_real in_omega_theta = p[0];
+        const ssi_real in_zeta_x = p[2];
+        const ssi_real in_zeta_theta = p[3];
+        const ssi_real H_im_0_0 = c[1];
+        const ssi_real H_re_0_0 = c[0];
+        const ssi_real H_im_1_1 = c[7];
+        const ssi_real H_re_1_1 = c[6];
+        /* intermediate terms (3) */
+        const ssi_real t0 = SSI_C(1.0)/omega;
+        const ssi_real t1 = SSI_C(1.0)/(omega*omega);
+        const ssi_real t2 = omega*omega;
+        s[0] = (H_im_0_0*t0 - SSI_C(2.0)*in_zeta_x)*t1;
+        s[1] = (H_re_0_0 + t2)*t1;
+        s[2] = H_im_1_1*t0 - SSI_C(2.0)*in_omega_theta*in_zeta_theta;
+        s[3] = H_re_1_1 + t2;
+    }
+}
+
 static const char *const ssi_dm_rigid_z_names[4] = {
     "re(u_1)", "im(u_1)",
     "re(theta)", "im(theta)",
@@ -453,5 +494,6 @@ const ssi_dmodel ssi_dmodel_rigid = {
     ssi_dm_rigid_laws,
     2, ssi_dm_rigid_check_names, ssi_dm_rigid_checks,
     0, 0,
-    ssi_dm_rigid_law_names, ssi_dm_rigid_law_args, ssi_dm_rigid_massless
+    ssi_dm_rigid_law_names, ssi_dm_rigid_law_args, ssi_dm_rigid_massless,
+    4, ssi_dm_rigid_sigma_names, ssi_dm_rigid_sigma_docs, ssi_dm_rigid_sigmas
 };

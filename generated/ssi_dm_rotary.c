@@ -6,6 +6,7 @@
  *   derive/models/soil.inc
  *   derive/models/rhw.inc
  *   derive/models/outputs.inc
+ *   derive/models/sigma.inc
  * Regenerate with: cmake --build build --target update-generated
  */
 /* Model "rotary": eq. (2) with the floor's rotary inertia I1. */
@@ -16,6 +17,7 @@
  *   residual, J, dF/dOmega         376 ->    334
  *   kinematics                      38 ->     32
  *   uneliminated matrices            9 ->      9
+ *   sigma lines                     15 ->     15
  */
 #include "ssi_models.h"
 
@@ -65,7 +67,7 @@ static void ssi_dm_rotary_constants(const double *in, ssi_real *p)
     const ssi_real k_w_x = SSI_C(1.0);
     const ssi_real k_delta_y = SSI_C(1.0);
     const ssi_real k_J1 = in_gyration_ratio*in_gyration_ratio;
-    const ssi_real k_eta = SSI_C(2.0)*in_ebar/(in_omega_theta - in_ebar);
+    const ssi_real k_eta = -SSI_C(2.0)*in_ebar/(in_ebar - in_omega_theta);
     const ssi_real k_k1x = SSI_C(1.0)/(SSI_C(2.0) + k_eta);
     const ssi_real k_k2x = (SSI_C(1.0) + k_eta)/(SSI_C(2.0) + k_eta);
     const ssi_real k_C1 = SSI_C(2.0)*in_zeta_x;
@@ -179,18 +181,18 @@ static void ssi_dm_rotary_coef(ssi_real omega, const ssi_real *p, ssi_real *sigm
     /* intermediate terms (0) */
     const ssi_real iD1 = SSI_C(1.0)/(Di1*Di1 + Dr1*Dr1);
     /* intermediate terms (4) */
-    const ssi_real s4 = er1*er6 - er2*er5;
+    const ssi_real s4 = er2*er5 - er1*er6;
     const ssi_real s5 = er2*er4 - er0*er6;
     const ssi_real s6 = er1*er7 - er3*er5;
-    const ssi_real s7 = er0*er7 - er3*er4;
-    const ssi_real yr0_0 = -(Dr1*s4 - Di1*ei5*er2)*iD1;
-    const ssi_real yi0_0 = (Di1*s4 + Dr1*ei5*er2)*iD1;
-    const ssi_real yr1_0 = (Di1*ei0*er6 - Dr1*s5)*iD1;
+    const ssi_real s7 = er3*er4 - er0*er7;
+    const ssi_real yr0_0 = (Di1*ei5*er2 + Dr1*s4)*iD1;
+    const ssi_real yi0_0 = (Dr1*ei5*er2 - Di1*s4)*iD1;
+    const ssi_real yr1_0 = -(Dr1*s5 - Di1*ei0*er6)*iD1;
     const ssi_real yi1_0 = (Di1*s5 + Dr1*ei0*er6)*iD1;
-    const ssi_real yr0_2 = (Di1*ei5*er3 - Dr1*s6)*iD1;
+    const ssi_real yr0_2 = -(Dr1*s6 - Di1*ei5*er3)*iD1;
     const ssi_real yi0_2 = (Di1*s6 + Dr1*ei5*er3)*iD1;
-    const ssi_real yr1_2 = (Di1*ei0*er7 + Dr1*s7)*iD1;
-    const ssi_real yi1_2 = -(Di1*s7 - Dr1*ei0*er7)*iD1;
+    const ssi_real yr1_2 = -(Dr1*s7 - Di1*ei0*er7)*iD1;
+    const ssi_real yi1_2 = (Di1*s7 + Dr1*ei0*er7)*iD1;
     const ssi_real Dr2 = er8;
     const ssi_real Di2 = ei8;
     /* intermediate terms (0) */
@@ -247,28 +249,28 @@ static void ssi_dm_rotary_coef(ssi_real omega, const ssi_real *p, ssi_real *sigm
         const ssi_real dDi1 = dei0*er5 + dei5*er0 + der0*ei5 + der5*ei0;
         /* intermediate terms (8) */
         const ssi_real s13 = dDr1*yr0_0 + der1*er6 + der6*er1 - dDi1*yi0_0 - der2*er5 - der5*er2;
-        const ssi_real s14 = dDi1*yr0_0 + dDr1*yi0_0 - dei5*er2 - der2*ei5;
-        const ssi_real s15 = dDr1*yr1_0 + der2*er4 + der4*er2 - dDi1*yi1_0 - der0*er6 - der6*er0;
-        const ssi_real s16 = dDi1*yr1_0 + dDr1*yi1_0 - dei0*er6 - der6*ei0;
-        const ssi_real s17 = dDr1*yr0_2 + der1*er7 + der7*er1 - dDi1*yi0_2 - der3*er5 - der5*er3;
-        const ssi_real s18 = dei5*er3 + der3*ei5 - dDi1*yr0_2 - dDr1*yi0_2;
-        const ssi_real s19 = dDr1*yr1_2 + der3*er4 + der4*er3 - dDi1*yi1_2 - der0*er7 - der7*er0;
-        const ssi_real s20 = dei0*er7 + der7*ei0 - dDi1*yr1_2 - dDr1*yi1_2;
-        const ssi_real dyr0_0 = -(Di1*s14 + Dr1*s13)*iD1;
-        const ssi_real dyi0_0 = (Di1*s13 - Dr1*s14)*iD1;
-        const ssi_real dyr1_0 = -(Di1*s16 + Dr1*s15)*iD1;
-        const ssi_real dyi1_0 = -(Dr1*s16 - Di1*s15)*iD1;
-        const ssi_real dyr0_2 = (Di1*s18 - Dr1*s17)*iD1;
-        const ssi_real dyi0_2 = (Di1*s17 + Dr1*s18)*iD1;
-        const ssi_real dyr1_2 = (Di1*s20 - Dr1*s19)*iD1;
-        const ssi_real dyi1_2 = (Di1*s19 + Dr1*s20)*iD1;
+        const ssi_real s14 = dei5*er2 + der2*ei5 - dDi1*yr0_0 - dDr1*yi0_0;
+        const ssi_real s15 = dei0*er6 + der6*ei0 - dDi1*yr1_0 - dDr1*yi1_0;
+        const ssi_real s16 = dDi1*yi1_0 + der0*er6 + der6*er0 - dDr1*yr1_0 - der2*er4 - der4*er2;
+        const ssi_real s17 = dDi1*yi0_2 + der3*er5 + der5*er3 - dDr1*yr0_2 - der1*er7 - der7*er1;
+        const ssi_real s18 = dDi1*yr0_2 + dDr1*yi0_2 - dei5*er3 - der3*ei5;
+        const ssi_real s19 = dDi1*yi1_2 + der0*er7 + der7*er0 - dDr1*yr1_2 - der3*er4 - der4*er3;
+        const ssi_real s20 = dDi1*yr1_2 + dDr1*yi1_2 - dei0*er7 - der7*ei0;
+        const ssi_real dyr0_0 = -(Dr1*s13 - Di1*s14)*iD1;
+        const ssi_real dyi0_0 = (Di1*s13 + Dr1*s14)*iD1;
+        const ssi_real dyr1_0 = (Di1*s15 + Dr1*s16)*iD1;
+        const ssi_real dyi1_0 = -(Di1*s16 - Dr1*s15)*iD1;
+        const ssi_real dyr0_2 = -(Di1*s18 - Dr1*s17)*iD1;
+        const ssi_real dyi0_2 = -(Di1*s17 + Dr1*s18)*iD1;
+        const ssi_real dyr1_2 = (Dr1*s19 - Di1*s20)*iD1;
+        const ssi_real dyi1_2 = -(Di1*s19 + Dr1*s20)*iD1;
         const ssi_real dDr2 = der8;
         const ssi_real dDi2 = dei8;
         /* intermediate terms (2) */
-        const ssi_real s21 = dDi2*yi2_1 + der9 - dDr2*yr2_1;
+        const ssi_real s21 = dDr2*yr2_1 - dDi2*yi2_1 - der9;
         const ssi_real s22 = dDi2*yr2_1 + dDr2*yi2_1;
-        const ssi_real dyr2_1 = -(Di2*s22 - Dr2*s21)*iD2;
-        const ssi_real dyi2_1 = -(Di2*s21 + Dr2*s22)*iD2;
+        const ssi_real dyr2_1 = -(Di2*s22 + Dr2*s21)*iD2;
+        const ssi_real dyi2_1 = (Di2*s21 - Dr2*s22)*iD2;
         /* intermediate terms (0) */
         dsigma[0] = -SSI_C(2.0)*omega - der10*yr0_0 - der11*yr1_0 - dyr0_0*er10 - dyr1_0*er11;
         dsigma[1] = k_C1 - der10*yi0_0 - der11*yi1_0 - dyi0_0*er10 - dyi1_0*er11;
@@ -329,18 +331,18 @@ static void ssi_dm_rotary_residual_sg(ssi_real omega, const ssi_real *sg,
     if (J) {
         /* intermediate terms (0) */
         const ssi_real pr0_0 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t0 + d[0][0];
-        const ssi_real pi0_0 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t0 - d[0][1];
+        const ssi_real pi0_0 = -SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t0 - d[0][1];
         const ssi_real pr0_1 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t1 + d[0][1];
         const ssi_real pi0_1 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t1 + d[0][0];
         const ssi_real pr0_2 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t0 + d[0][0];
         const ssi_real pi0_2 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t0 - d[0][1];
         const ssi_real pr0_3 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t1 + d[0][1];
         const ssi_real pi0_3 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t1 + d[0][0];
-        const ssi_real pr1_0 = d[1][0] - SSI_C(2.0)*(d[1][3]*t3 - d[1][2]*t2)*t2;
+        const ssi_real pr1_0 = SSI_C(2.0)*(d[1][2]*t2 - d[1][3]*t3)*t2 + d[1][0];
         const ssi_real pi1_0 = -SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t2 - d[1][1];
-        const ssi_real pr1_1 = SSI_C(2.0)*(d[1][3]*t3 - d[1][2]*t2)*t3 + d[1][1];
+        const ssi_real pr1_1 = d[1][1] - SSI_C(2.0)*(d[1][2]*t2 - d[1][3]*t3)*t3;
         const ssi_real pi1_1 = SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t3 + d[1][0];
-        const ssi_real pr1_2 = SSI_C(2.0)*(d[1][3]*t3 - d[1][2]*t2)*t2 - d[1][0];
+        const ssi_real pr1_2 = -SSI_C(2.0)*(d[1][2]*t2 - d[1][3]*t3)*t2 - d[1][0];
         const ssi_real pi1_2 = SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t2 + d[1][1];
         const ssi_real pr1_3 = SSI_C(2.0)*(d[1][2]*t2 - d[1][3]*t3)*t3 - d[1][1];
         const ssi_real pi1_3 = -SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t3 - d[1][0];
@@ -626,6 +628,45 @@ static void ssi_dm_rotary_td_matrices(const ssi_real *p, ssi_real *M, ssi_real *
 
 static const int ssi_dm_rotary_laws[2] = { SSI_LAW_BILINEAR, SSI_LAW_BILINEAR };
 
+static const char *const ssi_dm_rotary_sigma_names[4] = {
+    "sigma1",
+    "sigma2",
+    "sigma3",
+    "sigma4",
+};
+
+static const char *const ssi_dm_rotary_sigma_docs[4] = {
+    "sigma_1, eq. (10): lateral, damping part",
+    "sigma_2, eq. (10): lateral, stiffness part",
+    "sigma_3, eq. (10): torsional, damping part",
+    "sigma_4, eq. (10): torsional, stiffness part",
+};
+
+/* The model file's sigma lines at omega, read off H (coef). */
+static void ssi_dm_rotary_sigmas(ssi_real omega, const ssi_real *p, ssi_real *s)
+{
+    ssi_real c[20];
+
+    ssi_dm_rotary_coef(omega, p, c, 0);
+    {
+        const ssi_real in_omega_theta = p[0];
+        const ssi_real in_zeta_x = p[2];
+        const ssi_real in_zeta_theta = p[3];
+        const ssi_real H_im_0_0 = c[1];
+        const ssi_real H_re_0_0 = c[0];
+        const ssi_real H_im_1_1 = c[7];
+        const ssi_real H_re_1_1 = c[6];
+        /* intermediate terms (3) */
+        const ssi_real t0 = SSI_C(1.0)/omega;
+        const ssi_real t1 = SSI_C(1.0)/(omega*omega);
+        const ssi_real t2 = omega*omega;
+        s[0] = (H_im_0_0*t0 - SSI_C(2.0)*in_zeta_x)*t1;
+        s[1] = (H_re_0_0 + t2)*t1;
+        s[2] = H_im_1_1*t0 - SSI_C(2.0)*in_omega_theta*in_zeta_theta;
+        s[3] = H_re_1_1 + t2;
+    }
+}
+
 static const char *const ssi_dm_rotary_z_names[4] = {
     "re(u_1)", "im(u_1)",
     "re(theta)", "im(theta)",
@@ -729,5 +770,6 @@ const ssi_dmodel ssi_dmodel_rotary = {
     ssi_dm_rotary_laws,
     2, ssi_dm_rotary_check_names, ssi_dm_rotary_checks,
     0, 0,
-    ssi_dm_rotary_law_names, ssi_dm_rotary_law_args, ssi_dm_rotary_massless
+    ssi_dm_rotary_law_names, ssi_dm_rotary_law_args, ssi_dm_rotary_massless,
+    4, ssi_dm_rotary_sigma_names, ssi_dm_rotary_sigma_docs, ssi_dm_rotary_sigmas
 };

@@ -6,6 +6,7 @@
  *   derive/models/soil.inc
  *   derive/models/rhw.inc
  *   derive/models/outputs.inc
+ *   derive/models/sigma.inc
  * Regenerate with: cmake --build build --target update-generated
  */
 /* Model "three_element": paper with a third bilinear element at the mass centre. */
@@ -16,6 +17,7 @@
  *   residual, J, dF/dOmega         454 ->    415
  *   kinematics                      43 ->     37
  *   uneliminated matrices           12 ->     11
+ *   sigma lines                     15 ->     15
  */
 #include "ssi_models.h"
 
@@ -65,7 +67,7 @@ static void ssi_dm_three_element_constants(const double *in, ssi_real *p)
     const ssi_real k_w_x = SSI_C(1.0);
     const ssi_real k_delta_y = SSI_C(1.0);
     const ssi_real k_J1 = in_gyration_ratio*in_gyration_ratio;
-    const ssi_real k_eta = SSI_C(2.0)*in_ebar/(in_omega_theta - in_ebar);
+    const ssi_real k_eta = -SSI_C(2.0)*in_ebar/(in_ebar - in_omega_theta);
     const ssi_real k_k1x = SSI_C(1.0)/(SSI_C(2.0) + k_eta);
     const ssi_real k_k2x = (SSI_C(1.0) + k_eta)/(SSI_C(2.0) + k_eta);
     const ssi_real k_C1 = SSI_C(2.0)*in_zeta_x;
@@ -179,18 +181,18 @@ static void ssi_dm_three_element_coef(ssi_real omega, const ssi_real *p, ssi_rea
     /* intermediate terms (0) */
     const ssi_real iD1 = SSI_C(1.0)/(Di1*Di1 + Dr1*Dr1);
     /* intermediate terms (4) */
-    const ssi_real s4 = er1*er6 - er2*er5;
-    const ssi_real s5 = er0*er6 - er2*er4;
-    const ssi_real s6 = er3*er5 - er1*er7;
-    const ssi_real s7 = er3*er4 - er0*er7;
-    const ssi_real yr0_0 = -(Dr1*s4 - Di1*ei5*er2)*iD1;
-    const ssi_real yi0_0 = (Di1*s4 + Dr1*ei5*er2)*iD1;
-    const ssi_real yr1_0 = (Di1*ei0*er6 + Dr1*s5)*iD1;
-    const ssi_real yi1_0 = -(Di1*s5 - Dr1*ei0*er6)*iD1;
-    const ssi_real yr0_2 = (Di1*ei5*er3 + Dr1*s6)*iD1;
-    const ssi_real yi0_2 = -(Di1*s6 - Dr1*ei5*er3)*iD1;
-    const ssi_real yr1_2 = (Di1*ei0*er7 - Dr1*s7)*iD1;
-    const ssi_real yi1_2 = (Di1*s7 + Dr1*ei0*er7)*iD1;
+    const ssi_real s4 = er2*er5 - er1*er6;
+    const ssi_real s5 = er2*er4 - er0*er6;
+    const ssi_real s6 = er1*er7 - er3*er5;
+    const ssi_real s7 = er0*er7 - er3*er4;
+    const ssi_real yr0_0 = (Di1*ei5*er2 + Dr1*s4)*iD1;
+    const ssi_real yi0_0 = (Dr1*ei5*er2 - Di1*s4)*iD1;
+    const ssi_real yr1_0 = (Di1*ei0*er6 - Dr1*s5)*iD1;
+    const ssi_real yi1_0 = (Di1*s5 + Dr1*ei0*er6)*iD1;
+    const ssi_real yr0_2 = (Di1*ei5*er3 - Dr1*s6)*iD1;
+    const ssi_real yi0_2 = (Di1*s6 + Dr1*ei5*er3)*iD1;
+    const ssi_real yr1_2 = (Di1*ei0*er7 + Dr1*s7)*iD1;
+    const ssi_real yi1_2 = -(Di1*s7 - Dr1*ei0*er7)*iD1;
     const ssi_real Dr2 = er8;
     const ssi_real Di2 = ei8;
     /* intermediate terms (0) */
@@ -250,22 +252,22 @@ static void ssi_dm_three_element_coef(ssi_real omega, const ssi_real *p, ssi_rea
         const ssi_real dDr1 = der0*er5 + der5*er0 - dei0*ei5 - dei5*ei0 - der1*er4 - der4*er1;
         const ssi_real dDi1 = dei0*er5 + dei5*er0 + der0*ei5 + der5*ei0;
         /* intermediate terms (8) */
-        const ssi_real s13 = dei5*er2 + der2*ei5 - dDi1*yr0_0 - dDr1*yi0_0;
-        const ssi_real s14 = dDi1*yi0_0 + der2*er5 + der5*er2 - dDr1*yr0_0 - der1*er6 - der6*er1;
-        const ssi_real s15 = dDi1*yi1_0 + der0*er6 + der6*er0 - dDr1*yr1_0 - der2*er4 - der4*er2;
+        const ssi_real s13 = dDr1*yr0_0 + der1*er6 + der6*er1 - dDi1*yi0_0 - der2*er5 - der5*er2;
+        const ssi_real s14 = dei5*er2 + der2*ei5 - dDi1*yr0_0 - dDr1*yi0_0;
+        const ssi_real s15 = dDr1*yr1_0 + der2*er4 + der4*er2 - dDi1*yi1_0 - der0*er6 - der6*er0;
         const ssi_real s16 = dDi1*yr1_0 + dDr1*yi1_0 - dei0*er6 - der6*ei0;
         const ssi_real s17 = dDr1*yr0_2 + der1*er7 + der7*er1 - dDi1*yi0_2 - der3*er5 - der5*er3;
-        const ssi_real s18 = dDi1*yr0_2 + dDr1*yi0_2 - dei5*er3 - der3*ei5;
-        const ssi_real s19 = dei0*er7 + der7*ei0 - dDi1*yr1_2 - dDr1*yi1_2;
-        const ssi_real s20 = dDi1*yi1_2 + der0*er7 + der7*er0 - dDr1*yr1_2 - der3*er4 - der4*er3;
-        const ssi_real dyr0_0 = (Di1*s13 + Dr1*s14)*iD1;
-        const ssi_real dyi0_0 = -(Di1*s14 - Dr1*s13)*iD1;
-        const ssi_real dyr1_0 = (Dr1*s15 - Di1*s16)*iD1;
-        const ssi_real dyi1_0 = -(Di1*s15 + Dr1*s16)*iD1;
-        const ssi_real dyr0_2 = -(Di1*s18 + Dr1*s17)*iD1;
-        const ssi_real dyi0_2 = -(Dr1*s18 - Di1*s17)*iD1;
-        const ssi_real dyr1_2 = (Di1*s19 + Dr1*s20)*iD1;
-        const ssi_real dyi1_2 = -(Di1*s20 - Dr1*s19)*iD1;
+        const ssi_real s18 = dei5*er3 + der3*ei5 - dDi1*yr0_2 - dDr1*yi0_2;
+        const ssi_real s19 = dDr1*yr1_2 + der3*er4 + der4*er3 - dDi1*yi1_2 - der0*er7 - der7*er0;
+        const ssi_real s20 = dDi1*yr1_2 + dDr1*yi1_2 - dei0*er7 - der7*ei0;
+        const ssi_real dyr0_0 = (Di1*s14 - Dr1*s13)*iD1;
+        const ssi_real dyi0_0 = (Di1*s13 + Dr1*s14)*iD1;
+        const ssi_real dyr1_0 = -(Di1*s16 + Dr1*s15)*iD1;
+        const ssi_real dyi1_0 = -(Dr1*s16 - Di1*s15)*iD1;
+        const ssi_real dyr0_2 = (Di1*s18 - Dr1*s17)*iD1;
+        const ssi_real dyi0_2 = (Di1*s17 + Dr1*s18)*iD1;
+        const ssi_real dyr1_2 = -(Di1*s20 + Dr1*s19)*iD1;
+        const ssi_real dyi1_2 = (Di1*s19 - Dr1*s20)*iD1;
         const ssi_real dDr2 = der8;
         const ssi_real dDi2 = dei8;
         /* intermediate terms (2) */
@@ -315,7 +317,7 @@ static void ssi_dm_three_element_residual_sg(ssi_real omega, const ssi_real *sg,
     const ssi_real z2 = z[2];
     const ssi_real z3 = z[3];
     const ssi_real Q0 = (z0 + z2)*(z0 + z2) + (z1 + z3)*(z1 + z3);
-    const ssi_real Q1 = (z0 - z2)*(z0 - z2) + (z3 - z1)*(z3 - z1);
+    const ssi_real Q1 = (z1 - z3)*(z1 - z3) + (z2 - z0)*(z2 - z0);
     const ssi_real Q2 = z0*z0 + z1*z1;
     ssi_gen_df(Q0, in_alpha, d[0]);
     ssi_gen_df(Q1, in_alpha, d[1]);
@@ -325,12 +327,12 @@ static void ssi_dm_three_element_residual_sg(ssi_real omega, const ssi_real *sg,
     /* intermediate terms (4) */
     const ssi_real t0 = z0 + z2;
     const ssi_real t1 = z1 + z3;
-    const ssi_real t2 = z3 - z1;
-    const ssi_real t3 = z0 - z2;
+    const ssi_real t2 = z2 - z0;
+    const ssi_real t3 = z1 - z3;
     const ssi_real fr0 = d[0][0]*t0 + d[0][1]*t1;
     const ssi_real fi0 = d[0][0]*t1 - d[0][1]*t0;
-    const ssi_real fr1 = d[1][0]*t3 - d[1][1]*t2;
-    const ssi_real fi1 = -d[1][0]*t2 - d[1][1]*t3;
+    const ssi_real fr1 = d[1][1]*t3 - d[1][0]*t2;
+    const ssi_real fi1 = d[1][0]*t3 + d[1][1]*t2;
     const ssi_real fr2 = d[2][0]*z0 + d[2][1]*z1;
     const ssi_real fi2 = d[2][0]*z1 - d[2][1]*z0;
     /* intermediate terms (0) */
@@ -343,23 +345,23 @@ static void ssi_dm_three_element_residual_sg(ssi_real omega, const ssi_real *sg,
         const ssi_real pr0_0 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t0 + d[0][0];
         const ssi_real pi0_0 = -SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t0 - d[0][1];
         const ssi_real pr0_1 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t1 + d[0][1];
-        const ssi_real pi0_1 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t1 + d[0][0];
+        const ssi_real pi0_1 = d[0][0] - SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t1;
         const ssi_real pr0_2 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t0 + d[0][0];
         const ssi_real pi0_2 = -SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t0 - d[0][1];
         const ssi_real pr0_3 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t1 + d[0][1];
         const ssi_real pi0_3 = d[0][0] - SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t1;
-        const ssi_real pr1_0 = d[1][0] - SSI_C(2.0)*(d[1][3]*t2 - d[1][2]*t3)*t3;
-        const ssi_real pi1_0 = -SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t3 - d[1][1];
-        const ssi_real pr1_1 = d[1][1] - SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t2;
-        const ssi_real pi1_1 = SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t2 + d[1][0];
-        const ssi_real pr1_2 = -SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t3 - d[1][0];
-        const ssi_real pi1_2 = SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t3 + d[1][1];
-        const ssi_real pr1_3 = SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t2 - d[1][1];
-        const ssi_real pi1_3 = -SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t2 - d[1][0];
+        const ssi_real pr1_0 = d[1][0] - SSI_C(2.0)*(d[1][3]*t3 - d[1][2]*t2)*t2;
+        const ssi_real pi1_0 = -SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t2 - d[1][1];
+        const ssi_real pr1_1 = d[1][1] - SSI_C(2.0)*(d[1][2]*t2 - d[1][3]*t3)*t3;
+        const ssi_real pi1_1 = SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t3 + d[1][0];
+        const ssi_real pr1_2 = -SSI_C(2.0)*(d[1][2]*t2 - d[1][3]*t3)*t2 - d[1][0];
+        const ssi_real pi1_2 = SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t2 + d[1][1];
+        const ssi_real pr1_3 = SSI_C(2.0)*(d[1][2]*t2 - d[1][3]*t3)*t3 - d[1][1];
+        const ssi_real pi1_3 = -SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t3 - d[1][0];
         const ssi_real pr2_0 = SSI_C(2.0)*(d[2][2]*z0 + d[2][3]*z1)*z0 + d[2][0];
         const ssi_real pi2_0 = -SSI_C(2.0)*(d[2][3]*z0 - d[2][2]*z1)*z0 - d[2][1];
         const ssi_real pr2_1 = SSI_C(2.0)*(d[2][2]*z0 + d[2][3]*z1)*z1 + d[2][1];
-        const ssi_real pi2_1 = SSI_C(2.0)*(d[2][2]*z1 - d[2][3]*z0)*z1 + d[2][0];
+        const ssi_real pi2_1 = d[2][0] - SSI_C(2.0)*(d[2][3]*z0 - d[2][2]*z1)*z1;
         const ssi_real pr2_2 = SSI_C(0.0);
         const ssi_real pi2_2 = SSI_C(0.0);
         const ssi_real pr2_3 = SSI_C(0.0);
@@ -412,7 +414,7 @@ static void ssi_dm_three_element_kinematics(const ssi_real *z, const ssi_real *p
     if (Q) {
         /* intermediate terms (0) */
         Q[0] = (z0 + z2)*(z0 + z2) + (z1 + z3)*(z1 + z3);
-        Q[1] = (z0 - z2)*(z0 - z2) + (z3 - z1)*(z3 - z1);
+        Q[1] = (z1 - z3)*(z1 - z3) + (z2 - z0)*(z2 - z0);
         Q[2] = z0*z0 + z1*z1;
     }
     if (delta) {
@@ -667,6 +669,45 @@ static void ssi_dm_three_element_td_matrices(const ssi_real *p, ssi_real *M, ssi
 
 static const int ssi_dm_three_element_laws[3] = { SSI_LAW_BILINEAR, SSI_LAW_BILINEAR, SSI_LAW_BILINEAR };
 
+static const char *const ssi_dm_three_element_sigma_names[4] = {
+    "sigma1",
+    "sigma2",
+    "sigma3",
+    "sigma4",
+};
+
+static const char *const ssi_dm_three_element_sigma_docs[4] = {
+    "sigma_1, eq. (10): lateral, damping part",
+    "sigma_2, eq. (10): lateral, stiffness part",
+    "sigma_3, eq. (10): torsional, damping part",
+    "sigma_4, eq. (10): torsional, stiffness part",
+};
+
+/* The model file's sigma lines at omega, read off H (coef). */
+static void ssi_dm_three_element_sigmas(ssi_real omega, const ssi_real *p, ssi_real *s)
+{
+    ssi_real c[24];
+
+    ssi_dm_three_element_coef(omega, p, c, 0);
+    {
+        const ssi_real in_omega_theta = p[0];
+        const ssi_real in_zeta_x = p[2];
+        const ssi_real in_zeta_theta = p[3];
+        const ssi_real H_im_0_0 = c[1];
+        const ssi_real H_re_0_0 = c[0];
+        const ssi_real H_im_1_1 = c[7];
+        const ssi_real H_re_1_1 = c[6];
+        /* intermediate terms (3) */
+        const ssi_real t0 = SSI_C(1.0)/omega;
+        const ssi_real t1 = SSI_C(1.0)/(omega*omega);
+        const ssi_real t2 = omega*omega;
+        s[0] = (H_im_0_0*t0 - SSI_C(2.0)*in_zeta_x)*t1;
+        s[1] = (H_re_0_0 + t2)*t1;
+        s[2] = H_im_1_1*t0 - SSI_C(2.0)*in_omega_theta*in_zeta_theta;
+        s[3] = H_re_1_1 + t2;
+    }
+}
+
 static const char *const ssi_dm_three_element_z_names[4] = {
     "re(u_1)", "im(u_1)",
     "re(theta)", "im(theta)",
@@ -776,5 +817,6 @@ const ssi_dmodel ssi_dmodel_three_element = {
     ssi_dm_three_element_laws,
     2, ssi_dm_three_element_check_names, ssi_dm_three_element_checks,
     "paper", ssi_dm_three_element_reduce_in,
-    ssi_dm_three_element_law_names, ssi_dm_three_element_law_args, ssi_dm_three_element_massless
+    ssi_dm_three_element_law_names, ssi_dm_three_element_law_args, ssi_dm_three_element_massless,
+    4, ssi_dm_three_element_sigma_names, ssi_dm_three_element_sigma_docs, ssi_dm_three_element_sigmas
 };

@@ -70,7 +70,7 @@ static void ssi_dm_two_storey_constants(const double *in, ssi_real *p)
     const ssi_real k_w_x = SSI_C(1.0);
     const ssi_real k_delta_y = SSI_C(1.0);
     const ssi_real k_J1 = in_gyration_ratio*in_gyration_ratio;
-    const ssi_real k_eta = SSI_C(2.0)*in_ebar/(in_omega_theta - in_ebar);
+    const ssi_real k_eta = -SSI_C(2.0)*in_ebar/(in_ebar - in_omega_theta);
     const ssi_real k_k1x = SSI_C(1.0)/(SSI_C(2.0) + k_eta);
     const ssi_real k_k2x = (SSI_C(1.0) + k_eta)/(SSI_C(2.0) + k_eta);
     const ssi_real k_C1 = SSI_C(2.0)*in_zeta_x;
@@ -225,7 +225,7 @@ static void ssi_dm_two_storey_coef(ssi_real omega, const ssi_real *p, ssi_real *
     const ssi_real s14 = er1*er8 - er3*er6;
     const ssi_real s15 = er0*er8 - er3*er5;
     const ssi_real s16 = er4*er6 - er1*er9;
-    const ssi_real s17 = er0*er9 - er4*er5;
+    const ssi_real s17 = er4*er5 - er0*er9;
     const ssi_real yr0_0 = (Di1*ei6*er2 + Dr1*s12)*iD1;
     const ssi_real yi0_0 = (Dr1*ei6*er2 - Di1*s12)*iD1;
     const ssi_real yr1_0 = (Di1*ei0*er7 + Dr1*s13)*iD1;
@@ -235,9 +235,9 @@ static void ssi_dm_two_storey_coef(ssi_real omega, const ssi_real *p, ssi_real *
     const ssi_real yr1_2 = (Di1*ei0*er8 + Dr1*s15)*iD1;
     const ssi_real yi1_2 = -(Di1*s15 - Dr1*ei0*er8)*iD1;
     const ssi_real yr0_4 = (Di1*ei6*er4 + Dr1*s16)*iD1;
-    const ssi_real yi0_4 = (Dr1*ei6*er4 - Di1*s16)*iD1;
-    const ssi_real yr1_4 = (Di1*ei0*er9 + Dr1*s17)*iD1;
-    const ssi_real yi1_4 = (Dr1*ei0*er9 - Di1*s17)*iD1;
+    const ssi_real yi0_4 = -(Di1*s16 - Dr1*ei6*er4)*iD1;
+    const ssi_real yr1_4 = -(Dr1*s17 - Di1*ei0*er9)*iD1;
+    const ssi_real yi1_4 = (Di1*s17 + Dr1*ei0*er9)*iD1;
     const ssi_real Dr2 = er10;
     const ssi_real Di2 = ei10;
     /* intermediate terms (0) */
@@ -363,40 +363,40 @@ static void ssi_dm_two_storey_coef(ssi_real omega, const ssi_real *p, ssi_real *
         const ssi_real dDi1 = dei0*er6 + dei6*er0 + der0*ei6 + der6*ei0;
         /* intermediate terms (12) */
         const ssi_real s32 = dDr1*yr0_0 + der1*er7 + der7*er1 - dDi1*yi0_0 - der2*er6 - der6*er2;
-        const ssi_real s33 = dDi1*yr0_0 + dDr1*yi0_0 - dei6*er2 - der2*ei6;
+        const ssi_real s33 = dei6*er2 + der2*ei6 - dDi1*yr0_0 - dDr1*yi0_0;
         const ssi_real s34 = dDi1*yi1_0 + der0*er7 + der7*er0 - dDr1*yr1_0 - der2*er5 - der5*er2;
         const ssi_real s35 = dDi1*yr1_0 + dDr1*yi1_0 - dei0*er7 - der7*ei0;
-        const ssi_real s36 = dei6*er3 + der3*ei6 - dDi1*yr0_2 - dDr1*yi0_2;
-        const ssi_real s37 = dDi1*yi0_2 + der3*er6 + der6*er3 - dDr1*yr0_2 - der1*er8 - der8*er1;
-        const ssi_real s38 = dei0*er8 + der8*ei0 - dDi1*yr1_2 - dDr1*yi1_2;
-        const ssi_real s39 = dDi1*yi1_2 + der0*er8 + der8*er0 - dDr1*yr1_2 - der3*er5 - der5*er3;
-        const ssi_real s40 = dei6*er4 + der4*ei6 - dDi1*yr0_4 - dDr1*yi0_4;
-        const ssi_real s41 = dDi1*yi0_4 + der4*er6 + der6*er4 - dDr1*yr0_4 - der1*er9 - der9*er1;
+        const ssi_real s36 = dDr1*yr0_2 + der1*er8 + der8*er1 - dDi1*yi0_2 - der3*er6 - der6*er3;
+        const ssi_real s37 = dei6*er3 + der3*ei6 - dDi1*yr0_2 - dDr1*yi0_2;
+        const ssi_real s38 = dDr1*yr1_2 + der3*er5 + der5*er3 - dDi1*yi1_2 - der0*er8 - der8*er0;
+        const ssi_real s39 = dDi1*yr1_2 + dDr1*yi1_2 - dei0*er8 - der8*ei0;
+        const ssi_real s40 = dDr1*yr0_4 + der1*er9 + der9*er1 - dDi1*yi0_4 - der4*er6 - der6*er4;
+        const ssi_real s41 = dDi1*yr0_4 + dDr1*yi0_4 - dei6*er4 - der4*ei6;
         const ssi_real s42 = dDr1*yr1_4 + der4*er5 + der5*er4 - dDi1*yi1_4 - der0*er9 - der9*er0;
-        const ssi_real s43 = dDi1*yr1_4 + dDr1*yi1_4 - dei0*er9 - der9*ei0;
-        const ssi_real dyr0_0 = -(Di1*s33 + Dr1*s32)*iD1;
-        const ssi_real dyi0_0 = -(Dr1*s33 - Di1*s32)*iD1;
-        const ssi_real dyr1_0 = -(Di1*s35 - Dr1*s34)*iD1;
+        const ssi_real s43 = dei0*er9 + der9*ei0 - dDi1*yr1_4 - dDr1*yi1_4;
+        const ssi_real dyr0_0 = (Di1*s33 - Dr1*s32)*iD1;
+        const ssi_real dyi0_0 = (Di1*s32 + Dr1*s33)*iD1;
+        const ssi_real dyr1_0 = (Dr1*s34 - Di1*s35)*iD1;
         const ssi_real dyi1_0 = -(Di1*s34 + Dr1*s35)*iD1;
-        const ssi_real dyr0_2 = (Di1*s36 + Dr1*s37)*iD1;
-        const ssi_real dyi0_2 = (Dr1*s36 - Di1*s37)*iD1;
-        const ssi_real dyr1_2 = (Di1*s38 + Dr1*s39)*iD1;
-        const ssi_real dyi1_2 = (Dr1*s38 - Di1*s39)*iD1;
-        const ssi_real dyr0_4 = (Di1*s40 + Dr1*s41)*iD1;
-        const ssi_real dyi0_4 = -(Di1*s41 - Dr1*s40)*iD1;
-        const ssi_real dyr1_4 = -(Di1*s43 + Dr1*s42)*iD1;
-        const ssi_real dyi1_4 = -(Dr1*s43 - Di1*s42)*iD1;
+        const ssi_real dyr0_2 = -(Dr1*s36 - Di1*s37)*iD1;
+        const ssi_real dyi0_2 = (Di1*s36 + Dr1*s37)*iD1;
+        const ssi_real dyr1_2 = -(Di1*s39 + Dr1*s38)*iD1;
+        const ssi_real dyi1_2 = (Di1*s38 - Dr1*s39)*iD1;
+        const ssi_real dyr0_4 = -(Di1*s41 + Dr1*s40)*iD1;
+        const ssi_real dyi0_4 = (Di1*s40 - Dr1*s41)*iD1;
+        const ssi_real dyr1_4 = (Di1*s43 - Dr1*s42)*iD1;
+        const ssi_real dyi1_4 = (Di1*s42 + Dr1*s43)*iD1;
         const ssi_real dDr2 = der10;
         const ssi_real dDi2 = dei10;
         /* intermediate terms (4) */
         const ssi_real s44 = dDi2*yi2_1 + der11 - dDr2*yr2_1;
         const ssi_real s45 = dDi2*yr2_1 + dDr2*yi2_1;
-        const ssi_real s46 = dDr2*yr2_3 - dDi2*yi2_3 - der12;
+        const ssi_real s46 = dDi2*yi2_3 + der12 - dDr2*yr2_3;
         const ssi_real s47 = dDi2*yr2_3 + dDr2*yi2_3;
         const ssi_real dyr2_1 = (Dr2*s44 - Di2*s45)*iD2;
         const ssi_real dyi2_1 = -(Di2*s44 + Dr2*s45)*iD2;
-        const ssi_real dyr2_3 = -(Di2*s47 + Dr2*s46)*iD2;
-        const ssi_real dyi2_3 = (Di2*s46 - Dr2*s47)*iD2;
+        const ssi_real dyr2_3 = -(Di2*s47 - Dr2*s46)*iD2;
+        const ssi_real dyi2_3 = -(Di2*s46 + Dr2*s47)*iD2;
         /* intermediate terms (2) */
         const ssi_real s48 = -SSI_C(2.0)*k_M2*omega;
         const ssi_real s49 = -SSI_C(2.0)*k_J2*omega*s18;
@@ -493,9 +493,9 @@ static void ssi_dm_two_storey_residual_sg(ssi_real omega, const ssi_real *sg,
     const ssi_real z6 = z[6];
     const ssi_real z7 = z[7];
     const ssi_real Q0 = (z0 + z2)*(z0 + z2) + (z1 + z3)*(z1 + z3);
-    const ssi_real Q1 = (z2 - z0)*(z2 - z0) + (z3 - z1)*(z3 - z1);
+    const ssi_real Q1 = (z1 - z3)*(z1 - z3) + (z2 - z0)*(z2 - z0);
     const ssi_real Q2 = (z4 + z6)*(z4 + z6) + (z5 + z7)*(z5 + z7);
-    const ssi_real Q3 = (z5 - z7)*(z5 - z7) + (z6 - z4)*(z6 - z4);
+    const ssi_real Q3 = (z4 - z6)*(z4 - z6) + (z5 - z7)*(z5 - z7);
     ssi_gen_df(Q0, in_alpha, d[0]);
     ssi_gen_df(Q1, in_alpha, d[1]);
     ssi_gen_df(Q2, in_alpha, d[2]);
@@ -506,19 +506,19 @@ static void ssi_dm_two_storey_residual_sg(ssi_real omega, const ssi_real *sg,
     const ssi_real t0 = z0 + z2;
     const ssi_real t1 = z1 + z3;
     const ssi_real t2 = z2 - z0;
-    const ssi_real t3 = z3 - z1;
+    const ssi_real t3 = z1 - z3;
     const ssi_real t4 = z4 + z6;
     const ssi_real t5 = z5 + z7;
-    const ssi_real t6 = z6 - z4;
+    const ssi_real t6 = z4 - z6;
     const ssi_real t7 = z5 - z7;
     const ssi_real fr0 = d[0][0]*t0 + d[0][1]*t1;
     const ssi_real fi0 = d[0][0]*t1 - d[0][1]*t0;
-    const ssi_real fr1 = -d[1][0]*t2 - d[1][1]*t3;
-    const ssi_real fi1 = d[1][1]*t2 - d[1][0]*t3;
+    const ssi_real fr1 = d[1][1]*t3 - d[1][0]*t2;
+    const ssi_real fi1 = d[1][0]*t3 + d[1][1]*t2;
     const ssi_real fr2 = d[2][0]*t4 + d[2][1]*t5;
     const ssi_real fi2 = d[2][0]*t5 - d[2][1]*t4;
-    const ssi_real fr3 = d[3][1]*t7 - d[3][0]*t6;
-    const ssi_real fi3 = d[3][0]*t7 + d[3][1]*t6;
+    const ssi_real fr3 = d[3][0]*t6 + d[3][1]*t7;
+    const ssi_real fi3 = d[3][0]*t7 - d[3][1]*t6;
     /* intermediate terms (0) */
     F[0] = fr0*sg[40] + fr1*sg[42] + sg[0]*z0 + sg[32] + sg[4]*z4 - fi0*sg[41] - fi1*sg[43] - sg[1]*z1 - sg[5]*z5;
     F[1] = fi0*sg[40] + fi1*sg[42] + fr0*sg[41] + fr1*sg[43] + sg[0]*z1 + sg[1]*z0 + sg[33] + sg[4]*z5 + sg[5]*z4;
@@ -533,11 +533,11 @@ static void ssi_dm_two_storey_residual_sg(ssi_real omega, const ssi_real *sg,
         const ssi_real pr0_0 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t0 + d[0][0];
         const ssi_real pi0_0 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t0 - d[0][1];
         const ssi_real pr0_1 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t1 + d[0][1];
-        const ssi_real pi0_1 = d[0][0] - SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t1;
+        const ssi_real pi0_1 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t1 + d[0][0];
         const ssi_real pr0_2 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t0 + d[0][0];
-        const ssi_real pi0_2 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t0 - d[0][1];
+        const ssi_real pi0_2 = -SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t0 - d[0][1];
         const ssi_real pr0_3 = SSI_C(2.0)*(d[0][2]*t0 + d[0][3]*t1)*t1 + d[0][1];
-        const ssi_real pi0_3 = d[0][0] - SSI_C(2.0)*(d[0][3]*t0 - d[0][2]*t1)*t1;
+        const ssi_real pi0_3 = SSI_C(2.0)*(d[0][2]*t1 - d[0][3]*t0)*t1 + d[0][0];
         const ssi_real pr0_4 = SSI_C(0.0);
         const ssi_real pi0_4 = SSI_C(0.0);
         const ssi_real pr0_5 = SSI_C(0.0);
@@ -546,14 +546,14 @@ static void ssi_dm_two_storey_residual_sg(ssi_real omega, const ssi_real *sg,
         const ssi_real pi0_6 = SSI_C(0.0);
         const ssi_real pr0_7 = SSI_C(0.0);
         const ssi_real pi0_7 = SSI_C(0.0);
-        const ssi_real pr1_0 = SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t2 + d[1][0];
-        const ssi_real pi1_0 = SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t2 - d[1][1];
-        const ssi_real pr1_1 = SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t3 + d[1][1];
-        const ssi_real pi1_1 = SSI_C(2.0)*(d[1][2]*t3 - d[1][3]*t2)*t3 + d[1][0];
-        const ssi_real pr1_2 = -SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t2 - d[1][0];
-        const ssi_real pi1_2 = SSI_C(2.0)*(d[1][3]*t2 - d[1][2]*t3)*t2 + d[1][1];
-        const ssi_real pr1_3 = -SSI_C(2.0)*(d[1][2]*t2 + d[1][3]*t3)*t3 - d[1][1];
-        const ssi_real pi1_3 = SSI_C(2.0)*(d[1][3]*t2 - d[1][2]*t3)*t3 - d[1][0];
+        const ssi_real pr1_0 = SSI_C(2.0)*(d[1][2]*t2 - d[1][3]*t3)*t2 + d[1][0];
+        const ssi_real pi1_0 = -SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t2 - d[1][1];
+        const ssi_real pr1_1 = SSI_C(2.0)*(d[1][3]*t3 - d[1][2]*t2)*t3 + d[1][1];
+        const ssi_real pi1_1 = SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t3 + d[1][0];
+        const ssi_real pr1_2 = -SSI_C(2.0)*(d[1][2]*t2 - d[1][3]*t3)*t2 - d[1][0];
+        const ssi_real pi1_2 = SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t2 + d[1][1];
+        const ssi_real pr1_3 = -SSI_C(2.0)*(d[1][3]*t3 - d[1][2]*t2)*t3 - d[1][1];
+        const ssi_real pi1_3 = -SSI_C(2.0)*(d[1][2]*t3 + d[1][3]*t2)*t3 - d[1][0];
         const ssi_real pr1_4 = SSI_C(0.0);
         const ssi_real pi1_4 = SSI_C(0.0);
         const ssi_real pr1_5 = SSI_C(0.0);
@@ -586,14 +586,14 @@ static void ssi_dm_two_storey_residual_sg(ssi_real omega, const ssi_real *sg,
         const ssi_real pi3_2 = SSI_C(0.0);
         const ssi_real pr3_3 = SSI_C(0.0);
         const ssi_real pi3_3 = SSI_C(0.0);
-        const ssi_real pr3_4 = SSI_C(2.0)*(d[3][2]*t6 - d[3][3]*t7)*t6 + d[3][0];
-        const ssi_real pi3_4 = -SSI_C(2.0)*(d[3][2]*t7 + d[3][3]*t6)*t6 - d[3][1];
-        const ssi_real pr3_5 = SSI_C(2.0)*(d[3][3]*t7 - d[3][2]*t6)*t7 + d[3][1];
-        const ssi_real pi3_5 = SSI_C(2.0)*(d[3][2]*t7 + d[3][3]*t6)*t7 + d[3][0];
-        const ssi_real pr3_6 = SSI_C(2.0)*(d[3][3]*t7 - d[3][2]*t6)*t6 - d[3][0];
-        const ssi_real pi3_6 = SSI_C(2.0)*(d[3][2]*t7 + d[3][3]*t6)*t6 + d[3][1];
-        const ssi_real pr3_7 = SSI_C(2.0)*(d[3][2]*t6 - d[3][3]*t7)*t7 - d[3][1];
-        const ssi_real pi3_7 = -SSI_C(2.0)*(d[3][2]*t7 + d[3][3]*t6)*t7 - d[3][0];
+        const ssi_real pr3_4 = SSI_C(2.0)*(d[3][2]*t6 + d[3][3]*t7)*t6 + d[3][0];
+        const ssi_real pi3_4 = -SSI_C(2.0)*(d[3][3]*t6 - d[3][2]*t7)*t6 - d[3][1];
+        const ssi_real pr3_5 = SSI_C(2.0)*(d[3][2]*t6 + d[3][3]*t7)*t7 + d[3][1];
+        const ssi_real pi3_5 = d[3][0] - SSI_C(2.0)*(d[3][3]*t6 - d[3][2]*t7)*t7;
+        const ssi_real pr3_6 = -SSI_C(2.0)*(d[3][2]*t6 + d[3][3]*t7)*t6 - d[3][0];
+        const ssi_real pi3_6 = d[3][1] - SSI_C(2.0)*(d[3][2]*t7 - d[3][3]*t6)*t6;
+        const ssi_real pr3_7 = -SSI_C(2.0)*(d[3][2]*t6 + d[3][3]*t7)*t7 - d[3][1];
+        const ssi_real pi3_7 = -SSI_C(2.0)*(d[3][2]*t7 - d[3][3]*t6)*t7 - d[3][0];
         /* intermediate terms (0) */
         J[0] = pr0_0*sg[40] + pr1_0*sg[42] + sg[0] - pi0_0*sg[41] - pi1_0*sg[43];
         J[1] = pr0_1*sg[40] + pr1_1*sg[42] - pi0_1*sg[41] - pi1_1*sg[43] - sg[1];
@@ -698,9 +698,9 @@ static void ssi_dm_two_storey_kinematics(const ssi_real *z, const ssi_real *p,
     if (Q) {
         /* intermediate terms (0) */
         Q[0] = (z0 + z2)*(z0 + z2) + (z1 + z3)*(z1 + z3);
-        Q[1] = (z2 - z0)*(z2 - z0) + (z3 - z1)*(z3 - z1);
+        Q[1] = (z1 - z3)*(z1 - z3) + (z2 - z0)*(z2 - z0);
         Q[2] = (z4 + z6)*(z4 + z6) + (z5 + z7)*(z5 + z7);
-        Q[3] = (z5 - z7)*(z5 - z7) + (z6 - z4)*(z6 - z4);
+        Q[3] = (z4 - z6)*(z4 - z6) + (z5 - z7)*(z5 - z7);
     }
     if (delta) {
         /* intermediate terms (0) */
@@ -1236,5 +1236,6 @@ const ssi_dmodel ssi_dmodel_two_storey = {
     ssi_dm_two_storey_laws,
     2, ssi_dm_two_storey_check_names, ssi_dm_two_storey_checks,
     0, 0,
-    ssi_dm_two_storey_law_names, ssi_dm_two_storey_law_args, ssi_dm_two_storey_massless
+    ssi_dm_two_storey_law_names, ssi_dm_two_storey_law_args, ssi_dm_two_storey_massless,
+    0, 0, 0, 0
 };

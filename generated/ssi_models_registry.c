@@ -6,6 +6,7 @@
  *   derive/models/soil.inc
  *   derive/models/rhw.inc
  *   derive/models/outputs.inc
+ *   derive/models/sigma.inc
  *   derive/models/paper.model
  *   derive/models/rigid.model
  *   derive/models/rotary.model

@@ -69,6 +69,9 @@ add_executable(test_foundation test_foundation.c)
 target_link_libraries(test_foundation PRIVATE ssi_core m)
 target_compile_options(test_foundation PRIVATE ${SSI_WARN} -Werror)
 add_test(NAME foundation_pinned COMMAND test_foundation)
+add_test(NAME models_sigma_cli
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/models/cli_sigma_models.sh $<TARGET_FILE:ssi>
+          ${CMAKE_SOURCE_DIR}/derive/models)
 add_test(NAME models_spectrum_cli
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/models/cli_spectrum_models.sh $<TARGET_FILE:ssi>)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/models/cli_models.sh)

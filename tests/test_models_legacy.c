@@ -1,7 +1,8 @@
 /*
  * The declared paper, rotary and rigid models (derive/models/) against the
  * built-in variants of derive/model.cpp that they replace: sigma_1..4 read
- * off H (eqs. (9)-(10)), the averaged residual and Jacobian at the same z,
+ * off H (eqs. (9)-(10)), by hand here and by the model files' generated
+ * sigma lines, the averaged residual and Jacobian at the same z,
  * and the response amplitudes, at Table 1's defaults and at random inputs.
  */
 #include <math.h>
@@ -25,10 +26,9 @@ static void map_inputs(const ssi_dmodel *m, const ssi_inputs *li, double *in)
     ssi_dm_defaults(m, in);
     for (id = 0; id < SSI_IN_COUNT; id++) {
         const char *name = ssi_input_range(id, 0, 0, 0, 0);
-        const double *v = &li->h_ratio;
         k = ssi_dm_input_index(m, name);
         if (k >= 0)
-            in[k] = v[id];
+            in[k] = *ssi_inputs_at((ssi_inputs *)li, id);
     }
 }
 
@@ -57,6 +57,32 @@ static void compare(const ssi_model *lm, const ssi_dmodel *dm, const ssi_inputs 
         s[1] = (sg[SSI_DM_H(dm, 0, 0)] + w * w) / (w * w);
         s[2] = sg[SSI_DM_H(dm, 1, 1) + 1] / w - 2 * zth * ot;
         s[3] = sg[SSI_DM_H(dm, 1, 1)] + w * w;
+        /* The model file's sigma lines (derive/models/sigma.inc), as
+         * generated, are the same reading of H. */
+        {
+            ssi_real gs[4];
+            if (dm->nsigmas != 4 || dm->sigmas == NULL) {
+                failures++;
+                fprintf(stderr, "FAIL %s: no sigma1..4 lines\n", dm->base.name);
+            } else {
+                const double hx = hypot(sg[SSI_DM_H(dm, 0, 0)], sg[SSI_DM_H(dm, 0, 0) + 1]);
+                const double ht = hypot(sg[SSI_DM_H(dm, 1, 1)], sg[SSI_DM_H(dm, 1, 1) + 1]);
+                /* in H, relative to |H|, as below */
+                const double sc[4] = {w * w * w / hx, w * w / hx, w / ht, 1.0 / ht};
+                dm->sigmas(w, dp, gs);
+                for (i = 0; i < 4; i++) {
+                    double e = fmax(fabs(gs[i] - s[i]), fabs(gs[i] - ls[i])) * sc[i];
+                    if (e > worst_sigma)
+                        worst_sigma = e;
+                    if (!(e <= 1e-13)) {
+                        failures++;
+                        fprintf(stderr, "FAIL %s: generated %s %.17g vs %.17g from H, %.17g "
+                                "built-in (%.3g of |H|)\n", dm->base.name, dm->sigma_names[i],
+                                gs[i], s[i], ls[i], e);
+                    }
+                }
+            }
+        }
         /* sigma enters the residual only through H_xx and H_tt, so it is
          * compared there, relative to |H|: sigma itself, read back by
          * subtracting the structural terms, carries eps |H|/|sigma|. */

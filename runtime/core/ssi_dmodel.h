@@ -89,6 +89,14 @@ typedef struct ssi_dmodel {
      * point) that its column of M is a combination of the other DOFs'
      * columns, so each one lowers the rank of M by one at every input. */
     const int *massless;
+    /* The model file's sigma lines: nsigmas real functions of Omega read
+     * off H (the paper's sigma_1..4 of eqs. (9)-(10) for the single-storey
+     * buildings).  sigmas(omega, p, s) gives s[nsigmas]; 0 and NULL where
+     * the model declares none. */
+    int nsigmas;
+    const char *const *sigma_names;
+    const char *const *sigma_docs;
+    void (*sigmas)(ssi_real omega, const ssi_real *p, ssi_real *s);
 } ssi_dmodel;
 
 /* Layout of the nsigma = 2 (ns^2 + ns + ns ne) coefficients (ne = base.ne): complex

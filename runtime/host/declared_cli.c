@@ -74,7 +74,7 @@ static void format_end(char *buf, size_t len, const ssi_dmodel *m, int ref, doub
 }
 
 /* "[0, omega-theta)" etc. */
-static void format_range(char *buf, size_t len, const ssi_dmodel *m, int i)
+void ssi_dm_cli_format_range(char *buf, size_t len, const ssi_dmodel *m, int i)
 {
     const ssi_input_spec *s = &m->inputs[i];
     char lo[64], hi[64];
@@ -119,7 +119,7 @@ static void usage(const ssi_dmodel *m, const dm_args *a, FILE *fp)
     print_models(fp);
     fputs("\n  -h, --help                  print this help and exit\n\nModel options:\n", fp);
     for (i = 0; i < m->n_in; ++i) {
-        format_range(range, sizeof range, m, i);
+        ssi_dm_cli_format_range(range, sizeof range, m, i);
         ssi_opt_format_double(def, sizeof def, m->inputs[i].def);
         fprintf(fp, "  --%-26s %s; default %s, in %s\n", m->inputs[i].name, m->inputs[i].doc, def, range);
     }
@@ -240,7 +240,7 @@ static int parse(const ssi_dmodel *m, int argc, char **argv, dm_args *a, double 
             double l, h;
             int lc, hc;
 
-            format_range(range, sizeof range, m, bad);
+            ssi_dm_cli_format_range(range, sizeof range, m, bad);
             ssi_dm_range(m, in, bad, &l, &lc, &h, &hc);
             format_end(lo, sizeof lo, m, -1, l);
             format_end(hi, sizeof hi, m, -1, h);

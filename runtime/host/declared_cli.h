@@ -24,9 +24,22 @@ int ssi_dm_cmd_solve(const char *model, int argc, char **argv);
  * yield_e along the continuation curve, from the generated kinematics). */
 int ssi_dm_cmd_peak(const char *model, int argc, char **argv);
 
+/* `ssi sigma --model NAME --omega W [--INPUT VALUE ...]`: omega, the model
+ * file's sigma lines, the forcing G and the reduced dynamic stiffness H at
+ * W (runtime/host/dm_sigma.c). */
+int ssi_dm_cmd_sigma(const char *model, int argc, char **argv);
+
 /* The model named name ('-' and '_' alike), or NULL after a one-line error
  * naming the valid ones (or saying it has more unknowns than this build). */
 const ssi_dmodel *ssi_dm_cli_find(const char *name);
+
+/* Input i's valid range as written in its model file, "[0, omega-theta)". */
+void ssi_dm_cli_format_range(char *buf, size_t len, const ssi_dmodel *m, int i);
+
+/* `ssi models [NAME]`: each declared model (or NAME) with its file, DOFs,
+ * elements, inputs (default, range), outputs and sigma lines
+ * (runtime/host/dm_models.c). */
+int ssi_dm_cmd_models(int argc, char **argv);
 
 /* ", "-separated names of the declared models. */
 void ssi_dm_cli_model_names(FILE *fp);

@@ -42,6 +42,7 @@ typedef struct subcommand {
 } subcommand;
 
 static int cmd_sigma(const subcommand *sc, int argc, char **argv);
+static int cmd_models(int argc, char **argv);
 static int cmd_solve(const subcommand *sc, int argc, char **argv);
 
 /* Feature modules define SSI_HAVE_CMD_<NAME> when they add their source, so
@@ -51,6 +52,8 @@ static const subcommand subcommands[] = {
      cmd_sigma, NULL},
     {"solve", "steady-state amplitudes and phases at one omega", cmd_solve,
      NULL},
+    {"models", "the declared models (derive/models/): inputs, defaults, ranges, outputs", NULL,
+     cmd_models},
 #ifdef SSI_HAVE_CMD_SPECTRUM
     {"spectrum", "response spectrum over a frequency range (continuation)",
      NULL, ssi_cmd_spectrum},
@@ -192,14 +195,22 @@ static void put_field(double x)
         put_number(x);
 }
 
+static int cmd_models(int argc, char **argv)
+{
+    return finish_output(ssi_dm_cmd_models(argc, argv));
+}
+
 static int cmd_sigma(const subcommand *sc, int argc, char **argv)
 {
     ssi_cli_model mo;
     double omega = 0.0;
     const char *omega_arg = NULL;
     ssi_real sigma[4];
+    const char *declared = ssi_dm_cli_model_arg(argc, argv);
     int i, ok = 1, rc;
 
+    if (declared != NULL)
+        return finish_output(ssi_dm_cmd_sigma(declared, argc, argv));
     rc = parse_omega_args(sc, argc, argv, &mo, &omega, &omega_arg);
     if (rc >= 0)
         return rc;

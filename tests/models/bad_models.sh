@@ -54,6 +54,9 @@ case_ bad-dim      's/^dof u_b     eliminate \[L\]/dof u_b eliminate [Q]/' "bad 
 case_ bad-check    's/^check soft-short   chi=5/check soft-short   chi=-5/' "outside its range"
 case_ name         's/^model paper /model papers /'                  "file name"
 case_ massless     's/scale delta_y\/p /scale delta_y\/p massless /'   "massless DOFs theta_0, theta carry inertia"
+case_ sigma-elim   's/^include sigma.inc$/include sigma.inc\nsigma bad = re(H(u_b, u_b))/' "u_b is eliminated"
+case_ sigma-dof    's/^include sigma.inc$/include sigma.inc\nsigma bad = u_1*Omega/' "uses DOF u_1"
+case_ sigma-bare-H 's/^include sigma.inc$/include sigma.inc\nsigma bad = H(u_1, u_1)/' "only inside re(...) or im(...)"
 
 echo "$n bad model files"
 exit $fail
