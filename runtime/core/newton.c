@@ -1,9 +1,10 @@
 /*
  * ssi core: dense LU with partial pivoting and the damped Newton solver
  * (INIT / ITERATE / TEST) for the steady-state residual at fixed omega;
- * ssi_newton_solve and, for sweeps, ssi_newton_resolve around them, with a
- * step test that spares the trailing evaluation and a convergence test
- * that holds at any scale of the forcing.
+ * ssi_newton_solve and, for sweeps, ssi_newton_resolve around them: a
+ * start that meets the tolerance returns on its first evaluation, a last
+ * step the measured curvature expects to converge is checked by F alone,
+ * and the convergence test holds at any scale of the forcing.
  */
 #include <float.h>
 #include "ssi_core.h"
@@ -528,9 +529,8 @@ static int ssi_newton_try_last(ssi_newton *s, const ssi_real *dz,
 }
 
 /* The solve loop on an initialised s: test first, so a converged start
- * costs no iteration; a step that passes the step test ends the solve
- * without a trailing evaluation (s->F, s->fnorm then describe the iterate
- * before that step). */
+ * costs no iteration; success always rests on F evaluated at the returned
+ * z (after ssi_newton_try_last, s->J belongs to the iterate before it). */
 static int ssi_newton_run(ssi_newton *s, ssi_real *z, ssi_real ftol,
                           int max_iter, int *iters)
 {

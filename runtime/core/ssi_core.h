@@ -145,9 +145,10 @@ int ssi_newton_iterate(ssi_newton *s);
  * solvable.  Else SSI_CONTINUE. */
 int ssi_newton_test(const ssi_newton *s, ssi_real ftol);
 /* init + up to max_iter iterate/test.  z is in/out: on return it holds the
- * last accepted iterate, also on error.  *iters nullable.  A last Newton
- * step whose residual the measured quadratic model bounds 100 times below
- * the tolerance is taken without evaluating F after it (see newton.c). */
+ * last accepted iterate, also on error.  *iters nullable.  Success means
+ * the test above held for F evaluated at the returned z; a last Newton
+ * step that the measured quadratic model expects to converge is checked by
+ * F alone, without J (see newton.c). */
 int ssi_newton_solve(const ssi_model *m, const ssi_real *p, ssi_real omega,
                      ssi_real *z, ssi_real ftol, int max_iter, int *iters);
 /* Sweeps: the same solve on an initialised s at a new omega and start,

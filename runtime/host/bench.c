@@ -28,6 +28,7 @@
 #include "bench_hb.h"
 #include "options.h"
 #include "output.h"
+#include "sweep_predict.h"
 
 #ifdef SSI_HAVE_CONTINUATION
 #include "ssi_continuation.h"
@@ -69,6 +70,18 @@ static const char *const contender_help[C_COUNT] = {
     "gsl fdfsolver newton, generated J"
 };
 
+/* --start, by extrapolation order through the reference's last points. */
+#define BENCH_NSTART (SSI_PREDICT_ORDER + 1)
+static const char *const start_names[BENCH_NSTART] = {
+    "previous", "secant", "quadratic", "cubic", "quartic"
+};
+static const char *const start_help[BENCH_NSTART] = {
+    "reference at i-1", "secant through the reference at i-2, i-1",
+    "quadratic through the reference at i-3..i-1",
+    "cubic through the reference at i-4..i-1",
+    "quartic through the reference at i-5..i-1"
+};
+
 /* The sweep shared by all contenders. */
 typedef struct bench {
     const ssi_model *m;
@@ -76,14 +89,14 @@ typedef struct bench {
     int n;                 /* unknowns                                     */
     long npts;
     double *omega;         /* npts grid points                             */
-    double *start;         /* npts*n starts: the reference solution at i-1 */
+    double *start;         /* npts*n starts, extrapolated from the reference */
     double *ref;           /* npts*n reference solution (ssi-newton)       */
     unsigned char *ref_ok; /* reference converged at i                     */
     long nfev, njev;       /* evaluation counters of the GSL wrappers      */
     double omega_cur;      /* frequency the GSL wrappers evaluate at       */
     int have_sg;           /* the model has sigma + residual_sg            */
     ssi_real sg[SSI_NSIGMA_MAX]; /* sigma(omega_cur), once per point       */
-    int secant;            /* starts: secant (1) or previous point (0)     */
+    int order;             /* starts: extrapolation order 0, 1, 2          */
 } bench;
 
 /* One contender's sweep: totals over all points. */
@@ -574,10 +587,13 @@ static double median(double *v, int n)
  * linear solution at the first point, each point started from the previous
  * converged one.  start[i] is what every contender is given at point i, so
  * the starts are identical for all of them (a contender's own previous
- * answer would differ from the reference by up to the tolerance).  With
- * --start secant (the default) start[i] extrapolates the reference through
- * points i-2 and i-1, which is what a sweep that keeps its last two points
- * would use; --start previous gives the reference at i-1.
+ * answer would differ from the reference by up to the tolerance).  By
+ * default (--start quartic) start[i] extrapolates the reference through
+ * points i-5..i-1 (sweep_predict.h), which is what a sweep that keeps its
+ * last five Newton-corrected points would use; --start secant through
+ * i-2, i-1, --start previous gives the reference at i-1.  Each reference
+ * point ends on at least one Newton step, so it lies closer to the path
+ * than ftol, as the corrected history of such a sweep does.
  */
 static int make_starts(bench *b)
 {
@@ -611,16 +627,19 @@ static int make_starts(bench *b)
             }
         }
     }
-    if (b->secant)
-        for (i = b->npts - 1; i >= 2; --i) {
-            double w = (b->omega[i] - b->omega[i - 1]) /
-                       (b->omega[i - 1] - b->omega[i - 2]);
-            if (!b->ref_ok[i - 1] || !b->ref_ok[i - 2])
-                continue;
-            for (k = 0; k < n; ++k)
-                b->start[i * n + k] = b->ref[(i - 1) * n + k] +
-                    w * (b->ref[(i - 1) * n + k] - b->ref[(i - 2) * n + k]);
-        }
+    /* Extrapolation through the last b->order + 1 reference points
+     * (order 0: the previous point, fewer near the first point), where
+     * they all converged. */
+    for (i = 1; i < b->npts; ++i) {
+        int q, ord = b->order < i ? b->order : (int)i - 1;
+
+        for (q = 0; q <= ord && b->ref_ok[i - 1 - q]; ++q)
+            ;
+        if (q > ord)
+            ssi_predict(ord, &b->omega[i - 1 - ord],
+                        &b->ref[(i - 1 - ord) * n], n, n, b->omega[i],
+                        &b->start[i * n]);
+    }
     return 0;
 }
 
@@ -895,7 +914,7 @@ static void print_json(const bench *b, const contender_stats *cs,
 
     printf("{\"points\": %ld,\n \"setup\": {\"sigma_once_per_point\": %s, "
            "\"starts\": \"%s\", \"tolerance\": ", b->npts,
-           b->have_sg ? "true" : "false", b->secant ? "secant" : "previous");
+           b->have_sg ? "true" : "false", start_names[b->order]);
     json_number(stdout, BENCH_FTOL);
     printf(", \"max_iter\": %d, \"repeats\": %d, \"statistic\": \"median\", "
            "\"clock\": \"%s\", \"model\": \"%s\", \"omega_min\": ",
@@ -979,8 +998,7 @@ static void print_table(const bench *b, const contender_stats *cs,
            bench_clock == CLOCK_MONOTONIC ? "wall" : "thread CPU");
     printf("setup: sigma once per point for every contender: %s; starts: %s\n\n",
            b->have_sg ? "yes" : "no (model has no residual_sg)",
-           b->secant ? "secant through the reference at i-2, i-1"
-                     : "reference at i-1");
+           start_help[b->order]);
     printf("machine: %s, %ld cores, load average at start %.2f %.2f %.2f\n\n",
            ri->cpu, ri->cores, ri->load[0], ri->load[1], ri->load[2]);
     printf("%-17s %8s %10s %8s %8s %7s %7s %8s %9s %17s  %s\n", "contender",
@@ -1055,9 +1073,10 @@ static void usage(FILE *fp)
           "  --th-points N       points of the time-history contender, "
           "1..10000 (default 8)\n"
           "  --clock cpu|wall    thread CPU time (default) or elapsed time\n"
-          "  --start secant|previous  every contender's start at point i: "
-          "the\n                      reference extrapolated through i-2 and "
-          "i-1\n                      (default) or the reference at i-1\n"
+          "  --start quartic|cubic|quadratic|secant|previous  every "
+          "contender's\n                      start at point i: the reference "
+          "extrapolated\n                      through its last 5 (default), "
+          "4, 3, 2 points,\n                      or the reference at i-1\n"
           "  -h, --help          this help\n", fp);
     ssi_opt_model_usage(fp);
 }
@@ -1135,7 +1154,7 @@ int main(int argc, char **argv)
     ops_info oi;
     double *sol, *times;
     int sweeps[C_COUNT];
-    int secant = 1;
+    int order = SSI_PREDICT_ORDER;
     sweep_result res;
     run_info ri;
 
@@ -1211,13 +1230,13 @@ int main(int argc, char **argv)
                 return SSI_EXIT_USAGE;
             break;
         case OPT_START:
-            if (strcmp(optarg, "secant") == 0) {
-                secant = 1;
-            } else if (strcmp(optarg, "previous") == 0) {
-                secant = 0;
-            } else {
-                ssi_opt_error("--start: invalid value '%s': expected secant "
-                              "or previous", optarg);
+            for (order = 0; order < BENCH_NSTART; ++order)
+                if (strcmp(optarg, start_names[order]) == 0)
+                    break;
+            if (order == BENCH_NSTART) {
+                ssi_opt_error("--start: invalid value '%s': expected "
+                              "quartic, cubic, quadratic, secant or previous",
+                              optarg);
                 return SSI_EXIT_USAGE;
             }
             break;
@@ -1273,7 +1292,7 @@ int main(int argc, char **argv)
     b.p = mo.p;
     b.n = mo.model->nz;
     b.npts = npts;
-    b.secant = secant;
+    b.order = order;
     b.have_sg = b.m->sigma != NULL && b.m->residual_sg != NULL &&
                 b.m->nsigma > 0 && b.m->nsigma <= SSI_NSIGMA_MAX;
     b.omega = malloc((size_t)npts * sizeof *b.omega);

@@ -61,7 +61,7 @@ assert hb["jacobian"]["analytic_us"] < hb["jacobian"]["forward_differences_us"],
 assert d["points"] == 300
 # The conditions are stated: every contender gets sigma once per point.
 assert d["setup"]["sigma_once_per_point"] is True, d["setup"]
-assert d["setup"]["starts"] == "secant", d["setup"]
+assert d["setup"]["starts"] == "quartic", d["setup"]
 assert d["setup"]["tolerance"] == 1e-10 and d["setup"]["repeats"] == 2
 assert set(d["machine"]) == {"cpu", "cores", "load_average"}, d["machine"]
 assert d["machine"]["cores"] >= 1 and len(d["machine"]["load_average"]) == 3
