@@ -79,7 +79,7 @@ for c in d["contenders"]:
     assert c["us_per_point_min"] <= c["us_per_point"] <= c["us_per_point_max"], c
     assert 0 < c["iterations_per_point"] < 50, c
     assert c["failures"] == 0, c
-# Newton from the previous point: warm starts need few iterations.
+# Newton from predicted starts: few iterations per point.
 assert d["contenders"][0]["iterations_per_point"] < 4
 assert d["ops"] == {"with_cse": 678, "without_cse": 12345}, d["ops"]
 assert d["derive_seconds"] > 0 and d["derive_seconds"] < 60
