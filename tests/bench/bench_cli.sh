@@ -61,7 +61,7 @@ assert hb["jacobian"]["analytic_us"] < hb["jacobian"]["forward_differences_us"],
 assert d["points"] == 300
 # The conditions are stated: every contender gets sigma once per point.
 assert d["setup"]["sigma_once_per_point"] is True, d["setup"]
-assert d["setup"]["starts"] == "secant", d["setup"]
+assert d["setup"]["starts"] == "quartic", d["setup"]
 assert d["setup"]["tolerance"] == 1e-10 and d["setup"]["repeats"] == 2
 assert set(d["machine"]) == {"cpu", "cores", "load_average"}, d["machine"]
 assert d["machine"]["cores"] >= 1 and len(d["machine"]["load_average"]) == 3
@@ -79,7 +79,7 @@ for c in d["contenders"]:
     assert c["us_per_point_min"] <= c["us_per_point"] <= c["us_per_point_max"], c
     assert 0 < c["iterations_per_point"] < 50, c
     assert c["failures"] == 0, c
-# Newton from the previous point: warm starts need few iterations.
+# Newton from predicted starts: few iterations per point.
 assert d["contenders"][0]["iterations_per_point"] < 4
 assert d["ops"] == {"with_cse": 678, "without_cse": 12345}, d["ops"]
 assert d["derive_seconds"] > 0 and d["derive_seconds"] < 60
