@@ -34,18 +34,38 @@ typedef struct dm_args {
                                   --omega or the range                       */
 } dm_args;
 
+/* A built-in variant of generated/ssi_gen.h of that name. */
+static int is_builtin(const char *name)
+{
+    int j;
+
+    for (j = 0; j < ssi_model_count; ++j)
+        if (ssi_models[j]->nsigma > 0 && strcmp(ssi_models[j]->name, name) == 0)
+            return 1;
+    return 0;
+}
+
 const char *ssi_dm_cli_model_arg(int argc, char **argv)
 {
+    const char *variant = NULL;
     int i;
 
     for (i = 1; i < argc; ++i) {
         if (strcmp(argv[i], "--") == 0)
-            return NULL;
+            break;
         if (strcmp(argv[i], "--model") == 0 && i + 1 < argc)
             return argv[i + 1];
         if (strncmp(argv[i], "--model=", 8) == 0)
             return argv[i] + 8;
+        if (strcmp(argv[i], "--variant") == 0 && i + 1 < argc)
+            variant = argv[i + 1];
+        else if (strncmp(argv[i], "--variant=", 10) == 0)
+            variant = argv[i] + 10;
     }
+    /* --variant is an alias of --model: a name that is not a built-in
+     * variant goes to the declared model of that name. */
+    if (variant != NULL && !is_builtin(variant) && ssi_dm_find(variant) != NULL)
+        return variant;
     return NULL;
 }
 
@@ -129,7 +149,7 @@ static void usage(const ssi_dmodel *m, const dm_args *a, FILE *fp)
  * exit status. */
 static int parse(const ssi_dmodel *m, int argc, char **argv, dm_args *a, double *in)
 {
-    struct option opts[SSI_DM_NIN_MAX + SSI_DM_EXTRA_MAX + 9];
+    struct option opts[SSI_DM_NIN_MAX + SSI_DM_EXTRA_MAX + 10];
     const char *given[SSI_DM_NIN_MAX];
     int i, code, have_omega = 0, nx = 0;
 
@@ -141,6 +161,7 @@ static int parse(const ssi_dmodel *m, int argc, char **argv, dm_args *a, double 
         given[i] = NULL;
     }
     opts[i++] = (struct option){"model", required_argument, NULL, DM_OPT_MODEL};
+    opts[i++] = (struct option){"variant", required_argument, NULL, DM_OPT_MODEL};
     if (a->x != NULL) {
         for (nx = 0; nx < SSI_DM_EXTRA_MAX && a->x->opts[nx].name != NULL; ++nx)
             opts[i++] = a->x->opts[nx];

@@ -334,7 +334,8 @@ int ssi_opt_model(int code, const char *arg, ssi_cli_model *mo)
             fprintf(stderr, "ssi: --variant: invalid value '%s': expected one of ",
                     arg);
             print_model_names(stderr);
-            fputc('\n', stderr);
+            fputs(" (or a declared model, `ssi models`, where the command takes --model)\n",
+                  stderr);
             return -1;
         }
         mo->model = m;

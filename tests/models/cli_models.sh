@@ -40,6 +40,13 @@ for w in 0.4 0.8 1.3 2.1; do
         "$("$ssi" solve --model paper --omega $w $pt)" \
         "$("$ssi" solve --model three-element --middle-share 0 --omega $w $pt | cut -d, -f1-7,9)"
 done
+# --variant is an alias of --model for the declared models
+same "solve --variant three-element = --model" 0 \
+    "$("$ssi" solve --model three-element --middle-share 0.35 --omega 0.9 $pt)" \
+    "$("$ssi" solve --variant three-element --middle-share 0.35 --omega 0.9 $pt)"
+same "peak --variant two-storey = --model" 0 \
+    "$("$ssi" peak --model two-storey --omega-max 1.5 --ga 0.8)" \
+    "$("$ssi" peak --variant two-storey --omega-max 1.5 --ga 0.8)"
 same "peak paper = built-in" 1e-10 "$("$ssi" peak $pt)" "$("$ssi" peak --model paper $pt)"
 same "peak massive-footing m0=0 = paper" 1e-10 "$("$ssi" peak --model paper $pt)" \
     "$("$ssi" peak --model massive-footing --footing-mass-ratio 0 $pt)"
