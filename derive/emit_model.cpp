@@ -446,33 +446,75 @@ std::string ModelEmitter::sigmas_fn() {
     std::ostringstream os, body;
     std::vector<ex> v;
     std::vector<std::string> t;
+    // H's parts as the coefficients' own expressions (over the entries and
+    // Y), expanded, so that a structural term a sigma line subtracts (e.g.
+    // 2 zeta_x Omega of Im H_xx) cancels exactly instead of in rounding.
     exmap sub;
     sub[m_.omega_s] = r_.Omega;
+    for (const HPart &hp : m_.hparts) {
+        const size_t k = static_cast<size_t>(hp.i * r_.ns + hp.j);
+        sub[hp.s] = hp.imag ? r_.ci[k] : r_.cr[k];
+    }
+    // The part of a sigma line free of the per-frequency temporaries is a
+    // function of the inputs and Omega: with every constant replaced by its
+    // definition it simplifies exactly (C1/(2 zeta_x) = 1 cancels there).
+    exmap cdef;
+    for (const ConstDecl &c : m_.constants) cdef[c.s] = c.value;
+    std::set<ex, ex_is_less> temps;
+    for (auto &kv : r_.entries) temps.insert(kv.first);
+    for (auto &kv : r_.yvals) temps.insert(kv.first);
+    auto per_frequency = [&](const ex &term) {
+        for (const ex &x : temps)
+            if (term.has(x)) return true;
+        return false;
+    };
     for (size_t k = 0; k < m_.sigmas.size(); ++k) {
-        v.push_back(m_.sigmas[k].expr.subs(sub).subs(inl_));
+        ex e = expand(m_.sigmas[k].expr.subs(sub)), fixed = 0, varying = 0;
+        for (size_t i = 0; i < (is_a<add>(e) ? e.nops() : 1); ++i) {
+            const ex term = is_a<add>(e) ? e.op(i) : e;
+            (per_frequency(term) ? varying : fixed) += term;
+        }
+        for (size_t pass = 0; pass <= m_.constants.size(); ++pass) {
+            ex next = fixed.subs(cdef);
+            if (next.is_equal(fixed)) break;
+            fixed = next;
+        }
+        v.push_back((normal(fixed) + varying).subs(inl_));
         t.push_back("s[" + std::to_string(k) + "]");
     }
+    // the entries and Y values these read, in definition order
+    std::set<ex, ex_is_less> need;
+    for (const ex &e : v) collect_symbols(e, need);
+    for (auto it = r_.yvals.rbegin(); it != r_.yvals.rend(); ++it)
+        if (need.count(it->first)) collect_symbols(it->second, need);
+    std::vector<ex> ev, yv, ys, all = v;
+    std::vector<std::string> et, yt;
+    for (auto &kv : r_.entries)
+        if (need.count(kv.first)) { et.push_back("const ssi_real " + kv.first.get_name()); ev.push_back(kv.second); }
+    for (auto &kv : r_.yvals)
+        if (need.count(kv.first)) {
+            yt.push_back("const ssi_real " + kv.first.get_name());
+            yv.push_back(kv.second);
+            ys.push_back(kv.first);
+        }
+    all.insert(all.end(), ev.begin(), ev.end());
+    all.insert(all.end(), yv.begin(), yv.end());
+    Names n = names_;
+    for (auto &kv : r_.yvals) n[kv.first] = kv.first.get_name();
     os << "static const char *const " << pre_ << "_sigma_names[" << m_.sigmas.size() << "] = {\n";
     for (const SigmaDecl &sd : m_.sigmas) os << "    " << c_string(sd.name) << ",\n";
     os << "};\n\nstatic const char *const " << pre_ << "_sigma_docs[" << m_.sigmas.size() << "] = {\n";
     for (const SigmaDecl &sd : m_.sigmas) os << "    " << c_string(sd.doc) << ",\n";
     os << "};\n\n";
-    std::string rp = read_p(v), rp8;
-    for (size_t a = 0; a < rp.size();) {   // into the inner block
-        size_t e = rp.find('\n', a);
-        rp8 += "    " + rp.substr(a, e + 1 - a);
-        a = e + 1;
-    }
-    body << "{\n    ssi_real c[" << nsig_ << "];\n\n    " << pre_ << "_coef(omega, p, c, 0);\n    {\n" << rp8;
-    for (const HPart &hp : m_.hparts) {
-        names_[hp.s] = hp.s.get_name();
-        body << "        const ssi_real " << hp.s.get_name() << " = c[" << 2 * (hp.i * r_.ns + hp.j) + (hp.imag ? 1 : 0)
-             << "];\n";
-    }
-    FunctionWriter fw(body, names_, "t", st_);
-    fw.block({t, v}, "        ");
-    body << "    }\n}\n";
-    return os.str() + define("sigmas", "/* The model file's sigma lines at omega, read off H (coef). */\n",
+    body << "{\n";
+    if (!uses(all, r_.Omega)) body << "    (void)omega;\n";
+    body << read_p(all);
+    FunctionWriter fw(body, n, "t", st_);
+    if (!ev.empty()) fw.block({et, ev}, "    ");
+    definitions(fw, yt, yv, ys, "    ");
+    fw.block({t, v}, "    ");
+    body << "}\n";
+    return os.str() + define("sigmas", "/* The model file's sigma lines at omega, over H's own expressions. */\n",
                              "(ssi_real omega, const ssi_real *p, ssi_real *s)", body.str(), sigmas_name_);
 }
 

@@ -15,7 +15,6 @@
  *   residual, J, dF/dOmega         376 ->    334
  *   kinematics                      38 ->     32
  *   uneliminated matrices            7 ->      7
- *   sigma lines                     15 ->     15
  */
 #include "ssi_models.h"
 
@@ -391,29 +390,16 @@ static const char *const ssi_dm_rigid_sigma_docs[4] = {
     "sigma_4, eq. (10): torsional, stiffness part",
 };
 
-/* The model file's sigma lines at omega, read off H (coef). */
+/* The model file's sigma lines at omega, over H's own expressions. */
 static void ssi_dm_rigid_sigmas(ssi_real omega, const ssi_real *p, ssi_real *s)
 {
-    ssi_real c[20];
-
-    ssi_dm_rigid_coef(omega, p, c, 0);
-    {
-        const ssi_real in_omega_theta = p[0];
-        const ssi_real in_zeta_x = p[2];
-        const ssi_real in_zeta_theta = p[3];
-        const ssi_real H_im_0_0 = c[1];
-        const ssi_real H_re_0_0 = c[0];
-        const ssi_real H_im_1_1 = c[7];
-        const ssi_real H_re_1_1 = c[6];
-        /* intermediate terms (3) */
-        const ssi_real t0 = SSI_C(1.0)/omega;
-        const ssi_real t1 = SSI_C(1.0)/(omega*omega);
-        const ssi_real t2 = omega*omega;
-        s[0] = (H_im_0_0*t0 - SSI_C(2.0)*in_zeta_x)*t1;
-        s[1] = (H_re_0_0 + t2)*t1;
-        s[2] = H_im_1_1*t0 - SSI_C(2.0)*in_omega_theta*in_zeta_theta;
-        s[3] = H_re_1_1 + t2;
-    }
+    (void)omega;
+    (void)p;
+    /* intermediate terms (0) */
+    s[0] = SSI_C(0.0);
+    s[1] = SSI_C(0.0);
+    s[2] = SSI_C(0.0);
+    s[3] = SSI_C(0.0);
 }
 
 static const char *const ssi_dm_rigid_z_names[4] = {

@@ -17,7 +17,7 @@
  *   residual, J, dF/dOmega         376 ->    334
  *   kinematics                      38 ->     32
  *   uneliminated matrices            9 ->      9
- *   sigma lines                     15 ->     15
+ *   sigma lines                    102 ->     81
  */
 #include "ssi_models.h"
 
@@ -642,29 +642,65 @@ static const char *const ssi_dm_rotary_sigma_docs[4] = {
     "sigma_4, eq. (10): torsional, stiffness part",
 };
 
-/* The model file's sigma lines at omega, read off H (coef). */
+/* The model file's sigma lines at omega, over H's own expressions. */
 static void ssi_dm_rotary_sigmas(ssi_real omega, const ssi_real *p, ssi_real *s)
 {
-    ssi_real c[20];
-
-    ssi_dm_rotary_coef(omega, p, c, 0);
-    {
-        const ssi_real in_omega_theta = p[0];
-        const ssi_real in_zeta_x = p[2];
-        const ssi_real in_zeta_theta = p[3];
-        const ssi_real H_im_0_0 = c[1];
-        const ssi_real H_re_0_0 = c[0];
-        const ssi_real H_im_1_1 = c[7];
-        const ssi_real H_re_1_1 = c[6];
-        /* intermediate terms (3) */
-        const ssi_real t0 = SSI_C(1.0)/omega;
-        const ssi_real t1 = SSI_C(1.0)/(omega*omega);
-        const ssi_real t2 = omega*omega;
-        s[0] = (H_im_0_0*t0 - SSI_C(2.0)*in_zeta_x)*t1;
-        s[1] = (H_re_0_0 + t2)*t1;
-        s[2] = H_im_1_1*t0 - SSI_C(2.0)*in_omega_theta*in_zeta_theta;
-        s[3] = H_re_1_1 + t2;
-    }
+    const ssi_real k_J1 = p[15];
+    const ssi_real k_p = p[21];
+    const ssi_real k_h1 = p[23];
+    const ssi_real k_I1 = p[24];
+    const ssi_real k_Kv = p[31];
+    const ssi_real k_Cv = p[33];
+    const ssi_real k_Kphi = p[34];
+    const ssi_real k_Cphi = p[36];
+    const ssi_real k_Ktheta = p[37];
+    const ssi_real k_Ctheta = p[39];
+    /* intermediate terms (4) */
+    const ssi_real t0 = omega*omega;
+    const ssi_real t1 = -t0;
+    const ssi_real t2 = -k_h1*t0;
+    const ssi_real t3 = -k_J1*t0;
+    const ssi_real er0 = k_Kv + t1;
+    const ssi_real ei0 = k_Cv*omega;
+    const ssi_real er1 = t2;
+    const ssi_real er2 = t1;
+    const ssi_real er4 = t2;
+    const ssi_real er5 = k_Kphi - (k_h1*k_h1)*t0 - k_I1*t0;
+    const ssi_real ei5 = k_Cphi*omega;
+    const ssi_real er6 = t2;
+    const ssi_real er8 = k_Ktheta + t3;
+    const ssi_real ei8 = k_Ctheta*omega;
+    const ssi_real er9 = t3;
+    const ssi_real er10 = t1;
+    const ssi_real er11 = t2;
+    const ssi_real er12 = -k_p*t0;
+    /* intermediate terms (0) */
+    const ssi_real Dr1 = er0*er5 - ei0*ei5 - er1*er4;
+    const ssi_real Di1 = ei0*er5 + ei5*er0;
+    /* intermediate terms (0) */
+    const ssi_real iD1 = SSI_C(1.0)/(Di1*Di1 + Dr1*Dr1);
+    /* intermediate terms (2) */
+    const ssi_real t4 = er2*er5 - er1*er6;
+    const ssi_real t5 = er2*er4 - er0*er6;
+    const ssi_real yr0_0 = (Di1*ei5*er2 + Dr1*t4)*iD1;
+    const ssi_real yi0_0 = (Dr1*ei5*er2 - Di1*t4)*iD1;
+    const ssi_real yr1_0 = -(Dr1*t5 - Di1*ei0*er6)*iD1;
+    const ssi_real yi1_0 = (Di1*t5 + Dr1*ei0*er6)*iD1;
+    const ssi_real Dr2 = er8;
+    const ssi_real Di2 = ei8;
+    /* intermediate terms (0) */
+    const ssi_real iD2 = SSI_C(1.0)/(Di2*Di2 + Dr2*Dr2);
+    /* intermediate terms (0) */
+    const ssi_real yr2_1 = Dr2*er9*iD2;
+    const ssi_real yi2_1 = -Di2*er9*iD2;
+    /* intermediate terms (3) */
+    const ssi_real t6 = SSI_C(1.0)/(omega*omega*omega);
+    const ssi_real t7 = SSI_C(1.0)/(omega*omega);
+    const ssi_real t8 = SSI_C(1.0)/k_p;
+    s[0] = -er10*t6*yi0_0 - er11*t6*yi1_0;
+    s[1] = -er10*t7*yr0_0 - er11*t7*yr1_0;
+    s[2] = -er12*t8*yi2_1/omega;
+    s[3] = -er12*t8*yr2_1;
 }
 
 static const char *const ssi_dm_rotary_z_names[4] = {

@@ -13,7 +13,7 @@
 #include "testutil.h"
 
 static int failures;
-static double worst_sigma, worst_F, worst_out;
+static double worst_sigma, worst_gen, worst_F, worst_out;
 
 /* the suite's seeded RNG (tests/testutil.h), one stream per test */
 static tu_rng rng_ = {0xabcdef};
@@ -71,10 +71,16 @@ static void compare(const ssi_model *lm, const ssi_dmodel *dm, const ssi_inputs 
                 const double sc[4] = {w * w * w / hx, w * w / hx, w / ht, 1.0 / ht};
                 dm->sigmas(w, dp, gs);
                 for (i = 0; i < 4; i++) {
-                    double e = fmax(fabs(gs[i] - s[i]), fabs(gs[i] - ls[i])) * sc[i];
-                    if (e > worst_sigma)
-                        worst_sigma = e;
-                    if (!(e <= 1e-13)) {
+                    /* the lines are generated over H's own expressions, so
+                     * nothing cancels: against the built-in sigma relative
+                     * to sigma itself (0 on a rigid base, exactly) */
+                    double e = fmax(fabs(gs[i] - s[i]) * sc[i],
+                                    fabs(gs[i] - ls[i]) / fmax(fabs(ls[i]), 1e-300));
+                    if (ls[i] == 0.0 && gs[i] == 0.0)
+                        e = fabs(gs[i] - s[i]) * sc[i];
+                    if (e > worst_gen)
+                        worst_gen = e;
+                    if (!(e <= 1e-12)) {
                         failures++;
                         fprintf(stderr, "FAIL %s: generated %s %.17g vs %.17g from H, %.17g "
                                 "built-in (%.3g of |H|)\n", dm->base.name, dm->sigma_names[i],
@@ -170,6 +176,7 @@ int main(void)
         }
     }
     printf("declared vs built-in (paper, rotary, rigid; 31 input sets x 12 points):\n"
-           "  worst sigma (in H, relative to |H|) %.3g, residual+J %.3g, outputs %.3g (relative)\n", worst_sigma, worst_F, worst_out);
+           "  worst sigma (in H, relative to |H|) %.3g, generated sigma lines (relative) %.3g,\n"
+           "  residual+J %.3g, outputs %.3g (relative)\n", worst_sigma, worst_gen, worst_F, worst_out);
     return failures ? 1 : 0;
 }

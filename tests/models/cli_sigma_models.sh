@@ -38,11 +38,11 @@ for w in 0.3 0.9 1.7; do
     paper=$("$ssi" sigma --model paper --omega $w $pt)
     mf0=$("$ssi" sigma --model massive-footing --footing-mass-ratio 0 --omega $w $pt)
     mf=$("$ssi" sigma --model massive-footing --omega $w $pt)
-    # sigma1 is read off Im H_xx by subtracting 2 zeta_x Omega: it keeps
-    # eps |H|/|Omega^3 sigma1| ~ 1e-11 of its digits, so 1e-8 relative
+    # the sigma lines are generated over H's own expressions (no
+    # cancellation): 4e-14 relative measured (models_legacy), 1e-12 here
     for s in sigma1 sigma2 sigma3 sigma4; do
         a=$(col $s "$legacy"); b=$(col $s "$paper")
-        awk -v a="$a" -v b="$b" 'BEGIN { d = a - b; if (d < 0) d = -d; s = a < 0 ? -a : a; exit !(d <= 1e-8 * s + 1e-18) }' \
+        awk -v a="$a" -v b="$b" 'BEGIN { d = a - b; if (d < 0) d = -d; s = a < 0 ? -a : a; exit !(d <= 1e-12 * s) }' \
             && say ok "paper $s = built-in at omega $w ($b)" || say no "paper $s $b vs built-in $a at omega $w"
     done
     if [[ $(tail -1 <<<"$paper") == "$(tail -1 <<<"$mf0")" ]] \
