@@ -24,7 +24,9 @@ endif()
 # Needs the spectrum library (spectrum/peak and the --vary parser).
 if(EXISTS ${CMAKE_SOURCE_DIR}/runtime/host/spectrum.c)
   find_package(OpenMP COMPONENTS C)
-  target_sources(ssi PRIVATE runtime/host/cmd_study.c runtime/host/study.c)
+  target_sources(ssi PRIVATE runtime/host/cmd_study.c runtime/host/study.c
+                           runtime/host/study_emit.c runtime/host/study_opts.c
+                           runtime/host/dm_study.c)
   target_compile_definitions(ssi PRIVATE SSI_HAVE_CMD_STUDY=1)
   if(OpenMP_C_FOUND)
     target_link_libraries(ssi PRIVATE OpenMP::OpenMP_C)

@@ -71,6 +71,8 @@ target_compile_options(test_foundation PRIVATE ${SSI_WARN} -Werror)
 add_test(NAME foundation_pinned COMMAND test_foundation)
 add_test(NAME models_spectrum_cli
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/models/cli_spectrum_models.sh $<TARGET_FILE:ssi>)
+add_test(NAME models_study_cli
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/models/cli_study_models.sh $<TARGET_FILE:ssi>)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/models/cli_models.sh)
   add_test(NAME models_cli
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/models/cli_models.sh $<TARGET_FILE:ssi>)

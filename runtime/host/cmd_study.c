@@ -9,36 +9,20 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
-#include <unistd.h>
 
 #include "commands.h"
+#include "declared_cli.h"
+#include "dm_study.h"
 #include "hb_commands.h"
 #include "options.h"
 #include "output.h"
 #include "spectrum.h"
 #include "study.h"
+#include "study_emit.h"
+#include "study_opts.h"
 
-enum {
-    OPT_VARY = SSI_OPT_USER,
-    OPT_WHAT,
-    OPT_GRID,
-    OPT_OMEGA_MIN,
-    OPT_OMEGA_MAX,
-    OPT_SHARD,
-    OPT_OUTPUT,
-    OPT_ALLOW_PARTIAL,
-    OPT_THREADS,
-    OPT_WINDOW,
-    OPT_HARMONICS,
-    OPT_ODD,
-    OPT_HELP = 'h'
-};
-
-enum { WHAT_PEAK, WHAT_SPECTRUM };
-
-/* Default reorder window, in cases per thread. */
-#define WINDOW_PER_THREAD 16
+/* --help, and the options of study_opts.h from OPT_BASE up. */
+enum { OPT_BASE = SSI_OPT_USER, OPT_HELP = 'h' };
 
 static void usage(FILE *fp)
 {
@@ -86,54 +70,26 @@ static void usage(FILE *fp)
 typedef struct study_args {
     ssi_cli_model mo;        /* base model, not finished                  */
     ssi_study st;
-    int what;
-    int have_grid;
-    const char *grid_arg;
-    ssi_grid grid;
-    double omega_min, omega_max;
-    const char *omin_arg, *omax_arg;
-    int have_shard;
-    ssi_shard shard;
-    const char *output;
-    int allow_partial;
-    long threads, window;
-    long harmonics;          /* > 1: harmonic balance (hb_commands.h)      */
-    int odd;
+    ssi_study_opts o;
 } study_args;
 
 /* Returns -1 to go on, else the exit status. */
 static int parse_args(int argc, char **argv, study_args *a)
 {
-    static const struct option extra[] = {
-        {"vary", required_argument, NULL, OPT_VARY},
-        {"what", required_argument, NULL, OPT_WHAT},
-        {"grid", required_argument, NULL, OPT_GRID},
-        {"omega-min", required_argument, NULL, OPT_OMEGA_MIN},
-        {"omega-max", required_argument, NULL, OPT_OMEGA_MAX},
-        {"shard", required_argument, NULL, OPT_SHARD},
-        {"harmonics", required_argument, NULL, OPT_HARMONICS},
-        {"odd", no_argument, NULL, OPT_ODD},
-        {"output", required_argument, NULL, OPT_OUTPUT},
-        {"allow-partial", no_argument, NULL, OPT_ALLOW_PARTIAL},
-        {"threads", required_argument, NULL, OPT_THREADS},
-        {"window", required_argument, NULL, OPT_WINDOW},
-        {"help", no_argument, NULL, OPT_HELP},
-        {NULL, 0, NULL, 0}
-    };
-    struct option longopts[SSI_OPT_MODEL_COUNT + 14];
+    struct option extra[SSI_STUDY_NOPT + 2];
+    struct option longopts[SSI_OPT_MODEL_COUNT + SSI_STUDY_NOPT + 2];
     /* --vary texts are checked against the model options only after the
      * loop (a --chi may follow a --vary chi=...). */
     const char *vary_arg[SSI_STUDY_MAX_VARY + 1];
     ssi_vary *vary;
-    int nvary = 0, c, i;
+    int nvary = 0, c, i, rc;
     ssi_cli_model check;
 
     memset(a, 0, sizeof *a);
-    a->what = WHAT_PEAK;
-    a->harmonics = 1;
-    a->omega_min = SSI_SPEC_OMEGA_MIN;
-    a->omega_max = SSI_SPEC_OMEGA_MAX;
-    a->output = "-";
+    ssi_study_opts_init(&a->o);
+    ssi_study_longopts(extra, OPT_BASE);
+    extra[SSI_STUDY_NOPT] = (struct option){"help", no_argument, NULL, OPT_HELP};
+    extra[SSI_STUDY_NOPT + 1] = (struct option){NULL, 0, NULL, 0};
     ssi_study_init(&a->st);
     if (ssi_opt_longopts(longopts, sizeof longopts / sizeof longopts[0],
                          extra) < 0) {
@@ -154,7 +110,7 @@ static int parse_args(int argc, char **argv, study_args *a)
             free(vary);
             usage(stdout);
             return ssi_stdout_finish("ssi", SSI_EXIT_OK);
-        case OPT_VARY:
+        case OPT_BASE + SSI_STUDY_OPT_VARY:
             if (nvary >= SSI_STUDY_MAX_VARY) {
                 ssi_opt_error("--vary: invalid value '%s': at most %d --vary "
                               "options", optarg, SSI_STUDY_MAX_VARY);
@@ -167,87 +123,19 @@ static int parse_args(int argc, char **argv, study_args *a)
             }
             vary_arg[nvary++] = optarg;
             break;
-        case OPT_WHAT:
-            if (strcmp(optarg, "peak") == 0) {
-                a->what = WHAT_PEAK;
-            } else if (strcmp(optarg, "spectrum") == 0) {
-                a->what = WHAT_SPECTRUM;
-            } else {
-                ssi_opt_error("--what: invalid value '%s': expected peak or "
-                              "spectrum", optarg);
-                free(vary);
-                return SSI_EXIT_USAGE;
-            }
-            break;
-        case OPT_GRID:
-            if (ssi_parse_grid("grid", optarg, &a->grid) != 0) {
-                free(vary);
-                return SSI_EXIT_USAGE;
-            }
-            a->have_grid = 1;
-            a->grid_arg = optarg;
-            break;
-        case OPT_OMEGA_MIN:
-            if (ssi_opt_number("omega-min", optarg, 0.0, 0, INFINITY, 0,
-                               &a->omega_min) != 0) {
-                free(vary);
-                return SSI_EXIT_USAGE;
-            }
-            a->omin_arg = optarg;
-            break;
-        case OPT_OMEGA_MAX:
-            if (ssi_opt_number("omega-max", optarg, 0.0, 0, INFINITY, 0,
-                               &a->omega_max) != 0) {
-                free(vary);
-                return SSI_EXIT_USAGE;
-            }
-            a->omax_arg = optarg;
-            break;
-        case OPT_SHARD:
-            if (ssi_parse_shard("shard", optarg, &a->shard) != 0) {
-                free(vary);
-                return SSI_EXIT_USAGE;
-            }
-            a->have_shard = 1;
-            break;
-        case OPT_HARMONICS:
-            if (ssi_hb_opt_harmonics(optarg, &a->harmonics) != 0) {
-                free(vary);
-                return SSI_EXIT_USAGE;
-            }
-            break;
-        case OPT_ODD:
-            a->odd = 1;
-            break;
-        case OPT_THREADS:
-            if (ssi_opt_integer("threads", optarg, 1, 1024, &a->threads) != 0) {
-                free(vary);
-                return SSI_EXIT_USAGE;
-            }
-            break;
-        case OPT_WINDOW:
-            if (ssi_opt_integer("window", optarg, 1, 1000000L, &a->window) != 0) {
-                free(vary);
-                return SSI_EXIT_USAGE;
-            }
-            break;
-        case OPT_OUTPUT:
-            if (optarg[0] == '\0') {
-                ssi_opt_error("--output: invalid value '': expected a file "
-                              "name or '-'");
-                free(vary);
-                return SSI_EXIT_USAGE;
-            }
-            a->output = optarg;
-            break;
-        case OPT_ALLOW_PARTIAL:
-            a->allow_partial = 1;
-            break;
         case '?':
         case ':':
             free(vary);
             return ssi_opt_bad_getopt("study", c, argv, longopts);
         default:
+            if (c > OPT_BASE && c < OPT_BASE + SSI_STUDY_NOPT) {
+                rc = ssi_study_opt(c - OPT_BASE, optarg, &a->o);
+                if (rc != 0) {
+                    free(vary);
+                    return rc;
+                }
+                break;
+            }
             switch (ssi_opt_model(c, optarg, &a->mo)) {
             case 1:
                 break;
@@ -274,15 +162,7 @@ static int parse_args(int argc, char **argv, study_args *a)
             return SSI_EXIT_USAGE;
         }
     free(vary);
-    if (ssi_hb_opt_check("study", a->harmonics, a->odd) != 0)
-        return SSI_EXIT_USAGE;
-    if (a->have_grid && a->what != WHAT_SPECTRUM) {
-        ssi_opt_error("--grid: invalid value '%s': only with --what spectrum",
-                      a->grid_arg);
-        return SSI_EXIT_USAGE;
-    }
-    if (ssi_spec_check_range(a->have_grid, a->grid_arg, a->omin_arg, a->omax_arg,
-                             a->omega_min, a->omega_max) != SSI_EXIT_OK)
+    if (ssi_study_opts_check(&a->o) != 0)
         return SSI_EXIT_USAGE;
     /* The fixed options on their own (a bad --nu is reported as such)... */
     check = a->mo;
@@ -302,12 +182,6 @@ typedef struct study_ctx {
     const study_args *a;
     ssi_spec_opts so;
     int csv_flags;
-    /* emission */
-    FILE *fp;
-    long done, total, failures;
-    int first_fail;
-    int progress;
-    double last_progress, t_start;
 } study_ctx;
 
 static void put_num(FILE *fp, double x)
@@ -376,7 +250,7 @@ static void hb_header(const study_args *a, FILE *fp, int flags)
 
     /* validated in ssi_cmd_study: the variant has its declared model */
     if (ssi_opt_model_finish(&mk) != 0 || ssi_hb_variant_model("study", &mk, &dm, dp) != 0 ||
-        ssi_hb_spec_open(&hs, fp, dm, dp, (int)a->harmonics, a->odd, flags) != 0)
+        ssi_hb_spec_open(&hs, fp, dm, dp, (int)a->o.harmonics, a->o.odd, flags) != 0)
         return;
     ssi_hb_spec_header(&hs);
     ssi_hb_spec_close(&hs);
@@ -393,7 +267,7 @@ static int hb_peak_case(const study_args *a, const ssi_cli_model *mk, const ssi_
 
     rc = ssi_hb_variant_model("study", mk, &dm, dp) != 0
              ? SSI_EBADMODEL
-             : ssi_peak_hb_ductility(mk->model, mk->p, dm, dp, so, (int)a->harmonics, a->odd,
+             : ssi_peak_hb_ductility(mk->model, mk->p, dm, dp, so, (int)a->o.harmonics, a->o.odd,
                                      &ph);
     ok = rc == SSI_SUCCESS;
     for (e = 0; ok && e < 2; e++)
@@ -423,7 +297,7 @@ static int work_case(long j, char **buf, size_t *len, void *user)
 {
     const study_ctx *x = (const study_ctx *)user;
     const study_args *a = x->a;
-    const long c = a->have_shard ? ssi_shard_case(&a->shard, j) : j;
+    const long c = ssi_study_opts_case(&a->o, j);
     ssi_cli_model mk;
     ssi_study_text text;
     FILE *fp;
@@ -439,10 +313,10 @@ static int work_case(long j, char **buf, size_t *len, void *user)
         fclose(fp);
         return SSI_EBADPARAM;
     }
-    if (a->what == WHAT_PEAK && a->harmonics > 1) {
+    if (a->o.what == SSI_STUDY_PEAK && a->o.harmonics > 1) {
         put_key(fp, &a->st, c);
         rc = hb_peak_case(a, &mk, &x->so, fp);
-    } else if (a->what == WHAT_SPECTRUM && a->harmonics > 1) {
+    } else if (a->o.what == SSI_STUDY_SPECTRUM && a->o.harmonics > 1) {
         struct hb_row_ctx hx;
         const ssi_dmodel *dm;
         ssi_real dp[SSI_DM_NP_MAX];
@@ -451,12 +325,12 @@ static int work_case(long j, char **buf, size_t *len, void *user)
         hx.st = &a->st;
         hx.c = c;
         if (ssi_hb_variant_model("study", &mk, &dm, dp) != 0 ||
-            ssi_hb_spec_open(&hx.hs, fp, dm, dp, (int)a->harmonics, a->odd, x->csv_flags) != 0) {
+            ssi_hb_spec_open(&hx.hs, fp, dm, dp, (int)a->o.harmonics, a->o.odd, x->csv_flags) != 0) {
             fclose(fp);
             return SSI_EBADMODEL;
         }
-        if (a->have_grid)
-            rc = ssi_spectrum_grid(mk.model, mk.p, &x->so, NULL, &a->grid, hb_row_cb, &hx, &sum);
+        if (a->o.have_grid)
+            rc = ssi_spectrum_grid(mk.model, mk.p, &x->so, NULL, &a->o.grid, hb_row_cb, &hx, &sum);
         else
             rc = ssi_spectrum_cont(mk.model, mk.p, &x->so, NULL, hb_row_cb, &hx, &sum);
         if (rc == SSI_SUCCESS && sum.failures > 0)
@@ -464,7 +338,7 @@ static int work_case(long j, char **buf, size_t *len, void *user)
         if (rc == SSI_SUCCESS && hx.hs.failures > 0)
             rc = hx.hs.first_status;
         ssi_hb_spec_close(&hx.hs);
-    } else if (a->what == WHAT_PEAK) {
+    } else if (a->o.what == SSI_STUDY_PEAK) {
         ssi_peak pk;
         int ok;
 
@@ -494,8 +368,8 @@ static int work_case(long j, char **buf, size_t *len, void *user)
         rx.st = &a->st;
         rx.c = c;
         rx.flags = x->csv_flags;
-        if (a->have_grid)
-            rc = ssi_spectrum_grid(mk.model, mk.p, &x->so, NULL, &a->grid,
+        if (a->o.have_grid)
+            rc = ssi_spectrum_grid(mk.model, mk.p, &x->so, NULL, &a->o.grid,
                                    spec_row_cb, &rx, &sum);
         else
             rc = ssi_spectrum_cont(mk.model, mk.p, &x->so, NULL, spec_row_cb,
@@ -509,67 +383,23 @@ static int work_case(long j, char **buf, size_t *len, void *user)
     return rc;
 }
 
-static double now_wall(void)
-{
-    struct timespec ts;
-
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static void draw_progress(study_ctx *x, int final)
-{
-    const int width = 30;
-    double frac = x->total > 0 ? (double)x->done / (double)x->total : 1.0;
-    int fill = (int)(frac * width + 0.5), i;
-    double el = now_wall() - x->t_start;
-
-    fputs("\rssi study: [", stderr);
-    for (i = 0; i < width; i++)
-        fputc(i < fill ? '#' : ' ', stderr);
-    fprintf(stderr, "] %ld/%ld cases, %.0f s", x->done, x->total, el);
-    if (x->done > 0 && !final)
-        fprintf(stderr, ", ~%.0f s left  ",
-                el / (double)x->done * (double)(x->total - x->done));
-    else
-        fputs("            ", stderr);
-    if (final)
-        fputc('\n', stderr);
-    fflush(stderr);
-}
-
-static int sink_case(long j, int status, const char *buf, size_t len,
-                     void *user)
-{
-    study_ctx *x = (study_ctx *)user;
-    double t;
-
-    (void)j;
-    if (len > 0 && fwrite(buf, 1, len, x->fp) != len)
-        return 1;
-    if (status != SSI_SUCCESS) {
-        if (x->failures++ == 0)
-            x->first_fail = status;
-    }
-    x->done++;
-    if (x->progress) {
-        t = now_wall();
-        if (t - x->last_progress >= 0.1) {
-            x->last_progress = t;
-            draw_progress(x, 0);
-        }
-    }
-    return ferror(x->fp) ? 1 : 0;
-}
-
 int ssi_cmd_study(int argc, char **argv)
 {
     study_args a;
     study_ctx x;
+    ssi_study_emit em;
     ssi_out out;
     long c, count;
-    int rc, threads, i;
+    int rc, i;
 
+    {
+        const char *declared = ssi_dm_cli_model_arg(argc, argv);
+
+        if (declared == NULL)
+            declared = ssi_dm_cli_variant_alias(argc, argv);
+        if (declared != NULL)
+            return ssi_stdout_finish("ssi", ssi_dm_cmd_study(declared, argc, argv));
+    }
     rc = parse_args(argc, argv, &a);
     if (rc >= 0)
         return rc;
@@ -584,55 +414,32 @@ int ssi_cmd_study(int argc, char **argv)
 
         if (ssi_study_case_model(&a.st, c, &a.mo, &mk, &text) != 0)
             return SSI_EXIT_USAGE;
-        if (a.harmonics > 1 && ssi_hb_variant_model("study", &mk, &dm, dp) != 0)
+        if (a.o.harmonics > 1 && ssi_hb_variant_model("study", &mk, &dm, dp) != 0)
             return SSI_EXIT_USAGE;
     }
-    count = a.have_shard ? ssi_shard_size(&a.shard, a.st.ncases)
-                         : a.st.ncases;
+    count = ssi_study_opts_count(&a.o, a.st.ncases);
 
     memset(&x, 0, sizeof x);
     x.a = &a;
     ssi_spec_opts_default(&x.so);
-    x.so.omega_min = a.omega_min;
-    x.so.omega_max = a.omega_max;
-    x.csv_flags = a.have_grid ? SSI_CSV_BRANCH
+    x.so.omega_min = a.o.omega_min;
+    x.so.omega_max = a.o.omega_max;
+    x.csv_flags = a.o.have_grid ? SSI_CSV_BRANCH
                               : (SSI_CSV_BRANCH | SSI_CSV_KIND);
-    x.total = count;
-    x.first_fail = SSI_SUCCESS;
-    x.progress = isatty(STDERR_FILENO);
-    x.t_start = x.last_progress = now_wall();
-    threads = a.threads > 0 ? (int)a.threads : ssi_study_default_threads();
 
-    if (ssi_out_open(&out, a.output) != 0)
+    if (ssi_out_open(&out, a.o.output) != 0)
         return SSI_EXIT_FAILURE;
-    x.fp = out.fp;
-    fputs("case,", x.fp);
+    fputs("case,", out.fp);
     for (i = 0; i < a.st.nvary; i++)
-        fprintf(x.fp, "%s,", a.st.vary[i].name);
-    if (a.what == WHAT_PEAK)
-        fputs(a.harmonics > 1 ? "mu1,omega_mu1,mu2,omega_mu2,top_harmonic,hb_failed,status\n"
-                              : "mu1,omega_mu1,mu2,omega_mu2,status\n", x.fp);
-    else if (a.harmonics > 1)
-        hb_header(&a, x.fp, x.csv_flags);
+        fprintf(out.fp, "%s,", a.st.vary[i].name);
+    if (a.o.what == SSI_STUDY_PEAK)
+        fputs(a.o.harmonics > 1 ? "mu1,omega_mu1,mu2,omega_mu2,top_harmonic,hb_failed,status\n"
+                              : "mu1,omega_mu1,mu2,omega_mu2,status\n", out.fp);
+    else if (a.o.harmonics > 1)
+        hb_header(&a, out.fp, x.csv_flags);
     else
-        ssi_spec_write_header(x.fp, a.mo.model, x.csv_flags);
+        ssi_spec_write_header(out.fp, a.mo.model, x.csv_flags);
 
-    rc = ssi_study_run(count, a.window > 0 ? (int)a.window
-                                           : WINDOW_PER_THREAD * threads,
-                       threads, work_case, sink_case, &x);
-    if (x.progress)
-        draw_progress(&x, 1);
-    if (rc != 0 || ferror(x.fp)) {
-        ssi_out_fail(&out);
-        return SSI_EXIT_FAILURE;
-    }
-    if (ssi_out_commit(&out) != 0)
-        return SSI_EXIT_FAILURE;
-    if (x.failures > 0) {
-        ssi_opt_error("study: %ld of %ld cases did not converge (first: %s)%s",
-                      x.failures, count, ssi_status_name(x.first_fail),
-                      a.allow_partial ? "" : "; see the status column");
-        return a.allow_partial ? SSI_EXIT_OK : SSI_EXIT_NOCONV;
-    }
-    return SSI_EXIT_OK;
+    rc = ssi_study_stream(count, (int)a.o.window, (int)a.o.threads, work_case, &x, out.fp, &em);
+    return ssi_study_finish(&out, rc, &em, a.o.allow_partial);
 }

@@ -32,6 +32,8 @@ typedef struct dm_args {
     const char *hout;          /* solve: --harmonics-out FILE, or NULL        */
     const ssi_dm_extra *x;     /* non-NULL: the caller's options instead of
                                   --omega or the range                       */
+    const char **given;        /* nullable: each input's option text, NULL
+                                  where the default applies                 */
 } dm_args;
 
 const char *ssi_dm_cli_model_arg(int argc, char **argv)
@@ -47,6 +49,27 @@ const char *ssi_dm_cli_model_arg(int argc, char **argv)
             return argv[i] + 8;
     }
     return NULL;
+}
+
+const char *ssi_dm_cli_variant_alias(int argc, char **argv)
+{
+    const char *v = NULL;
+    int i;
+
+    for (i = 1; i < argc; ++i) {
+        if (strcmp(argv[i], "--") == 0)
+            break;
+        if (strcmp(argv[i], "--variant") == 0 && i + 1 < argc)
+            v = argv[i + 1];
+        else if (strncmp(argv[i], "--variant=", 10) == 0)
+            v = argv[i] + 10;
+    }
+    if (v == NULL || ssi_dm_find(v) == NULL)
+        return NULL;
+    for (i = 0; i < ssi_model_count; ++i)
+        if (ssi_models[i] != NULL && strcmp(ssi_models[i]->name, v) == 0)
+            return NULL;
+    return v;
 }
 
 static void print_models(FILE *fp)
@@ -82,6 +105,24 @@ static void format_range(char *buf, size_t len, const ssi_dmodel *m, int i)
     format_end(lo, sizeof lo, m, s->lo_ref, s->lo);
     format_end(hi, sizeof hi, m, s->hi_ref, s->hi);
     snprintf(buf, len, "%c%s, %s%c", s->lo_closed ? '[' : '(', lo, hi, s->hi_closed ? ']' : ')');
+}
+
+void ssi_dm_cli_range_text(const ssi_dmodel *m, const double *in, int i, char *buf,
+                           size_t len)
+{
+    char range[160], lo[64], hi[64];
+    double l, h;
+    int lc, hc;
+
+    format_range(range, sizeof range, m, i);
+    if (in == NULL) {
+        snprintf(buf, len, "%s", range);
+        return;
+    }
+    ssi_dm_range(m, in, i, &l, &lc, &h, &hc);
+    format_end(lo, sizeof lo, m, -1, l);
+    format_end(hi, sizeof hi, m, -1, h);
+    snprintf(buf, len, "%s (here %c%s, %s%c)", range, lc ? '[' : '(', lo, hi, hc ? ']' : ')');
 }
 
 static void usage(const ssi_dmodel *m, const dm_args *a, FILE *fp)
@@ -129,7 +170,7 @@ static void usage(const ssi_dmodel *m, const dm_args *a, FILE *fp)
  * exit status. */
 static int parse(const ssi_dmodel *m, int argc, char **argv, dm_args *a, double *in)
 {
-    struct option opts[SSI_DM_NIN_MAX + SSI_DM_EXTRA_MAX + 9];
+    struct option opts[SSI_DM_NIN_MAX + SSI_DM_EXTRA_MAX + 10];
     const char *given[SSI_DM_NIN_MAX];
     int i, code, have_omega = 0, nx = 0;
 
@@ -141,6 +182,7 @@ static int parse(const ssi_dmodel *m, int argc, char **argv, dm_args *a, double 
         given[i] = NULL;
     }
     opts[i++] = (struct option){"model", required_argument, NULL, DM_OPT_MODEL};
+    opts[i++] = (struct option){"variant", required_argument, NULL, DM_OPT_MODEL};
     if (a->x != NULL) {
         for (nx = 0; nx < SSI_DM_EXTRA_MAX && a->x->opts[nx].name != NULL; ++nx)
             opts[i++] = a->x->opts[nx];
@@ -165,8 +207,14 @@ static int parse(const ssi_dmodel *m, int argc, char **argv, dm_args *a, double 
             usage(m, a, stdout);
             return SSI_EXIT_OK;
         }
-        if (code == DM_OPT_MODEL)
+        if (code == DM_OPT_MODEL) {
+            if (ssi_dm_find(optarg) != m) {
+                ssi_opt_error("%s: invalid value '%s' for --model/--variant: model %s is "
+                              "already selected", a->cmd, optarg, m->base.name);
+                return SSI_EXIT_USAGE;
+            }
             continue;
+        }
         if (a->x != NULL && code >= SSI_DM_OPT_EXTRA && code < DM_OPT_MODEL) {
             int rc = a->x->handle(code, optarg, a->x->ctx);
             if (rc != 0)
@@ -233,21 +281,18 @@ static int parse(const ssi_dmodel *m, int argc, char **argv, dm_args *a, double 
                       a->omax, a->omin);
         return SSI_EXIT_USAGE;
     }
+    if (a->given != NULL)
+        for (i = 0; i < m->n_in; ++i)
+            a->given[i] = given[i];
     {
         int bad = 0;
         if (ssi_dm_validate(m, in, &bad) != SSI_SUCCESS) {
-            char range[160], lo[64], hi[64], val[40];
-            double l, h;
-            int lc, hc;
+            char range[200], val[40];
 
-            format_range(range, sizeof range, m, bad);
-            ssi_dm_range(m, in, bad, &l, &lc, &h, &hc);
-            format_end(lo, sizeof lo, m, -1, l);
-            format_end(hi, sizeof hi, m, -1, h);
+            ssi_dm_cli_range_text(m, in, bad, range, sizeof range);
             ssi_opt_format_double(val, sizeof val, in[bad]);
-            ssi_opt_error("--%s: invalid value '%s': expected a number in %s (here %c%s, %s%c)",
-                          m->inputs[bad].name, given[bad] ? given[bad] : val, range, lc ? '[' : '(',
-                          lo, hi, hc ? ']' : ')');
+            ssi_opt_error("--%s: invalid value '%s': expected a number in %s",
+                          m->inputs[bad].name, given[bad] ? given[bad] : val, range);
             return SSI_EXIT_USAGE;
         }
     }
@@ -276,7 +321,13 @@ const ssi_dmodel *ssi_dm_cli_find(const char *name)
 int ssi_dm_cli_parse(const ssi_dmodel *m, const char *cmd, int argc, char **argv,
                      const ssi_dm_extra *x, double *in)
 {
-    dm_args a = {cmd, 0, 0.0, 0.0, 0.0, 1, 0, NULL, x};
+    return ssi_dm_cli_parse_given(m, cmd, argc, argv, x, in, NULL);
+}
+
+int ssi_dm_cli_parse_given(const ssi_dmodel *m, const char *cmd, int argc, char **argv,
+                           const ssi_dm_extra *x, double *in, const char **given)
+{
+    dm_args a = {cmd, 0, 0.0, 0.0, 0.0, 1, 0, NULL, x, given};
 
     return parse(m, argc, argv, &a, in);
 }
@@ -286,12 +337,12 @@ void ssi_dm_cli_model_names(FILE *fp)
     print_models(fp);
 }
 
-static void put_number(double x)
+static void fput_number(FILE *fp, double x)
 {
     char buf[40];
 
     ssi_opt_format_double(buf, sizeof buf, x);
-    fputs(buf, stdout);
+    fputs(buf, fp);
 }
 
 /* The harmonic-balance rows of `ssi solve --harmonics H` from the KB
@@ -337,7 +388,7 @@ int ssi_dm_cmd_solve(const char *name, int argc, char **argv)
 {
     const ssi_dmodel *m = ssi_dm_cli_find(name);
     double in[SSI_DM_NIN_MAX], omega, reached;
-    dm_args a = {"solve", 0, 0.0, 0.0, 0.0, 1, 0, NULL, NULL};
+    dm_args a = {"solve", 0, 0.0, 0.0, 0.0, 1, 0, NULL, NULL, NULL};
     ssi_real p[SSI_DM_NP_MAX], z[SSI_NZ_MAX], out[SSI_DM_NOUT_MAX];
     int rc, bad = 0, halvings = 0, i, st;
 
@@ -365,11 +416,11 @@ int ssi_dm_cmd_solve(const char *name, int argc, char **argv)
     for (i = 0; i < m->nout; ++i)
         printf(",%s", m->outputs[i].name);
     puts(",status");
-    put_number(omega);
+    fput_number(stdout, omega);
     for (i = 0; i < m->nout; ++i) {
         fputc(',', stdout);
         if (st == SSI_SUCCESS)
-            put_number(out[i]);
+            fput_number(stdout, out[i]);
     }
     printf(",%s\n", ssi_status_name(st));
     if (st == SSI_SUCCESS)
@@ -382,17 +433,69 @@ int ssi_dm_cmd_solve(const char *name, int argc, char **argv)
     return SSI_EXIT_NOCONV;
 }
 
+void ssi_dm_peak_header(FILE *fp, const ssi_dmodel *m, int H)
+{
+    int e;
+
+    for (e = 0; e < m->base.ne; e++)
+        fprintf(fp, "%smu%d,omega_mu%d", e ? "," : "", e + 1, e + 1);
+    fputs(H > 1 ? ",top_harmonic,hb_failed,status\n" : ",status\n", fp);
+}
+
+int ssi_dm_peak_row(FILE *fp, const ssi_dmodel *m, const ssi_real *p, const ssi_spec_opts *so,
+                    int H, int odd)
+{
+    ssi_peak pk;
+    ssi_peak_hb ph;
+    int rc, e, ok;
+    double top = NAN;
+
+    if (H > 1) {
+        /* the true peaks of the HB orbits (hb_commands.h) */
+        rc = ssi_peak_hb_ductility(&m->base, p, m, p, so, H, odd, &ph);
+        memset(&pk, 0, sizeof pk);
+        for (e = 0; e < m->base.ne; e++) {
+            pk.mu[e] = ph.mu[e];
+            pk.omega[e] = ph.omega[e];
+            top = e ? fmax(top, ph.top[e]) : ph.top[e];
+        }
+    } else {
+        rc = ssi_peak_ductility(&m->base, p, so, &pk);
+    }
+    ok = rc == SSI_SUCCESS;
+    for (e = 0; ok && e < m->base.ne; e++)
+        ok = isfinite(pk.mu[e]) && isfinite(pk.omega[e]);
+    for (e = 0; e < m->base.ne; e++) {
+        if (e)
+            fputc(',', fp);
+        if (ok)
+            fput_number(fp, pk.mu[e]);
+        fputc(',', fp);
+        if (ok)
+            fput_number(fp, pk.omega[e]);
+    }
+    if (H > 1) {
+        fputc(',', fp);
+        if (ok && isfinite(top))
+            fput_number(fp, top);
+        fputc(',', fp);
+        if (ok)
+            fprintf(fp, "%d", ph.hb_failures);
+    }
+    if (rc == SSI_SUCCESS && !ok)
+        rc = SSI_ENONFINITE;
+    fprintf(fp, ",%s\n", ssi_status_name(rc));
+    return rc;
+}
+
 int ssi_dm_cmd_peak(const char *name, int argc, char **argv)
 {
     const ssi_dmodel *m = ssi_dm_cli_find(name);
     double in[SSI_DM_NIN_MAX];
     ssi_real p[SSI_DM_NP_MAX];
     ssi_spec_opts so;
-    ssi_peak pk;
-    ssi_peak_hb ph;
     dm_args a;
-    int rc, e, bad = 0, ok;
-    double top = NAN;
+    int rc, bad = 0;
 
     if (m == NULL)
         return SSI_EXIT_USAGE;
@@ -420,45 +523,9 @@ int ssi_dm_cmd_peak(const char *name, int argc, char **argv)
     }
     so.omega_min = a.omin;
     so.omega_max = a.omax;
-    if (a.harmonics > 1) {
-        /* the true peaks of the HB orbits (hb_commands.h) */
-        rc = ssi_peak_hb_ductility(&m->base, p, m, p, &so, (int)a.harmonics, a.odd, &ph);
-        memset(&pk, 0, sizeof pk);
-        for (e = 0; e < m->base.ne; e++) {
-            pk.mu[e] = ph.mu[e];
-            pk.omega[e] = ph.omega[e];
-            top = e ? fmax(top, ph.top[e]) : ph.top[e];
-        }
-    } else {
-        rc = ssi_peak_ductility(&m->base, p, &so, &pk);
-    }
-    ok = rc == SSI_SUCCESS;
-    for (e = 0; ok && e < m->base.ne; e++)
-        ok = isfinite(pk.mu[e]) && isfinite(pk.omega[e]);
-    for (e = 0; e < m->base.ne; e++)
-        printf("%smu%d,omega_mu%d", e ? "," : "", e + 1, e + 1);
-    puts(a.harmonics > 1 ? ",top_harmonic,hb_failed,status" : ",status");
-    for (e = 0; e < m->base.ne; e++) {
-        if (e)
-            fputc(',', stdout);
-        if (ok)
-            put_number(pk.mu[e]);
-        fputc(',', stdout);
-        if (ok)
-            put_number(pk.omega[e]);
-    }
-    if (a.harmonics > 1) {
-        fputc(',', stdout);
-        if (ok && isfinite(top))
-            put_number(top);
-        fputc(',', stdout);
-        if (ok)
-            printf("%d", ph.hb_failures);
-    }
-    if (rc == SSI_SUCCESS && !ok)
-        rc = SSI_ENONFINITE;
-    printf(",%s\n", ssi_status_name(rc));
-    if (ok)
+    ssi_dm_peak_header(stdout, m, (int)a.harmonics);
+    rc = ssi_dm_peak_row(stdout, m, p, &so, (int)a.harmonics, a.odd);
+    if (rc == SSI_SUCCESS)
         return SSI_EXIT_OK;
     ssi_opt_error("peak: %s: %s", ssi_status_name(rc), ssi_strerror(rc));
     return SSI_EXIT_NOCONV;

@@ -9,10 +9,16 @@
 #include <getopt.h>
 #include <stdio.h>
 
+#include "spectrum.h"
 #include "ssi_declared.h"
 
 /* The NAME of a --model NAME (or --model=NAME) in argv, else NULL. */
 const char *ssi_dm_cli_model_arg(int argc, char **argv);
+
+/* --variant stays an alias of --model: the NAME of a --variant NAME that
+ * is a declared model but no built-in variant (those keep their own
+ * path), else NULL. */
+const char *ssi_dm_cli_variant_alias(int argc, char **argv);
 
 /* `ssi solve --model NAME --omega W [--INPUT VALUE ...]`: the model's
  * named outputs at W, continued up from the quasi-static end.  Returns the
@@ -51,6 +57,23 @@ typedef struct ssi_dm_extra {
  * exit status (SSI_EXIT_OK after --help). */
 int ssi_dm_cli_parse(const ssi_dmodel *m, const char *cmd, int argc, char **argv,
                      const ssi_dm_extra *x, double *in);
+
+/* The same, and given[m->n_in] (nullable): each input's option text,
+ * NULL where the default applies. */
+int ssi_dm_cli_parse_given(const ssi_dmodel *m, const char *cmd, int argc, char **argv,
+                           const ssi_dm_extra *x, double *in, const char **given);
+
+/* "[0, omega-theta) (here [0, 2))": the valid range of input i of m at the
+ * other inputs in[] (NULL: "[0, omega-theta)"), for a message. */
+void ssi_dm_cli_range_text(const ssi_dmodel *m, const double *in, int i, char *buf,
+                           size_t len);
+
+/* The columns of `ssi peak --model` (H > 1: harmonic balance) and one row
+ * of them for the constants p over so's range; returns the ssi_status
+ * (its status column). */
+void ssi_dm_peak_header(FILE *fp, const ssi_dmodel *m, int H);
+int ssi_dm_peak_row(FILE *fp, const ssi_dmodel *m, const ssi_real *p, const ssi_spec_opts *so,
+                    int H, int odd);
 
 /* Continuation of `ssi solve` (ssi.c), for any model. */
 int ssi_solve_continuation(const ssi_model *m, const ssi_real *p, double omega,

@@ -92,6 +92,70 @@ static void put(FILE *fp, double x)
     }
 }
 
+void ssi_dm_sweep_header(FILE *fp, const ssi_dmodel *m, int H)
+{
+    int i;
+
+    if (H > 1) {
+        ssi_hb_csv_header(fp, m);
+        return;
+    }
+    fputs("omega", fp);
+    for (i = 0; i < m->nout; i++)
+        fprintf(fp, ",%s", m->outputs[i].name);
+    fputs(",status\n", fp);
+}
+
+int ssi_dm_sweep(FILE *fp, const char *key, const ssi_dmodel *m, const ssi_real *p,
+                 const ssi_grid *g, int H, int odd, ssi_hb_host *w, ssi_dm_sweep_sum *sum)
+{
+    ssi_real out[SSI_DM_NOUT_MAX];
+    ssi_th_kb kb;
+    long k;
+    int i, st;
+
+    sum->failures = 0;
+    sum->first = SSI_SUCCESS;
+    sum->wfail = NAN;
+    st = ssi_th_kb_start(&kb, &m->base, p, ssi_grid_value(g, 0) < 0.05
+                                               ? ssi_grid_value(g, 0) : 0.05);
+    for (k = 0; k < g->n; k++) {
+        const double omega = ssi_grid_value(g, k);
+        int pst = st;
+
+        fputs(key, fp);
+        if (pst == SSI_SUCCESS)
+            pst = ssi_th_kb_advance(&kb, omega, NULL);
+        if (H > 1) {
+            ssi_hb_point r;
+
+            ssi_hb_point_start(&r, m, H, odd, omega, pst);
+            if (pst == SSI_SUCCESS)
+                pst = ssi_hb_point_solve(w, m, p, omega, kb.z, H, odd, &r);
+            ssi_hb_csv_row(fp, &r);
+        } else {
+            char buf[40];
+
+            ssi_opt_format_double(buf, sizeof buf, omega);
+            fputs(buf, fp);
+            if (pst == SSI_SUCCESS) {
+                ssi_dm_outputs(m, kb.z, p, out);
+                for (i = 0; i < m->nout; i++)
+                    if (!isfinite(out[i]))
+                        pst = SSI_ENONFINITE;
+            }
+            for (i = 0; i < m->nout; i++)
+                pst == SSI_SUCCESS ? put(fp, out[i]) : (void)fputc(',', fp);
+            fprintf(fp, ",%s\n", ssi_status_name(pst));
+        }
+        if (pst != SSI_SUCCESS && sum->failures++ == 0) {
+            sum->first = pst;
+            sum->wfail = omega;
+        }
+    }
+    return ferror(fp);
+}
+
 int ssi_dm_cmd_spectrum(const char *name, int argc, char **argv)
 {
     static const struct option opts[] = {
@@ -105,13 +169,11 @@ int ssi_dm_cmd_spectrum(const char *name, int argc, char **argv)
     ds_args a;
     ssi_dm_extra x;
     double in[SSI_DM_NIN_MAX];
-    ssi_real p[SSI_DM_NP_MAX], out[SSI_DM_NOUT_MAX];
+    ssi_real p[SSI_DM_NP_MAX];
     ssi_hb_host w;
-    ssi_th_kb kb;
+    ssi_dm_sweep_sum sum;
     ssi_out o;
-    long k;
-    int rc, bad, i, st, failures = 0, first = SSI_SUCCESS;
-    double wfail = NAN;
+    int rc, bad;
 
     if (m == NULL)
         return SSI_EXIT_USAGE;
@@ -146,49 +208,8 @@ int ssi_dm_cmd_spectrum(const char *name, int argc, char **argv)
             ssi_hb_host_free(&w);
         return SSI_EXIT_FAILURE;
     }
-    if (a.harmonics > 1) {
-        ssi_hb_csv_header(o.fp, m);
-    } else {
-        fputs("omega", o.fp);
-        for (i = 0; i < m->nout; i++)
-            fprintf(o.fp, ",%s", m->outputs[i].name);
-        fputs(",status\n", o.fp);
-    }
-    st = ssi_th_kb_start(&kb, &m->base, p, ssi_grid_value(&a.grid, 0) < 0.05
-                                               ? ssi_grid_value(&a.grid, 0) : 0.05);
-    for (k = 0; k < a.grid.n; k++) {
-        const double omega = ssi_grid_value(&a.grid, k);
-        int pst = st;
-
-        if (pst == SSI_SUCCESS)
-            pst = ssi_th_kb_advance(&kb, omega, NULL);
-        if (a.harmonics > 1) {
-            ssi_hb_point r;
-
-            ssi_hb_point_start(&r, m, (int)a.harmonics, a.odd, omega, pst);
-            if (pst == SSI_SUCCESS)
-                pst = ssi_hb_point_solve(&w, m, p, omega, kb.z, (int)a.harmonics, a.odd, &r);
-            ssi_hb_csv_row(o.fp, &r);
-        } else {
-            char buf[40];
-
-            ssi_opt_format_double(buf, sizeof buf, omega);
-            fputs(buf, o.fp);
-            if (pst == SSI_SUCCESS) {
-                ssi_dm_outputs(m, kb.z, p, out);
-                for (i = 0; i < m->nout; i++)
-                    if (!isfinite(out[i]))
-                        pst = SSI_ENONFINITE;
-            }
-            for (i = 0; i < m->nout; i++)
-                pst == SSI_SUCCESS ? put(o.fp, out[i]) : (void)fputc(',', o.fp);
-            fprintf(o.fp, ",%s\n", ssi_status_name(pst));
-        }
-        if (pst != SSI_SUCCESS && failures++ == 0) {
-            first = pst;
-            wfail = omega;
-        }
-    }
+    ssi_dm_sweep_header(o.fp, m, (int)a.harmonics);
+    ssi_dm_sweep(o.fp, "", m, p, &a.grid, (int)a.harmonics, a.odd, &w, &sum);
     if (a.harmonics > 1)
         ssi_hb_host_free(&w);
     if (ferror(o.fp)) {
@@ -197,9 +218,9 @@ int ssi_dm_cmd_spectrum(const char *name, int argc, char **argv)
     }
     if (ssi_out_commit(&o) != 0)
         return SSI_EXIT_FAILURE;
-    if (failures > 0) {
-        ssi_opt_error("spectrum: %d of %ld points failed (first: %s at omega %.10g)%s", failures,
-                      a.grid.n, ssi_status_name(first), wfail,
+    if (sum.failures > 0) {
+        ssi_opt_error("spectrum: %d of %ld points failed (first: %s at omega %.10g)%s",
+                      sum.failures, a.grid.n, ssi_status_name(sum.first), sum.wfail,
                       a.allow_partial ? "" : "; see the status column");
         return a.allow_partial ? SSI_EXIT_OK : SSI_EXIT_NOCONV;
     }

@@ -777,6 +777,43 @@ static void range_text(int id, char *buf, size_t len)
              hc && !isinf(hi) && id != SSI_IN_EBAR ? ']' : ')');
 }
 
+int ssi_parse_vary_values(const char *opt, const char *arg, const char *val,
+                          const char *range, ssi_vary *v)
+{
+    if (strchr(val, ':') != NULL) {
+        double a, b;
+        long n;
+        if (split_grid(val, &a, &b, &n, SSI_GRID_MAX_N) != 0 || !(b > a)) {
+            ssi_opt_error("--%s: invalid value '%s': expected %s=a:b:n with "
+                          "a < b in %s and integer n in [2, %ld]", opt, arg,
+                          v->name, range, SSI_GRID_MAX_N);
+            return -1;
+        }
+        v->is_list = 0;
+        v->grid.a = a;
+        v->grid.b = b;
+        v->grid.n = n;
+        return 0;
+    }
+    v->is_list = 1;
+    v->nlist = 0;
+    for (;;) {
+        const char *c = strchr(val, ',');
+        size_t len = c != NULL ? (size_t)(c - val) : strlen(val);
+        double x;
+        if (v->nlist >= SSI_VARY_LIST_MAX || parse_real(val, len, &x) != 0) {
+            ssi_opt_error("--%s: invalid value '%s': expected %s=v1,v2,... "
+                          "(at most %d numbers in %s)", opt, arg, v->name,
+                          SSI_VARY_LIST_MAX, range);
+            return -1;
+        }
+        v->list[v->nlist++] = x;
+        if (c == NULL)
+            return 0;
+        val = c + 1;
+    }
+}
+
 int ssi_parse_vary(const char *opt, const char *arg, ssi_vary *v)
 {
     const char *eq, *val;
@@ -810,39 +847,8 @@ int ssi_parse_vary(const char *opt, const char *arg, ssi_vary *v)
     v->name[nl] = '\0';
     val = eq + 1;
     range_text(id, range, sizeof range);
-    if (strchr(val, ':') != NULL) {
-        double a, b;
-        long n;
-        if (split_grid(val, &a, &b, &n, SSI_GRID_MAX_N) != 0 || !(b > a)) {
-            ssi_opt_error("--%s: invalid value '%s': expected %s=a:b:n with "
-                          "a < b in %s and integer n in [2, %ld]", opt, arg,
-                          v->name, range, SSI_GRID_MAX_N);
-            return -1;
-        }
-        v->is_list = 0;
-        v->grid.a = a;
-        v->grid.b = b;
-        v->grid.n = n;
-    } else {
-        const char *s = val;
-        v->is_list = 1;
-        for (;;) {
-            const char *c = strchr(s, ',');
-            size_t len = c != NULL ? (size_t)(c - s) : strlen(s);
-            double x;
-            if (v->nlist >= SSI_VARY_LIST_MAX ||
-                parse_real(s, len, &x) != 0) {
-                ssi_opt_error("--%s: invalid value '%s': expected %s=v1,v2,... "
-                              "(at most %d numbers in %s)", opt, arg, v->name,
-                              SSI_VARY_LIST_MAX, range);
-                return -1;
-            }
-            v->list[v->nlist++] = x;
-            if (c == NULL)
-                break;
-            s = c + 1;
-        }
-    }
+    if (ssi_parse_vary_values(opt, arg, val, range, v) != 0)
+        return -1;
     /* Range of every value (ebar against omega-theta is checked when the
      * value is applied, since omega-theta may come from another option). */
     cnt = ssi_vary_count(v);

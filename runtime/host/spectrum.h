@@ -170,6 +170,11 @@ typedef struct ssi_vary {
  * are checked against the option's range ("--vary: invalid value ...").
  * For grids 0 < a < b is not required (a < b and both in range). */
 int ssi_parse_vary(const char *opt, const char *arg, ssi_vary *v);
+/* The values part val of arg ("a:b:n" or "v1,v2,..."; v->name set) into
+ * v, without range checks; range is the text the message quotes.  0, or
+ * -1 after one line. */
+int ssi_parse_vary_values(const char *opt, const char *arg, const char *val,
+                          const char *range, ssi_vary *v);
 long ssi_vary_count(const ssi_vary *v);
 double ssi_vary_value(const ssi_vary *v, long k);
 

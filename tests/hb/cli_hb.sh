@@ -9,7 +9,7 @@ ssi=$1
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 nfail=0
-fail() { echo "FAIL: $*"; nfail=$((nfail + 1)); }
+. "$(dirname "$0")/../cli_lib.sh"
 pt=(--chi 5 --ebar 0.35 --omega-theta 1.3 --alpha 0.05 --h-ratio 2)
 
 out=$("$ssi" solve --model paper --omega 1.1 "${pt[@]}" --harmonics 15) || fail "H=15 exit $?"
@@ -66,15 +66,6 @@ sp=$("$ssi" spectrum --grid 0.5:1.5:3 --chi 30 --harmonics 7 | tail -n +2)
 [ "$("$ssi" study --vary chi=5,30 --what spectrum --grid 0.5:1.5:3 --harmonics 7 | awk -F, '$1 == 1' | cut -d, -f3-)" = "$sp" ] \
     || fail "study spectrum case differs from ssi spectrum --harmonics"
 
-expect_bad() {
-    local needle=$1; shift
-    "$ssi" "$@" >"$tmp/out" 2>"$tmp/err"
-    local rc=$?
-    if [ $rc -ne 2 ] || [ -s "$tmp/out" ] || [ "$(wc -l <"$tmp/err")" -ne 1 ] ||
-       ! grep -q -- "$needle" "$tmp/err"; then
-        fail "$* -> rc=$rc, out=$(head -c 200 "$tmp/out"), err=$(cat "$tmp/err")"
-    fi
-}
 expect_bad "invalid value '0': expected an integer in \[1, 31\]" solve --model paper --omega 1 --harmonics 0
 expect_bad "invalid value '-3': expected an integer in \[1, 31\]" solve --model paper --omega 1 --harmonics -3
 expect_bad "invalid value '2.5': expected an integer in \[1, 31\]" solve --model paper --omega 1 --harmonics 2.5

@@ -10,7 +10,7 @@ ssi=$1
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 nfail=0
-fail() { echo "FAIL: $*"; nfail=$((nfail + 1)); }
+. "$(dirname "$0")/../cli_lib.sh"
 hbcols="omega,A1,phi1,A2,phi2,A3,A4,mu1,mu2,mean1,mean2,top_harmonic,status,stable,floquet_rho,residual,neutral,history_dependent,warning"
 
 # ---- spectrum ----------------------------------------------------------------
@@ -84,15 +84,6 @@ out=$("$ssi" findings --harmonics 15 --check short_elastic_less_on_soft_soil | t
 case "$out" in *,holds,*,holds,*,0,0) ;; *) fail "findings elastic under HB: $out" ;; esac
 
 # ---- bad input -----------------------------------------------------------------
-expect_bad() {
-    local needle=$1; shift
-    "$ssi" "$@" >"$tmp/out" 2>"$tmp/err"
-    local rc=$?
-    if [ $rc -ne 2 ] || [ -s "$tmp/out" ] || [ "$(wc -l <"$tmp/err")" -ne 1 ] ||
-       ! grep -q -- "$needle" "$tmp/err"; then
-        fail "$* -> rc=$rc, out=$(head -c 200 "$tmp/out"), err=$(cat "$tmp/err")"
-    fi
-}
 range="expected an integer in \[1, 31\]"
 expect_bad "--harmonics: invalid value '0': $range" spectrum --grid 1:2:3 --harmonics 0
 expect_bad "--harmonics: invalid value '-2': $range" spectrum --harmonics -2

@@ -9,7 +9,7 @@ ssi=$1
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 nfail=0
-fail() { echo "FAIL: $*"; nfail=$((nfail + 1)); }
+. "$(dirname "$0")/../cli_lib.sh"
 
 models=$("$ssi" solve --model nonexistent --omega 1 2>&1 | sed 's/.*expected one of: //; s/,//g')
 [ -n "$models" ] || fail "no model list"
@@ -36,15 +36,6 @@ paste -d, <(echo "$hb") <(echo "$ref") | awk -F, '{
         d = $i - $(i + n); if (d < 0) d = -d; s = $i < 0 ? -$i : $i
         if (d > 1e-8 * (1 + s)) exit 1 } }' || fail "HB row: $hb vs $ref"
 
-expect_bad() {
-    local needle=$1; shift
-    "$ssi" "$@" >"$tmp/out" 2>"$tmp/err"
-    local rc=$?
-    if [ $rc -ne 2 ] || [ -s "$tmp/out" ] || [ "$(wc -l <"$tmp/err")" -ne 1 ] ||
-       ! grep -q -- "$needle" "$tmp/err"; then
-        fail "$* -> rc=$rc, out=$(head -c 200 "$tmp/out"), err=$(cat "$tmp/err")"
-    fi
-}
 expect_bad "needs --grid" spectrum --model paper
 expect_bad "--grid" spectrum --model paper --grid 1:0.5:3
 expect_bad "expected an integer in \[1, 31\]" spectrum --model paper --grid 0.5:1:3 --harmonics 0
