@@ -7,7 +7,9 @@ if(NOT EXISTS ${CMAKE_SOURCE_DIR}/runtime/host/spectrum.c)
   return()
 endif()
 
-target_sources(ssi PRIVATE runtime/host/figures.c runtime/host/findings.c
+target_sources(ssi PRIVATE runtime/host/figures.c runtime/host/fig_curve.c
+                           runtime/host/fig_plot.c runtime/host/dm_figures.c
+                           runtime/host/findings.c
                            runtime/host/findings_hb.c
                            runtime/host/outdir.c
                            runtime/host/cmd_figures.c)
@@ -27,7 +29,10 @@ find_program(SSI_GNUPLOT_EXE gnuplot)
 add_test(NAME figures_output
   COMMAND bash ${SSI_FIG_TESTS}/check_figures.sh $<TARGET_FILE:ssi>
                ${SSI_FIG_TESTS}/expected_panels.txt)
+# `ssi figures --model NAME`: declared models' panels against ssi solve/peak.
+add_test(NAME figures_models
+  COMMAND bash ${SSI_FIG_TESTS}/models_figures.sh $<TARGET_FILE:ssi>)
 if(NOT SSI_GNUPLOT_EXE)
-  message(STATUS "figures: gnuplot not found; test figures_output will be skipped")
-  set_tests_properties(figures_output PROPERTIES DISABLED TRUE)
+  message(STATUS "figures: gnuplot not found; tests figures_output, figures_models will be skipped")
+  set_tests_properties(figures_output figures_models PROPERTIES DISABLED TRUE)
 endif()

@@ -16,6 +16,8 @@
 #include <unistd.h>
 
 #include "commands.h"
+#include "declared_cli.h"
+#include "dm_figures.h"
 #include "findings.h"
 #include "hb_commands.h"
 #include "options.h"
@@ -188,55 +190,60 @@ static int fig_handle(int code, const char *arg, void *user)
     }
 }
 
-int ssi_cmd_figures(int argc, char **argv)
+static const struct option fig_opts[] = {
+    {"out", required_argument, NULL, OPT_OUT},
+    {"omega-min", required_argument, NULL, OPT_OMIN},
+    {"omega-max", required_argument, NULL, OPT_OMAX},
+    {"ot-points", required_argument, NULL, OPT_OT_POINTS},
+    {"gnuplot", required_argument, NULL, OPT_GNUPLOT},
+    {"allow-partial", no_argument, NULL, OPT_PARTIAL},
+    {"quiet", no_argument, NULL, OPT_QUIET},
+    {"help", no_argument, NULL, OPT_HELP},
+    {NULL, 0, NULL, 0}
+};
+#define FIG_NOPTS 7   /* fig_opts without help and the terminator */
+
+static void fig_args_init(struct fig_args *a)
 {
-    static const struct option extra[] = {
-        {"out", required_argument, NULL, OPT_OUT},
-        {"omega-min", required_argument, NULL, OPT_OMIN},
-        {"omega-max", required_argument, NULL, OPT_OMAX},
-        {"ot-points", required_argument, NULL, OPT_OT_POINTS},
-        {"gnuplot", required_argument, NULL, OPT_GNUPLOT},
-        {"allow-partial", no_argument, NULL, OPT_PARTIAL},
-        {"quiet", no_argument, NULL, OPT_QUIET},
-        {"help", no_argument, NULL, OPT_HELP},
-        {NULL, 0, NULL, 0}
-    };
-    struct fig_args a;
+    memset(a, 0, sizeof *a);
+    a->o.gnuplot = "gnuplot";
+    a->o.omega_min = SSI_FIG_OMEGA_MIN;
+    a->o.omega_max = SSI_FIG_OMEGA_MAX;
+    a->o.ot_points = OT_POINTS_DEFAULT;
+}
+
+/* After parsing: the checks, the output directory swapped in whole
+ * (outdir.h), the run (the paper's figures for m, or declared model dm's
+ * at inputs in) and the closing line. */
+static int figures_run(struct fig_args *a, const ssi_model *m, const ssi_inputs *base,
+                       const ssi_dmodel *dm, const double *in)
+{
     ssi_figures_stats st;
-    ssi_cli_model mo;
     ssi_outdir od;
     struct timespec t0, t1;
     int rc;
 
-    memset(&a, 0, sizeof a);
-    a.o.gnuplot = "gnuplot";
-    a.o.omega_min = SSI_FIG_OMEGA_MIN;
-    a.o.omega_max = SSI_FIG_OMEGA_MAX;
-    a.o.ot_points = OT_POINTS_DEFAULT;
-    rc = parse("figures", argc, argv, extra, 8, fig_handle, &a, &mo);
-    if (rc >= 0)
-        return rc;
-    if (!(a.o.omega_min < a.o.omega_max)) {
+    if (!(a->o.omega_min < a->o.omega_max)) {
         ssi_opt_error("--omega-min: invalid value '%s': expected a number "
-                      "below --omega-max=%g", a.omin_arg ? a.omin_arg : "0.05",
-                      a.o.omega_max);
+                      "below --omega-max=%g", a->omin_arg ? a->omin_arg : "0.05",
+                      a->o.omega_max);
         return SSI_EXIT_USAGE;
     }
-    if (!a.have_out) {
+    if (!a->have_out) {
         ssi_opt_error("figures: missing required option --out DIR");
         return SSI_EXIT_USAGE;
     }
     /* The set is built beside DIR and swapped in whole (outdir.h);
      * failing to create that temporary is the old "not writable". */
-    if (ssi_outdir_open(&od, a.out) != 0) {
+    if (ssi_outdir_open(&od, a->out) != 0) {
         ssi_opt_error("--out: invalid value '%s': expected a writable "
-                      "directory (%s)", a.out, strerror(errno));
+                      "directory (%s)", a->out, strerror(errno));
         return SSI_EXIT_USAGE;
     }
-    a.o.outdir = od.tmp;
+    a->o.outdir = od.tmp;
 
     clock_gettime(CLOCK_MONOTONIC, &t0);
-    rc = ssi_figures_run(mo.model, &mo.in, &a.o, &st);
+    rc = dm != NULL ? ssi_dm_figures_run(dm, in, &a->o, &st) : ssi_figures_run(m, base, &a->o, &st);
     clock_gettime(CLOCK_MONOTONIC, &t1);
     if (rc != SSI_EXIT_OK) {
         ssi_outdir_abort(&od);
@@ -246,19 +253,95 @@ int ssi_cmd_figures(int argc, char **argv)
         return SSI_EXIT_FAILURE;
     printf("figures: %d panels (PNG + SVG + CSV + gnuplot script) in %s, "
            "index %s/index.html; %d spectra, %ld continuation points, %ld "
-           "failures (Figures 4-8 alone: %d spectra, %ld points, %ld "
-           "failures); %.1f s\n", st.panels, a.out, a.out, st.spectra,
-           st.points, st.failures, st.paper_spectra, st.paper_points,
-           st.paper_failures,
-           (double)(t1.tv_sec - t0.tv_sec) +
-               1e-9 * (double)(t1.tv_nsec - t0.tv_nsec));
+           "failures", st.panels, a->out, a->out, st.spectra, st.points, st.failures);
+    if (dm == NULL)
+        printf(" (Figures 4-8 alone: %d spectra, %ld points, %ld failures)", st.paper_spectra,
+               st.paper_points, st.paper_failures);
+    printf("; %.1f s\n", (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec));
     rc = ssi_stdout_finish("ssi", SSI_EXIT_OK);
-    if (rc == SSI_EXIT_OK && st.failures > 0 && !a.partial) {
+    if (rc == SSI_EXIT_OK && st.failures > 0 && !a->partial) {
         ssi_opt_error("figures: %ld points did not converge (pass "
                       "--allow-partial to accept)", st.failures);
         return SSI_EXIT_NOCONV;
     }
     return rc;
+}
+
+/* `ssi figures --model NAME`: the options above from SSI_DM_OPT_EXTRA up,
+ * the model's inputs from its file. */
+static int dm_fig_handle(int code, const char *arg, void *ctx)
+{
+    int r = fig_handle(code - SSI_DM_OPT_EXTRA + OPT_OUT, arg, ctx);
+
+    return r > 0 ? r - 1 : 0;
+}
+
+static void dm_fig_usage(const ssi_dmodel *m, FILE *fp)
+{
+    fprintf(fp, "Usage: ssi figures --model %s --out DIR [options] [model options]\n"
+                "The figures of the declared model %s (%s), from %s, that\n"
+                "the model provides what they need for: spectra of its named amplitude and\n"
+                "ductility outputs, its ductility spectra on four soils (needs input chi) and\n"
+                "peak ductility against omega-theta, ga, alpha and chi (each needs that\n"
+                "input); a panel the model cannot feed is skipped with the reason (stderr,\n"
+                "index.html).  Per panel DIR/ID.csv, .gp, .png, .svg; DIR/index.html.\n\n"
+                "Options:\n"
+                "  --out DIR                   output directory (created if missing); required\n"
+                "  --omega-min A, --omega-max B  spectra over [A, B]; default 0.05, 3\n"
+                "  --ot-points N               points of each peak-ductility sweep, integer in\n"
+                "                              [2, %d]; default %d\n"
+                "  --gnuplot PROG              gnuplot program; default gnuplot\n"
+                "  --allow-partial             exit 0 even if some points did not converge\n"
+                "  --quiet                     no per-failure or skip lines on stderr\n"
+                "Exit status: 0 success, 1 a file or gnuplot failed, 2 bad input, 3 a point\n"
+                "did not converge (without --allow-partial).\n\n",
+            m->base.name, m->base.name, m->base.description, m->source, OT_POINTS_MAX,
+            OT_POINTS_DEFAULT);
+}
+
+static int dm_figures(const char *name, int argc, char **argv)
+{
+    const ssi_dmodel *m = ssi_dm_cli_find(name);
+    struct option opts[FIG_NOPTS + 1];
+    struct fig_args a;
+    ssi_dm_extra x;
+    double in[SSI_DM_NIN_MAX];
+    int i, rc;
+
+    if (m == NULL)
+        return SSI_EXIT_USAGE;
+    for (i = 0; i < FIG_NOPTS; i++) {
+        opts[i] = fig_opts[i];
+        opts[i].val = SSI_DM_OPT_EXTRA + fig_opts[i].val - OPT_OUT;
+    }
+    memset(&opts[FIG_NOPTS], 0, sizeof opts[FIG_NOPTS]);
+    fig_args_init(&a);
+    x.opts = opts;
+    x.handle = dm_fig_handle;
+    x.ctx = &a;
+    x.usage = dm_fig_usage;
+    rc = ssi_dm_cli_parse(m, "figures", argc, argv, &x, in);
+    if (rc >= 0)
+        return rc == SSI_EXIT_OK ? ssi_stdout_finish("ssi", rc) : rc;
+    return figures_run(&a, NULL, NULL, m, in);
+}
+
+int ssi_cmd_figures(int argc, char **argv)
+{
+    const char *declared = ssi_dm_cli_model_arg(argc, argv);
+    struct fig_args a;
+    ssi_cli_model mo;
+    int rc;
+
+    if (declared == NULL)
+        declared = ssi_dm_cli_variant_alias(argc, argv);
+    if (declared != NULL)
+        return dm_figures(declared, argc, argv);
+    fig_args_init(&a);
+    rc = parse("figures", argc, argv, fig_opts, 8, fig_handle, &a, &mo);
+    if (rc >= 0)
+        return rc;
+    return figures_run(&a, mo.model, &mo.in, NULL, NULL);
 }
 
 /* ---- ssi findings ------------------------------------------------------- */

@@ -184,16 +184,6 @@ typedef struct study_ctx {
     int csv_flags;
 } study_ctx;
 
-static void put_num(FILE *fp, double x)
-{
-    char buf[40];
-
-    if (isfinite(x)) {
-        ssi_opt_format_double(buf, sizeof buf, x);
-        fputs(buf, fp);
-    }
-}
-
 /* "c,v1,...,vk," : the key columns of every row of case c. */
 static void put_key(FILE *fp, const ssi_study *st, long c)
 {
@@ -203,7 +193,7 @@ static void put_key(FILE *fp, const ssi_study *st, long c)
     ssi_study_values(st, c, v);
     fprintf(fp, "%ld,", c);
     for (i = 0; i < st->nvary; i++) {
-        put_num(fp, v[i]);
+        ssi_csv_num(fp, v[i]);
         fputc(',', fp);
     }
 }
@@ -275,15 +265,15 @@ static int hb_peak_case(const study_args *a, const ssi_cli_model *mk, const ssi_
     if (rc == SSI_SUCCESS && !ok)
         rc = SSI_ENONFINITE;
     if (ok) {
-        put_num(fp, ph.mu[0]);
+        ssi_csv_num(fp, ph.mu[0]);
         fputc(',', fp);
-        put_num(fp, ph.omega[0]);
+        ssi_csv_num(fp, ph.omega[0]);
         fputc(',', fp);
-        put_num(fp, ph.mu[1]);
+        ssi_csv_num(fp, ph.mu[1]);
         fputc(',', fp);
-        put_num(fp, ph.omega[1]);
+        ssi_csv_num(fp, ph.omega[1]);
         fputc(',', fp);
-        put_num(fp, fmax(ph.top[0], ph.top[1]));
+        ssi_csv_num(fp, fmax(ph.top[0], ph.top[1]));
         fprintf(fp, ",%d", ph.hb_failures);
     } else {
         fputs(",,,,,", fp);
@@ -349,13 +339,13 @@ static int work_case(long j, char **buf, size_t *len, void *user)
             rc = SSI_ENONFINITE;
         put_key(fp, &a->st, c);
         if (ok) {
-            put_num(fp, pk.mu[0]);
+            ssi_csv_num(fp, pk.mu[0]);
             fputc(',', fp);
-            put_num(fp, pk.omega[0]);
+            ssi_csv_num(fp, pk.omega[0]);
             fputc(',', fp);
-            put_num(fp, pk.mu[1]);
+            ssi_csv_num(fp, pk.mu[1]);
             fputc(',', fp);
-            put_num(fp, pk.omega[1]);
+            ssi_csv_num(fp, pk.omega[1]);
         } else {
             fputs(",,,", fp);
         }

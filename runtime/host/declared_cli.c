@@ -337,14 +337,6 @@ void ssi_dm_cli_model_names(FILE *fp)
     print_models(fp);
 }
 
-static void fput_number(FILE *fp, double x)
-{
-    char buf[40];
-
-    ssi_opt_format_double(buf, sizeof buf, x);
-    fputs(buf, fp);
-}
-
 /* The harmonic-balance rows of `ssi solve --harmonics H` from the KB
  * solution z (status kb_st). */
 static int solve_hb(const ssi_dmodel *m, const ssi_real *p, const dm_args *a, int kb_st,
@@ -416,11 +408,11 @@ int ssi_dm_cmd_solve(const char *name, int argc, char **argv)
     for (i = 0; i < m->nout; ++i)
         printf(",%s", m->outputs[i].name);
     puts(",status");
-    fput_number(stdout, omega);
+    ssi_csv_num(stdout, omega);
     for (i = 0; i < m->nout; ++i) {
         fputc(',', stdout);
         if (st == SSI_SUCCESS)
-            fput_number(stdout, out[i]);
+            ssi_csv_num(stdout, out[i]);
     }
     printf(",%s\n", ssi_status_name(st));
     if (st == SSI_SUCCESS)
@@ -469,15 +461,15 @@ int ssi_dm_peak_row(FILE *fp, const ssi_dmodel *m, const ssi_real *p, const ssi_
         if (e)
             fputc(',', fp);
         if (ok)
-            fput_number(fp, pk.mu[e]);
+            ssi_csv_num(fp, pk.mu[e]);
         fputc(',', fp);
         if (ok)
-            fput_number(fp, pk.omega[e]);
+            ssi_csv_num(fp, pk.omega[e]);
     }
     if (H > 1) {
         fputc(',', fp);
         if (ok && isfinite(top))
-            fput_number(fp, top);
+            ssi_csv_num(fp, top);
         fputc(',', fp);
         if (ok)
             fprintf(fp, "%d", ph.hb_failures);

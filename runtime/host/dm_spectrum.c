@@ -81,17 +81,6 @@ static void ds_usage(const ssi_dmodel *m, FILE *fp)
             m->base.name, m->base.name, m->base.description, m->source);
 }
 
-static void put(FILE *fp, double x)
-{
-    char buf[40];
-
-    fputc(',', fp);
-    if (isfinite(x)) {
-        ssi_opt_format_double(buf, sizeof buf, x);
-        fputs(buf, fp);
-    }
-}
-
 void ssi_dm_sweep_header(FILE *fp, const ssi_dmodel *m, int H)
 {
     int i;
@@ -144,8 +133,11 @@ int ssi_dm_sweep(FILE *fp, const char *key, const ssi_dmodel *m, const ssi_real 
                     if (!isfinite(out[i]))
                         pst = SSI_ENONFINITE;
             }
-            for (i = 0; i < m->nout; i++)
-                pst == SSI_SUCCESS ? put(fp, out[i]) : (void)fputc(',', fp);
+            for (i = 0; i < m->nout; i++) {
+                fputc(',', fp);
+                if (pst == SSI_SUCCESS)
+                    ssi_csv_num(fp, out[i]);
+            }
             fprintf(fp, ",%s\n", ssi_status_name(pst));
         }
         if (pst != SSI_SUCCESS && sum->failures++ == 0) {

@@ -208,14 +208,13 @@ static int parse_args(const ssi_dmodel *m, int argc, char **argv, dy_args *a)
 static void put_key(FILE *fp, const ssi_study *st, long c)
 {
     double v[SSI_STUDY_MAX_VARY];
-    char buf[40];
     int i;
 
     ssi_study_values(st, c, v);
     fprintf(fp, "%ld,", c);
     for (i = 0; i < st->nvary; i++) {
-        ssi_opt_format_double(buf, sizeof buf, v[i]);
-        fprintf(fp, "%s,", buf);
+        ssi_csv_num(fp, v[i]);
+        fputc(',', fp);
     }
 }
 

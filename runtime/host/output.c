@@ -2,13 +2,15 @@
  * ssi host: output files that never destroy what they should not touch
  * (see output.h): atomic replace for regular files only, direct writes to
  * devices, FIFOs and inherited descriptors, and the SIGINT/SIGTERM
- * clean-up of temporaries and children.
+ * clean-up of temporaries and children; and the CSV number format.
  */
 #define _POSIX_C_SOURCE 200809L
+#include "options.h"
 #include "output.h"
 
 #include <errno.h>
 #include <fcntl.h>
+#include <math.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -481,4 +483,14 @@ void ssi_out_abort(ssi_out *o)
     o->fp = NULL;
     if (!o->direct)
         drop_tmp(o);
+}
+
+void ssi_csv_num(FILE *fp, double x)
+{
+    char buf[40];
+
+    if (isfinite(x)) {
+        ssi_opt_format_double(buf, sizeof buf, x);
+        fputs(buf, fp);
+    }
 }

@@ -42,6 +42,10 @@ int ssi_out_fail(ssi_out *o);
 /* Closes and removes the temporary; the target is left untouched. */
 void ssi_out_abort(ssi_out *o);
 
+/* One CSV number: x so that it reads back to the same double, or nothing
+ * when x is not finite (a field is empty, never "nan"). */
+void ssi_csv_num(FILE *fp, double x);
+
 /* End of a command that wrote to stdout: if the writes or the flush
  * failed, one line "PROG: error writing standard output: ..." and exit
  * status 1, else status unchanged. */

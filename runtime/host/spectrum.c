@@ -45,7 +45,9 @@ static void fill_row(const ssi_model *m, const ssi_real *p,
     r->nz = m->nz;
     for (i = 0; i < m->nz; i++)
         r->z[i] = (double)pt->z[i];
-    if (m->nz == 4) {
+    /* A1..A4 of eqs. (21)-(23): the paper's shape (two DOFs, two
+     * elements); other models read their named outputs off z. */
+    if (m->nz == 4 && m->ne == 2) {
         ssi_real out[6];
         ssi_response(m, p, pt->z, out);
         for (i = 0; i < 6; i++)

@@ -38,7 +38,7 @@ typedef struct ssi_spec_row {
     double omega;
     int nz;
     double z[SSI_NZ_MAX];
-    int have_response;    /* nz == 4: resp is set (building model)        */
+    int have_response;    /* nz == 4, ne == 2: resp is set (building)     */
     double resp[6];       /* A1, phi1, A2, phi2, A3, A4, eqs. (21)-(23)   */
     int have_sigma;       /* model has sigma (nsigma == 4)                */
     double sigma[4];      /* sigma1..4 at omega, eqs. (9)-(10), (19)-(20) */
