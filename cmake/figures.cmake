@@ -9,10 +9,13 @@ endif()
 
 target_sources(ssi PRIVATE runtime/host/figures.c runtime/host/fig_curve.c
                            runtime/host/fig_plot.c runtime/host/dm_figures.c
+                           runtime/host/fig_verify.c
                            runtime/host/findings.c
                            runtime/host/findings_hb.c
                            runtime/host/outdir.c
                            runtime/host/cmd_figures.c)
+# fig_verify.c (the --harmonics overlays) uses verify_sweep.c and ssi_th of
+# the verification feature (cmake/verify.cmake).
 target_compile_definitions(ssi PRIVATE SSI_HAVE_CMD_FIGURES=1
                                        SSI_HAVE_CMD_FINDINGS=1)
 
@@ -32,7 +35,13 @@ add_test(NAME figures_output
 # `ssi figures --model NAME`: declared models' panels against ssi solve/peak.
 add_test(NAME figures_models
   COMMAND bash ${SSI_FIG_TESTS}/models_figures.sh $<TARGET_FILE:ssi>)
+# `ssi figures --harmonics H`: KB/HB/time-history overlays of the twelve
+# verification cases against their documented tolerances and ssi solve.
+add_test(NAME figures_verify_overlays
+  COMMAND bash ${SSI_FIG_TESTS}/verify_overlays.sh $<TARGET_FILE:ssi>)
 if(NOT SSI_GNUPLOT_EXE)
-  message(STATUS "figures: gnuplot not found; tests figures_output, figures_models will be skipped")
-  set_tests_properties(figures_output figures_models PROPERTIES DISABLED TRUE)
+  message(STATUS "figures: gnuplot not found; tests figures_output, figures_models, "
+                 "figures_verify_overlays will be skipped")
+  set_tests_properties(figures_output figures_models figures_verify_overlays
+                       PROPERTIES DISABLED TRUE)
 endif()

@@ -9,7 +9,7 @@ target_include_directories(ssi_th PUBLIC runtime/host)
 target_link_libraries(ssi_th PUBLIC ssi_models ssi_core PkgConfig::GSL m)
 target_compile_options(ssi_th PRIVATE ${SSI_WARN})
 
-target_sources(ssi PRIVATE runtime/host/cmd_verify.c)
+target_sources(ssi PRIVATE runtime/host/cmd_verify.c runtime/host/verify_sweep.c)
 target_link_libraries(ssi PRIVATE ssi_th)
 target_compile_definitions(ssi PRIVATE SSI_HAVE_CMD_VERIFY=1)
 

@@ -1,5 +1,9 @@
-# tests/cli_lib.sh: helpers sourced by the CLI test scripts.  The caller
-# sets ssi (the binary), tmp (a scratch directory) and nfail=0.
+# tests/cli_lib.sh: sourced by the CLI test scripts after they set ssi (the
+# binary): a scratch directory tmp (removed on exit), the failure count
+# nfail and the helpers below.
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+nfail=0
 
 fail() { echo "FAIL: $*"; nfail=$((nfail + 1)); }
 

@@ -18,6 +18,7 @@
 #include "commands.h"
 #include "declared_cli.h"
 #include "dm_figures.h"
+#include "fig_verify.h"
 #include "findings.h"
 #include "hb_commands.h"
 #include "options.h"
@@ -36,6 +37,7 @@ enum {
     OPT_CHECK,
     OPT_LIST,
     OPT_HARMONICS,
+    OPT_VERIFY_POINTS,
     OPT_HELP = 'h'
 };
 
@@ -99,7 +101,7 @@ static int parse(const char *cmd, int argc, char **argv,
 
 struct fig_args {
     ssi_figures_opts o;
-    const char *out, *omin_arg, *omax_arg;
+    const char *out, *omin_arg, *omax_arg, *vpoints_arg;
     int have_out, partial;
 };
 
@@ -124,6 +126,13 @@ static void usage_figures(FILE *fp)
           "  --allow-partial             exit 0 even if some points did not "
           "converge\n"
           "  --quiet                     no per-failure lines on stderr\n"
+          "  --harmonics H               add the verification overlays: in the twelve\n"
+          "                              cases of docs/verification.md, KB, harmonic\n"
+          "                              balance with harmonics 0..H and the time history\n"
+          "                              against Omega in [0.2, 2.4] (panels verification-\n"
+          "                              hbH-*); integer in [2, 31]; default: none\n"
+          "  --verify-points N           their frequencies per case, integer in [2, 45];\n"
+          "                              default 12 (the time history is ~30 ms a point)\n"
           "  -h, --help                  print this help and exit\n", fp);
     ssi_opt_model_usage(fp);
     fputs("\nExit status: 0 success, 1 a file or gnuplot failed, 2 bad input, "
@@ -185,6 +194,21 @@ static int fig_handle(int code, const char *arg, void *user)
     case OPT_QUIET:
         a->o.quiet = 1;
         return 0;
+    case OPT_HARMONICS: {
+        long H;
+        if (ssi_opt_integer("harmonics", arg, 2, SSI_HB_H_MAX, &H) != 0)
+            return SSI_EXIT_USAGE + 1;
+        a->o.harmonics = (int)H;
+        return 0;
+    }
+    case OPT_VERIFY_POINTS: {
+        long n;
+        if (ssi_opt_integer("verify-points", arg, 2, SSI_FIG_VERIFY_POINTS_MAX, &n) != 0)
+            return SSI_EXIT_USAGE + 1;
+        a->o.verify_points = (int)n;
+        a->vpoints_arg = arg;
+        return 0;
+    }
     default:
         return -1;
     }
@@ -198,10 +222,13 @@ static const struct option fig_opts[] = {
     {"gnuplot", required_argument, NULL, OPT_GNUPLOT},
     {"allow-partial", no_argument, NULL, OPT_PARTIAL},
     {"quiet", no_argument, NULL, OPT_QUIET},
+    /* the variants' only: */
+    {"harmonics", required_argument, NULL, OPT_HARMONICS},
+    {"verify-points", required_argument, NULL, OPT_VERIFY_POINTS},
     {"help", no_argument, NULL, OPT_HELP},
     {NULL, 0, NULL, 0}
 };
-#define FIG_NOPTS 7   /* fig_opts without help and the terminator */
+#define FIG_NOPTS 7   /* the options --model takes (fig_opts' first ones) */
 
 static void fig_args_init(struct fig_args *a)
 {
@@ -210,6 +237,8 @@ static void fig_args_init(struct fig_args *a)
     a->o.omega_min = SSI_FIG_OMEGA_MIN;
     a->o.omega_max = SSI_FIG_OMEGA_MAX;
     a->o.ot_points = OT_POINTS_DEFAULT;
+    a->o.harmonics = 1;
+    a->o.verify_points = SSI_FIG_VERIFY_POINTS;
 }
 
 /* After parsing: the checks, the output directory swapped in whole
@@ -338,9 +367,14 @@ int ssi_cmd_figures(int argc, char **argv)
     if (declared != NULL)
         return dm_figures(declared, argc, argv);
     fig_args_init(&a);
-    rc = parse("figures", argc, argv, fig_opts, 8, fig_handle, &a, &mo);
+    rc = parse("figures", argc, argv, fig_opts, 10, fig_handle, &a, &mo);
     if (rc >= 0)
         return rc;
+    if (a.vpoints_arg != NULL && a.o.harmonics < 2) {
+        ssi_opt_error("--verify-points: invalid value '%s': needs --harmonics H with H in "
+                      "[2, %d]", a.vpoints_arg, SSI_HB_H_MAX);
+        return SSI_EXIT_USAGE;
+    }
     return figures_run(&a, mo.model, &mo.in, NULL, NULL);
 }
 

@@ -20,10 +20,8 @@
 #include "options.h"
 #include "output.h"
 #include "timehistory.h"
+#include "verify_sweep.h"
 
-/* KB continuation starts here (or at the first grid point if lower), where
- * the linear guess is close to the bilinear solution. */
-#define VERIFY_OMEGA_START 0.05
 #define VERIFY_GRID_MAX_N 100000L
 
 enum {
@@ -96,21 +94,7 @@ static void usage(FILE *fp)
           fp);
 }
 
-typedef struct vgrid {
-    double a, b;
-    long n;
-} vgrid;
-
-static double grid_value(const vgrid *g, long k)
-{
-    if (g->n == 1 || k == g->n - 1)
-        return g->b;
-    /* Weighted form: 0.2:2.4:23 gives 1.3, not 1.2999999999999998. */
-    return (g->a * (double)(g->n - 1 - k) + g->b * (double)k) /
-           (double)(g->n - 1);
-}
-
-static int parse_grid(const char *arg, vgrid *g)
+static int parse_grid(const char *arg, ssi_vgrid *g)
 {
     char buf[256], *c1, *c2, *end;
     double a = 0, b = 0;
@@ -168,40 +152,10 @@ static int parse_int(const char *name, const char *arg, long lo, long hi,
     return 0;
 }
 
-/* One CSV field: value or empty when not finite (never "nan"). */
-static void put_field(FILE *fp, double x)
-{
-    char buf[40];
-
-    fputc(',', fp);
-    if (isfinite(x)) {
-        ssi_opt_format_double(buf, sizeof buf, x);
-        fputs(buf, fp);
-    }
-}
-
-static double relerr(double kb, double th)
-{
-    return (kb - th) / th; /* inf/nan (empty field) when th == 0 */
-}
-
-static const char *kb_status_name(int st)
-{
-    switch (st) {
-    case SSI_ESINGULAR:  return "kb_singular";
-    case SSI_EMAXITER:   return "kb_no_convergence";
-    case SSI_ENOPROG:    return "kb_no_progress";
-    case SSI_ENONFINITE: return "kb_nonfinite";
-    case SSI_EBADPARAM:  return "kb_bad_param";
-    case SSI_EBADMODEL:  return "kb_bad_model";
-    default:             return "kb_error";
-    }
-}
-
 /* What the options set, for both forms of the command. */
 typedef struct verify_cfg {
     ssi_th_opts o;
-    vgrid g;
+    ssi_vgrid g;
     int have_grid, have_omega, start;
     const char *output;
     long harmonics;          /* > 1: harmonic balance columns            */
@@ -299,46 +253,16 @@ static int verify_option(verify_cfg *c, int code, const char *arg)
 }
 
 /* Commit the CSV; the exit status, with one line when points failed. */
-static int verify_finish(ssi_out *out, int failures, long n)
+static int verify_finish(ssi_out *out, long failures, long n)
 {
     if (ssi_out_commit(out) != 0)
         return SSI_EXIT_FAILURE;
     if (failures > 0) {
-        ssi_opt_error("verify: %d of %ld points did not reach a steady state "
+        ssi_opt_error("verify: %ld of %ld points did not reach a steady state "
                       "or KB solution (see the status column)", failures, n);
         return SSI_EXIT_NOCONV;
     }
     return SSI_EXIT_OK;
-}
-
-static void put_omega(FILE *fp, double omega)
-{
-    char buf[40];
-
-    ssi_opt_format_double(buf, sizeof buf, omega);
-    fputs(buf, fp);
-}
-
-/* ---- harmonic balance (--harmonics) -------------------------------------- */
-/* HB(H) at omega from the KB solution z (status kb_st); r->status is the KB
- * status when there is no KB start. */
-static int verify_hb(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
-                     const verify_cfg *c, double omega, int kb_st, const ssi_real *z,
-                     ssi_hb_point *r)
-{
-    ssi_hb_point_start(r, m, (int)c->harmonics, c->odd, omega, kb_st);
-    if (kb_st != SSI_SUCCESS)
-        return kb_st;
-    return ssi_hb_point_solve(w, m, p, omega, z, (int)c->harmonics, c->odd, r);
-}
-
-static void put_hb_tail(FILE *fp, const ssi_hb_point *r)
-{
-    const int ok = r->status == SSI_SUCCESS;
-
-    put_field(fp, ok ? r->top : NAN);
-    fprintf(fp, ",%s,%s", !ok || r->stable < 0 ? "undetermined" : r->stable ? "stable" : "unstable",
-            ssi_status_name(r->status));
 }
 
 /* ---- declared models ---------------------------------------------------- */
@@ -394,7 +318,8 @@ static int verify_declared(const char *name, int argc, char **argv)
     ssi_out out;
     ssi_hb_host hw;
     long k;
-    int rc, bad = 0, i, kb_st, failures = 0;
+    int rc, bad = 0, i, kb_st;
+    long failures = 0;
     int hb;
 
     if (m == NULL)
@@ -466,9 +391,9 @@ static int verify_declared(const char *name, int argc, char **argv)
              : ",cycles,kb_jump,status\n", out.fp);
 
     kb_st = ssi_th_kb_start(&kb, &m->base, p,
-                            c.g.a < VERIFY_OMEGA_START ? c.g.a : VERIFY_OMEGA_START);
+                            c.g.a < SSI_VERIFY_OMEGA_START ? c.g.a : SSI_VERIFY_OMEGA_START);
     for (k = 0; k < c.g.n; ++k) {
-        const double omega = grid_value(&c.g, k);
+        const double omega = ssi_vgrid_value(&c.g, k);
         ssi_th_result r;
         ssi_real okb[SSI_DM_NOUT_MAX], oth[SSI_DM_NOUT_MAX], zth[SSI_NZ_MAX];
         ssi_hb_point h;
@@ -492,28 +417,29 @@ static int verify_declared(const char *name, int argc, char **argv)
             zth[2 * j + 1] = (ssi_real)r.qi[j];
         }
         ssi_dm_outputs(m, zth, p, oth);
-        status = kb_st != SSI_SUCCESS ? kb_status_name(kb_st) : ssi_th_status_name(r.status);
+        status = kb_st != SSI_SUCCESS ? ssi_verify_kb_status(kb_st) : ssi_th_status_name(r.status);
         if (kb_st != SSI_SUCCESS || r.status != SSI_TH_OK)
             ++failures;
         if (hb) {
-            hb_ok = verify_hb(&hw, m, p, &c, omega, kb_st, kb.z, &h) == SSI_SUCCESS;
+            hb_ok = ssi_verify_hb(&hw, m, p, (int)c.harmonics, c.odd, omega, kb_st, kb.z, &h) ==
+                    SSI_SUCCESS;
             if (!hb_ok && kb_st == SSI_SUCCESS && r.status == SSI_TH_OK)
                 ++failures;
         }
 
-        put_omega(out.fp, omega);
+        ssi_csv_num(out.fp, omega);
         for (i = 0; i < m->nout; ++i) {
             const double kbv = kb_st == SSI_SUCCESS ? (double)okb[i] : NAN;
             const double thv = th_ok ? (double)oth[i] : NAN;
             const double hbv = hb_ok ? h.out[i] : NAN;
             const int ph = m->outputs[i].kind == SSI_OUT_PHASE;
-            put_field(out.fp, kbv);
+            ssi_verify_put(out.fp, kbv);
             if (hb)
-                put_field(out.fp, hbv);
-            put_field(out.fp, thv);
-            put_field(out.fp, ph ? wrap_pi(kbv - thv) : relerr(kbv, thv));
+                ssi_verify_put(out.fp, hbv);
+            ssi_verify_put(out.fp, thv);
+            ssi_verify_put(out.fp, ph ? wrap_pi(kbv - thv) : ssi_verify_relerr(kbv, thv));
             if (hb)
-                put_field(out.fp, ph ? wrap_pi(hbv - thv) : relerr(hbv, thv));
+                ssi_verify_put(out.fp, ph ? wrap_pi(hbv - thv) : ssi_verify_relerr(hbv, thv));
         }
         for (i = 0; i < m->nout; ++i)
             if (m->outputs[i].kind == SSI_OUT_DUCTILITY) {
@@ -521,19 +447,19 @@ static int verify_declared(const char *name, int argc, char **argv)
                 const double pk = th_ok ? r.peak[m->outputs[i].index] : NAN;
                 const double hbv = hb_ok ? h.mu[m->outputs[i].index] : NAN;
                 if (hb)
-                    put_field(out.fp, hbv);
-                put_field(out.fp, pk);
-                put_field(out.fp, relerr(kbv, pk));
+                    ssi_verify_put(out.fp, hbv);
+                ssi_verify_put(out.fp, pk);
+                ssi_verify_put(out.fp, ssi_verify_relerr(kbv, pk));
                 if (hb)
-                    put_field(out.fp, relerr(hbv, pk));
+                    ssi_verify_put(out.fp, ssi_verify_relerr(hbv, pk));
             }
         for (i = 0; i < m->base.ne; ++i) {
             if (hb)
-                put_field(out.fp, hb_ok ? h.mean[i] : NAN);
-            put_field(out.fp, th_ok ? r.mean[i] : NAN);
+                ssi_verify_put(out.fp, hb_ok ? h.mean[i] : NAN);
+            ssi_verify_put(out.fp, th_ok ? r.mean[i] : NAN);
         }
         if (hb)
-            put_hb_tail(out.fp, &h);
+            ssi_verify_put_hb_tail(out.fp, &h);
         fprintf(out.fp, ",%d,%d,%s\n", r.cycles, jumped, status);
         if (ferror(out.fp))
             break;
@@ -550,13 +476,12 @@ int ssi_cmd_verify(int argc, char **argv)
     const char *declared = ssi_dm_cli_model_arg(argc, argv);
     ssi_cli_model mo;
     verify_cfg cfg;
+    ssi_verify_case vc;
     ssi_out out;
-    ssi_th_kb kb;
-    int c, kb_st, failures = 0, hb, hidx[4], j;
-    long k;
+    int c, hb;
+    long failures;
     const ssi_dmodel *dm = NULL;
     ssi_real dp[SSI_DM_NP_MAX];
-    ssi_hb_host hw;
 
     if (declared != NULL)
         return verify_declared(declared, argc, argv);
@@ -617,127 +542,23 @@ int ssi_cmd_verify(int argc, char **argv)
     if (ssi_hb_opt_check("verify", cfg.harmonics, cfg.odd) != 0)
         return SSI_EXIT_USAGE;
     hb = cfg.harmonics > 1;
-    if (hb) {
-        /* HB of the variant's declared model; A1..A4 are its outputs of
-         * those names (the first harmonics, as KB's) */
-        static const char *const an[4] = {"A1", "A2", "A3", "A4"};
-        if (ssi_hb_variant_model("verify", &mo, &dm, dp) != 0)
-            return SSI_EXIT_USAGE;
-        for (j = 0; j < 4; ++j) {
-            int i;
-            hidx[j] = -1;
-            for (i = 0; i < dm->nout; ++i)
-                if (strcmp(dm->outputs[i].name, an[j]) == 0)
-                    hidx[j] = i;
-        }
-        if (dm->base.ne != 2) {
-            ssi_opt_error("verify: --harmonics: the declared model %s has %d elements, not 2",
-                          dm->base.name, dm->base.ne);
-            return SSI_EXIT_USAGE;
-        }
-        if (ssi_hb_host_alloc(&hw) != 0) {
-            ssi_opt_error("verify: out of memory for the harmonic-balance workspace");
-            return SSI_EXIT_FAILURE;
-        }
-    }
-    if (ssi_out_open(&out, cfg.output) != 0) {
-        if (hb)
-            ssi_hb_host_free(&hw);
+    if (hb && ssi_hb_variant_model("verify", &mo, &dm, dp) != 0)
+        return SSI_EXIT_USAGE;
+    if (ssi_out_open(&out, cfg.output) != 0)
         return SSI_EXIT_FAILURE;
+    vc.m = mo.model;
+    vc.p = mo.p;
+    vc.o = &cfg.o;
+    vc.start = cfg.start;
+    vc.H = (int)cfg.harmonics;
+    vc.odd = cfg.odd;
+    vc.dm = dm;
+    vc.dp = dp;
+    ssi_verify_header(out.fp, vc.H);
+    failures = ssi_verify_rows(out.fp, "", &vc, &cfg.g);
+    if (failures < 0) {
+        ssi_out_abort(&out);
+        return SSI_EXIT_USAGE;
     }
-
-    if (hb)
-        fputs("omega,A1_kb,A1_hb,A1_th,err_A1,err_A1_hb,A2_kb,A2_hb,A2_th,err_A2,err_A2_hb,"
-              "A3_kb,A3_hb,A3_th,err_A3,err_A3_hb,A4_kb,A4_hb,A4_th,err_A4,err_A4_hb,"
-              "mu1_hb,mu1_th,err_mu1,err_mu1_hb,mu2_hb,mu2_th,err_mu2,err_mu2_hb,"
-              "half1_th,err_half1,half2_th,err_half2,mean1_hb,mean1_th,mean2_hb,mean2_th,"
-              "top_harmonic,hb_stable,hb_status,cycles,kb_jump,status\n", out.fp);
-    else
-        fputs("omega,A1_kb,A1_th,err_A1,A2_kb,A2_th,err_A2,A3_kb,A3_th,err_A3,"
-              "A4_kb,A4_th,err_A4,mu1_th,err_mu1,mu2_th,err_mu2,half1_th,"
-              "err_half1,half2_th,err_half2,mean1_th,"
-              "mean2_th,cycles,kb_jump,status\n", out.fp);
-    kb_st = ssi_th_kb_start(&kb, mo.model, mo.p,
-                            cfg.g.a < VERIFY_OMEGA_START ? cfg.g.a : VERIFY_OMEGA_START);
-    for (k = 0; k < cfg.g.n; ++k) {
-        const double omega = grid_value(&cfg.g, k);
-        ssi_th_result r;
-        ssi_real resp[6];
-        double A[4] = {NAN, NAN, NAN, NAN}, Ah[4] = {NAN, NAN, NAN, NAN};
-        ssi_hb_point h;
-        int jumped = 0, th_ok, hb_ok = 0;
-        const char *status;
-
-        memset(&h, 0, sizeof h);
-        /* After a KB failure the sweep cannot go on from a solution: the
-         * remaining points keep that status (and start from rest). */
-        if (kb_st == SSI_SUCCESS)
-            kb_st = ssi_th_kb_advance(&kb, omega, &jumped);
-        if (kb_st == SSI_SUCCESS) {
-            ssi_response(kb.m, kb.p, kb.z, resp);
-            A[0] = (double)resp[0];
-            A[1] = (double)resp[2];
-            A[2] = (double)resp[4];
-            A[3] = (double)resp[5];
-        }
-        ssi_th_verify_point(mo.model, mo.p, omega,
-                            kb_st == SSI_SUCCESS ? kb.z : NULL,
-                            kb_st == SSI_SUCCESS ? cfg.start : SSI_TH_START_REST,
-                            &cfg.o, &r);
-        /* A run that stopped without a steady state still has its last
-         * cycles; failures of the integration itself have no values. */
-        th_ok = r.status == SSI_TH_OK || r.status == SSI_TH_NOSTEADY;
-        if (kb_st != SSI_SUCCESS)
-            status = kb_status_name(kb_st);
-        else
-            status = ssi_th_status_name(r.status);
-        if (kb_st != SSI_SUCCESS || r.status != SSI_TH_OK)
-            ++failures;
-        if (hb) {
-            hb_ok = verify_hb(&hw, dm, dp, &cfg, omega, kb_st, kb.z, &h) == SSI_SUCCESS;
-            if (!hb_ok && kb_st == SSI_SUCCESS && r.status == SSI_TH_OK)
-                ++failures;
-            for (j = 0; hb_ok && j < 4; ++j)
-                Ah[j] = hidx[j] >= 0 ? h.out[hidx[j]] : NAN;
-        }
-
-        put_omega(out.fp, omega);
-        for (j = 0; j < 4; ++j) {
-            double th = th_ok ? r.amp[j] : NAN;
-            put_field(out.fp, A[j]);
-            if (hb)
-                put_field(out.fp, Ah[j]);
-            put_field(out.fp, th);
-            put_field(out.fp, relerr(A[j], th));
-            if (hb)
-                put_field(out.fp, relerr(Ah[j], th));
-        }
-        for (j = 0; j < 2; ++j) {
-            double th = th_ok ? r.peak[j] : NAN, mh = hb_ok ? h.mu[j] : NAN;
-            if (hb)
-                put_field(out.fp, mh);
-            put_field(out.fp, th);
-            put_field(out.fp, relerr(A[2 + j], th));
-            if (hb)
-                put_field(out.fp, relerr(mh, th));
-        }
-        for (j = 0; j < 2; ++j) {
-            double th = th_ok ? r.half[j] : NAN;
-            put_field(out.fp, th);
-            put_field(out.fp, relerr(A[2 + j], th));
-        }
-        for (j = 0; j < 2; ++j) {
-            if (hb)
-                put_field(out.fp, hb_ok ? h.mean[j] : NAN);
-            put_field(out.fp, th_ok ? r.mean[j] : NAN);
-        }
-        if (hb)
-            put_hb_tail(out.fp, &h);
-        fprintf(out.fp, ",%d,%d,%s\n", r.cycles, jumped, status);
-        if (ferror(out.fp))
-            break;
-    }
-    if (hb)
-        ssi_hb_host_free(&hw);
     return verify_finish(&out, failures, cfg.g.n);
 }

@@ -342,7 +342,7 @@ static void panel_sweep(dfig *x, const sweep_spec *sw)
         l[e].col_y = 4 + 2 * e;
         snprintf(l[e].key, sizeof l[e].key, "μ_%d, %s", e + 1, m->element_names[e]);
         l[e].color = e;
-        l[e].points = 1;
+        l[e].points = SSI_PLOT_LINESPOINTS;
     }
     snprintf(title, sizeof title, "Model %s: peak ductility against %s", x->name,
              sw->input);

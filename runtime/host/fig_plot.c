@@ -125,7 +125,9 @@ static int write_gp(ssi_plot *x, const char *id, const char *data, const char *t
                 "%s \\\n  \"%s.csv\" every ::1 using ($1==%d ? $%d : 1/0):%d "
                 "with %s lw 2 lc rgb \"%s\" dt %d title \"%s\"",
                 i ? "," : "", data, l[i].series, l[i].col_x, l[i].col_y,
-                l[i].points ? "linespoints pt 7 ps 0.6" : "lines",
+                l[i].points == SSI_PLOT_POINTS        ? "points pt 7 ps 0.8"
+                : l[i].points == SSI_PLOT_LINESPOINTS ? "linespoints pt 7 ps 0.6"
+                                                      : "lines",
                 palette[l[i].color % NPALETTE], 1 + l[i].dash % 5, l[i].key);
     fputs("\nset terminal svg size 1000,560 enhanced font \"Sans,11\" "
           "background rgb \"white\"\n"

@@ -23,8 +23,10 @@ typedef struct ssi_plot_line {
     int col_x, col_y;
     char key[160];        /* gnuplot key, UTF-8 enhanced text            */
     int color, dash;
-    int points;           /* linespoints rather than lines               */
+    int points;           /* enum ssi_plot_style                         */
 } ssi_plot_line;
+
+enum ssi_plot_style { SSI_PLOT_LINES = 0, SSI_PLOT_LINESPOINTS = 1, SSI_PLOT_POINTS = 2 };
 
 typedef struct ssi_plot ssi_plot;
 

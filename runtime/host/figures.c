@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "fig_plot.h"
+#include "fig_verify.h"
 #include "findings.h"
 #include "output.h"
 
@@ -227,7 +228,7 @@ static int spec_panel(fig_ctx *x, const char *id, const char *title, int q,
         snprintf(l[i].key, sizeof l[i].key, "%.150s", s[i].key);
         l[i].color = s[i].color;
         l[i].dash = s[i].dash;
-        l[i].points = 0;
+        l[i].points = SSI_PLOT_LINES;
     }
     if (write_csv(x, id, 0, s, n) != 0) {
         ssi_plot_fail(x->pl);
@@ -262,7 +263,7 @@ static int duct_panel(fig_ctx *x, const char *id, const char *title,
                 snprintf(l[nl].key, sizeof l[nl].key, "%.150s", s[i].key);
             l[nl].color = s[i].color;
             l[nl].dash = elements == 3 ? e - 1 : s[i].dash;
-            l[nl].points = 1;
+            l[nl].points = SSI_PLOT_LINESPOINTS;
             ++nl;
         }
     }
@@ -617,6 +618,9 @@ int ssi_figures_run(const ssi_model *m, const ssi_inputs *base,
                 "non-linear buildings (Section 5.1); &chi; = 100, 10, 5, 3.");
     if (!ssi_plot_failed(x->pl))
         fig_soil_spectra(x, 1.0, "fig11", 0);
+
+    if (o->harmonics > 1 && !ssi_plot_failed(x->pl))
+        ssi_fig_verify(x->pl, m, base, o, st);
 
     st->panels = ssi_plot_panels(x->pl);
     intro_text(x, intro, sizeof intro);

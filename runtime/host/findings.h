@@ -100,6 +100,9 @@ typedef struct ssi_figures_opts {
     double omega_min, omega_max;
     int ot_points;           /* Omega_theta grid points of Figs 5 and 8   */
     int quiet;               /* no progress lines on stderr               */
+    int harmonics;           /* > 1: the KB/HB/time-history overlays of
+                                fig_verify.h with this H                   */
+    int verify_points;       /* their frequencies per case                */
 } ssi_figures_opts;
 
 /* Statistics of one `ssi figures` run, for its closing summary line. */

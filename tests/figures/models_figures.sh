@@ -10,9 +10,6 @@
 # in index.html and on stderr, the rest drawn.  Bad input exits 2.
 set -uo pipefail
 ssi=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-nfail=0
 . "$(dirname "$0")/../cli_lib.sh"
 
 # check_spectrum CSV MODEL ARGS...: 3 sampled rows per curve (before its

@@ -6,9 +6,6 @@
 # (exit 2, one line naming the option, the value and the range, no output).
 set -uo pipefail
 ssi=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-nfail=0
 . "$(dirname "$0")/../cli_lib.sh"
 pt=(--chi 5 --ebar 0.35 --omega-theta 1.3 --alpha 0.05 --h-ratio 2)
 

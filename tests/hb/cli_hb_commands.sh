@@ -7,9 +7,6 @@
 # and a finding HB overturns, and bad input (exit 2, one line, no output).
 set -uo pipefail
 ssi=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-nfail=0
 . "$(dirname "$0")/../cli_lib.sh"
 hbcols="omega,A1,phi1,A2,phi2,A3,A4,mu1,mu2,mean1,mean2,top_harmonic,status,stable,floquet_rho,residual,neutral,history_dependent,warning"
 

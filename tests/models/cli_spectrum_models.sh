@@ -6,9 +6,6 @@
 # with one line and no output.
 set -uo pipefail
 ssi=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-nfail=0
 . "$(dirname "$0")/../cli_lib.sh"
 
 models=$("$ssi" solve --model nonexistent --omega 1 2>&1 | sed 's/.*expected one of: //; s/,//g')

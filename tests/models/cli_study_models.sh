@@ -9,9 +9,6 @@
 # an alias of --model, and bad axes/values exit 2 with one line, no output.
 set -uo pipefail
 ssi=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-nfail=0
 . "$(dirname "$0")/../cli_lib.sh"
 
 # "name default" of each input of model $1, from its help.
