@@ -133,6 +133,8 @@ static void usage_figures(FILE *fp)
           "                              hbH-*); integer in [2, 31]; default: none\n"
           "  --verify-points N           their frequencies per case, integer in [2, 45];\n"
           "                              default 12 (the time history is ~30 ms a point)\n"
+          "  --model NAME                a declared model's figures instead (ssi figures\n"
+          "                              --model NAME --help)\n"
           "  -h, --help                  print this help and exit\n", fp);
     ssi_opt_model_usage(fp);
     fputs("\nExit status: 0 success, 1 a file or gnuplot failed, 2 bad input, "

@@ -60,6 +60,8 @@ static void usage(FILE *fp)
           "                              the columns of `ssi spectrum --harmonics`;\n"
           "                              integer in [1, 31], default 1 (KB)\n"
           "  --odd                       with --harmonics: odd harmonics only\n"
+          "  --model NAME                a declared model instead, any of its inputs\n"
+          "                              varied (ssi study --model NAME --help)\n"
           "  -h, --help                  print this help and exit\n"
           "A progress bar goes to stderr when it is a terminal.\n"
           "Exit status: 0 ok, 1 output error, 2 bad input, 3 a case did not\n"

@@ -439,12 +439,13 @@ int ssi_dm_peak_row(FILE *fp, const ssi_dmodel *m, const ssi_real *p, const ssi_
 {
     ssi_peak pk;
     ssi_peak_hb ph;
-    int rc, e, ok;
+    int rc, e, ok, hb_failed = 0;
     double top = NAN;
 
     if (H > 1) {
         /* the true peaks of the HB orbits (hb_commands.h) */
         rc = ssi_peak_hb_ductility(&m->base, p, m, p, so, H, odd, &ph);
+        hb_failed = ph.hb_failures;
         memset(&pk, 0, sizeof pk);
         for (e = 0; e < m->base.ne; e++) {
             pk.mu[e] = ph.mu[e];
@@ -472,7 +473,7 @@ int ssi_dm_peak_row(FILE *fp, const ssi_dmodel *m, const ssi_real *p, const ssi_
             ssi_csv_num(fp, top);
         fputc(',', fp);
         if (ok)
-            fprintf(fp, "%d", ph.hb_failures);
+            fprintf(fp, "%d", hb_failed);
     }
     if (rc == SSI_SUCCESS && !ok)
         rc = SSI_ENONFINITE;
