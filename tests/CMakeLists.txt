@@ -74,6 +74,8 @@ add_test(NAME models_sigma_cli
           ${CMAKE_SOURCE_DIR}/derive/models)
 add_test(NAME models_spectrum_cli
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/models/cli_spectrum_models.sh $<TARGET_FILE:ssi>)
+add_test(NAME models_study_cli
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/models/cli_study_models.sh $<TARGET_FILE:ssi>)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/models/cli_models.sh)
   add_test(NAME models_cli
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/models/cli_models.sh $<TARGET_FILE:ssi>)

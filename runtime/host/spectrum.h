@@ -38,7 +38,7 @@ typedef struct ssi_spec_row {
     double omega;
     int nz;
     double z[SSI_NZ_MAX];
-    int have_response;    /* nz == 4: resp is set (building model)        */
+    int have_response;    /* nz == 4, ne == 2: resp is set (building)     */
     double resp[6];       /* A1, phi1, A2, phi2, A3, A4, eqs. (21)-(23)   */
     int have_sigma;       /* model has sigma (nsigma == 4)                */
     double sigma[4];      /* sigma1..4 at omega, eqs. (9)-(10), (19)-(20) */
@@ -170,6 +170,11 @@ typedef struct ssi_vary {
  * are checked against the option's range ("--vary: invalid value ...").
  * For grids 0 < a < b is not required (a < b and both in range). */
 int ssi_parse_vary(const char *opt, const char *arg, ssi_vary *v);
+/* The values part val of arg ("a:b:n" or "v1,v2,..."; v->name set) into
+ * v, without range checks; range is the text the message quotes.  0, or
+ * -1 after one line. */
+int ssi_parse_vary_values(const char *opt, const char *arg, const char *val,
+                          const char *range, ssi_vary *v);
 long ssi_vary_count(const ssi_vary *v);
 double ssi_vary_value(const ssi_vary *v, long k);
 
