@@ -1,14 +1,14 @@
 # Spectrum feature: pseudo-arclength continuation in the core
 # (runtime/core/continuation.c), the host spectrum library, the `ssi
 # spectrum` and `ssi peak` commands, and their tests under tests/spectrum/.
-target_sources(ssi_core PRIVATE runtime/core/continuation.c)
+target_sources(ssi_core PRIVATE runtime/core/pac.c runtime/core/continuation.c)
 target_sources(ssi PRIVATE runtime/host/cmd_spectrum.c runtime/host/spectrum.c
                            runtime/host/dm_spectrum.c)
 target_compile_definitions(ssi PRIVATE SSI_HAVE_CMD_SPECTRUM=1 SSI_HAVE_CMD_PEAK=1)
 
 # The continuation must also build as float (embedded targets): compile it
 # once more with -DSSI_SINGLE and the strict core flags.
-add_library(ssi_continuation_single OBJECT runtime/core/continuation.c)
+add_library(ssi_continuation_single OBJECT runtime/core/pac.c runtime/core/continuation.c)
 target_include_directories(ssi_continuation_single PRIVATE generated runtime/core)
 target_compile_options(ssi_continuation_single PRIVATE ${SSI_CORE_WARN})
 target_compile_definitions(ssi_continuation_single PRIVATE SSI_SINGLE=1)

@@ -1,12 +1,14 @@
 /*
  * ssi core: pseudo-arclength continuation in Omega of any ssi_model's
- * steady-state residual F(z, Omega) = 0, with adaptive steps, fold location
- * and slow-flow stability (Routh-Hurwitz).  Caller-owned state, no allocation.
+ * steady-state (KB) residual F(z, Omega) = 0 through the core of ssi_pac.h,
+ * with slow-flow stability (Routh-Hurwitz) per point.  Caller-owned state,
+ * no allocation.
  */
 #ifndef SSI_CONTINUATION_H
 #define SSI_CONTINUATION_H
 
 #include "ssi_core.h"
+#include "ssi_pac.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -14,41 +16,6 @@ extern "C" {
 
 /* Unknowns of the augmented system: u = (z[0..nz-1], Omega). */
 #define SSI_CONT_NU (SSI_NZ_MAX + 1)
-
-/* What an emitted point is. */
-enum ssi_cont_kind {
-    SSI_CONT_START = 0,    /* the corrected starting point                   */
-    SSI_CONT_REGULAR = 1,  /* an ordinary accepted step                      */
-    SSI_CONT_FOLD = 2,     /* a located turning point (d Omega/ds = 0)       */
-    SSI_CONT_END = 3       /* the curve reached omega_min or omega_max       */
-};
-
-/* Tuning; ssi_cont_opts_default fills values that suit the building and
- * Duffing models in the units M1 = w_x = R = 1. */
-typedef struct ssi_cont_opts {
-    ssi_real omega_min, omega_max; /* the curve ends where it leaves this  */
-    ssi_real ds0;          /* first arclength step                          */
-    ssi_real ds_min;       /* a step below this fails with SSI_ESTEP        */
-    ssi_real ds_max;       /* largest arclength step, times max(1, max|z|)  */
-    ssi_real domega_max;   /* largest |Omega| change per step (0: no limit) */
-    ssi_real ftol;         /* max|F| of an accepted point                   */
-    int max_iter;          /* corrector iterations per attempt              */
-    int max_points;        /* emitted points (start, steps, folds, end)     */
-    int max_retries;       /* step halvings allowed within one step         */
-    int fast_iter;         /* grow the step if the corrector took <= this   */
-    ssi_real cos_grow;     /* ... and the tangent turned less than acos()   */
-    ssi_real cos_min;      /* reject a step whose tangent turned more ...   */
-    ssi_real ds_corner;    /* ... unless the step is below this: the curve
-                              has corners where |delta| crosses 1 (the
-                              describing function's S/A has a slope jump
-                              there, eq. (25)), which no step size smooths */
-    ssi_real grow;         /* step growth factor (> 1)                      */
-    ssi_real shrink;       /* step reduction factor (in (0, 1))             */
-    ssi_real fold_tol;     /* |d Omega/ds| accepted at a located fold       */
-    int max_locate;        /* iterations of the fold / zero locator         */
-} ssi_cont_opts;
-
-void ssi_cont_opts_default(ssi_cont_opts *o);
 
 /* One point of the solution curve. */
 typedef struct ssi_cont_point {
@@ -67,19 +34,20 @@ typedef struct ssi_cont_point {
                                 ends)                                      */
 } ssi_cont_point;
 
-/* Continuation state; all fields are read-only for callers. */
-typedef struct ssi_cont {
+/* Continuation state; all fields are read-only for callers.  pac holds
+ * the core's state (pac.o, pac.n, pac.npoints, pac.nfolds, pac.nretries,
+ * pac.omega_dir, pac.ds, pac.done) and points into buf: do not copy a
+ * bound ssi_cont. */
+typedef struct ssi_cont_kb {
     const ssi_model *m;
     const ssi_real *p;
-    ssi_cont_opts o;
-    int n;                   /* nz                                           */
-    ssi_cont_point last;     /* last emitted point                           */
-    int omega_dir;           /* sign of dOmega/ds on the current branch      */
-    ssi_real ds;             /* next step                                    */
-    int npoints;             /* points emitted so far                        */
-    int nfolds;              /* folds located so far                         */
-    int nretries;            /* rejected attempts over the whole run         */
-    int done;                /* an END point was emitted                     */
+} ssi_cont_kb;
+
+typedef struct ssi_cont {
+    ssi_cont_kb kb;          /* the model and its constants                 */
+    ssi_pac pac;
+    ssi_cont_point last;     /* pac.last, as a point of this model          */
+    ssi_real buf[SSI_PAC_BUF_LEN(SSI_NZ_MAX)];
 } ssi_cont;
 
 /*

@@ -256,7 +256,7 @@ int ssi_spectrum_cont(const ssi_model *m, const ssi_real *p,
     x.stopped = 0;
     memset(&c, 0, sizeof c);
     rc = trace(m, p, o, o->omega_min, o->omega_max, z0, &c, cont_emit, &x);
-    sum->retries = c.nretries;
+    sum->retries = c.pac.nretries;
     if (x.stopped)
         return SSI_CONTINUE;
     if (rc != SSI_SUCCESS) {
@@ -265,7 +265,7 @@ int ssi_spectrum_cont(const ssi_model *m, const ssi_real *p,
         ssi_spec_row r;
         double w = isnan(sum->omega_reached) ? o->omega_min
                                              : sum->omega_reached;
-        fail_row(m, w, rc, c.npoints > 0 ? c.last.branch : 0, &r);
+        fail_row(m, w, rc, c.pac.npoints > 0 ? c.last.branch : 0, &r);
         sum->points++;
         sum->failures++;
         sum->status = rc;
@@ -300,7 +300,7 @@ static int seg_locate(const ssi_cont *c, const ssi_cont_point *a,
                       const ssi_cont_point *b, seg_fn f, void *ctx,
                       double tol, ssi_cont_point *out)
 {
-    const int n = c->n;
+    const int n = c->pac.n;
     double slo = 0.0, shi = seg_offset(n, a, b);
     double flo = f(a, n, ctx), fhi = f(b, n, ctx), s, g;
     ssi_cont_point lo = *a, hi = *b, trial;
@@ -378,7 +378,7 @@ static int grid_point(const ssi_model *m, const ssi_real *p,
                       double w, ssi_spec_row *r)
 {
     ssi_cont_point q, fx;
-    ssi_cont_opts po = cv->c.o;
+    ssi_cont_opts po = cv->c.pac.o;
     int rc, dir;
 
     rc = seg_locate(&cv->c, &cv->pt[i], &cv->pt[i + 1], omega_minus, &w,
@@ -430,7 +430,7 @@ int ssi_spectrum_grid(const ssi_model *m, const ssi_real *p,
         return rc;
     }
     rc = trace_curve(m, p, o, g->a, g->b, z0, &cv);
-    sum->retries = cv.c.nretries;
+    sum->retries = cv.c.pac.nretries;
     for (i = 0; i < cv.n; i++)
         if (cv.pt[i].kind == SSI_CONT_FOLD) {
             if (sum->folds < SSI_SPEC_MAX_FOLDS)

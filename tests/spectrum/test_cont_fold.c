@@ -175,10 +175,10 @@ int main(void)
                      fabs(pts[n - 1].omega - WMAX) < 1e-14,
              "last point is not an END at W = %g (kind %d, W = %.17g)", WMAX,
              pts[n - 1].kind, pts[n - 1].omega);
-    printf("points %d, folds %d, rejected attempts %d\n", n, c.nfolds,
-           c.nretries);
-    st_check(&t, c.nfolds == 2, "expected 2 folds, continuation found %d",
-             c.nfolds);
+    printf("points %d, folds %d, rejected attempts %d\n", n, c.pac.nfolds,
+           c.pac.nretries);
+    st_check(&t, c.pac.nfolds == 2, "expected 2 folds, continuation found %d",
+             c.pac.nfolds);
 
     for (i = 0; i < n; i++) {
         const ssi_cont_point *pt = &pts[i];
