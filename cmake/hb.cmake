@@ -19,6 +19,13 @@ target_include_directories(ssi_hb_host PUBLIC runtime/host)
 target_link_libraries(ssi_hb_host PUBLIC ssi_hb)
 target_compile_options(ssi_hb_host PRIVATE ${SSI_WARN})
 target_link_libraries(ssi PRIVATE ssi_hb_host)
+# HB continuation over Omega (runtime/host/hb_cont.c) through the core's
+# pseudo-arclength continuation and the spectrum library (spectrum feature).
+get_target_property(_ssi_core_sources ssi_core SOURCES)
+if("runtime/core/pac.c" IN_LIST _ssi_core_sources)
+  set(SSI_HAVE_HB_CONT 1)
+  target_sources(ssi PRIVATE runtime/host/hb_cont.c)
+endif()
 target_sources(ssi-bench PRIVATE runtime/host/bench_hb.c)
 target_link_libraries(ssi-bench PRIVATE ssi_hb_host ssi_th)
 
@@ -79,3 +86,14 @@ target_compile_options(hb_error_table PRIVATE ${SSI_WARN} -Werror)
 # --harmonics on spectrum, verify, peak and findings (tests/hb/cli_hb_commands.sh).
 add_test(NAME hb_cli_commands
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/hb/cli_hb_commands.sh $<TARGET_FILE:ssi>)
+
+# HB continuation over Omega against KB continuation, independent point
+# solves and an independent fold measure (tests/hb/test_cont.c).
+if(SSI_HAVE_HB_CONT)
+  add_executable(test_hb_cont tests/hb/test_cont.c runtime/host/hb_cont.c
+                 runtime/host/spectrum.c runtime/host/options.c)
+  target_include_directories(test_hb_cont PRIVATE runtime/host tests)
+  target_link_libraries(test_hb_cont PRIVATE ssi_hb_host ssi_th PkgConfig::GSL m)
+  target_compile_options(test_hb_cont PRIVATE ${SSI_WARN} -Werror)
+  add_test(NAME hb_cont COMMAND test_hb_cont)
+endif()

@@ -587,6 +587,32 @@ static void ssi_hb_gauge_apply(const ssi_hb *s, const ssi_real *X,
     }
 }
 
+int ssi_hb_residual_pinned(ssi_hb *s, ssi_real omega, const ssi_real *X,
+                           ssi_real *R, ssi_real *J, ssi_real *dRdw)
+{
+    int st = ssi_hb_residual(s, omega, X, R, J, dRdw);
+
+    if (st != SSI_SUCCESS)
+        return st;
+    if (J)
+        ssi_hb_gauge_find(s, J);
+    ssi_hb_gauge_apply(s, X, R, J);
+    return SSI_SUCCESS;
+}
+
+void ssi_hb_unknowns(const ssi_hb *s, const ssi_real *X, ssi_real *x)
+{
+    ssi_hb_gather(s, X, x);
+}
+
+void ssi_hb_set_unknowns(const ssi_hb *s, const ssi_real *x, ssi_real *X)
+{
+    int a = 0, i;
+
+    for (i = 0; i < s->m->ns * s->nc; i++)
+        X[i] = ssi_hb_active(s, i % s->nc) ? x[a++] : SSI_C(0.0);
+}
+
 int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
                  int max_iter)
 {
@@ -601,11 +627,9 @@ int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
         if (!ssi_hb_active(s, i % s->nc))
             X[i] = SSI_C(0.0);
     for (it = 0; it <= max_iter; it++) {
-        st = ssi_hb_residual(s, omega, X, s->R, s->J, 0);
+        st = ssi_hb_residual_pinned(s, omega, X, s->R, s->J, 0);
         if (st != SSI_SUCCESS)
             return st;
-        ssi_hb_gauge_find(s, s->J);
-        ssi_hb_gauge_apply(s, X, s->R, s->J);
         rn = ssi_maxabs(n, s->R);
         s->rnorm = rn;
         if (rn <= ftol)

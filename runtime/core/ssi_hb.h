@@ -89,6 +89,21 @@ int ssi_hb_init(ssi_hb *s, const ssi_dmodel *m, const ssi_real *p, int H,
 int ssi_hb_residual(ssi_hb *s, ssi_real omega, const ssi_real *X,
                     ssi_real *R, ssi_real *J, ssi_real *dRdw);
 
+/* The equations ssi_hb_solve solves: the residual with the gauge of
+ * neutral means (mu (v . Gamma_0) v on the k = 0 rows for each direction v
+ * along which the k = 0 columns of J vanish), which pins one member of a
+ * family of steady states and leaves every solution of that member exact.
+ * With J the directions are read off it (into s->ngauge, s->gv); without,
+ * the last ones are used.  The term does not depend on Omega: dRdw is
+ * ssi_hb_residual's. */
+int ssi_hb_residual_pinned(ssi_hb *s, ssi_real omega, const ssi_real *X,
+                           ssi_real *R, ssi_real *J, ssi_real *dRdw);
+
+/* The active unknowns x[s->n] of X (full layout), and back (inactive
+ * coefficients 0). */
+void ssi_hb_unknowns(const ssi_hb *s, const ssi_real *X, ssi_real *x);
+void ssi_hb_set_unknowns(const ssi_hb *s, const ssi_real *x, ssi_real *X);
+
 /* The harmonic-balance start of a KB solution z[2 ns]: harmonic 1 only. */
 void ssi_hb_from_kb(const ssi_hb *s, const ssi_real *z, ssi_real *X);
 

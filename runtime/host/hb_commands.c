@@ -90,12 +90,38 @@ void ssi_hb_spec_header(ssi_hb_spec *s)
     fputc('\n', s->fp);
 }
 
-int ssi_hb_spec_row(ssi_hb_spec *s, const ssi_spec_row *r)
+int ssi_hb_spec_put(ssi_hb_spec *s, const ssi_hb_point *h, int kb_ok, int branch, int kind)
 {
-    ssi_hb_point h;
     char *buf = NULL;
     size_t len = 0;
     FILE *mem;
+
+    if (kb_ok && h->status != SSI_SUCCESS) {
+        if (s->failures++ == 0) {
+            s->first_status = h->status;
+            s->omega_failed = h->omega;
+        }
+    } else if (kb_ok && h->top > SSI_HB_TOP_WARN) {
+        s->truncated++;
+    }
+    mem = open_memstream(&buf, &len);
+    if (mem == NULL)
+        return 1;
+    ssi_hb_csv_row(mem, h);
+    fclose(mem);
+    put_trimmed(s->fp, buf, len);
+    free(buf);
+    if (s->flags & SSI_CSV_BRANCH)
+        fprintf(s->fp, ",%d", branch);
+    if (s->flags & SSI_CSV_KIND)
+        fprintf(s->fp, ",%s", kb_ok ? ssi_spec_kind_name(kind) : "");
+    fputc('\n', s->fp);
+    return ferror(s->fp) ? 1 : 0;
+}
+
+int ssi_hb_spec_row(ssi_hb_spec *s, const ssi_spec_row *r)
+{
+    ssi_hb_point h;
     ssi_real z[SSI_NZ_MAX];
     int i;
 
@@ -103,27 +129,7 @@ int ssi_hb_spec_row(ssi_hb_spec *s, const ssi_spec_row *r)
     if (r->status == SSI_SUCCESS) {
         for (i = 0; i < r->nz && i < SSI_NZ_MAX; i++)
             z[i] = (ssi_real)r->z[i];
-        if (ssi_hb_point_solve(&s->w, s->m, s->p, r->omega, z, s->H, s->odd, &h) !=
-            SSI_SUCCESS) {
-            if (s->failures++ == 0) {
-                s->first_status = h.status;
-                s->omega_failed = r->omega;
-            }
-        } else if (h.top > SSI_HB_TOP_WARN) {
-            s->truncated++;
-        }
+        ssi_hb_point_solve(&s->w, s->m, s->p, r->omega, z, s->H, s->odd, &h);
     }
-    mem = open_memstream(&buf, &len);
-    if (mem == NULL)
-        return 1;
-    ssi_hb_csv_row(mem, &h);
-    fclose(mem);
-    put_trimmed(s->fp, buf, len);
-    free(buf);
-    if (s->flags & SSI_CSV_BRANCH)
-        fprintf(s->fp, ",%d", r->branch);
-    if (s->flags & SSI_CSV_KIND)
-        fprintf(s->fp, ",%s", r->status == SSI_SUCCESS ? ssi_spec_kind_name(r->kind) : "");
-    fputc('\n', s->fp);
-    return ferror(s->fp) ? 1 : 0;
+    return ssi_hb_spec_put(s, &h, r->status == SSI_SUCCESS, r->branch, r->kind);
 }

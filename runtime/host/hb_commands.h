@@ -49,6 +49,10 @@ void ssi_hb_spec_header(ssi_hb_spec *s);
 /* Write one row; returns nonzero on an output error. */
 int ssi_hb_spec_row(ssi_hb_spec *s, const ssi_spec_row *r);
 void ssi_hb_spec_close(ssi_hb_spec *s);
+/* Write the HB row h with the branch and kind columns of s->flags,
+ * counting it as failed or truncated when its KB start was ok (kb_ok);
+ * returns nonzero on an output error. */
+int ssi_hb_spec_put(ssi_hb_spec *s, const ssi_hb_point *h, int kb_ok, int branch, int kind);
 
 /* HB peak ductility (peak_hb.c). */
 typedef struct ssi_peak_hb {

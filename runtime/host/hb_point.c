@@ -71,8 +71,7 @@ static int point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
                        ssi_hb_point *r, int floquet)
 {
     static const int ladder[] = {3, 7, 15, 31};
-    ssi_real z1[2 * SSI_HB_NS_MAX], c[SSI_HB_NC(SSI_HB_H_MAX)], alpha[SSI_HB_NE_MAX];
-    int st, e, k, Hprev;
+    int st, k, Hprev;
 
     ssi_hb_point_start(r, m, H, odd, omega, SSI_SUCCESS);
     st = ssi_hb_init(&w->s, m, p, H, odd, w->buf, w->len);
@@ -102,6 +101,16 @@ static int point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
     r->ngauge = w->s.ngauge;
     if (st != SSI_SUCCESS)
         return st;
+    return ssi_hb_point_finish(w, p, r, floquet);
+}
+
+int ssi_hb_point_finish(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r, int floquet)
+{
+    const ssi_dmodel *m = r->m;
+    const double omega = r->omega;
+    ssi_real z1[2 * SSI_HB_NS_MAX], c[SSI_HB_NC(SSI_HB_H_MAX)], alpha[SSI_HB_NE_MAX];
+    int st, e;
+
     r->top = ssi_hb_top_harmonic(&w->s, r->X);
     ssi_hb_first(&w->s, r->X, z1);
     ssi_dm_outputs(m, z1, p, r->out);

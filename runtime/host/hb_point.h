@@ -66,6 +66,12 @@ int ssi_hb_point_peaks(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
                        double omega, const ssi_real *z_kb, int H, int odd,
                        ssi_hb_point *r);
 
+/* What a user reads off r->X, solved at r->omega by w->s (bound to r's
+ * model, order and constants p): the named outputs, true peaks, means,
+ * truncation, and with floquet the verdict.  The solve's fields (status,
+ * iters, rnorm, ngauge) are the caller's.  Returns r->status. */
+int ssi_hb_point_finish(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r, int floquet);
+
 /* CSV: "omega,<named outputs>,mu1..,mean1..,top_harmonic,status,stable,
  * floquet_rho,residual,neutral,history_dependent,warning" (a named output
  * called like a peak column gets the suffix _h1). */

@@ -45,7 +45,7 @@ static void fill_row(const ssi_model *m, const ssi_real *p,
     r->nz = m->nz;
     for (i = 0; i < m->nz; i++)
         r->z[i] = (double)pt->z[i];
-    if (m->nz == 4) {
+    if (m->nz == 4 && m->ne == 2) {   /* A3, A4: two elements (ssi_response) */
         ssi_real out[6];
         ssi_response(m, p, pt->z, out);
         for (i = 0; i < 6; i++)
@@ -98,8 +98,8 @@ static int row_finite(const ssi_spec_row *r)
 }
 
 /* Corrected start at omega0: damped Newton from z0 or the linear guess. */
-static int start_point(const ssi_model *m, const ssi_real *p, double omega0,
-                       const ssi_real *z0, double ftol, ssi_real *z)
+int ssi_spec_start(const ssi_model *m, const ssi_real *p, double omega0,
+                   const ssi_real *z0, double ftol, ssi_real *z)
 {
     int i, rc;
 
@@ -155,7 +155,7 @@ static int trace(const ssi_model *m, const ssi_real *p, const ssi_spec_opts *o,
 
     co.omega_min = (ssi_real)a;
     co.omega_max = (ssi_real)b;
-    rc = start_point(m, p, a, z0, (double)co.ftol, z);
+    rc = ssi_spec_start(m, p, a, z0, (double)co.ftol, z);
     if (rc != SSI_SUCCESS)
         return rc;
     rc = ssi_cont_init(c, m, p, &co, (ssi_real)a, z, +1, NULL);

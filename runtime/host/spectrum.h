@@ -38,7 +38,7 @@ typedef struct ssi_spec_row {
     double omega;
     int nz;
     double z[SSI_NZ_MAX];
-    int have_response;    /* nz == 4: resp is set (building model)        */
+    int have_response;    /* nz == 4, ne == 2: resp is set (building)    */
     double resp[6];       /* A1, phi1, A2, phi2, A3, A4, eqs. (21)-(23)   */
     int have_sigma;       /* model has sigma (nsigma == 4)                */
     double sigma[4];      /* sigma1..4 at omega, eqs. (9)-(10), (19)-(20) */
@@ -78,6 +78,12 @@ int ssi_spectrum_cont(const ssi_model *m, const ssi_real *p,
                       const ssi_spec_opts *o, const ssi_real *z0,
                       ssi_spec_callback cb, void *user,
                       ssi_spec_summary *sum);
+
+/* The corrected start of a continuation at omega0: damped Newton on m's
+ * KB equations from z0 or (z0 NULL) the linear or elastic guess, into
+ * z[m->nz].  Returns an ssi_status. */
+int ssi_spec_start(const ssi_model *m, const ssi_real *p, double omega0,
+                   const ssi_real *z0, double ftol, ssi_real *z);
 
 /* An evenly spaced grid a + k (b - a)/(n - 1), k = 0..n-1 (last = b). */
 typedef struct ssi_grid {
