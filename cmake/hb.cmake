@@ -97,3 +97,8 @@ if(SSI_HAVE_HB_CONT)
   target_compile_options(test_hb_cont PRIVATE ${SSI_WARN} -Werror)
   add_test(NAME hb_cont COMMAND test_hb_cont)
 endif()
+# `ssi spectrum --model NAME [--harmonics H]` without --grid (tests/hb/cli_cont.sh).
+if(SSI_HAVE_HB_CONT)
+  add_test(NAME hb_cont_cli
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/hb/cli_cont.sh $<TARGET_FILE:ssi>)
+endif()

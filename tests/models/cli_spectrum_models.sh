@@ -45,7 +45,7 @@ expect_bad() {
         fail "$* -> rc=$rc, out=$(head -c 200 "$tmp/out"), err=$(cat "$tmp/err")"
     fi
 }
-expect_bad "needs --grid" spectrum --model paper
+expect_bad "--omega-min: invalid value" spectrum --model paper --omega-min -1
 expect_bad "--grid" spectrum --model paper --grid 1:0.5:3
 expect_bad "expected an integer in \[1, 31\]" spectrum --model paper --grid 0.5:1:3 --harmonics 0
 expect_bad "--chi" spectrum --model paper --grid 0.5:1:3 --chi -1
