@@ -156,15 +156,15 @@ static void view(ssi_cont_point *kp, ssi_pac_pt *v)
     v->branch = kp->branch;
 }
 
-/* The KB point of a core point of n unknowns (unused entries zero). */
+/* The KB point of a core point of n unknowns (entries past n unset). */
 static void to_kb(int n, const ssi_pac_pt *v, ssi_cont_point *kp)
 {
     int i;
 
-    for (i = 0; i < SSI_NZ_MAX; i++)
-        kp->z[i] = i < n ? v->z[i] : SSI_C(0.0);
-    for (i = 0; i < NU; i++)
-        kp->t[i] = i <= n ? v->t[i] : SSI_C(0.0);
+    for (i = 0; i < n; i++)
+        kp->z[i] = v->z[i];
+    for (i = 0; i <= n; i++)
+        kp->t[i] = v->t[i];
     kp->omega = v->omega;
     kp->s = v->s;
     kp->fnorm = v->fnorm;
@@ -174,6 +174,20 @@ static void to_kb(int n, const ssi_pac_pt *v, ssi_cont_point *kp)
     kp->branch = v->branch;
 }
 
+/* Bind pac to m's KB equations (k: the context, kept by the caller). */
+static int kb_bind(ssi_pac *pac, ssi_cont_kb *k, const ssi_model *m,
+                   const ssi_real *p, const ssi_cont_opts *o, ssi_real *buf)
+{
+    int rc = check_model(m, p);
+
+    if (rc != SSI_SUCCESS)
+        return rc;
+    k->m = m;
+    k->p = p;
+    return ssi_pac_bind(pac, m->nz, kb_residual, kb_stable, k, o, buf,
+                        SSI_PAC_BUF_LEN(SSI_NZ_MAX));
+}
+
 int ssi_cont_point_fixed(const ssi_model *m, const ssi_real *p,
                          const ssi_cont_opts *o, ssi_real omega,
                          const ssi_real *z, int direction,
@@ -181,27 +195,15 @@ int ssi_cont_point_fixed(const ssi_model *m, const ssi_real *p,
 {
     ssi_real buf[SSI_PAC_BUF_LEN(SSI_NZ_MAX)];
     ssi_pac pac;
-    ssi_pac_pt v;
     ssi_cont_kb k;
     int rc;
 
-    rc = check_model(m, p);
-    if (rc != SSI_SUCCESS)
-        return rc;
-    if (o == 0 || z == 0 || out == 0)
-        return SSI_EBADPARAM;
-    k.m = m;
-    k.p = p;
-    rc = ssi_pac_bind(&pac, m->nz, kb_residual, kb_stable, &k, o, buf,
-                      SSI_PAC_BUF_LEN(SSI_NZ_MAX));
-    if (rc != SSI_SUCCESS)
-        return rc;
-    rc = ssi_pac_point_fixed(&pac, omega, z, direction, &pac.out);
-    if (rc != SSI_SUCCESS)
-        return rc;
-    v = pac.out;
-    to_kb(m->nz, &v, out);
-    return SSI_SUCCESS;
+    rc = kb_bind(&pac, &k, m, p, o, buf);
+    if (rc == SSI_SUCCESS)
+        rc = ssi_pac_point_fixed(&pac, omega, z, direction, &pac.out);
+    if (rc == SSI_SUCCESS)
+        to_kb(m->nz, &pac.out, out);
+    return rc;
 }
 
 int ssi_cont_init(ssi_cont *c, const ssi_model *m, const ssi_real *p,
@@ -212,30 +214,18 @@ int ssi_cont_init(ssi_cont *c, const ssi_model *m, const ssi_real *p,
 
     if (c == 0)
         return SSI_EBADPARAM;
-    rc = check_model(m, p);
-    if (rc != SSI_SUCCESS)
-        return rc;
-    if (o == 0)
-        return SSI_EBADPARAM;
-    c->kb.m = m;
-    c->kb.p = p;
-    rc = ssi_pac_bind(&c->pac, m->nz, kb_residual, kb_stable, &c->kb, o, c->buf,
-                      SSI_PAC_BUF_LEN(SSI_NZ_MAX));
-    if (rc != SSI_SUCCESS)
-        return rc;
-    rc = ssi_pac_init(&c->pac, omega0, z0, direction);
-    if (rc != SSI_SUCCESS)
-        return rc;
-    to_kb(m->nz, &c->pac.last, &c->last);
-    if (first != 0)
-        *first = c->last;
-    return SSI_SUCCESS;
+    rc = kb_bind(&c->pac, &c->kb, m, p, o, c->buf);
+    if (rc == SSI_SUCCESS)
+        rc = ssi_pac_init(&c->pac, omega0, z0, direction);
+    if (rc == SSI_SUCCESS && first != 0)
+        to_kb(m->nz, &c->pac.last, first);
+    return rc;
 }
 
 int ssi_cont_point_at(const ssi_cont *c, const ssi_cont_point *a, ssi_real s,
                       ssi_cont_point *out)
 {
-    ssi_cont_point ac = {0}, oc = {0};
+    ssi_cont_point ac, oc;
     ssi_pac_pt va, vo;
     int rc;
 
@@ -243,7 +233,8 @@ int ssi_cont_point_at(const ssi_cont *c, const ssi_cont_point *a, ssi_real s,
         return SSI_EBADPARAM;
     ac = *a;
     view(&ac, &va);
-    view(&oc, &vo);
+    vo.z = oc.z;
+    vo.t = oc.t;
     rc = ssi_pac_point_at(&c->pac, &va, s, &vo);
     if (rc != SSI_SUCCESS)
         return rc;
@@ -263,11 +254,9 @@ int ssi_cont_step(ssi_cont *c, ssi_cont_point *out)
     if (c == 0 || out == 0)
         return SSI_EBADPARAM;
     rc = ssi_pac_step(&c->pac);
-    if (rc != SSI_SUCCESS)
-        return rc;
-    to_kb(c->pac.n, &c->pac.out, out);
-    to_kb(c->pac.n, &c->pac.last, &c->last);
-    return SSI_SUCCESS;
+    if (rc == SSI_SUCCESS)
+        to_kb(c->pac.n, &c->pac.out, out);
+    return rc;
 }
 
 int ssi_cont_run(ssi_cont *c, ssi_cont_point *buf, int cap, int *count,
@@ -280,7 +269,7 @@ int ssi_cont_run(ssi_cont *c, ssi_cont_point *buf, int cap, int *count,
         *count = 0;
     if (c == 0 || c->pac.npoints < 1)
         return SSI_EBADPARAM;
-    pt = c->last;
+    to_kb(c->pac.n, &c->pac.last, &pt);
     /* Bounded: one iteration per emitted point, at most max_points. */
     for (guard = 0; guard <= c->pac.o.max_points; guard++) {
         if (buf != 0 && k < cap)

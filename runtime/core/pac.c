@@ -79,13 +79,19 @@ static ssi_real dot(int n, const ssi_real *a, const ssi_real *b)
     return s;
 }
 
-/* The bordered solve: ssi_lu_solve (with its 4 x 4 path) while N fits its
- * bound, the elimination with scratch rd beyond. */
-static int solve(int N, ssi_real *a, ssi_real *b, ssi_real *rd)
+/* The bordered matrix [J dF; v^T] of the N = n + 1 unknowns into c->a. */
+static void border(const ssi_pac *c, const ssi_real *v)
 {
-    if (N <= SSI_NZ_MAX + 1)
-        return ssi_lu_solve(N, a, b);
-    return ssi_lu_solve_w(N, a, b, rd);
+    const int n = c->n, N = n + 1;
+    int i, j;
+
+    for (i = 0; i < n; i++) {
+        for (j = 0; j < n; j++)
+            c->a[i * N + j] = c->J[i * n + j];
+        c->a[i * N + n] = c->dF[i];
+    }
+    for (j = 0; j < N; j++)
+        c->a[n * N + j] = v[j];
 }
 
 /* ---- corrector and tangent ---------------------------------------------- */
@@ -113,19 +119,14 @@ static int eval(const ssi_pac *c, const ssi_real *u, ssi_real *F,
 static int tangent(const ssi_pac *c, const ssi_real *tref, ssi_real *t)
 {
     const int n = c->n, N = n + 1;
-    ssi_real *a = c->a, nrm;
-    int i, j, rc;
+    ssi_real nrm;
+    int i, rc;
 
-    for (i = 0; i < n; i++) {
-        for (j = 0; j < n; j++)
-            a[i * N + j] = c->J[i * n + j];
-        a[i * N + n] = c->dF[i];
+    border(c, tref);
+    for (i = 0; i < n; i++)
         t[i] = SSI_C(0.0);
-    }
-    for (j = 0; j < N; j++)
-        a[n * N + j] = tref[j];
     t[n] = SSI_C(1.0);
-    rc = solve(N, a, t, c->rd);
+    rc = ssi_lu_solve_w(N, c->a, t, c->rd);
     if (rc != SSI_SUCCESS)
         return rc;
     nrm = norm2(N, t);
@@ -147,15 +148,15 @@ static int corrector(const ssi_pac *c, const ssi_real *up, const ssi_real *nv,
                      ssi_real maxdist, ssi_real *fnorm, int *iters)
 {
     const int n = c->n, N = n + 1;
-    ssi_real *F = c->F, *J = c->J, *dF = c->dF, *a = c->a, *b = c->b;
-    ssi_real *d = c->d, *u = c->u, f0 = SSI_C(0.0);
-    int i, j, k, rc;
+    ssi_real *F = c->F, *J = c->J, *b = c->b, *d = c->d, *u = c->u;
+    ssi_real f0 = SSI_C(0.0);
+    int i, k, rc;
 
     for (i = 0; i < N; i++)
         u[i] = up[i];
     *iters = 0;
     for (k = 0; k <= c->o.max_iter; k++) {
-        rc = eval(c, u, F, J, dF);
+        rc = eval(c, u, F, J, c->dF);
         if (rc != SSI_SUCCESS)
             return rc;
         *fnorm = ssi_maxabs(n, F);
@@ -170,18 +171,13 @@ static int corrector(const ssi_pac *c, const ssi_real *up, const ssi_real *nv,
         f0 = *fnorm;
         if (k == c->o.max_iter)
             break;
-        for (i = 0; i < n; i++) {
-            for (j = 0; j < n; j++)
-                a[i * N + j] = J[i * n + j];
-            a[i * N + n] = dF[i];
+        border(c, nv);
+        for (i = 0; i < n; i++)
             b[i] = -F[i];
-        }
-        for (j = 0; j < N; j++) {
-            a[n * N + j] = nv[j];
-            d[j] = u[j] - up[j];
-        }
+        for (i = 0; i < N; i++)
+            d[i] = u[i] - up[i];
         b[n] = -dot(N, nv, d);
-        rc = solve(N, a, b, c->rd);
+        rc = ssi_lu_solve_w(N, c->a, b, c->rd);
         if (rc != SSI_SUCCESS)
             return rc;
         for (i = 0; i < N; i++) {
@@ -235,13 +231,26 @@ static int make_point(const ssi_pac *c, const ssi_real *tref, ssi_real fnorm,
     pt->omega = c->u[n];
     pt->fnorm = fnorm;
     pt->iters = iters;
-    rc = tangent(c, tref, c->b);
+    rc = tangent(c, tref, pt->t);
     if (rc != SSI_SUCCESS)
         return rc;
-    for (i = 0; i <= n; i++)
-        pt->t[i] = c->b[i];
     pt->stable = c->stab != 0 ? c->stab(c->ctx, pt->omega, pt->z, c->J) : -1;
     return SSI_SUCCESS;
+}
+
+/* The options ssi_pac_bind has not checked. */
+/* The corrector from c->up on the hyperplane normal to nv, then the point
+ * there (tangent oriented by tref, kind REGULAR) into pt. */
+static int settle(const ssi_pac *c, const ssi_real *nv, const ssi_real *tref,
+                  ssi_real maxdist, ssi_pac_pt *pt)
+{
+    ssi_real fnorm = SSI_C(0.0);
+    int iters = 0, rc = corrector(c, c->up, nv, maxdist, &fnorm, &iters);
+
+    if (rc != SSI_SUCCESS)
+        return rc;
+    pt->kind = SSI_CONT_REGULAR;
+    return make_point(c, tref, fnorm, iters, pt);
 }
 
 static int check_opts(const ssi_cont_opts *o)
@@ -250,8 +259,8 @@ static int check_opts(const ssi_cont_opts *o)
         !(o->omega_max > o->omega_min) || !isfinite(o->omega_max) ||
         !(o->ds_min > SSI_C(0.0)) || !(o->ds_max >= o->ds_min) ||
         !(o->ds0 >= o->ds_min) || !isfinite(o->ds_max) ||
-        !(o->domega_max >= SSI_C(0.0)) || !(o->ftol > SSI_C(0.0)) ||
-        o->max_iter < 1 || o->max_iter > 1000 || o->max_points < 1 ||
+        !(o->domega_max >= SSI_C(0.0)) || o->max_iter > 1000 ||
+        o->max_points < 1 ||
         o->max_retries < 0 || o->max_retries > 1000 ||
         !(o->grow >= SSI_C(1.0)) || !(o->shrink > SSI_C(0.0)) ||
         !(o->shrink < SSI_C(1.0)) || !(o->cos_min < SSI_C(1.0)) ||
@@ -270,21 +279,20 @@ static ssi_real *take(ssi_real **p, long len)
     return v;
 }
 
-static void take_pt(ssi_real **p, int n, ssi_pac_pt *pt)
-{
-    pt->z = take(p, n);
-    pt->t = take(p, (long)n + 1);
-}
 
 int ssi_pac_bind(ssi_pac *c, int n, ssi_pac_fn fn, ssi_pac_stab_fn stab,
                  void *ctx, const ssi_cont_opts *o, ssi_real *buf,
                  long buf_len)
 {
+    ssi_pac_pt *const pts[7] = {&c->last, &c->out, &c->pb, &c->pf,
+                                &c->lo, &c->hi, &c->trial};
     ssi_real *p = buf;
     const long N = (long)n + 1;
+    int i;
 
     if (c == 0 || fn == 0 || o == 0 || buf == 0 || n < 1 ||
-        buf_len < ssi_pac_buf_len(n))
+        buf_len < ssi_pac_buf_len(n) || !(o->ftol > SSI_C(0.0)) ||
+        o->max_iter < 1)
         return SSI_EBADPARAM;
     c->fn = fn;
     c->stab = stab;
@@ -303,13 +311,10 @@ int ssi_pac_bind(ssi_pac *c, int n, ssi_pac_fn fn, ssi_pac_stab_fn stab,
     c->nv = take(&p, N);
     c->rd = take(&p, N);
     c->zp = take(&p, n);
-    take_pt(&p, n, &c->last);
-    take_pt(&p, n, &c->out);
-    take_pt(&p, n, &c->pb);
-    take_pt(&p, n, &c->pf);
-    take_pt(&p, n, &c->lo);
-    take_pt(&p, n, &c->hi);
-    take_pt(&p, n, &c->trial);
+    for (i = 0; i < 7; i++) {
+        pts[i]->z = take(&p, n);
+        pts[i]->t = take(&p, N);
+    }
     c->ds = SSI_C(0.0);
     c->npoints = 0;
     c->nfolds = 0;
@@ -322,11 +327,9 @@ int ssi_pac_bind(ssi_pac *c, int n, ssi_pac_fn fn, ssi_pac_stab_fn stab,
 int ssi_pac_point_fixed(const ssi_pac *c, ssi_real omega, const ssi_real *z,
                         int direction, ssi_pac_pt *out)
 {
-    ssi_real fnorm = SSI_C(0.0);
-    int i, n, rc, iters = 0;
+    int i, n, rc;
 
-    if (c == 0 || z == 0 || out == 0 || !(c->o.ftol > SSI_C(0.0)) ||
-        c->o.max_iter < 1)
+    if (c == 0 || z == 0 || out == 0)
         return SSI_EBADPARAM;
     n = c->n;
     for (i = 0; i < n; i++) {
@@ -335,16 +338,10 @@ int ssi_pac_point_fixed(const ssi_pac *c, ssi_real omega, const ssi_real *z,
     }
     c->up[n] = omega;
     c->nv[n] = direction < 0 ? -SSI_C(1.0) : SSI_C(1.0);
-    rc = corrector(c, c->up, c->nv, SSI_BIG, &fnorm, &iters);
-    if (rc != SSI_SUCCESS)
-        return rc;
-    rc = make_point(c, c->nv, fnorm, iters, out);
-    if (rc != SSI_SUCCESS)
-        return rc;
+    rc = settle(c, c->nv, c->nv, SSI_BIG, out);
     out->s = SSI_C(0.0);
-    out->kind = SSI_CONT_REGULAR;
     out->branch = 0;
-    return SSI_SUCCESS;
+    return rc;
 }
 
 int ssi_pac_init(ssi_pac *c, ssi_real omega0, const ssi_real *z0,
@@ -381,8 +378,7 @@ int ssi_pac_init(ssi_pac *c, ssi_real omega0, const ssi_real *z0,
 int ssi_pac_point_at(const ssi_pac *c, const ssi_pac_pt *a, ssi_real s,
                      ssi_pac_pt *out)
 {
-    ssi_real fnorm = SSI_C(0.0);
-    int i, n, rc, iters = 0;
+    int i, n, rc;
 
     if (c == 0 || a == 0 || out == 0 || !isfinite(s))
         return SSI_EBADPARAM;
@@ -390,16 +386,10 @@ int ssi_pac_point_at(const ssi_pac *c, const ssi_pac_pt *a, ssi_real s,
     pack(n, a, c->ua);
     for (i = 0; i <= n; i++)
         c->up[i] = c->ua[i] + s * a->t[i];
-    rc = corrector(c, c->up, a->t, SSI_BIG, &fnorm, &iters);
-    if (rc != SSI_SUCCESS)
-        return rc;
-    rc = make_point(c, a->t, fnorm, iters, out);
-    if (rc != SSI_SUCCESS)
-        return rc;
+    rc = settle(c, a->t, a->t, SSI_BIG, out);
     out->s = a->s + s;
-    out->kind = SSI_CONT_REGULAR;
     out->branch = a->branch;
-    return SSI_SUCCESS;
+    return rc;
 }
 
 /*
@@ -476,8 +466,8 @@ static int end_point(ssi_pac *c, const ssi_pac_pt *a, const ssi_pac_pt *b)
 {
     const int n = c->n;
     ssi_real wb = b->omega > c->o.omega_max ? c->o.omega_max : c->o.omega_min;
-    ssi_real th, fnorm = SSI_C(0.0), s = b->s;
-    int i, rc, iters = 0;
+    ssi_real th, s = b->s;
+    int i, rc;
 
     th = (b->omega != a->omega) ? (wb - a->omega) / (b->omega - a->omega)
                                 : SSI_C(1.0);
@@ -491,10 +481,7 @@ static int end_point(ssi_pac *c, const ssi_pac_pt *a, const ssi_pac_pt *b)
     }
     c->up[n] = wb;
     c->nv[n] = SSI_C(1.0);
-    rc = corrector(c, c->up, c->nv, SSI_BIG, &fnorm, &iters);
-    if (rc != SSI_SUCCESS)
-        return rc;
-    rc = make_point(c, a->t, fnorm, iters, &c->out);
+    rc = settle(c, c->nv, a->t, SSI_BIG, &c->out);
     if (rc != SSI_SUCCESS)
         return rc;
     c->out.s = a->s + th * (s - a->s);
@@ -574,7 +561,7 @@ int ssi_pac_step(ssi_pac *c)
 {
     const ssi_pac_pt *a;
     ssi_pac_pt *b;
-    ssi_real fnorm = SSI_C(0.0), ds, cosang = SSI_C(1.0);
+    ssi_real ds, cosang = SSI_C(1.0);
     int i, n, rc, iters = 0, tries;
 
     if (c == 0)
@@ -599,13 +586,11 @@ int ssi_pac_step(ssi_pac *c)
         /* A corrector moving further than the step suggests a jump to
          * another branch, except across a corner, where the hyperplane meets
          * the far piece at ds / cos(corner angle): allow 10 ds_corner. */
-        rc = corrector(c, c->up, a->t,
-                       ds > SSI_C(10.0) * c->o.ds_corner
-                           ? ds : SSI_C(10.0) * c->o.ds_corner,
-                       &fnorm, &iters);
-        if (rc == SSI_SUCCESS)
-            rc = make_point(c, a->t, fnorm, iters, b);
+        rc = settle(c, a->t, a->t,
+                    ds > SSI_C(10.0) * c->o.ds_corner
+                        ? ds : SSI_C(10.0) * c->o.ds_corner, b);
         if (rc == SSI_SUCCESS) {
+            iters = b->iters;
             cosang = dot(n + 1, a->t, b->t);
             /* Turned too far within one step: the step may have jumped
              * across a sharp peak or to another branch. */

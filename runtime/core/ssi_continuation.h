@@ -46,7 +46,6 @@ typedef struct ssi_cont_kb {
 typedef struct ssi_cont {
     ssi_cont_kb kb;          /* the model and its constants                 */
     ssi_pac pac;
-    ssi_cont_point last;     /* pac.last, as a point of this model          */
     ssi_real buf[SSI_PAC_BUF_LEN(SSI_NZ_MAX)];
 } ssi_cont;
 
@@ -80,7 +79,7 @@ int ssi_cont_test(const ssi_cont *c);
 typedef int (*ssi_cont_callback)(const ssi_cont_point *pt, void *user);
 
 /*
- * Thin loop: emits c->last (the START point) and then steps until the test
+ * Thin loop: emits c->pac.last (the START point) and then steps until the test
  * says stop.  Each point goes to buf[*count] while *count < cap (buf
  * nullable) and to cb (nullable).  Returns SSI_SUCCESS when the END was
  * reached, SSI_EMAXITER at max_points, SSI_CONTINUE if cb stopped the run,

@@ -113,7 +113,8 @@ typedef struct ssi_pac {
 } ssi_pac;
 
 /* Bind the residual of n unknowns, its stability test (nullable), the
- * options (checked by ssi_pac_init) and the buffer of buf_len reals. */
+ * options (ftol > 0 and max_iter >= 1 here, the rest by ssi_pac_init) and
+ * the buffer of buf_len reals. */
 int ssi_pac_bind(ssi_pac *c, int n, ssi_pac_fn fn, ssi_pac_stab_fn stab,
                  void *ctx, const ssi_cont_opts *o, ssi_real *buf,
                  long buf_len);

@@ -265,7 +265,7 @@ int ssi_spectrum_cont(const ssi_model *m, const ssi_real *p,
         ssi_spec_row r;
         double w = isnan(sum->omega_reached) ? o->omega_min
                                              : sum->omega_reached;
-        fail_row(m, w, rc, c.pac.npoints > 0 ? c.last.branch : 0, &r);
+        fail_row(m, w, rc, c.pac.npoints > 0 ? c.pac.last.branch : 0, &r);
         sum->points++;
         sum->failures++;
         sum->status = rc;
