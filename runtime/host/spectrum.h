@@ -79,6 +79,12 @@ int ssi_spectrum_cont(const ssi_model *m, const ssi_real *p,
                       ssi_spec_callback cb, void *user,
                       ssi_spec_summary *sum);
 
+/* The corrected start of a continuation at omega0: damped Newton on m's
+ * KB equations from z0 or (z0 NULL) the linear or elastic guess, into
+ * z[m->nz].  Returns an ssi_status. */
+int ssi_spec_start(const ssi_model *m, const ssi_real *p, double omega0,
+                   const ssi_real *z0, double ftol, ssi_real *z);
+
 /* An evenly spaced grid a + k (b - a)/(n - 1), k = 0..n-1 (last = b). */
 typedef struct ssi_grid {
     double a, b;

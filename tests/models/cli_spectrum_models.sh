@@ -33,7 +33,7 @@ paste -d, <(echo "$hb") <(echo "$ref") | awk -F, '{
         d = $i - $(i + n); if (d < 0) d = -d; s = $i < 0 ? -$i : $i
         if (d > 1e-8 * (1 + s)) exit 1 } }' || fail "HB row: $hb vs $ref"
 
-expect_bad "needs --grid" spectrum --model paper
+expect_bad "--omega-min: invalid value" spectrum --model paper --omega-min -1
 expect_bad "--grid" spectrum --model paper --grid 1:0.5:3
 expect_bad "expected an integer in \[1, 31\]" spectrum --model paper --grid 0.5:1:3 --harmonics 0
 expect_bad "--chi" spectrum --model paper --grid 0.5:1:3 --chi -1
