@@ -6,6 +6,7 @@
 #include <strings.h>
 
 #include "testutil.h"
+#include "ssi_models.h"
 
 static int failures;
 
@@ -598,12 +599,29 @@ static void test_newton(void)
     }
 }
 
+/* Built-in variants are told apart by their parameter table, not by np:
+ * every declared model (whatever its np) and the Duffing model are not. */
+static void test_is_builtin(void)
+{
+    int k;
+
+    for (k = 0; k < ssi_model_count; ++k)
+        CHECK(ssi_model_is_builtin(ssi_models[k]) == (ssi_models[k]->nsigma == 4),
+              "%s: is_builtin", ssi_models[k]->name);
+    for (k = 0; k < ssi_dmodel_count; ++k)
+        CHECK(!ssi_model_is_builtin(&ssi_dmodels[k]->base), "declared %s taken as built-in",
+              ssi_dmodels[k]->base.name);
+    CHECK(!ssi_model_is_builtin(&ssi_model_duffing) && !ssi_model_is_builtin(NULL),
+          "duffing or NULL taken as built-in");
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
     test_strerror();
     test_inputs();
     test_registry();
+    test_is_builtin();
     test_lu();
     test_inputs_at();
     test_foundation();

@@ -61,6 +61,11 @@ void ssi_polar_to_z(const ssi_real *y, ssi_real *z)
  * in z and one Newton step from z = 0 is exact.  Using the model's own
  * residual keeps this free of hand-typed formulas.
  */
+int ssi_model_is_builtin(const ssi_model *m)
+{
+    return m != 0 && m->np == SSI_NP && m->param_names == ssi_building_param_names;
+}
+
 int ssi_linear_guess(const ssi_model *m, const ssi_real *p, ssi_real omega,
                      ssi_real *z)
 {
@@ -69,7 +74,7 @@ int ssi_linear_guess(const ssi_model *m, const ssi_real *p, ssi_real omega,
     ssi_real F[4], J[16];
     int i, rc;
 
-    if (m == 0 || m->residual == 0 || m->np != SSI_NP || m->nz != 4)
+    if (!ssi_model_is_builtin(m) || m->residual == 0 || m->nz != 4)
         return SSI_EBADMODEL;
     if (p == 0 || z == 0)
         return SSI_EBADPARAM;

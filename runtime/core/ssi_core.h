@@ -91,9 +91,14 @@ void ssi_response(const ssi_model *m, const ssi_real *p, const ssi_real *z,
 /* Inverse map (A1, Phi1, A2, Phi2) -> z. */
 void ssi_polar_to_z(const ssi_real *y, ssi_real *z);
 
+/* 1 when m is a built-in variant of generated/ssi_gen.h (its p[] has the
+ * layout of enum ssi_param), else 0: told by its parameter table, not by
+ * np, which a declared model may share. */
+int ssi_model_is_builtin(const ssi_model *m);
+
 /* Initial guess: the linear (alpha = 1) solution at omega.  The residual is
  * affine in z at alpha = 1, so one LU solve of the model's own residual
- * from z = 0 gives it exactly.  Requires nz == 4 and np == SSI_NP. */
+ * from z = 0 gives it exactly.  Requires a built-in variant with nz == 4. */
 int ssi_linear_guess(const ssi_model *m, const ssi_real *p, ssi_real omega,
                      ssi_real *z);
 

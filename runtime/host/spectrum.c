@@ -113,7 +113,7 @@ int ssi_spec_start(const ssi_model *m, const ssi_real *p, double omega0,
     } else {
         /* The building variants' alpha = 1 solution, or for any other
          * model the elastic one (the same state, see ssi_elastic_guess). */
-        rc = m->np == SSI_NP ? ssi_linear_guess(m, p, (ssi_real)omega0, z)
+        rc = ssi_model_is_builtin(m) ? ssi_linear_guess(m, p, (ssi_real)omega0, z)
                              : ssi_elastic_guess(m, p, (ssi_real)omega0, z);
         if (rc != SSI_SUCCESS)
             return rc;

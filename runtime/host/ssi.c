@@ -273,7 +273,7 @@ int ssi_solve_continuation(const ssi_model *m, const ssi_real *p,
     /* Building variants: the alpha = 1 solution; any other model: the
      * elastic solution, one Newton step from z = 0 where no element yields
      * (the two coincide). */
-    st = m->np == SSI_NP ? ssi_linear_guess(m, p, (ssi_real)omega0, z)
+    st = ssi_model_is_builtin(m) ? ssi_linear_guess(m, p, (ssi_real)omega0, z)
                          : ssi_elastic_guess(m, p, (ssi_real)omega0, z);
     if (st != SSI_SUCCESS)
         return st;

@@ -21,7 +21,7 @@
 static int kb_elastic(const ssi_model *m, const ssi_real *p, double omega,
                       ssi_real *z)
 {
-    return m->np == SSI_NP && m->nz == 4
+    return ssi_model_is_builtin(m) && m->nz == 4
                ? ssi_linear_guess(m, p, (ssi_real)omega, z)
                : ssi_elastic_guess(m, p, (ssi_real)omega, z);
 }
