@@ -10,7 +10,7 @@ endif()
 target_sources(ssi PRIVATE runtime/host/figures.c runtime/host/fig_curve.c
                            runtime/host/fig_plot.c runtime/host/dm_figures.c
                            runtime/host/fig_verify.c
-                           runtime/host/findings.c
+                           runtime/host/findings.c runtime/host/findings_checks.c
                            runtime/host/findings_hb.c
                            runtime/host/outdir.c
                            runtime/host/cmd_figures.c)
