@@ -36,7 +36,7 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/runtime/host/spectrum.c)
 
   # Unit test of the engine: case digits, shards, ordered emission.
   add_executable(test_study tests/bench/test_study.c runtime/host/study.c
-                 runtime/host/spectrum.c runtime/host/options.c)
+                 runtime/host/spectrum.c runtime/host/spectrum_args.c runtime/host/options.c)
   target_include_directories(test_study PRIVATE runtime/host)
   target_link_libraries(test_study PRIVATE ssi_core m)
   if(OpenMP_C_FOUND)
@@ -48,7 +48,7 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/runtime/host/spectrum.c)
   # Issue 12, "Solves at any scale": every point of the G_a x alpha x chi
   # box converges (spectrum grid, resolve sweep, single solve).
   add_executable(test_any_scale tests/bench/test_any_scale.c
-                 runtime/host/spectrum.c runtime/host/options.c)
+                 runtime/host/spectrum.c runtime/host/spectrum_args.c runtime/host/options.c)
   target_include_directories(test_any_scale PRIVATE runtime/host)
   target_link_libraries(test_any_scale PRIVATE ssi_core m)
   target_compile_options(test_any_scale PRIVATE ${SSI_WARN} -Werror)

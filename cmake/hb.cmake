@@ -91,7 +91,7 @@ add_test(NAME hb_cli_commands
 # solves and an independent fold measure (tests/hb/test_cont.c).
 if(SSI_HAVE_HB_CONT)
   add_executable(test_hb_cont tests/hb/test_cont.c runtime/host/hb_cont.c
-                 runtime/host/spectrum.c runtime/host/options.c)
+                 runtime/host/spectrum.c runtime/host/spectrum_args.c runtime/host/options.c)
   target_include_directories(test_hb_cont PRIVATE runtime/host tests)
   target_link_libraries(test_hb_cont PRIVATE ssi_hb_host ssi_th PkgConfig::GSL m)
   target_compile_options(test_hb_cont PRIVATE ${SSI_WARN} -Werror)

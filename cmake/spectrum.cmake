@@ -2,7 +2,7 @@
 # (runtime/core/continuation.c), the host spectrum library, the `ssi
 # spectrum` and `ssi peak` commands, and their tests under tests/spectrum/.
 target_sources(ssi_core PRIVATE runtime/core/pac.c runtime/core/continuation.c)
-target_sources(ssi PRIVATE runtime/host/cmd_spectrum.c runtime/host/spectrum.c
+target_sources(ssi PRIVATE runtime/host/cmd_spectrum.c runtime/host/spectrum.c runtime/host/spectrum_args.c
                            runtime/host/dm_spectrum.c)
 target_compile_definitions(ssi PRIVATE SSI_HAVE_CMD_SPECTRUM=1 SSI_HAVE_CMD_PEAK=1)
 
@@ -18,7 +18,7 @@ target_compile_definitions(ssi_continuation_single PRIVATE SSI_SINGLE=1)
 function(ssi_spectrum_test name)
   set(srcs tests/spectrum/test_${name}.c)
   if(ARGN)
-    list(APPEND srcs runtime/host/spectrum.c runtime/host/options.c)
+    list(APPEND srcs runtime/host/spectrum.c runtime/host/spectrum_args.c runtime/host/options.c)
   endif()
   add_executable(test_spectrum_${name} ${srcs})
   target_include_directories(test_spectrum_${name} PRIVATE runtime/host tests/spectrum)
@@ -36,7 +36,7 @@ ssi_spectrum_test(peak host)
 # docs/folds.md: the fold search over the paper's parameter box.  The ctest
 # runs a reduced sample; `ssi_fold_search --cases N` runs the full one.
 add_executable(ssi_fold_search tests/spectrum/fold_search.c
-               runtime/host/spectrum.c runtime/host/options.c)
+               runtime/host/spectrum.c runtime/host/spectrum_args.c runtime/host/options.c)
 target_include_directories(ssi_fold_search PRIVATE runtime/host tests/spectrum)
 target_link_libraries(ssi_fold_search PRIVATE ssi_core PkgConfig::GSL m)
 target_compile_options(ssi_fold_search PRIVATE ${SSI_WARN} -Werror)
