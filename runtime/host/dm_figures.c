@@ -20,8 +20,6 @@
 #include "output.h"
 #include "spectrum.h"
 
-/* The soils of the paper's Figures 4 and 11 (chi = 2 pi V_s/(h1 w_x)). */
-static const double soil_chi[4] = {100.0, 10.0, 5.0, 3.0};
 
 /* Inputs a ductility panel sweeps, with the paper's ranges (Figs 5, 8 for
  * omega-theta; the conclusions' G_a and alpha; Table 1's soils). */
@@ -216,61 +214,84 @@ static void panel_outputs(dfig *x, const char *id, int kind, const char *what,
                    cap);
 }
 
-/* Panels soil-<output>: each ductility output against Omega on the four
- * soils of Table 1 (one continuation per soil, shared by the panels). */
-static void panels_soil(dfig *x)
+/* Families of ductility spectra, one curve per value of an input: the four
+ * soils of Table 1 (Figures 4 and 11) and the eccentricities of Figures 6
+ * and 7 (ebar = 0.1, 0.2, 0.3 there, with omega-theta = 1). */
+typedef struct family_spec {
+    const char *input;     /* the input varied                          */
+    const char *id;        /* panel id prefix and CSV name              */
+    const char *key;       /* its symbol in the plot keys (UTF-8)       */
+    const char *html;      /* and in the captions (HTML)                */
+    const char *what;      /* what it is, for a skipped panel           */
+    int n;
+    double v[4];
+} family_spec;
+
+static const family_spec families[] = {
+    {"chi", "soil", "χ", "&chi;", "the soil stiffness", 4, {100.0, 10.0, 5.0, 3.0}},
+    {"ebar", "eccentricity", "ē", "&emacr;", "the stiffness eccentricity", 3, {0.1, 0.2, 0.3, 0.0}},
+};
+#define NFAMILIES ((int)(sizeof families / sizeof families[0]))
+
+/* Panels <id>-<output>: each ductility output against Omega for every value
+ * of the family's input (one continuation per value, shared by the
+ * panels). */
+static void panels_family(dfig *x, const family_spec *f)
 {
     const ssi_dmodel *m = x->m;
-    int cols[SSI_DM_NOUT_MAX], n = outputs_of(m, SSI_OUT_DUCTILITY, cols), ichi, k, s;
-    char id[64], reason[200], title[200], cap[512], label[32];
+    int cols[SSI_DM_NOUT_MAX], n = outputs_of(m, SSI_OUT_DUCTILITY, cols), iv, k, s;
+    char id[64], reason[200], title[200], cap[512], label[48], vals[80] = "";
     double in[SSI_DM_NIN_MAX];
     ssi_real p[SSI_DM_NP_MAX];
     ssi_plot_line l[4];
     ssi_out out;
     long rows = 0;
 
-    ichi = input_index(m, "chi");
-    if (n == 0 || ichi < 0) {
-        snprintf(reason, sizeof reason, "model %s %s", m->base.name,
-                 n == 0 ? "declares no ductility outputs"
-                        : "has no input chi (the soil stiffness this panel varies)");
-        ssi_plot_skip(x->pl, "soil", reason, x->o->quiet);
+    iv = input_index(m, f->input);
+    if (n == 0 || iv < 0) {
+        if (n == 0)
+            snprintf(reason, sizeof reason, "model %s declares no ductility outputs", m->base.name);
+        else
+            snprintf(reason, sizeof reason, "model %s has no input %s (%s this panel varies)",
+                     m->base.name, f->input, f->what);
+        ssi_plot_skip(x->pl, f->id, reason, x->o->quiet);
         return;
     }
-    if (ssi_plot_failed(x->pl) || ssi_plot_csv(x->pl, "soil", &out) != 0) {
+    if (ssi_plot_failed(x->pl) || ssi_plot_csv(x->pl, f->id, &out) != 0) {
         ssi_plot_fail(x->pl);
         return;
     }
-    spec_header(out.fp, m, "chi", cols, n);
-    for (s = 0; s < 4; s++) {
-        /* label, then the chi column */
-        snprintf(label, sizeof label, "chi=%g,%g", soil_chi[s], soil_chi[s]);
-        if (inputs_at(x, ichi, soil_chi[s], in, p) == 0)
+    spec_header(out.fp, m, f->input, cols, n);
+    for (s = 0; s < f->n; s++) {
+        /* label, then the input's column */
+        snprintf(label, sizeof label, "%s=%g,%g", f->input, f->v[s], f->v[s]);
+        if (inputs_at(x, iv, f->v[s], in, p) == 0)
             rows += spectrum_curve(x, p, out.fp, s, label, cols, n);
+        snprintf(vals + strlen(vals), sizeof vals - strlen(vals), "%s%g",
+                 s == 0 ? "" : s == f->n - 1 ? " and " : ", ", f->v[s]);
     }
     if (ssi_out_commit(&out) != 0) {
         ssi_plot_fail(x->pl);
         return;
     }
-    if (skip_empty(x, "soil", rows))
+    if (skip_empty(x, f->id, rows))
         return;
     for (k = 0; k < n; k++) {
-        for (s = 0; s < 4; s++) {
+        for (s = 0; s < f->n; s++) {
             memset(&l[s], 0, sizeof l[s]);
             l[s].series = s;
             l[s].col_x = 4;
             l[s].col_y = 5 + k;
-            snprintf(l[s].key, sizeof l[s].key, "χ = %g", soil_chi[s]);
+            snprintf(l[s].key, sizeof l[s].key, "%s = %g", f->key, f->v[s]);
             l[s].color = s;
         }
-        snprintf(id, sizeof id, "soil-%s", m->outputs[cols[k]].name);
-        snprintf(title, sizeof title, "Model %s: %s on four soils", x->name,
-                 m->outputs[cols[k]].name);
-        snprintf(cap, sizeof cap, "<code>%s</code> (%s) against &Omega; for &chi; = 100, 10, "
-                                  "5, 3 (data: soil.csv).", m->outputs[cols[k]].name,
-                 m->outputs[cols[k]].doc);
-        if (ssi_plot_panel(x->pl, id, "soil", title, "Ω = ω/ω_x", "ductility |δ_e|/δ_y",
-                           x->o->omega_min, x->o->omega_max, l, 4, cap) != 0)
+        snprintf(id, sizeof id, "%s-%s", f->id, m->outputs[cols[k]].name);
+        snprintf(title, sizeof title, "Model %s: %s for %d values of %s", x->name,
+                 m->outputs[cols[k]].name, f->n, f->input);
+        snprintf(cap, sizeof cap, "<code>%s</code> (%s) against &Omega; for %s = %s (data: %s.csv).",
+                 m->outputs[cols[k]].name, m->outputs[cols[k]].doc, f->html, vals, f->id);
+        if (ssi_plot_panel(x->pl, id, f->id, title, "Ω = ω/ω_x", "ductility |δ_e|/δ_y",
+                           x->o->omega_min, x->o->omega_max, l, f->n, cap) != 0)
             return;
     }
 }
@@ -409,7 +430,12 @@ int ssi_dm_figures_run(const ssi_dmodel *m, const double *in, const ssi_figures_
     ssi_plot_group(x.pl, "Influence of soil condition",
                    "As Figures 4 and 11 of the paper: every element's ductility spectrum "
                    "on the four soils of Table 1, &chi; = 100 (rigid), 10, 5, 3 (soft).");
-    panels_soil(&x);
+    panels_family(&x, &families[0]);
+    ssi_plot_group(x.pl, "Influence of eccentricity",
+                   "As Figures 6 and 7 of the paper: every element's ductility spectrum "
+                   "for the eccentricities &emacr; = 0.1, 0.2, 0.3 (the other inputs as "
+                   "above).");
+    panels_family(&x, &families[1]);
 
     ssi_plot_group(x.pl, "Peak ductility demand against an input",
                    "As Figures 5 and 8 of the paper (against &Omega;<sub>&theta;</sub>) and "

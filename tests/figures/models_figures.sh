@@ -4,7 +4,8 @@
 # spectra CSVs' named outputs equal `ssi solve --model` at sampled points
 # of the first rising stretch of each curve (1e-7 relative: a continuation
 # point is corrected to the continuation's tolerance, solve's point to
-# Newton's), the soil CSV's likewise at each chi, and the peak-ductility
+# Newton's), the soil and eccentricity CSVs' likewise at each chi and ebar
+# (Figs 4 and 6-7), and the peak-ductility
 # CSV's rows equal `ssi peak --model` at that input byte for byte (the same
 # computation).  rigid (no chi) gets the chi panels skipped with the reason
 # in index.html and on stderr, the rest drawn.  Bad input exits 2.
@@ -70,10 +71,12 @@ for spec in "three-element --ga 0.7 --middle-share 0.3 --ebar 0.3" \
         for ext in csv gp png svg; do [ -s "$d/$id.$ext" ] || fail "$m: $id.$ext missing"; done
     done
     [ -s "$d/soil.csv" ] || fail "$m: soil.csv missing"
+    [ -s "$d/eccentricity.csv" ] || fail "$m: eccentricity.csv missing"
     grep -q "not drawn" "$d/index.html" && fail "$m: a panel skipped: $(grep -o 'Panel [^<]*' "$d/index.html")"
     check_spectrum "$d/spectra-amplitude.csv" "$m" "${args[@]}"
     check_spectrum "$d/spectra-ductility.csv" "$m" "${args[@]}"
     check_spectrum "$d/soil.csv" "$m" "${args[@]}"
+    check_spectrum "$d/eccentricity.csv" "$m" "${args[@]}"
     # peak ductility rows: byte-equal to ssi peak --model at that input
     for f in "$d"/ductility-*.csv; do
         input=$(head -1 "$f" | cut -d, -f3)
