@@ -139,7 +139,7 @@ target_link_libraries(ssi_core PUBLIC m)
 
 # ---- runtime/host: the ssi command ---------------------------------------
 add_executable(ssi runtime/host/ssi.c runtime/host/options.c runtime/host/output.c
-                   runtime/host/declared_cli.c runtime/host/dm_sigma.c
+                   runtime/host/declared_cli.c runtime/host/dm_solve.c runtime/host/dm_sigma.c
                    runtime/host/dm_models.c)
 target_include_directories(ssi PRIVATE runtime/host)
 target_link_libraries(ssi PRIVATE ssi_core PkgConfig::GSL)

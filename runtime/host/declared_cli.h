@@ -16,12 +16,13 @@ const char *ssi_dm_cli_model_arg(int argc, char **argv);
 
 /* `ssi solve --model NAME --omega W [--INPUT VALUE ...]`: the model's
  * named outputs at W, continued up from the quasi-static end.  Returns the
- * exit status (stdout is flushed by the caller). */
+ * exit status (stdout is flushed by the caller).  (dm_solve.c) */
 int ssi_dm_cmd_solve(const char *model, int argc, char **argv);
 
 /* `ssi peak --model NAME [--omega-min A] [--omega-max B] [--INPUT V ...]`:
  * the peak ductility of every element over [A, B] (mu_e = max |delta_e|/
- * yield_e along the continuation curve, from the generated kinematics). */
+ * yield_e along the continuation curve, from the generated kinematics;
+ * dm_solve.c). */
 int ssi_dm_cmd_peak(const char *model, int argc, char **argv);
 
 /* `ssi sigma --model NAME --omega W [--INPUT VALUE ...]`: omega, the model
@@ -64,6 +65,24 @@ typedef struct ssi_dm_extra {
  * exit status (SSI_EXIT_OK after --help). */
 int ssi_dm_cli_parse(const ssi_dmodel *m, const char *cmd, int argc, char **argv,
                      const ssi_dm_extra *x, double *in);
+
+/* What a subcommand takes besides the model's inputs: solve's --omega and
+ * peak's range with their harmonic-balance options (dm_solve.c), or the
+ * caller's own options (x). */
+typedef struct ssi_dm_args {
+    const char *cmd;           /* "solve", "peak" or the caller's            */
+    int range;                 /* 1: --omega-min/--omega-max, 0: --omega     */
+    double omega, omin, omax;
+    long harmonics;            /* solve, peak: harmonic balance order (1 = KB) */
+    int odd;                   /* solve, peak: odd harmonics only             */
+    const char *hout;          /* solve: --harmonics-out FILE, or NULL        */
+    const ssi_dm_extra *x;     /* non-NULL: the caller's options instead of
+                                  --omega or the range                       */
+} ssi_dm_args;
+
+/* ssi_dm_cli_parse with a's options (a->x NULL: solve's or peak's). */
+int ssi_dm_cli_parse_args(const ssi_dmodel *m, int argc, char **argv, ssi_dm_args *a,
+                          double *in);
 
 /* Continuation of `ssi solve` (ssi.c), for any model. */
 int ssi_solve_continuation(const ssi_model *m, const ssi_real *p, double omega,
