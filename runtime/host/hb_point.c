@@ -145,6 +145,25 @@ int ssi_hb_point_peaks(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
     return point_solve(w, m, p, omega, z_kb, H, odd, r, 0);
 }
 
+int ssi_hb_observe(ssi_hb *s, double omega, const ssi_real *X, double *q, double *pk)
+{
+    ssi_real z[2 * SSI_HB_NS_MAX], c[SSI_HB_NC(SSI_HB_H_MAX)];
+    const int ns = s->m->ns;
+    int e, j, st;
+
+    ssi_hb_first(s, X, z);
+    for (j = 0; j < 2 * ns; j++)
+        q[j] = (double)z[j];
+    st = ssi_hb_residual(s, (ssi_real)omega, X, s->R, 0, 0);
+    for (e = 0; e < s->m->base.ne; e++) {
+        ssi_hb_element_coefs(s, X, e, c);
+        q[2 * (ns + e)] = (double)c[1];
+        q[2 * (ns + e) + 1] = -(double)c[2];
+        pk[e] = (double)s->info[e].peak;
+    }
+    return st;
+}
+
 static int named_like_peak(const ssi_dmodel *m, const char *name)
 {
     int e;

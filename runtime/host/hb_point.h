@@ -66,6 +66,14 @@ int ssi_hb_point_peaks(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
                        double omega, const ssi_real *z_kb, int H, int odd,
                        ssi_hb_point *r);
 
+/* The orbit X of s at omega as a time history reports it (ssi_th_result's
+ * harmonics and peaks): q[2 (ns + ne)], the first harmonics (re, im) of
+ * the structure DOFs in KB's unknowns (ssi_hb_first) and then of each
+ * element's delta_e/yield_e, and pk[ne], each element's true peak
+ * max |delta_e|/yield_e.  Returns an ssi_status (of the residual that
+ * gives the element states). */
+int ssi_hb_observe(ssi_hb *s, double omega, const ssi_real *X, double *q, double *pk);
+
 /* CSV: "omega,<named outputs>,mu1..,mean1..,top_harmonic,status,stable,
  * floquet_rho,residual,neutral,history_dependent,warning" (a named output
  * called like a peak column gets the suffix _h1). */
