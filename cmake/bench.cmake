@@ -3,7 +3,9 @@
 # cores with OpenMP, and their tests under tests/bench/.
 
 # ---- ssi-bench ------------------------------------------------------------
-add_executable(ssi-bench runtime/host/bench.c runtime/host/options.c
+add_executable(ssi-bench runtime/host/bench.c runtime/host/bench_sweep.c
+                         runtime/host/bench_derive.c runtime/host/bench_report.c
+                         runtime/host/declared_cli.c runtime/host/options.c
                          runtime/host/output.c)
 target_include_directories(ssi-bench PRIVATE runtime/host)
 target_link_libraries(ssi-bench PRIVATE ssi_core PkgConfig::GSL m)

@@ -1,16 +1,16 @@
 /*
  * ssi-bench: the harmonic-balance and time-history contenders
- * (bench_hb.h).  Every contender starts from the same KB solution of the
- * sweep at each of its points, so the time is that of the method alone.
+ * (bench_hb.h), on any declared model.  Every contender starts from the
+ * same KB solution of the sweep at each of its points, so the time is that
+ * of the method alone.
  */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "bench_hb.h"
+#include "hb_point.h"
 #include "ssi_hb.h"
-#include "timehistory.h"
-#include "variant_model.h"
 
 #define BHB_FTOL 1e-10
 #define BHB_MAX_ITER 60
@@ -56,36 +56,40 @@ static long pick(const unsigned char *ok, long npts, long n, long *idx)
     return k;
 }
 
-/* First harmonics (Gamma_x, Gamma_theta, delta_1, delta_2; re, im) and
- * element peaks of an HB solution, as the time history reports them. */
-static void hb_observe(ssi_hb *s, double w, const ssi_real *X, double *q, double *pk)
+/* The median and spread of a contender's times per point (sorts times). */
+static void spread(ssi_bench_hb_row *row, double *times, int repeats)
 {
-    ssi_real c[SSI_HB_NC(SSI_HB_H_MAX)];
-    int e, j;
-
-    for (j = 0; j < 2 && j < s->m->ns; j++) {
-        q[2 * j] = X[j * s->nc + 1];
-        q[2 * j + 1] = -X[j * s->nc + 2];
-    }
-    ssi_hb_residual(s, w, X, s->R, 0, 0);
-    for (e = 0; e < 2 && e < s->m->base.ne; e++) {
-        ssi_hb_element_coefs(s, X, e, c);
-        q[4 + 2 * e] = c[1];
-        q[5 + 2 * e] = -c[2];
-        pk[e] = s->info[e].peak;
-    }
+    qsort(times, (size_t)repeats, sizeof *times, cmp_double);
+    row->us_per_point = times[repeats / 2];
+    row->us_min = times[0];
+    row->us_max = times[repeats - 1];
 }
 
-void ssi_bench_hb_run(const ssi_cli_model *mo, const double *omega, const double *kb,
+/* HB at order H (odd: odd only) from the KB solution z at omega into X. */
+static int hb_point(ssi_hb *s, const ssi_bench_hb_model *bm, ssi_real *buf, long len, int H,
+                    int odd, double omega, const double *z, ssi_real *X)
+{
+    ssi_real zk[SSI_NZ_MAX];
+    int k;
+
+    for (k = 0; k < bm->kb->nz; k++)
+        zk[k] = (ssi_real)z[k];
+    ssi_hb_init(s, bm->dm, bm->dp, H, odd, buf, len);
+    ssi_hb_from_kb(s, zk, X);
+    ssi_hb_predict(s, (ssi_real)omega, X);
+    return ssi_hb_solve(s, (ssi_real)omega, X, BHB_FTOL, BHB_MAX_ITER);
+}
+
+void ssi_bench_hb_run(const ssi_bench_hb_model *bm, const double *omega, const double *kb,
                       const unsigned char *kb_ok, long npts, long hb_points,
                       long th_points, int repeats, const int *wanted,
                       double (*clock)(void), ssi_bench_hb *out)
 {
-    const ssi_dmodel *dm = NULL;
-    double din[SSI_DM_NIN_MAX], *times = NULL, *thq = NULL, *thpk = NULL;
-    ssi_real p[SSI_DM_NP_MAX], *buf = NULL, X[BHB_NX];
+    const ssi_dmodel *dm = bm->dm;
+    double *times = NULL, *thq = NULL, *thpk = NULL;
+    ssi_real *buf = NULL, X[BHB_NX];
     long *hidx = NULL, *tidx = NULL, nh, nt, i, len;
-    int c, r, rep_th = repeats < 3 ? repeats : 3;
+    int c, r, nq, ne, nz, rep_th = repeats < 3 ? repeats : 3;
     ssi_hb s;
     ssi_th_opts o;
 
@@ -93,17 +97,24 @@ void ssi_bench_hb_run(const ssi_cli_model *mo, const double *omega, const double
     for (c = 0; c < BHB_COUNT; c++)
         out->row[c].max_dev_th = NAN;
     out->jac_us_analytic = out->jac_us_fd = NAN;
-    if (ssi_variant_declared(mo, &dm, din, p) != 0 || dm->ns != 2 || dm->base.ne != 2) {
-        out->why = "no declared model of this variant with 2 DOFs and 2 elements";
+    if (dm == NULL) {
+        out->why = bm->why;
         return;
     }
+    if (dm->ns > SSI_HB_NS_MAX || dm->base.ne > SSI_HB_NE_MAX || bm->kb->nz != 2 * dm->ns) {
+        out->why = "the model has more DOFs or elements than harmonic balance is built for";
+        return;
+    }
+    nz = bm->kb->nz;
+    ne = dm->base.ne;
+    nq = 2 * (dm->ns + ne);
     len = ssi_hb_buf_len(dm, SSI_HB_H_MAX);
     buf = malloc(sizeof *buf * (size_t)len);
     hidx = malloc(sizeof *hidx * (size_t)(hb_points + 1));
     tidx = malloc(sizeof *tidx * (size_t)(th_points + 1));
     times = malloc(sizeof *times * (size_t)(repeats + 1));
-    thq = malloc(sizeof *thq * 8 * (size_t)(th_points + 1));
-    thpk = malloc(sizeof *thpk * 2 * (size_t)(th_points + 1));
+    thq = malloc(sizeof *thq * (size_t)nq * (size_t)(th_points + 1));
+    thpk = malloc(sizeof *thpk * (size_t)(ne > 0 ? ne : 1) * (size_t)(th_points + 1));
     if (!buf || !hidx || !tidx || !times || !thq || !thpk) {
         out->why = "out of memory";
         goto done;
@@ -113,7 +124,7 @@ void ssi_bench_hb_run(const ssi_cli_model *mo, const double *omega, const double
     ssi_th_opts_default(&o);
 
     /* the time history first: its points are the accuracy reference */
-    if (wanted[BHB_TH]) {
+    if (wanted[BHB_TH] && bm->th != NULL) {
         ssi_bench_hb_row *row = &out->row[BHB_TH];
 
         row->available = 1;
@@ -123,32 +134,32 @@ void ssi_bench_hb_run(const ssi_cli_model *mo, const double *omega, const double
             long conv = 0;
 
             for (i = 0; i < nt; i++) {
+                ssi_real zk[SSI_NZ_MAX];
                 ssi_th_result tr;
                 int j;
 
-                ssi_th_verify_point(mo->model, mo->p, omega[tidx[i]], kb + 4 * tidx[i],
-                                    SSI_TH_START_KB, &o, &tr);
+                for (j = 0; j < nz; j++)
+                    zk[j] = (ssi_real)kb[nz * tidx[i] + j];
+                ssi_th_verify_point_sys(bm->th, bm->kb, bm->kp, omega[tidx[i]], zk,
+                                        SSI_TH_START_KB, &o, &tr);
                 if (tr.status != SSI_TH_OK) {
-                    thpk[2 * i] = NAN;
+                    thq[nq * i] = NAN;
                     continue;
                 }
                 conv++;
-                for (j = 0; j < 4; j++) {
-                    thq[8 * i + 2 * j] = tr.qr[j];
-                    thq[8 * i + 2 * j + 1] = tr.qi[j];
+                for (j = 0; j < nq / 2; j++) {
+                    thq[nq * i + 2 * j] = tr.qr[j];
+                    thq[nq * i + 2 * j + 1] = tr.qi[j];
                 }
-                thpk[2 * i] = tr.peak[0];
-                thpk[2 * i + 1] = tr.peak[1];
+                for (j = 0; j < ne; j++)
+                    thpk[ne * i + j] = tr.peak[j];
                 row->iters_per_point += (double)tr.cycles;
             }
             times[r] = (clock() - t0) * 1e6 / (double)(nt > 0 ? nt : 1);
             row->converged = conv;
         }
         row->iters_per_point /= (double)(rep_th * (nt > 0 ? nt : 1));
-        qsort(times, (size_t)rep_th, sizeof *times, cmp_double);
-        row->us_per_point = times[rep_th / 2];
-        row->us_min = times[0];
-        row->us_max = times[rep_th - 1];
+        spread(row, times, rep_th);
     }
     for (c = 0; c < BHB_NHB; c++) {
         ssi_bench_hb_row *row = &out->row[c];
@@ -163,10 +174,8 @@ void ssi_bench_hb_run(const ssi_cli_model *mo, const double *omega, const double
             long conv = 0, iters = 0;
 
             for (i = 0; i < nh; i++) {
-                ssi_hb_init(&s, dm, p, H, odd, buf, len);
-                ssi_hb_from_kb(&s, kb + 4 * hidx[i], X);
-                ssi_hb_predict(&s, omega[hidx[i]], X);
-                if (ssi_hb_solve(&s, omega[hidx[i]], X, BHB_FTOL, BHB_MAX_ITER) == SSI_SUCCESS)
+                if (hb_point(&s, bm, buf, len, H, odd, omega[hidx[i]], kb + nz * hidx[i], X) ==
+                    SSI_SUCCESS)
                     conv++;
                 iters += s.iters;
             }
@@ -174,32 +183,25 @@ void ssi_bench_hb_run(const ssi_cli_model *mo, const double *omega, const double
             row->converged = conv;
             row->iters_per_point = (double)iters / (double)(nh > 0 ? nh : 1);
         }
-        qsort(times, (size_t)repeats, sizeof *times, cmp_double);
-        row->us_per_point = times[repeats / 2];
-        row->us_min = times[0];
-        row->us_max = times[repeats - 1];
+        spread(row, times, repeats);
         /* accuracy at the time-history points (untimed) */
         if (out->row[BHB_TH].available) {
-            double dev = 0.0;
+            double dev = 0.0, q[2 * (SSI_HB_NS_MAX + SSI_HB_NE_MAX)], pk[SSI_HB_NE_MAX];
+            int j;
 
             for (i = 0; i < nt; i++) {
-                double q[8] = {0}, pk[2] = {0};
-                int j;
+                const double *tq = thq + nq * i, *tp = thpk + ne * i;
 
-                if (!isfinite(thpk[2 * i]))
+                if (!isfinite(tq[0]) ||
+                    hb_point(&s, bm, buf, len, H, odd, omega[tidx[i]], kb + nz * tidx[i], X) !=
+                        SSI_SUCCESS ||
+                    ssi_hb_observe(&s, omega[tidx[i]], X, q, pk) != SSI_SUCCESS)
                     continue;
-                ssi_hb_init(&s, dm, p, H, odd, buf, len);
-                ssi_hb_from_kb(&s, kb + 4 * tidx[i], X);
-                ssi_hb_predict(&s, omega[tidx[i]], X);
-                if (ssi_hb_solve(&s, omega[tidx[i]], X, BHB_FTOL, BHB_MAX_ITER) != SSI_SUCCESS)
-                    continue;
-                hb_observe(&s, omega[tidx[i]], X, q, pk);
-                for (j = 0; j < 4; j++)
-                    dev = fmax(dev, hypot(q[2 * j] - thq[8 * i + 2 * j],
-                                          q[2 * j + 1] - thq[8 * i + 2 * j + 1]) /
-                                        hypot(thq[8 * i + 2 * j], thq[8 * i + 2 * j + 1]));
-                for (j = 0; j < 2; j++)
-                    dev = fmax(dev, fabs(pk[j] - thpk[2 * i + j]) / thpk[2 * i + j]);
+                for (j = 0; j < nq / 2; j++)
+                    dev = fmax(dev, hypot(q[2 * j] - tq[2 * j], q[2 * j + 1] - tq[2 * j + 1]) /
+                                        hypot(tq[2 * j], tq[2 * j + 1]));
+                for (j = 0; j < ne; j++)
+                    dev = fmax(dev, fabs(pk[j] - tp[j]) / tp[j]);
             }
             row->max_dev_th = dev;
         }
@@ -213,10 +215,7 @@ void ssi_bench_hb_run(const ssi_cli_model *mo, const double *omega, const double
         double t0, h;
         int n, rr, col;
 
-        ssi_hb_init(&s, dm, p, 15, 0, buf, len);
-        ssi_hb_from_kb(&s, kb + 4 * k, X);
-        ssi_hb_predict(&s, omega[k], X);
-        ssi_hb_solve(&s, omega[k], X, BHB_FTOL, BHB_MAX_ITER);
+        hb_point(&s, bm, buf, len, 15, 0, omega[k], kb + nz * k, X);
         n = dm->ns * s.nc;
         out->jac_H = 15;
         t0 = clock();

@@ -1,9 +1,10 @@
 /*
  * ssi-bench: the harmonic-balance contenders (issue 11).  ssi-hb-7,
- * ssi-hb-15 and ssi-hb-31 solve the declared model of the benchmarked
- * variant with harmonics 0..H from the KB solution at each point of a
- * subsample of the sweep, ssi-hb-15-odd and ssi-hb-31-odd with the odd
- * ones only (the building's response is half-wave symmetric); time-history is ssi's own integrator to steady
+ * ssi-hb-15 and ssi-hb-31 solve the declared model (the --model one, or
+ * the one behind the benchmarked variant) with harmonics 0..H from the KB
+ * solution at each point of a subsample of the sweep, ssi-hb-15-odd and
+ * ssi-hb-31-odd with the odd ones only (the building's response is
+ * half-wave symmetric); time-history is ssi's own integrator to steady
  * state (ssi verify's per-point cost) on a smaller subsample.  Also the
  * analytic HB Jacobian against forward differences of the same residual.
  */
@@ -12,7 +13,8 @@
 
 #include <stdio.h>
 
-#include "options.h"
+#include "ssi_declared.h"
+#include "timehistory.h"
 
 enum { BHB_HB7, BHB_HB15, BHB_HB31, BHB_HB15_ODD, BHB_HB31_ODD, BHB_TH, BHB_COUNT };
 #define BHB_NHB BHB_TH
@@ -37,11 +39,25 @@ typedef struct ssi_bench_hb {
 extern const char *const ssi_bench_hb_names[BHB_COUNT];
 extern const char *const ssi_bench_hb_help[BHB_COUNT];
 
-/* The contenders on the sweep omega[npts] with the KB solutions kb[npts x 4]
- * (kb_ok[i] set where converged): HB on hb_points of them, the time
- * history on th_points, each timed repeats times (the time history at most
- * 3) with clock() the benchmark's clock.  wanted[BHB_COUNT] selects. */
-void ssi_bench_hb_run(const ssi_cli_model *mo, const double *omega, const double *kb,
+/* What the contenders run on: harmonic balance on dm at dp, started from
+ * the KB solutions of kb at kp (kb->nz = 2 dm->ns, the same unknowns); the
+ * time history on th (started from the same KB solutions; NULL: not run). */
+typedef struct ssi_bench_hb_model {
+    const ssi_dmodel *dm;     /* NULL: nothing runs, why says why          */
+    const ssi_real *dp;
+    const ssi_model *kb;
+    const ssi_real *kp;
+    const ssi_th_sys *th;
+    const char *why;
+} ssi_bench_hb_model;
+
+/* The contenders on the sweep omega[npts] with the KB solutions
+ * kb[npts x nz] (kb_ok[i] set where converged): HB on hb_points of them,
+ * the time history on th_points, each timed repeats times (the time
+ * history at most 3) with clock() the benchmark's clock.  The accuracy
+ * "vs TH" is over every structure DOF's and element's first harmonic and
+ * every element's peak (ssi_hb_observe).  wanted[BHB_COUNT] selects. */
+void ssi_bench_hb_run(const ssi_bench_hb_model *bm, const double *omega, const double *kb,
                       const unsigned char *kb_ok, long npts, long hb_points,
                       long th_points, int repeats, const int *wanted,
                       double (*clock)(void), ssi_bench_hb *out);

@@ -1,0 +1,214 @@
+/*
+ * ssi-bench: the time of ssi-derive (run as a child process into a
+ * temporary directory, its own timing lines parsed) and the operation
+ * counts of the generated code (the banner of ssi_gen.h) (bench.h).
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <dirent.h>
+#include <errno.h>
+#include <limits.h>
+#include <spawn.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "bench.h"
+
+extern char **environ;
+
+static double wall_seconds(void)
+{
+    struct timespec ts;
+
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void remove_tree_flat(const char *dir)
+{
+    DIR *d = opendir(dir);
+    struct dirent *e;
+    char path[PATH_MAX];
+
+    if (d != NULL) {
+        while ((e = readdir(d)) != NULL) {
+            if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
+                continue;
+            snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+            unlink(path);
+        }
+        closedir(d);
+    }
+    rmdir(dir);
+}
+
+/* Parse ssi-derive's stdout; returns 0 when the timing line was found. */
+static int parse_derive_output(const char *text, derive_info *di)
+{
+    const char *line = strstr(text, "ssi-derive: derivation ");
+    const char *a;
+
+    if (line == NULL ||
+        sscanf(line, "ssi-derive: derivation %lf s, CSE + emission %lf s; "
+                     "operations %ld -> %ld", &di->derivation, &di->emission,
+               &di->ops_before, &di->ops_after) != 4)
+        return -1;
+    a = strstr(text, "ssi-derive: audit ");
+    di->audit = 0.0;
+    if (a != NULL && sscanf(a, "ssi-derive: audit %lf", &di->audit) != 1)
+        di->audit = 0.0;
+    return 0;
+}
+
+/* Run `derive --out TMP --preamble preamble` once; stdout into buf. */
+static int run_derive_once(const char *derive, const char *preamble,
+                           char *buf, size_t cap, double *wall, char *why,
+                           size_t whylen)
+{
+    char tmpl[] = "/tmp/ssi-bench-derive-XXXXXX";
+    char *dir = mkdtemp(tmpl);
+    char *argv[6];
+    int pfd[2], status, rc = -1;
+    pid_t pid;
+    posix_spawn_file_actions_t fa;
+    size_t len = 0;
+    ssize_t got;
+    double t0;
+
+    if (dir == NULL) {
+        snprintf(why, whylen, "mkdtemp: %s", strerror(errno));
+        return -1;
+    }
+    if (pipe(pfd) != 0) {
+        snprintf(why, whylen, "pipe: %s", strerror(errno));
+        rmdir(dir);
+        return -1;
+    }
+    argv[0] = strdup(derive);
+    argv[1] = strdup("--out");
+    argv[2] = strdup(dir);
+    argv[3] = strdup("--preamble");
+    argv[4] = strdup(preamble);
+    argv[5] = NULL;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_adddup2(&fa, pfd[1], STDOUT_FILENO);
+    posix_spawn_file_actions_addclose(&fa, pfd[0]);
+    posix_spawn_file_actions_addclose(&fa, pfd[1]);
+    t0 = wall_seconds();
+    if (posix_spawn(&pid, derive, &fa, NULL, argv, environ) != 0) {
+        snprintf(why, whylen, "cannot run %s: %s", derive, strerror(errno));
+        close(pfd[0]);
+        close(pfd[1]);
+        goto done;
+    }
+    close(pfd[1]);
+    while ((got = read(pfd[0], buf + len, cap - 1 - len)) > 0 ||
+           (got < 0 && errno == EINTR))
+        if (got > 0)
+            len += (size_t)got;
+    buf[len] = '\0';
+    close(pfd[0]);
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+        ;
+    *wall = wall_seconds() - t0;
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        if (WIFSIGNALED(status))
+            snprintf(why, whylen, "%s died of signal %d", derive,
+                     WTERMSIG(status));
+        else
+            snprintf(why, whylen, "%s exited with status %d", derive,
+                     WEXITSTATUS(status));
+        goto done;
+    }
+    rc = 0;
+done:
+    posix_spawn_file_actions_destroy(&fa);
+    for (status = 0; status < 5; ++status)
+        free(argv[status]);
+    remove_tree_flat(dir);
+    return rc;
+}
+
+void bench_time_derive(const char *derive, const char *preamble, int repeats,
+                        derive_info *di)
+{
+    char out[8192];
+    double walls[64];
+    int r;
+
+    memset(di, 0, sizeof *di);
+    if (access(derive, X_OK) != 0) {
+        di->ran = -1;
+        snprintf(di->why, sizeof di->why, "no executable ssi-derive at %s",
+                 derive);
+        return;
+    }
+    if (repeats > 64)
+        repeats = 64;
+    for (r = 0; r < repeats; ++r) {
+        if (run_derive_once(derive, preamble, out, sizeof out, &walls[r],
+                            di->why, sizeof di->why) != 0) {
+            di->ran = -1;
+            return;
+        }
+        if (parse_derive_output(out, di) != 0) {
+            di->ran = -1;
+            snprintf(di->why, sizeof di->why,
+                     "unrecognised output of %s", derive);
+            return;
+        }
+    }
+    di->wall = bench_median(walls, repeats);
+    di->ran = 1;
+}
+
+/* "total  10917 ->   4133" in the banner of ssi_gen.h. */
+void bench_read_ops(const char *path, ops_info *oi)
+{
+    FILE *fp = fopen(path, "r");
+    char line[512];
+    int in_banner = 0;
+
+    memset(oi, 0, sizeof *oi);
+    snprintf(oi->path, sizeof oi->path, "%s", path);
+    if (fp == NULL)
+        return;
+    while (fgets(line, sizeof line, fp) != NULL) {
+        if (strstr(line, "Operation counts") != NULL)
+            in_banner = 1;
+        if (in_banner) {
+            const char *t = strstr(line, " total ");
+            if (t != NULL && sscanf(t, " total %ld -> %ld", &oi->without_cse,
+                                    &oi->with_cse) == 2) {
+                oi->ok = 1;
+                break;
+            }
+            if (strstr(line, "*/") != NULL)
+                in_banner = 0;
+        }
+    }
+    fclose(fp);
+}
+
+/* ssi-derive next to this executable (both are built into the build dir). */
+void bench_default_derive_path(char *buf, size_t len)
+{
+    char self[PATH_MAX - 16];
+    ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    char *slash;
+
+    if (n <= 0) {
+        snprintf(buf, len, "ssi-derive");
+        return;
+    }
+    self[n] = '\0';
+    slash = strrchr(self, '/');
+    if (slash != NULL)
+        *slash = '\0';
+    snprintf(buf, len, "%s/ssi-derive", self);
+}
