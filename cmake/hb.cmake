@@ -48,8 +48,8 @@ target_compile_options(test_hb PRIVATE ${SSI_WARN} -Werror)
 add_test(NAME hb_models COMMAND test_hb)
 
 # Harmonic balance against the converged time history (tests/verify/).
-add_executable(test_verify_hb_th tests/verify/test_hb_th.c)
-target_link_libraries(test_verify_hb_th PRIVATE ssi_hb ssi_th m)
+add_executable(test_verify_hb_th tests/verify/test_hb_th.c runtime/host/options.c)
+target_link_libraries(test_verify_hb_th PRIVATE ssi_hb_host ssi_th m)
 target_compile_options(test_verify_hb_th PRIVATE ${SSI_WARN} -Werror)
 add_test(NAME verify_hb_th COMMAND test_verify_hb_th)
 
@@ -72,8 +72,8 @@ add_test(NAME verify_hb_floquet COMMAND test_verify_hb_floquet)
 
 # The error-versus-H table of docs/harmonic-balance.md (not a test):
 #   build/hb_error_table
-add_executable(hb_error_table tests/verify/hb_error_table.c)
-target_link_libraries(hb_error_table PRIVATE ssi_hb ssi_th m)
+add_executable(hb_error_table tests/verify/hb_error_table.c runtime/host/options.c)
+target_link_libraries(hb_error_table PRIVATE ssi_hb_host ssi_th m)
 target_compile_options(hb_error_table PRIVATE ${SSI_WARN} -Werror)
 
 # --harmonics on spectrum, verify, peak and findings (tests/hb/cli_hb_commands.sh).

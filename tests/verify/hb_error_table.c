@@ -17,6 +17,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "hb_point.h"
 #include "ssi_declared.h"
 #include "ssi_hb.h"
 #include "timehistory.h"
@@ -79,8 +80,7 @@ int main(void)
                     points++;
                     for (oi = 0; oi < NH; oi++) {
                         static ssi_real X[SSI_HB_NS_MAX * SSI_HB_NC(31)];
-                        ssi_real c[SSI_HB_NC(31)];
-                        double q[8], e = 0.0;
+                        double q[8], peak[2], e = 0.0;
                         ssi_hb s;
                         int el;
 
@@ -90,24 +90,17 @@ int main(void)
                             worst[oi] = INFINITY;
                             continue;
                         }
-                        q[0] = X[1];
-                        q[1] = -X[2];
-                        q[2] = X[s.nc + 1];
-                        q[3] = -X[s.nc + 2];
-                        ssi_hb_residual(&s, w, X, s.R, 0, 0);
+                        ssi_hb_observe(&s, w, X, q, peak);
                         for (el = 0; el < 2; el++) {
                             double pk, ref;
 
-                            ssi_hb_element_coefs(&s, X, el, c);
-                            q[4 + 2 * el] = c[1];
-                            q[5 + 2 * el] = -c[2];
                             /* history-dependent peaks (alpha = 0, or an
                              * element that stays elastic): the half range */
                             if (alphas[ai] == 0.0 || (!s.info[el].yielding && alphas[ai] < 1.0)) {
                                 pk = 0.5 * (s.info[el].dmax - s.info[el].dmin);
                                 ref = r.half[el];
                             } else {
-                                pk = s.info[el].peak;
+                                pk = peak[el];
                                 ref = r.peak[el];
                             }
                             e = fmax(e, fabs(pk - ref) / ref);

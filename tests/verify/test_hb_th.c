@@ -16,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "hb_point.h"
 #include "ssi_declared.h"
 #include "ssi_hb.h"
 #include "timehistory.h"
@@ -30,7 +31,7 @@ static long buflen;
 static int hb(const ssi_dmodel *m, const ssi_real *p, double w, const ssi_real *z, int H,
               double *q, double *peak)
 {
-    static ssi_real X[SSI_HB_NS_MAX * NC], c[NC];
+    static ssi_real X[SSI_HB_NS_MAX * NC];
     ssi_hb s;
     int e;
 
@@ -39,19 +40,12 @@ static int hb(const ssi_dmodel *m, const ssi_real *p, double w, const ssi_real *
     ssi_hb_from_kb(&s, z, X);
     if (ssi_hb_solve(&s, w, X, 1e-11, 60) != SSI_SUCCESS)
         return -1;
-    q[0] = X[1];
-    q[1] = -X[2];
-    q[2] = X[s.nc + 1];
-    q[3] = -X[s.nc + 2];
-    ssi_hb_residual(&s, w, X, s.R, 0, 0);
-    for (e = 0; e < 2; e++) {
-        ssi_hb_element_coefs(&s, X, e, c);
-        q[4 + 2 * e] = c[1];
-        q[5 + 2 * e] = -c[2];
-        /* an element that stays elastic has a history-dependent peak
-         * (docs/harmonic-balance.md, "Gauge"): its half range instead */
-        peak[e] = s.info[e].yielding ? s.info[e].peak : -0.5 * (s.info[e].dmax - s.info[e].dmin);
-    }
+    ssi_hb_observe(&s, w, X, q, peak);
+    /* an element that stays elastic has a history-dependent peak
+     * (docs/harmonic-balance.md, "Gauge"): its half range instead */
+    for (e = 0; e < 2; e++)
+        if (!s.info[e].yielding)
+            peak[e] = -0.5 * (s.info[e].dmax - s.info[e].dmin);
     return 0;
 }
 
