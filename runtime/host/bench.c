@@ -479,6 +479,8 @@ int main(int argc, char **argv)
     static ssi_dm_td dm_td;
     const char *name = ssi_dm_cli_model_arg(argc, argv);
     const ssi_dmodel *dm = NULL;
+    const ssi_model *km;       /* the model of the KB contenders, at kp  */
+    const ssi_real *kp;
     ssi_bench_hb_model bm;
     ssi_cli_model mo;
     bench_args a;
@@ -505,6 +507,8 @@ int main(int argc, char **argv)
                           "(an extreme combination of in-range inputs)", dm->base.name);
             return SSI_EXIT_USAGE;
         }
+        km = &dm->base;
+        kp = dp;
         ri.dm = dm;
         ri.din = din;
         bm.dm = dm;
@@ -517,6 +521,8 @@ int main(int argc, char **argv)
         rc = parse_variant(argc, argv, &a, &mo);
         if (rc >= 0)
             return rc == SSI_EXIT_OK ? ssi_stdout_finish("ssi-bench", 0) : rc;
+        km = mo.model;
+        kp = mo.p;
         ri.mo = &mo;
         /* harmonic balance on the declared model of the variant's name */
         if (ssi_variant_declared(&mo, &dm, din, dp) == 0 && dm->base.nz == mo.model->nz) {
@@ -539,7 +545,6 @@ int main(int argc, char **argv)
         return SSI_EXIT_USAGE;
     }
     gsl_set_error_handler_off();
-    rc = run(&a, dm != NULL && name != NULL ? &dm->base : mo.model,
-             name != NULL ? dp : mo.p, &ri, &bm);
+    rc = run(&a, km, kp, &ri, &bm);
     return rc != SSI_EXIT_OK ? rc : ssi_stdout_finish("ssi-bench", 0);
 }
