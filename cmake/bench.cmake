@@ -65,4 +65,4 @@ add_test(NAME bench_cli
 # ssi-bench --model NAME on declared models, against `ssi solve --model`.
 add_test(NAME bench_model_cli
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/bench/bench_model_cli.sh
-          $<TARGET_FILE:ssi-bench> $<TARGET_FILE:ssi>)
+          $<TARGET_FILE:ssi-bench> $<TARGET_FILE:ssi> ${CMAKE_SOURCE_DIR})

@@ -66,9 +66,10 @@ typedef struct bench_args {
     long npts, repeats, drep, hb_points, th_points;
     double omin, omax;
     const char *omax_arg;      /* as given, for the range message          */
-    int json, no_derive, order;
+    int json, no_derive, order, have_header;
     int wanted[C_COUNT], wanted_hb[BHB_COUNT];
     char derive_path[PATH_MAX], preamble[PATH_MAX], header[PATH_MAX];
+    char model_file[PATH_MAX]; /* with --model: the file ssi-derive derives */
     const char *solutions;     /* --solutions FILE, or NULL                */
 } bench_args;
 
@@ -105,12 +106,15 @@ static void usage_options(FILE *fp)
           "  --solutions FILE    ssi-newton's solution at every point as CSV, "
           "with\n                      ssi solve's columns\n"
           "  --derive PATH       ssi-derive to time (default: next to "
-          "ssi-bench)\n"
-          "  --preamble PATH     its --preamble (default: the source "
-          "tree's)\n"
+          "ssi-bench), run on\n                      the built-in variants, "
+          "or with --model on the model's file\n"
+          "  --preamble PATH     its --preamble for the variants (default: the "
+          "source tree's)\n"
           "  --derive-repeats R  runs of ssi-derive, 1..64 (default 3)\n"
           "  --no-derive         do not run ssi-derive\n"
-          "  --gen-header PATH   ssi_gen.h whose banner gives the op counts\n"
+          "  --gen-header PATH   the generated file whose banner gives the op "
+          "counts\n                      (default generated/ssi_gen.h, with "
+          "--model\n                      generated/ssi_dm_NAME.c)\n"
           "  --only LIST         comma list of contenders (ssi-newton always "
           "runs)\n"
           "  --hb-points N       points of the harmonic-balance contenders, "
@@ -224,6 +228,7 @@ static int bench_option(int code, const char *arg, void *ctx)
         break;
     case BO_GEN_HEADER:
         snprintf(a->header, sizeof a->header, "%s", arg);
+        a->have_header = 1;
         break;
     case BO_SOLUTIONS:
         a->solutions = arg;
@@ -441,7 +446,8 @@ static int run(const bench_args *a, const ssi_model *m, const ssi_real *p, run_i
         di.ran = 0;
         snprintf(di.why, sizeof di.why, "--no-derive");
     } else {
-        bench_time_derive(a->derive_path, a->preamble, (int)a->drep, &di);
+        bench_time_derive(a->derive_path, a->preamble,
+                          a->model_file[0] != '\0' ? a->model_file : NULL, (int)a->drep, &di);
     }
     bench_read_ops(a->header, &oi);
     if (di.ran == 1 && oi.ok &&
@@ -509,6 +515,11 @@ int main(int argc, char **argv)
         }
         km = &dm->base;
         kp = dp;
+        /* ssi-derive on the model's file, its ops from its generated file */
+        snprintf(a.model_file, sizeof a.model_file, "%s/%s", SSI_SOURCE_DIR, dm->source);
+        if (!a.have_header)
+            snprintf(a.header, sizeof a.header, "%s/generated/ssi_dm_%s.c", SSI_SOURCE_DIR,
+                     dm->base.name);
         ri.dm = dm;
         ri.din = din;
         bm.dm = dm;

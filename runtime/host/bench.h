@@ -103,6 +103,7 @@ typedef struct derive_info {
     double wall;           /* median wall time of the process, s        */
     double derivation, emission, audit; /* as ssi-derive prints them    */
     long ops_before, ops_after;         /* as ssi-derive prints them    */
+    int model;             /* 1: a declared model's run (derivation = all) */
 } derive_info;
 
 typedef struct ops_info {
@@ -111,11 +112,13 @@ typedef struct ops_info {
     char path[PATH_MAX];
 } ops_info;
 
-/* Run `derive --out TMP --preamble preamble` repeats times (<= 64). */
-void bench_time_derive(const char *derive, const char *preamble, int repeats,
-                       derive_info *di);
+/* Run `derive --out TMP --preamble preamble` (model NULL: the built-in
+ * variants) or `derive --model model --out TMP` repeats times (<= 64). */
+void bench_time_derive(const char *derive, const char *preamble, const char *model,
+                       int repeats, derive_info *di);
 
-/* The "total N -> M" line of the operation-count banner of path. */
+/* The operation counts of path: its banner's "total N -> M" line, or the
+ * sum of its rows where there is none (a declared model's file). */
 void bench_read_ops(const char *path, ops_info *oi);
 
 /* ssi-derive next to this executable. */

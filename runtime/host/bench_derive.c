@@ -48,11 +48,20 @@ static void remove_tree_flat(const char *dir)
 }
 
 /* Parse ssi-derive's stdout; returns 0 when the timing line was found. */
-static int parse_derive_output(const char *text, derive_info *di)
+static int parse_derive_output(const char *text, int model, derive_info *di)
 {
-    const char *line = strstr(text, "ssi-derive: derivation ");
+    const char *line = strstr(text, model ? "ssi-derive: " : "ssi-derive: derivation ");
     const char *a;
 
+    if (model) {
+        /* one line for the whole run: derivation, CSE and emission */
+        di->emission = di->audit = 0.0;
+        return line != NULL &&
+                       sscanf(line, "ssi-derive: %*d model file(s) in %lf s; operations "
+                                    "%ld -> %ld", &di->derivation, &di->ops_before,
+                              &di->ops_after) == 3
+                   ? 0 : -1;
+    }
     if (line == NULL ||
         sscanf(line, "ssi-derive: derivation %lf s, CSE + emission %lf s; "
                      "operations %ld -> %ld", &di->derivation, &di->emission,
@@ -65,8 +74,9 @@ static int parse_derive_output(const char *text, derive_info *di)
     return 0;
 }
 
-/* Run `derive --out TMP --preamble preamble` once; stdout into buf. */
-static int run_derive_once(const char *derive, const char *preamble,
+/* Run `derive --out TMP --preamble preamble` (or, with model non-NULL,
+ * `derive --model model --out TMP`) once; stdout into buf. */
+static int run_derive_once(const char *derive, const char *preamble, const char *model,
                            char *buf, size_t cap, double *wall, char *why,
                            size_t whylen)
 {
@@ -90,10 +100,10 @@ static int run_derive_once(const char *derive, const char *preamble,
         return -1;
     }
     argv[0] = strdup(derive);
-    argv[1] = strdup("--out");
-    argv[2] = strdup(dir);
-    argv[3] = strdup("--preamble");
-    argv[4] = strdup(preamble);
+    argv[1] = strdup(model != NULL ? "--model" : "--out");
+    argv[2] = strdup(model != NULL ? model : dir);
+    argv[3] = strdup(model != NULL ? "--out" : "--preamble");
+    argv[4] = strdup(model != NULL ? dir : preamble);
     argv[5] = NULL;
     posix_spawn_file_actions_init(&fa);
     posix_spawn_file_actions_adddup2(&fa, pfd[1], STDOUT_FILENO);
@@ -134,8 +144,8 @@ done:
     return rc;
 }
 
-void bench_time_derive(const char *derive, const char *preamble, int repeats,
-                        derive_info *di)
+void bench_time_derive(const char *derive, const char *preamble, const char *model,
+                       int repeats, derive_info *di)
 {
     char out[8192];
     double walls[64];
@@ -151,12 +161,12 @@ void bench_time_derive(const char *derive, const char *preamble, int repeats,
     if (repeats > 64)
         repeats = 64;
     for (r = 0; r < repeats; ++r) {
-        if (run_derive_once(derive, preamble, out, sizeof out, &walls[r],
+        if (run_derive_once(derive, preamble, model, out, sizeof out, &walls[r],
                             di->why, sizeof di->why) != 0) {
             di->ran = -1;
             return;
         }
-        if (parse_derive_output(out, di) != 0) {
+        if (parse_derive_output(out, model != NULL, di) != 0) {
             di->ran = -1;
             snprintf(di->why, sizeof di->why,
                      "unrecognised output of %s", derive);
@@ -164,15 +174,38 @@ void bench_time_derive(const char *derive, const char *preamble, int repeats,
         }
     }
     di->wall = bench_median(walls, repeats);
+    di->model = model != NULL;
     di->ran = 1;
 }
 
-/* "total  10917 ->   4133" in the banner of ssi_gen.h. */
+/* "N -> M" at the end of a banner row: 0, or -1 when line is no row. */
+static int banner_row(const char *line, long *before, long *after)
+{
+    const char *arrow = strstr(line, "->"), *q;
+    char *end;
+
+    if (arrow == NULL)
+        return -1;
+    for (q = arrow; q > line && q[-1] == ' '; --q)
+        ;
+    while (q > line && q[-1] >= '0' && q[-1] <= '9')
+        --q;
+    *before = strtol(q, &end, 10);
+    if (end == q)
+        return -1;
+    *after = strtol(arrow + 2, &end, 10);
+    return end == arrow + 2 ? -1 : 0;
+}
+
+/* The banner of ssi_gen.h ends on "total  10917 ->   4133"; a declared
+ * model's (generated/ssi_dm_NAME.c) has one row per part and no total,
+ * so its rows are summed. */
 void bench_read_ops(const char *path, ops_info *oi)
 {
     FILE *fp = fopen(path, "r");
     char line[512];
-    int in_banner = 0;
+    int in_banner = 0, rows = 0;
+    long before, after, sum_before = 0, sum_after = 0;
 
     memset(oi, 0, sizeof *oi);
     snprintf(oi->path, sizeof oi->path, "%s", path);
@@ -188,8 +221,20 @@ void bench_read_ops(const char *path, ops_info *oi)
                 oi->ok = 1;
                 break;
             }
-            if (strstr(line, "*/") != NULL)
+            if (banner_row(line, &before, &after) == 0) {
+                sum_before += before;
+                sum_after += after;
+                ++rows;
+            }
+            if (strstr(line, "*/") != NULL) {
+                if (rows > 0) {
+                    oi->without_cse = sum_before;
+                    oi->with_cse = sum_after;
+                    oi->ok = 1;
+                    break;
+                }
                 in_banner = 0;
+            }
         }
     }
     fclose(fp);

@@ -222,7 +222,10 @@ void bench_print_table(const bench *b, const contender_stats *cs,
            "repeats.  ssi-continuation\nsolves its own points (Omega step <= "
            "grid spacing, tangent and stability at each), from\nthe same "
            "first start.\n\n");
-    if (di->ran == 1)
+    if (di->ran == 1 && di->model)
+        printf("ssi-derive --model: %.3f s wall (median of runs; derivation, CSE "
+               "and emission %.3f s)\n", di->wall, di->derivation);
+    else if (di->ran == 1)
         printf("ssi-derive: %.3f s wall (median of runs; derivation %.3f s, "
                "CSE + emission %.3f s, audit %.3f s)\n", di->wall,
                di->derivation, di->emission, di->audit);

@@ -4,31 +4,50 @@
 # inputs, every contender solves every point, the harmonic-balance block
 # covers all of the model's DOFs and elements, and ssi-newton's solutions
 # (--solutions) equal `ssi solve --model NAME --omega W` at a few points.
-# --variant NAME is the alias for a declared name; a bad model input exits
-# 2 with one line.  Counts and values only, never times.
-# Usage: tests/bench/bench_model_cli.sh PATH/TO/ssi-bench PATH/TO/ssi
+# The op counts are the sum of the rows of generated/ssi_dm_NAME.c's
+# banner, and ssi-derive (when built next to ssi-bench) is timed on the
+# model file.  --variant NAME is the alias for a declared name; a bad model
+# input exits 2 with one line.  Counts and values only, never times.
+# Usage: tests/bench/bench_model_cli.sh PATH/TO/ssi-bench PATH/TO/ssi SOURCE_DIR
 set -u
-bench=${1:?usage: $0 PATH/TO/ssi-bench PATH/TO/ssi}
-ssi=${2:?usage: $0 PATH/TO/ssi-bench PATH/TO/ssi}
+usage="usage: $0 PATH/TO/ssi-bench PATH/TO/ssi SOURCE_DIR"
+bench=${1:?$usage}
+ssi=${2:?$usage}
+src=${3:?$usage}
 command -v python3 >/dev/null || { echo "FAIL: bench_model_cli needs python3"; exit 1; }
 tmp=$(mktemp -d) || exit 2
 trap 'rm -rf "$tmp"' EXIT
 nfail=0
 fail() { echo "FAIL: $*"; nfail=$((nfail + 1)); }
 
-common=(--points 200 --repeats 1 --hb-points 2 --th-points 1 --no-derive)
+common=(--points 200 --repeats 1 --hb-points 2 --th-points 1)
+derive=$(dirname "$bench")/ssi-derive
+[ -x "$derive" ] && have_derive=1 || have_derive=0
 
-# model, its non-default inputs, its element count
+# model, derive (--no-derive or --derive-repeats 1), its non-default inputs
 check_model() {
-    local model=$1 ne=$2; shift 2
+    local model=$1 drv=$2; shift 2
     local inputs=("$@")
-    "$bench" --model "$model" "${common[@]}" "${inputs[@]}" --json \
+    local dargs=(--no-derive)
+    [ "$drv" = derive ] && dargs=(--derive-repeats 1)
+    "$bench" --model "$model" "${common[@]}" "${dargs[@]}" "${inputs[@]}" --json \
         --solutions "$tmp/$model.csv" >"$tmp/$model.json" 2>"$tmp/err" \
         || { fail "$model: exit $? ($(cat "$tmp/err"))"; return; }
-    python3 - "$tmp/$model.json" "$model" "$ne" "${inputs[@]}" <<'EOP' || fail "$model: JSON"
-import json, sys
+    # a warning here would say ssi-derive's counts differ from the banner
+    [ -s "$tmp/err" ] && fail "$model: stderr: $(cat "$tmp/err")"
+    python3 - "$tmp/$model.json" "$model" "$drv" "$have_derive" \
+        "$src/generated/ssi_dm_${model//-/_}.c" "${inputs[@]}" <<'EOP' || fail "$model: JSON"
+import json, re, sys
 d = json.load(open(sys.argv[1]))
-model, ne, given = sys.argv[2], int(sys.argv[3]), sys.argv[4:]
+model, drv, have_derive, gen, given = sys.argv[2], sys.argv[3], sys.argv[4] == "1", sys.argv[5], sys.argv[6:]
+banner = open(gen).read().split("Operation counts", 1)[1].split("*/", 1)[0]
+rows = [tuple(map(int, r)) for r in re.findall(r"(\d+) +-> +(\d+)", banner)]
+assert rows and d["ops"] == {"without_cse": sum(r[0] for r in rows),
+                             "with_cse": sum(r[1] for r in rows)}, (d["ops"], rows)
+if drv == "derive" and have_derive:
+    assert 0 < d["derive_seconds"] < 60, d["derive_seconds"]
+else:
+    assert d["derive_seconds"] is None, d["derive_seconds"]
 assert set(d) == {"points", "setup", "machine", "contenders",
                   "derive_seconds", "ops", "harmonic_balance"}, d.keys()
 assert d["points"] == 200
@@ -43,7 +62,6 @@ for c in d["contenders"]:
         continue
     assert c["failures"] == 0 and 0 < c["iterations_per_point"] < 50, c
 assert d["contenders"][0]["iterations_per_point"] < 4, d["contenders"][0]
-assert d["derive_seconds"] is None
 hb = d["harmonic_balance"]
 names = [c["name"] for c in hb["contenders"]]
 assert names == ["ssi-hb-7", "ssi-hb-15", "ssi-hb-31", "ssi-hb-15-odd",
@@ -85,8 +103,8 @@ EOP
     done
 }
 
-check_model three-element 3 --middle-share 0.3 --ga 0.8 --ebar 0.1
-check_model two-storey 4 --stiffness-ratio-2 0.8 --mass-ratio-2 0.7 --ga 1.2
+check_model three-element derive --middle-share 0.3 --ga 0.8 --ebar 0.1
+check_model two-storey --no-derive --stiffness-ratio-2 0.8 --mass-ratio-2 0.7 --ga 1.2
 
 # --variant NAME: the alias, for a declared name that is no built-in variant
 "$bench" --variant three-element --points 20 --repeats 1 --no-derive --only ssi-newton \
