@@ -22,12 +22,13 @@ const char *ssi_dm_cli_variant_alias(int argc, char **argv);
 
 /* `ssi solve --model NAME --omega W [--INPUT VALUE ...]`: the model's
  * named outputs at W, continued up from the quasi-static end.  Returns the
- * exit status (stdout is flushed by the caller). */
+ * exit status (stdout is flushed by the caller).  (dm_solve.c) */
 int ssi_dm_cmd_solve(const char *model, int argc, char **argv);
 
 /* `ssi peak --model NAME [--omega-min A] [--omega-max B] [--INPUT V ...]`:
  * the peak ductility of every element over [A, B] (mu_e = max |delta_e|/
- * yield_e along the continuation curve, from the generated kinematics). */
+ * yield_e along the continuation curve, from the generated kinematics;
+ * dm_solve.c). */
 int ssi_dm_cmd_peak(const char *model, int argc, char **argv);
 
 /* `ssi sigma --model NAME --omega W [--INPUT VALUE ...]`: omega, the model
@@ -87,6 +88,26 @@ void ssi_dm_cli_range_text(const ssi_dmodel *m, const double *in, int i, char *b
 void ssi_dm_peak_header(FILE *fp, const ssi_dmodel *m, int H);
 int ssi_dm_peak_row(FILE *fp, const ssi_dmodel *m, const ssi_real *p, const ssi_spec_opts *so,
                     int H, int odd);
+
+/* What a subcommand takes besides the model's inputs: solve's --omega and
+ * peak's range with their harmonic-balance options (dm_solve.c), or the
+ * caller's own options (x). */
+typedef struct ssi_dm_args {
+    const char *cmd;           /* "solve", "peak" or the caller's            */
+    int range;                 /* 1: --omega-min/--omega-max, 0: --omega     */
+    double omega, omin, omax;
+    long harmonics;            /* solve, peak: harmonic balance order (1 = KB) */
+    int odd;                   /* solve, peak: odd harmonics only             */
+    const char *hout;          /* solve: --harmonics-out FILE, or NULL        */
+    const ssi_dm_extra *x;     /* non-NULL: the caller's options instead of
+                                  --omega or the range                       */
+    const char **given;        /* nullable: each input's option text, NULL
+                                  where the default applies                 */
+} ssi_dm_args;
+
+/* ssi_dm_cli_parse with a's options (a->x NULL: solve's or peak's). */
+int ssi_dm_cli_parse_args(const ssi_dmodel *m, int argc, char **argv, ssi_dm_args *a,
+                          double *in);
 
 /* Continuation of `ssi solve` (ssi.c), for any model. */
 int ssi_solve_continuation(const ssi_model *m, const ssi_real *p, double omega,
