@@ -62,7 +62,7 @@ fast_suite() {
 mutations=(
   "generated/ssi_dm_paper.c|s/SSI_C(0.29999999999999999)\*SSI_SQRT(k_Iphi\*k_Kphi)/SSI_C(0.59999999999999998)*SSI_SQRT(k_Iphi*k_Kphi)/|RHW rocking damping constant (from rhw.inc)|foundation_pinned|test_foundation"
   "generated/ssi_dm_paper.c|s/\/(SSI_C(1.0) + SSI_C(2.0)\*k_Btheta)/\/(SSI_C(1.0) + SSI_C(3.0)*k_Btheta)/|RHW torsional damping (from rhw.inc)|foundation_pinned|test_foundation"
-  "generated/ssi_dm_paper.c|s/k_eta = SSI_C(2.0)\*in_ebar/k_eta = SSI_C(3.0)*in_ebar/|eta from ebar, eq. (27) (from building.inc)|core|test_core"
+  "generated/ssi_dm_paper.c|s/k_eta = -SSI_C(2.0)\*in_ebar/k_eta = -SSI_C(3.0)*in_ebar/|eta from ebar, eq. (27) (from building.inc)|core|test_core"
   "runtime/core/newton.c|s/dz\[i\] = -s->F\[i\];/dz[i] = s->F[i];/|sign of the Newton step|linesearch core|test_linesearch test_core"
   "runtime/core/newton.c|s/#define SSI_ARMIJO SSI_C(1e-4)/#define SSI_ARMIJO SSI_C(1e-1)/|Armijo constant of the line search|linesearch|test_linesearch"
   "runtime/core/declared.c|s/out\[k\] = SSI_SQRT(Q\[o->index\]);/out[k] = SSI_SQRT(Q[0]);/|element index of a ductility output|models_legacy|test_models_legacy"
