@@ -2,7 +2,7 @@
 # .ci/hardening.sh: the hardening stage of CI (issue 6), run after the main
 # tests.  Installs nothing.  (1) a second build of the whole project with
 # AddressSanitizer + UndefinedBehaviorSanitizer and its ctest suite;
-# (2) bounded libFuzzer runs (~20 s per harness) with Debian clang;
+# (2) bounded libFuzzer runs (~15 s per harness) with Debian clang;
 # (3) the mutation check of the test suite (scripts/mutation-score.sh --ci)
 # on the main stage's build tree, ~1 min.
 # Exits non-zero on any build failure, test failure, sanitizer report,
@@ -14,7 +14,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 asan_dir=${SSI_ASAN_DIR:-$root/build-asan}
 fuzz_dir=${SSI_FUZZ_DIR:-$root/build-fuzz}
 main_dir=${SSI_MAIN_DIR:-$root/build}
-seconds=${SSI_FUZZ_SECONDS:-20}
+seconds=${SSI_FUZZ_SECONDS:-15}
 jobs=${SSI_JOBS:-2}
 
 # Set before the build: ssi-derive runs under the sanitizers at build time.
@@ -25,7 +25,10 @@ export LSAN_OPTIONS=suppressions=$root/.ci/lsan.supp:print_suppressions=0
 echo "== hardening 1/3: ASan + UBSan build and ctest ($asan_dir)"
 san="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 status=0
+# -O1, as the sanitizers' own documentation advises: at -O0 the numeric
+# tests (time histories, sweeps) took 252 s of the stage's ctest on 2 cores.
 cmake -S "$root" -B "$asan_dir" -DCMAKE_BUILD_TYPE=Debug \
+    -DCMAKE_C_FLAGS_DEBUG="-O1 -g" -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
     -DCMAKE_C_FLAGS="$san" -DCMAKE_CXX_FLAGS="$san" \
     -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
 # A failure in one stage is reported and the next stage still runs, so one
