@@ -48,11 +48,16 @@ endforeach()
 
 # ---- derive/: ssi-derive, run at build time when GiNaC is present --------
 if(GINAC_FOUND AND CLN_FOUND)
-  add_executable(ssi-derive derive/main.cpp derive/model.cpp derive/cse.cpp
+  # The generator's sources but main(), compiled once for ssi-derive and
+  # the programs that test it (cmake/audit.cmake).
+  add_library(ssi_derive_objs OBJECT derive/model.cpp derive/cse.cpp
                             derive/emit.cpp derive/modelfile.cpp derive/reduce.cpp
                             derive/emit_model.cpp derive/run_models.cpp)
-  target_include_directories(ssi-derive PRIVATE derive)
-  target_link_libraries(ssi-derive PRIVATE PkgConfig::GINAC PkgConfig::CLN)
+  target_include_directories(ssi_derive_objs PUBLIC derive)
+  target_link_libraries(ssi_derive_objs PUBLIC PkgConfig::GINAC PkgConfig::CLN)
+  target_compile_options(ssi_derive_objs PRIVATE ${SSI_WARN})
+  add_executable(ssi-derive derive/main.cpp)
+  target_link_libraries(ssi-derive PRIVATE ssi_derive_objs)
   target_compile_options(ssi-derive PRIVATE ${SSI_WARN})
 
   set(SSI_GEN_DIR ${CMAKE_BINARY_DIR}/generated)

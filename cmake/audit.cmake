@@ -6,7 +6,7 @@ if(TARGET ssi-derive)
   # One concept per file (derive/audit_internal.h ties them together).
   set(SSI_AUDIT_SOURCES expr dimension refs detectors impact report main)
   list(TRANSFORM SSI_AUDIT_SOURCES REPLACE "(.+)" "${CMAKE_SOURCE_DIR}/derive/audit_\\1.cpp")
-  target_sources(ssi-derive PRIVATE ${SSI_AUDIT_SOURCES} ${CMAKE_SOURCE_DIR}/derive/printed.cpp)
+  target_sources(ssi_derive_objs PRIVATE ${SSI_AUDIT_SOURCES} ${CMAKE_SOURCE_DIR}/derive/printed.cpp)
   target_compile_definitions(ssi-derive PRIVATE SSI_HAVE_AUDIT=1)
 
   set(SSI_AUDIT_JSON ${CMAKE_BINARY_DIR}/audit.json)
@@ -36,12 +36,9 @@ if(TARGET ssi-derive)
 
   # The auditor's own tests: corrections substituted back, and mutations of
   # formulas that are right caught by the right detector.
-  # The generator's own sources (whatever derive/ holds), minus its main().
-  get_target_property(ssi_derive_sources ssi-derive SOURCES)
-  list(FILTER ssi_derive_sources EXCLUDE REGEX "derive/main\\.cpp$")
-  add_executable(test_audit tests/audit/test_audit.cpp ${ssi_derive_sources})
-  target_include_directories(test_audit PRIVATE derive)
-  target_link_libraries(test_audit PRIVATE PkgConfig::GINAC PkgConfig::CLN)
+  # They link the generator's objects (ssi_derive_objs), which hold no main().
+  add_executable(test_audit tests/audit/test_audit.cpp)
+  target_link_libraries(test_audit PRIVATE ssi_derive_objs)
   target_compile_options(test_audit PRIVATE ${SSI_WARN})
   add_test(NAME audit_corrections COMMAND test_audit corrections)
   add_test(NAME audit_mutations COMMAND test_audit mutations)
@@ -54,9 +51,8 @@ if(TARGET ssi-derive)
 
   # The audit fuzz harness without libFuzzer (fuzz/driver.c) over its
   # corpus and former crash inputs: every input gets a verdict, no throw.
-  add_executable(fuzz_regress_audit fuzz/fuzz_audit.cpp fuzz/driver.c ${ssi_derive_sources})
-  target_include_directories(fuzz_regress_audit PRIVATE derive)
-  target_link_libraries(fuzz_regress_audit PRIVATE PkgConfig::GINAC PkgConfig::CLN)
+  add_executable(fuzz_regress_audit fuzz/fuzz_audit.cpp fuzz/driver.c)
+  target_link_libraries(fuzz_regress_audit PRIVATE ssi_derive_objs)
   target_compile_options(fuzz_regress_audit PRIVATE ${SSI_WARN})
   set(args ${CMAKE_SOURCE_DIR}/fuzz/corpus/audit)
   if(EXISTS ${CMAKE_SOURCE_DIR}/fuzz/regressions/audit)
