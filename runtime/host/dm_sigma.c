@@ -52,16 +52,12 @@ static void sg_usage(const ssi_dmodel *m, FILE *fp)
           "Exit status: 0 ok, 1 output error, 2 bad input, 3 a value is not finite.\n\n", fp);
 }
 
+/* ",x" through the CSV writer; 0 when x is not finite (the field is empty). */
 static int put_value(double x)
 {
-    char buf[40];
-
     fputc(',', stdout);
-    if (!isfinite(x))
-        return 0;
-    ssi_opt_format_double(buf, sizeof buf, x);
-    fputs(buf, stdout);
-    return 1;
+    ssi_csv_num(stdout, x);
+    return isfinite(x) != 0;
 }
 
 int ssi_dm_cmd_sigma(const char *name, int argc, char **argv)
@@ -105,12 +101,7 @@ int ssi_dm_cmd_sigma(const char *name, int argc, char **argv)
                    m->dof_names[m->structure[j]], m->dof_names[m->structure[i]],
                    m->dof_names[m->structure[j]]);
     putchar('\n');
-    {
-        char buf[40];
-
-        ssi_opt_format_double(buf, sizeof buf, a.omega);
-        fputs(buf, stdout);
-    }
+    ssi_csv_num(stdout, a.omega);
     for (i = 0; i < m->nsigmas; ++i)
         ok &= put_value((double)s[i]);
     for (i = 0; i < ns; ++i) {
