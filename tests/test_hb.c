@@ -221,19 +221,6 @@ static void check_omega(const ssi_dmodel *m, const ssi_real *p, double w, const 
         fprintf(stderr, "FAIL %s (%s): H = 5 solve %s\n", m->base.name, at, ssi_status_name(st));
         return;
     }
-    /* the predicted start reaches the same solution */
-    ssi_hb_from_kb(&s, z, Y);
-    if (ssi_hb_predict(&s, w, Y) != SSI_SUCCESS || ssi_hb_solve(&s, w, Y, 1e-11, 60) != SSI_SUCCESS) {
-        failures++;
-        fprintf(stderr, "FAIL %s (%s): H = 5 solve from ssi_hb_predict\n", m->base.name, at);
-        return;
-    }
-    for (i = 0; i < m->ns * s.nc; i++)
-        if (!(fabs(Y[i] - X[i]) <= 1e-8 * zs)) {
-            failures++;
-            fprintf(stderr, "FAIL %s (%s): predicted start ends elsewhere\n", m->base.name, at);
-            break;
-        }
     /* the full nf-DOF solve at k omega is conditioned like the soil
      * (up to ~1e5 for soft soils): rounding there reaches ~1e-10 */
     record(1, full_check(&s, &f, w, X), 1e-8, m->base.name, at);

@@ -6,6 +6,8 @@
  * around every event, continuity through the events, the elastic gauge,
  * bad input and half-wave symmetry.
  */
+#include <string.h>
+
 #include "hysteresis.h"
 #include "ssi_hb_law.h"
 #include "testutil.h"
@@ -714,6 +716,66 @@ static void test_halfwave(tu_rng *r)
     printf("6. half-wave symmetry: max |even harmonic of F| / |c|_1 = %.3g (tol 1e-13)\n", worst);
 }
 
+/* ---- 7. the Jacobian from the stored pieces -------------------------------- */
+/* ssi_hb_bilinear_jac from what ssi_hb_bilinear_keep kept of an F-only
+ * call, with the workspace used by another call in between, equals the dF
+ * of a call that asks for it, bit for bit, on yielding and elastic
+ * elements of every order and slope; a changed c, H or alpha, nothing kept,
+ * and a period of more than SSI_HB_KEEP_MAX pieces are refused. */
+static void test_jac_pieces(tu_rng *r)
+{
+    static double dF1[NMAX * NMAX], dF2[NMAX * NMAX];
+    static ssi_hb_elem_kept kp;
+    double c[NMAX], F1[NMAX], F2[NMAX], bad[3] = {0.0, 1.0, 0.0};
+    int k, i, same = 1, ok = 1, nyield = 0;
+
+    for (k = 0; k < 60; k++) {
+        const int H = 1 + k % SSI_HB_H_MAX, n = SSI_HB_NC(H);
+        const double al = k % 7 == 0 ? 0.0 : tu_uniform(r, 0.0, 1.0);
+        ssi_hb_elem_info info;
+
+        /* every other one small enough to stay elastic */
+        rand_poly(r, H, tu_uniform(r, -1.0, 1.0),
+                  k % 2 ? tu_uniform(r, 0.05, 0.5) : tu_uniform(r, 1.2, 4.0), 1.5, 3,
+                  tu_uniform(r, 0.0, k % 2 ? 0.2 : 1.0), c);
+        call(H, c, al, F1, dF1, &info);
+        nyield += info.yielding;
+        call(H, c, al, F2, NULL, NULL);
+        for (i = 0; i < n * n; i++)
+            dF2[i] = -1.0;
+        ok &= ssi_hb_bilinear_keep(&ws, &kp) == 1;
+        /* the workspace may serve another element in between */
+        call(H, c, 1.0 - 0.5 * al, F2, NULL, NULL);
+        ok &= ssi_hb_bilinear_jac(H, c, al, &kp, dF2, &ws) == SSI_SUCCESS;
+        call(H, c, al, F2, NULL, NULL);
+        same &= memcmp(F1, F2, sizeof(double) * (size_t)n) == 0;
+        same &= memcmp(dF1, dF2, sizeof(double) * (size_t)(n * n)) == 0;
+        c[n - 1] += 1e-9;
+        ok &= ssi_hb_bilinear_jac(H, c, al, &kp, dF2, &ws) == SSI_EBADPARAM;
+        c[n - 1] -= 1e-9;
+        ok &= ssi_hb_bilinear_jac(H, c, al * 0.5 + 0.25, &kp, dF2, &ws) == SSI_EBADPARAM;
+        if (H > 1)
+            ok &= ssi_hb_bilinear_jac(H - 1, c, al, &kp, dF2, &ws) == SSI_EBADPARAM;
+    }
+    /* many yield loops: 5 cos theta + 2.5 cos 13 theta, H = 13 */
+    for (i = 0; i < NMAX; i++)
+        c[i] = 0.0;
+    c[1] = 5.0;
+    c[25] = 2.5;
+    call(13, c, 0.1, F1, NULL, NULL);
+    ok &= ws.nseg > SSI_HB_KEEP_MAX && ssi_hb_bilinear_keep(&ws, &kp) == 0 && kp.H == 0;
+    /* a failed call leaves no pieces to differentiate */
+    ok &= ssi_hb_bilinear(1, bad, 2.0, F1, NULL, NULL, &ws) == SSI_EBADPARAM;
+    ok &= ssi_hb_bilinear_keep(&ws, &kp) == 0 && kp.H == 0;
+    ok &= ssi_hb_bilinear_jac(1, bad, 2.0, &kp, dF2, &ws) == SSI_EBADPARAM;
+    ok &= ssi_hb_bilinear_jac(1, bad, 0.5, NULL, dF2, &ws) == SSI_EBADPARAM;
+    check(same, "ssi_hb_bilinear_jac equals the dF of the call, bit for bit", 0.0, 0.0);
+    check(ok, "ssi_hb_bilinear_jac works after a call and refuses other c, H, alpha or no call", 0.0, 0.0);
+    check(nyield >= 20 && nyield <= 40, "yielding and elastic elements both covered", (double)nyield, 0.0);
+    printf("7. dF from the stored pieces equals the call's, bit for bit, at 60 points (%d yielding); "
+           "other c, H, alpha refused\n", nyield);
+}
+
 int main(void)
 {
     tu_rng r;
@@ -730,5 +792,6 @@ int main(void)
     test_continuity(&r);
     test_gauge(&r);
     test_halfwave(&r);
+    test_jac_pieces(&r);
     return tu_finish("test_hb_bilinear", failures);
 }

@@ -91,6 +91,8 @@ int ssi_hb_init(ssi_hb *s, const ssi_dmodel *m, const ssi_real *p, int H,
     b += (ptrdiff_t)ns * nc;
     s->rdiag = b;
     b += (ptrdiff_t)ns * nc;
+    s->Rr = b;
+    b += (ptrdiff_t)ns * nc;
     s->J = b;
     b += (ptrdiff_t)ns * nc * ns * nc;
     s->ce = b;
@@ -104,6 +106,8 @@ int ssi_hb_init(ssi_hb *s, const ssi_dmodel *m, const ssi_real *p, int H,
     s->T = b;
     s->iters = 0;
     s->rnorm = SSI_C(0.0);
+    for (e = 0; e < SSI_HB_NE_MAX; e++)
+        s->kept[e].H = 0;
     /* delta_e/yield_e is linear in Gamma with real weights: read them off
      * the generated kinematics at the unit vectors (re Gamma_j = 1). */
     for (j = 0; j < ns; j++) {
@@ -197,79 +201,15 @@ static ssi_real ssi_hb_cmul(int mm, ssi_real wr, ssi_real wi,
     }
 }
 
-int ssi_hb_residual(ssi_hb *s, ssi_real omega, const ssi_real *X,
-                    ssi_real *R, ssi_real *J, ssi_real *dRdw)
+/* J = dR/dX over the active unknowns from the coefficients at s->omega and
+ * the element Jacobians in s->dFe: the linear part, block diagonal in the
+ * harmonics, plus C_ie (row of dF_e) kappa_ej for every element. */
+static int ssi_hb_jac_assemble(ssi_hb *s, ssi_real *J)
 {
-    const ssi_dmodel *m;
-    int ns, ne, nc, nsig, n, i, j, e, mm, m2, r, c, st;
+    const ssi_dmodel *m = s->m;
+    const int ns = m->ns, ne = m->base.ne, nc = s->nc, nsig = m->base.nsigma, n = s->n;
+    int i, j, e, mm, m2, r, c;
 
-    if (s == 0 || X == 0 || R == 0 || !isfinite(omega) || omega < SSI_C(0.0))
-        return SSI_EBADPARAM;
-    m = s->m;
-    ns = m->ns;
-    ne = m->base.ne;
-    nc = s->nc;
-    nsig = m->base.nsigma;
-    n = s->n;
-    if (!ssi_all_finite(ns * nc, X))
-        return SSI_ENONFINITE;
-    st = ssi_hb_coefs(s, omega, dRdw != 0);
-    if (st != SSI_SUCCESS)
-        return st;
-    for (e = 0; e < ne; e++) {
-        ssi_real *ce = s->ce + (ptrdiff_t)e * nc;
-
-        ssi_hb_element_coefs(s, X, e, ce);
-        st = ssi_hb_bilinear(s->H, ce, s->lawp[e], s->Fe + (ptrdiff_t)e * nc,
-                             J ? s->dFe + (ptrdiff_t)e * nc * nc : 0, &s->info[e],
-                             &s->ews);
-        if (st != SSI_SUCCESS)
-            return st;
-    }
-    /* residual and dR/dOmega, row by row */
-    r = 0;
-    for (i = 0; i < ns; i++) {
-        for (mm = 0; mm < nc; mm++) {
-            const int k = ssi_hb_k(mm);
-            const ssi_real *sg = s->sg + (ptrdiff_t)k * nsig;
-            const ssi_real *dsg = s->dsg + (ptrdiff_t)k * nsig;
-            ssi_real v = SSI_C(0.0), dv = SSI_C(0.0);
-
-            if (!ssi_hb_active(s, mm))
-                continue;
-            for (j = 0; j < ns; j++) {
-                const int h = SSI_DM_H(m, i, j);
-
-                v += ssi_hb_cmul(mm, sg[h], sg[h + 1], X + (ptrdiff_t)j * nc);
-                if (dRdw)
-                    dv += ssi_hb_cmul(mm, dsg[h], dsg[h + 1], X + (ptrdiff_t)j * nc);
-            }
-            if (k == 1) {
-                const int g = SSI_DM_G(m, i);
-                const ssi_real one[3] = {SSI_C(0.0), SSI_C(1.0), SSI_C(0.0)};
-
-                v += ssi_hb_cmul(mm, sg[g], sg[g + 1], one);
-                if (dRdw)
-                    dv += ssi_hb_cmul(mm, dsg[g], dsg[g + 1], one);
-            }
-            for (e = 0; e < ne; e++) {
-                const int ci = SSI_DM_C(m, i, e);
-
-                v += ssi_hb_cmul(mm, sg[ci], sg[ci + 1], s->Fe + (ptrdiff_t)e * nc);
-                if (dRdw)
-                    dv += ssi_hb_cmul(mm, dsg[ci], dsg[ci + 1], s->Fe + (ptrdiff_t)e * nc);
-            }
-            R[r] = v;
-            /* d(coefficient at k Omega)/dOmega = k times its derivative */
-            if (dRdw)
-                dRdw[r] = (ssi_real)k * dv;
-            r++;
-        }
-    }
-    if (!ssi_all_finite(n, R))
-        return SSI_ENONFINITE;
-    if (J == 0)
-        return SSI_SUCCESS;
     for (r = 0; r < n * n; r++)
         J[r] = SSI_C(0.0);
     r = 0;
@@ -332,6 +272,83 @@ int ssi_hb_residual(ssi_hb *s, ssi_real omega, const ssi_real *X,
     return ssi_all_finite(n * n, J) ? SSI_SUCCESS : SSI_ENONFINITE;
 }
 
+int ssi_hb_residual(ssi_hb *s, ssi_real omega, const ssi_real *X,
+                    ssi_real *R, ssi_real *J, ssi_real *dRdw)
+{
+    const ssi_dmodel *m;
+    int ns, ne, nc, nsig, n, i, j, e, mm, r, st;
+
+    if (s == 0 || X == 0 || R == 0 || !isfinite(omega) || omega < SSI_C(0.0))
+        return SSI_EBADPARAM;
+    m = s->m;
+    ns = m->ns;
+    ne = m->base.ne;
+    nc = s->nc;
+    nsig = m->base.nsigma;
+    n = s->n;
+    if (!ssi_all_finite(ns * nc, X))
+        return SSI_ENONFINITE;
+    st = ssi_hb_coefs(s, omega, dRdw != 0);
+    if (st != SSI_SUCCESS)
+        return st;
+    for (e = 0; e < ne; e++) {
+        ssi_real *ce = s->ce + (ptrdiff_t)e * nc;
+
+        ssi_hb_element_coefs(s, X, e, ce);
+        st = ssi_hb_bilinear(s->H, ce, s->lawp[e], s->Fe + (ptrdiff_t)e * nc,
+                             J ? s->dFe + (ptrdiff_t)e * nc * nc : 0, &s->info[e],
+                             &s->ews);
+        if (st != SSI_SUCCESS)
+            return st;
+        ssi_hb_bilinear_keep(&s->ews, &s->kept[e]);
+    }
+    /* residual and dR/dOmega, row by row */
+    r = 0;
+    for (i = 0; i < ns; i++) {
+        for (mm = 0; mm < nc; mm++) {
+            const int k = ssi_hb_k(mm);
+            const ssi_real *sg = s->sg + (ptrdiff_t)k * nsig;
+            const ssi_real *dsg = s->dsg + (ptrdiff_t)k * nsig;
+            ssi_real v = SSI_C(0.0), dv = SSI_C(0.0);
+
+            if (!ssi_hb_active(s, mm))
+                continue;
+            for (j = 0; j < ns; j++) {
+                const int h = SSI_DM_H(m, i, j);
+
+                v += ssi_hb_cmul(mm, sg[h], sg[h + 1], X + (ptrdiff_t)j * nc);
+                if (dRdw)
+                    dv += ssi_hb_cmul(mm, dsg[h], dsg[h + 1], X + (ptrdiff_t)j * nc);
+            }
+            if (k == 1) {
+                const int g = SSI_DM_G(m, i);
+                const ssi_real one[3] = {SSI_C(0.0), SSI_C(1.0), SSI_C(0.0)};
+
+                v += ssi_hb_cmul(mm, sg[g], sg[g + 1], one);
+                if (dRdw)
+                    dv += ssi_hb_cmul(mm, dsg[g], dsg[g + 1], one);
+            }
+            for (e = 0; e < ne; e++) {
+                const int ci = SSI_DM_C(m, i, e);
+
+                v += ssi_hb_cmul(mm, sg[ci], sg[ci + 1], s->Fe + (ptrdiff_t)e * nc);
+                if (dRdw)
+                    dv += ssi_hb_cmul(mm, dsg[ci], dsg[ci + 1], s->Fe + (ptrdiff_t)e * nc);
+            }
+            R[r] = v;
+            /* d(coefficient at k Omega)/dOmega = k times its derivative */
+            if (dRdw)
+                dRdw[r] = (ssi_real)k * dv;
+            r++;
+        }
+    }
+    if (!ssi_all_finite(n, R))
+        return SSI_ENONFINITE;
+    if (J == 0)
+        return SSI_SUCCESS;
+    return ssi_hb_jac_assemble(s, J);
+}
+
 void ssi_hb_from_kb(const ssi_hb *s, const ssi_real *z, ssi_real *X)
 {
     const int ns = s->m->ns, nc = s->nc;
@@ -343,62 +360,6 @@ void ssi_hb_from_kb(const ssi_hb *s, const ssi_real *z, ssi_real *X)
         X[(ptrdiff_t)j * nc + 1] = z[(ptrdiff_t)2 * j];
         X[j * nc + 2] = -z[2 * j + 1];
     }
-}
-
-int ssi_hb_predict(ssi_hb *s, ssi_real omega, ssi_real *X)
-{
-    const ssi_dmodel *m;
-    ssi_real A[4 * SSI_HB_NS_MAX * SSI_HB_NS_MAX], b[2 * SSI_HB_NS_MAX];
-    ssi_real rd[2 * SSI_HB_NS_MAX];
-    int ns, ne, nc, nsig, k, i, j, e, q, st;
-
-    if (s == 0 || X == 0)
-        return SSI_EBADPARAM;
-    m = s->m;
-    ns = m->ns;
-    ne = m->base.ne;
-    nc = s->nc;
-    nsig = m->base.nsigma;
-    /* the element forces of X (its first harmonics) */
-    st = ssi_hb_residual(s, omega, X, s->R, 0, 0);
-    if (st != SSI_SUCCESS)
-        return st;
-    for (k = 2; k <= s->H; k++) {
-        const ssi_real *sg = s->sg + (ptrdiff_t)k * nsig;
-        const int ma = 2 * k - 1;
-
-        if (!ssi_hb_active(s, ma))
-            continue;
-        /* rows (Re, -Im) of harmonic k for each DOF i; unknowns (a, b) */
-        for (i = 0; i < ns; i++) {
-            for (q = 0; q < 2; q++) {
-                const int row = 2 * i + q, mm = ma + q;
-                ssi_real v = SSI_C(0.0);
-
-                for (j = 0; j < ns; j++) {
-                    const int h = SSI_DM_H(m, i, j);
-                    ssi_real ca, cb;
-
-                    ssi_hb_cmul_row(mm, sg[h], sg[h + 1], &ca, &cb);
-                    A[row * 2 * ns + 2 * j] = ca;
-                    A[row * 2 * ns + 2 * j + 1] = cb;
-                }
-                for (e = 0; e < ne; e++) {
-                    const int ci = SSI_DM_C(m, i, e);
-
-                    v += ssi_hb_cmul(mm, sg[ci], sg[ci + 1], s->Fe + (ptrdiff_t)e * nc);
-                }
-                b[row] = -v;
-            }
-        }
-        if (ssi_lu_solve_w(2 * ns, A, b, rd) != SSI_SUCCESS)
-            continue;
-        for (j = 0; j < ns; j++) {
-            X[(ptrdiff_t)j * nc + ma] = b[(ptrdiff_t)2 * j];
-            X[(ptrdiff_t)j * nc + ma + 1] = b[2 * j + 1];
-        }
-    }
-    return SSI_SUCCESS;
 }
 
 void ssi_hb_first(const ssi_hb *s, const ssi_real *X, ssi_real *z)
@@ -613,10 +574,31 @@ void ssi_hb_set_unknowns(const ssi_hb *s, const ssi_real *x, ssi_real *X)
         X[i] = ssi_hb_active(s, i % s->nc) ? x[a++] : SSI_C(0.0);
 }
 
+/* J at the X of the last ssi_hb_residual call, from the pieces each
+ * element left in its workspace (no new event search). */
+static int ssi_hb_jacobian_last(ssi_hb *s, ssi_real *J)
+{
+    const int nc = s->nc;
+    int e, st;
+
+    for (e = 0; e < s->m->base.ne; e++) {
+        const ssi_real *ce = s->ce + (ptrdiff_t)e * nc;
+        ssi_real *dF = s->dFe + (ptrdiff_t)e * nc * nc;
+
+        /* a period with more pieces than kept: locate its events again */
+        st = s->kept[e].H == s->H
+                 ? ssi_hb_bilinear_jac(s->H, ce, s->lawp[e], &s->kept[e], dF, &s->ews)
+                 : ssi_hb_bilinear(s->H, ce, s->lawp[e], s->T, dF, 0, &s->ews);
+        if (st != SSI_SUCCESS)
+            return st;
+    }
+    return ssi_hb_jac_assemble(s, J);
+}
+
 int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
                  int max_iter)
 {
-    int it, i, h, st, n;
+    int it, i, h, st, n, have_rr = 0;
     ssi_real rn, scale, f0, ft, t;
 
     if (s == 0 || X == 0 || !(ftol > SSI_C(0.0)) || max_iter < 1)
@@ -627,9 +609,33 @@ int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
         if (!ssi_hb_active(s, i % s->nc))
             X[i] = SSI_C(0.0);
     for (it = 0; it <= max_iter; it++) {
-        st = ssi_hb_residual_pinned(s, omega, X, s->R, s->J, 0);
+        /* R and J at X, pinned as ssi_hb_residual_pinned pins them.  R comes
+         * first (after an accepted step the line search has left X's
+         * ungauged R in s->Rr and the elements' pieces of X in their
+         * workspaces); J is then assembled from those pieces, bit for bit
+         * the J of a fresh evaluation.  With odd harmonics only there is
+         * no gauge (no means), so a start whose R already meets ftol needs
+         * no J at all. */
+        if (!have_rr) {
+            st = ssi_hb_residual(s, omega, X, s->Rr, 0, 0);
+            if (st != SSI_SUCCESS)
+                return st;
+            rn = ssi_maxabs(n, s->Rr);
+            if (s->odd && rn <= ftol) {
+                for (i = 0; i < n; i++)
+                    s->R[i] = s->Rr[i];
+                s->rnorm = rn;
+                s->ngauge = 0;
+                return SSI_SUCCESS;
+            }
+        }
+        st = ssi_hb_jacobian_last(s, s->J);
         if (st != SSI_SUCCESS)
             return st;
+        for (i = 0; i < n; i++)
+            s->R[i] = s->Rr[i];
+        ssi_hb_gauge_find(s, s->J);
+        ssi_hb_gauge_apply(s, X, s->R, s->J);
         rn = ssi_maxabs(n, s->R);
         s->rnorm = rn;
         if (rn <= ftol)
@@ -649,8 +655,10 @@ int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
         t = SSI_C(1.0);
         for (h = 0; h <= SSI_HB_HALVINGS; h++) {
             ssi_hb_axpy(s, X, t, s->dx, s->Xt);
-            st = ssi_hb_residual(s, omega, s->Xt, s->R, 0, 0);
+            st = ssi_hb_residual(s, omega, s->Xt, s->Rr, 0, 0);
             if (st == SSI_SUCCESS) {
+                for (i = 0; i < n; i++)
+                    s->R[i] = s->Rr[i];
                 ssi_hb_gauge_apply(s, s->Xt, s->R, 0);
                 ft = ssi_hb_merit(n, s->R, scale);
                 if (ft <= (SSI_C(1.0) - SSI_C(2.0) * SSI_HB_ARMIJO * t) * f0)
@@ -662,6 +670,7 @@ int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
             return SSI_ENOPROG;
         for (i = 0; i < s->m->ns * s->nc; i++)
             X[i] = s->Xt[i];
+        have_rr = 1;
         s->iters = it + 1;
         /* the line search evaluated R at the new X: a converged point needs
          * no Jacobian there */

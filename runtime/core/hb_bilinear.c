@@ -439,16 +439,40 @@ static void hb_assemble(ssi_hb_elem_ws *ws, int H, const ssi_real *c,
     *xpm = xpint / HB_TWO_PI;
 }
 
+/* dF of an element that stays elastic: the identity, less the gauge
+ * offset's dependence on the extremum that sets it (has_src; section
+ * "Gauge" of ssi_hb_law.h), at src_theta (has_angle; 0: d is constant). */
+static void hb_elastic_dF(ssi_hb_elem_ws *ws, int H, ssi_real alpha, int has_src,
+                          int has_angle, ssi_real src_theta, ssi_real *dF)
+{
+    const int n = SSI_HB_NC(H);
+    int i, j;
+
+    for (i = 0; i < n * n; i++)
+        dF[i] = SSI_C(0.0);
+    for (i = 0; i < n; i++)
+        dF[i * n + i] = SSI_C(1.0);
+    if (!has_src)
+        return;
+    dF[0] -= SSI_C(1.0) - alpha;
+    if (!has_angle)
+        return;
+    hb_trig(H, src_theta, ws->trig[0]);
+    for (j = 1; j < n; j++)
+        dF[j] -= (SSI_C(1.0) - alpha) * ws->trig[0][j - 1];
+}
+
 int ssi_hb_bilinear(int H, const ssi_real *c, ssi_real alpha, ssi_real *F, ssi_real *dF,
                     ssi_hb_elem_info *info, ssi_hb_elem_ws *ws)
 {
     ssi_real dmax, dmin, xp, lo, hi, v[4];
-    int n, i, j, imax = 0, imin = 0, nyield = 0, yielding, src;
+    int n, i, imax = 0, imin = 0, nyield = 0, yielding;
 
     if (H < 1 || H > SSI_HB_H_MAX || c == 0 || F == 0 || ws == 0 ||
         !(alpha >= SSI_C(0.0) && alpha <= SSI_C(1.0)))
         return SSI_EBADPARAM;
     n = SSI_HB_NC(H);
+    ws->last_H = 0;
     if (!ssi_all_finite(n, c))
         return SSI_EBADPARAM;
 
@@ -471,34 +495,29 @@ int ssi_hb_bilinear(int H, const ssi_real *c, ssi_real alpha, ssi_real *F, ssi_r
     if (yielding) {
         nyield = hb_march(ws, H, c, imax);
         hb_assemble(ws, H, c, alpha, F, dF, &xp);
+        ws->src = -1;
     } else {
         /* the gauge: the offset a virgin element (xp = 0) reaches */
         lo = dmax - SSI_C(1.0);
         hi = dmin + SSI_C(1.0);
         xp = lo > SSI_C(0.0) ? lo : (hi < SSI_C(0.0) ? hi : SSI_C(0.0));
-        src = lo > SSI_C(0.0) ? imax : (hi < SSI_C(0.0) ? imin : -1);
+        ws->src = lo > SSI_C(0.0) ? imax : (hi < SSI_C(0.0) ? imin : -1);
         for (i = 0; i < n; i++)
             F[i] = c[i];
         F[0] -= (SSI_C(1.0) - alpha) * xp;
-        if (dF != 0) {
-            for (i = 0; i < n * n; i++)
-                dF[i] = SSI_C(0.0);
-            for (i = 0; i < n; i++)
-                dF[i * n + i] = SSI_C(1.0);
-            if (src >= 0 && ws->nrev == 0) {
-                dF[0] -= SSI_C(1.0) - alpha;
-            } else if (src >= 0) {
-                hb_trig(H, ws->rev_theta[src], ws->trig[0]);
-                dF[0] -= SSI_C(1.0) - alpha;
-                for (j = 1; j < n; j++)
-                    dF[j] -= (SSI_C(1.0) - alpha) * ws->trig[0][j - 1];
-            }
-        }
+        if (dF != 0)
+            hb_elastic_dF(ws, H, alpha, ws->src >= 0, ws->nrev,
+                          ws->src >= 0 && ws->nrev > 0 ? ws->rev_theta[ws->src] : SSI_C(0.0), dF);
         ws->nseg = 1;
         ws->seg_theta[0] = ws->nrev > 0 ? ws->rev_theta[imax] : SSI_C(0.0);
         ws->seg_theta[1] = ws->seg_theta[0] + HB_TWO_PI;
         ws->seg_val[0] = xp;
     }
+    ws->yielding = yielding;
+    ws->last_alpha = alpha;
+    for (i = 0; i < n; i++)
+        ws->last_c[i] = c[i];
+    ws->last_H = H;
     if (info != 0) {
         info->dmax = dmax;
         info->dmin = dmin;
@@ -507,5 +526,55 @@ int ssi_hb_bilinear(int H, const ssi_real *c, ssi_real alpha, ssi_real *F, ssi_r
         info->yielding = yielding;
         info->nevents = ws->nrev + nyield;
     }
+    return SSI_SUCCESS;
+}
+
+int ssi_hb_bilinear_keep(const ssi_hb_elem_ws *ws, ssi_hb_elem_kept *kp)
+{
+    int i;
+
+    if (kp == 0)
+        return 0;
+    kp->H = 0;
+    if (ws == 0 || ws->last_H < 1 || ws->last_H > SSI_HB_H_MAX || ws->nseg > SSI_HB_KEEP_MAX)
+        return 0;
+    kp->nseg = ws->nseg;
+    kp->yielding = ws->yielding;
+    kp->has_src = ws->src >= 0;
+    kp->has_angle = ws->src >= 0 && ws->nrev > 0;
+    kp->src_theta = kp->has_angle ? ws->rev_theta[ws->src] : SSI_C(0.0);
+    kp->alpha = ws->last_alpha;
+    for (i = 0; i < SSI_HB_NC(ws->last_H); i++)
+        kp->c[i] = ws->last_c[i];
+    for (i = 0; i <= ws->nseg; i++)
+        kp->seg_theta[i] = ws->seg_theta[i];
+    for (i = 0; i < ws->nseg; i++)
+        kp->seg_val[i] = ws->seg_val[i];
+    kp->H = ws->last_H;
+    return 1;
+}
+
+int ssi_hb_bilinear_jac(int H, const ssi_real *c, ssi_real alpha,
+                        const ssi_hb_elem_kept *kp, ssi_real *dF, ssi_hb_elem_ws *ws)
+{
+    ssi_real xp;
+    int i;
+
+    if (ws == 0 || kp == 0 || c == 0 || dF == 0 || H < 1 || kp->H != H ||
+        !(alpha == kp->alpha))
+        return SSI_EBADPARAM;
+    for (i = 0; i < SSI_HB_NC(H); i++)
+        if (!(c[i] == kp->c[i]))
+            return SSI_EBADPARAM;
+    if (!kp->yielding) {
+        hb_elastic_dF(ws, H, alpha, kp->has_src, kp->has_angle, kp->src_theta, dF);
+        return SSI_SUCCESS;
+    }
+    ws->nseg = kp->nseg;
+    for (i = 0; i <= kp->nseg; i++)
+        ws->seg_theta[i] = kp->seg_theta[i];
+    for (i = 0; i < kp->nseg; i++)
+        ws->seg_val[i] = kp->seg_val[i];
+    hb_assemble(ws, H, c, alpha, ws->fsc, dF, &xp);
     return SSI_SUCCESS;
 }

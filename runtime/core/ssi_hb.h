@@ -41,7 +41,7 @@ extern "C" {
 /* Reals of workspace for a model with ns DOFs, ne elements, nsigma
  * coefficients at order H (a compile-time bound for static buffers). */
 #define SSI_HB_BUF_LEN(ns, ne, nsigma, H)                                     \
-    (2 * ((H) + 1) * (nsigma) + (ne) * (ns) + 5 * (ns) * SSI_HB_NC(H) +      \
+    (2 * ((H) + 1) * (nsigma) + (ne) * (ns) + 6 * (ns) * SSI_HB_NC(H) +      \
      (ns) * SSI_HB_NC(H) * (ns) * SSI_HB_NC(H) + 2 * (ne) * SSI_HB_NC(H) +   \
      (ne) * SSI_HB_NC(H) * SSI_HB_NC(H) + (ne) + SSI_HB_NC(H) * SSI_HB_NC(H))
 
@@ -58,6 +58,7 @@ typedef struct ssi_hb {
     ssi_real *sg, *dsg;    /* (H+1) x nsigma, at k Omega                    */
     ssi_real *kappa;       /* ne x ns: delta_e/yield_e = sum_j kappa Gamma_j */
     ssi_real *X, *R, *dx, *Xt;  /* full layout ns nc (R, dx over n)         */
+    ssi_real *Rr;          /* n: R without the gauge term, at Xt          */
     ssi_real *rdiag;       /* n, LU scratch                                 */
     ssi_real *J;           /* n x n                                         */
     ssi_real *ce, *Fe;     /* ne x nc: element deformation and force        */
@@ -65,6 +66,7 @@ typedef struct ssi_hb {
     ssi_real *lawp;        /* ne law parameters                             */
     ssi_real *T;           /* nc x nc scratch                               */
     ssi_hb_elem_ws ews;
+    ssi_hb_elem_kept kept[SSI_HB_NE_MAX]; /* each element's last call, for its dF */
     ssi_hb_elem_info info[SSI_HB_NE_MAX];
     int ngauge;            /* neutral mean directions pinned (gauge)        */
     ssi_real gv[SSI_HB_NS_MAX * SSI_HB_NS_MAX]; /* their unit vectors (ns each) */
@@ -106,13 +108,6 @@ void ssi_hb_set_unknowns(const ssi_hb *s, const ssi_real *x, ssi_real *X);
 
 /* The harmonic-balance start of a KB solution z[2 ns]: harmonic 1 only. */
 void ssi_hb_from_kb(const ssi_hb *s, const ssi_real *z, ssi_real *X);
-
-/* A start for the higher harmonics: with the element forces of X (e.g.
- * from ssi_hb_from_kb), each active harmonic k >= 2 of X is set to the
- * linear response H(k Omega)^-1 (-C(k Omega) F_k) to those forces; the
- * mean and the first harmonic are kept.  One residual evaluation and a
- * 2 ns solve per harmonic.  Returns an ssi_status. */
-int ssi_hb_predict(ssi_hb *s, ssi_real omega, ssi_real *X);
 
 /* The KB-comparable unknowns z[2 ns] of X: its first harmonics. */
 void ssi_hb_first(const ssi_hb *s, const ssi_real *X, ssi_real *z);

@@ -56,9 +56,15 @@ typedef struct ssi_hb_elem_info {
  *    (slope alpha, f = alpha d + (1 - alpha) s) with seg_val[k] = s = +-1,
  *    the sign of d - xp.  Inner elastic loops lie inside an elastic piece.
  *    An element that stays elastic has one piece.
+ *  - last_H, last_alpha, last_c, yielding, src: the call itself, for
+ *    ssi_hb_bilinear_keep (src: the reversal whose value sets an elastic
+ *    element's gauge offset, -1 if none).
  * The remaining fields are scratch. */
 typedef struct ssi_hb_elem_ws {
     int nrev, nseg;
+    int last_H, yielding, src;
+    ssi_real last_alpha;
+    ssi_real last_c[SSI_HB_NC(SSI_HB_H_MAX)];
     ssi_real rev_theta[SSI_HB_REV_MAX];
     ssi_real rev_d[SSI_HB_REV_MAX];
     signed char rev_max[SSI_HB_REV_MAX];
@@ -72,7 +78,23 @@ typedef struct ssi_hb_elem_ws {
     ssi_real ymom[2][4 * SSI_HB_H_MAX + 1];
     ssi_real blk[6][SSI_HB_SAMPLE_BLOCK];
     ssi_real mu[SSI_HB_NC(SSI_HB_H_MAX)], phi[SSI_HB_NC(SSI_HB_H_MAX)];
+    ssi_real fsc[SSI_HB_NC(SSI_HB_H_MAX)];
 } ssi_hb_elem_ws;
+
+/* What dF needs of one call, kept apart from the workspace so that one
+ * workspace can serve several elements: the call's H, alpha and c, and its
+ * pieces when there are at most SSI_HB_KEEP_MAX (a period with more is not
+ * kept, and its dF needs a new call). */
+#ifndef SSI_HB_KEEP_MAX
+#define SSI_HB_KEEP_MAX 24
+#endif
+typedef struct ssi_hb_elem_kept {
+    int H, nseg, yielding, has_src, has_angle;
+    ssi_real alpha, src_theta;
+    ssi_real c[SSI_HB_NC(SSI_HB_H_MAX)];
+    ssi_real seg_theta[SSI_HB_KEEP_MAX + 1];
+    ssi_real seg_val[SSI_HB_KEEP_MAX];
+} ssi_hb_elem_kept;
 
 /* Periodic steady state of the bilinear element of eq. (6) (unit yield displacement,
  * initial slope 1, post-yield slope alpha, 0 <= alpha <= 1):
@@ -106,6 +128,19 @@ typedef struct ssi_hb_elem_ws {
  * continuous and dF is one of the one-sided derivatives. */
 int ssi_hb_bilinear(int H, const ssi_real *c, ssi_real alpha, ssi_real *F, ssi_real *dF,
                     ssi_hb_elem_info *info, ssi_hb_elem_ws *ws);
+
+/* Keep what the last successful ssi_hb_bilinear call on ws needs for its
+ * dF.  Returns 1, or 0 (kp->H = 0) when there is no such call or its period
+ * has more than SSI_HB_KEEP_MAX pieces. */
+int ssi_hb_bilinear_keep(const ssi_hb_elem_ws *ws, ssi_hb_elem_kept *kp);
+
+/* dF[n*n] of the call kept in kp, without locating the events again: equal
+ * bit for bit to the dF that call returns when asked.  H, c and alpha must
+ * be that call's (checked: SSI_EBADPARAM otherwise, for a NULL argument or
+ * for nothing kept); ws is scratch.  A Newton line search evaluates F alone
+ * at its trial points and asks for dF only at the one it accepts. */
+int ssi_hb_bilinear_jac(int H, const ssi_real *c, ssi_real alpha,
+                        const ssi_hb_elem_kept *kp, ssi_real *dF, ssi_hb_elem_ws *ws);
 
 /* d(theta) of the trig polynomial c of order H (layout above); dd
  * (nullable) gets d'(theta).  SSI_EBADPARAM for H outside [0, SSI_HB_H_MAX]

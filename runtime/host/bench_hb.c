@@ -19,9 +19,9 @@
 const char *const ssi_bench_hb_names[BHB_COUNT] = {
     "ssi-hb-7", "ssi-hb-15", "ssi-hb-31", "ssi-hb-15-odd", "ssi-hb-31-odd", "time-history"};
 const char *const ssi_bench_hb_help[BHB_COUNT] = {
-    "harmonic balance, harmonics 0..7, from KB (+ predict)",
-    "harmonic balance, harmonics 0..15, from KB (+ predict)",
-    "harmonic balance, harmonics 0..31, from KB (+ predict)",
+    "harmonic balance, harmonics 0..7, from KB",
+    "harmonic balance, harmonics 0..15, from KB",
+    "harmonic balance, harmonics 0..31, from KB",
     "odd harmonics 1..15 only (--odd)",
     "odd harmonics 1..31 only (--odd)",
     "ssi's integrator to steady state (ssi verify)"};
@@ -65,7 +65,8 @@ static void spread(ssi_bench_hb_row *row, double *times, int repeats)
     row->us_max = times[repeats - 1];
 }
 
-/* HB at order H (odd: odd only) from the KB solution z at omega into X. */
+/* HB at order H (odd: odd only) from the KB solution z at omega into X
+ * (its first harmonics, the others 0: the start of ssi solve --harmonics). */
 static int hb_point(ssi_hb *s, const ssi_bench_hb_model *bm, ssi_real *buf, long len, int H,
                     int odd, double omega, const double *z, ssi_real *X)
 {
@@ -76,7 +77,6 @@ static int hb_point(ssi_hb *s, const ssi_bench_hb_model *bm, ssi_real *buf, long
         zk[k] = (ssi_real)z[k];
     ssi_hb_init(s, bm->dm, bm->dp, H, odd, buf, len);
     ssi_hb_from_kb(s, zk, X);
-    ssi_hb_predict(s, (ssi_real)omega, X);
     return ssi_hb_solve(s, (ssi_real)omega, X, BHB_FTOL, BHB_MAX_ITER);
 }
 
