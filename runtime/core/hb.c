@@ -208,8 +208,18 @@ static int ssi_hb_jac_assemble(ssi_hb *s, ssi_real *J)
 {
     const ssi_dmodel *m = s->m;
     const int ns = m->ns, ne = m->base.ne, nc = s->nc, nsig = m->base.nsigma, n = s->n;
-    int i, j, e, mm, m2, r, c;
+    const int na = s->na;
+    int act[SSI_HB_NC(SSI_HB_H_MAX)], pos[SSI_HB_NC(SSI_HB_H_MAX)];
+    int i, j, e, mm, m2, r, a;
 
+    /* act[a]: the a-th active coefficient; pos[mm]: its index a, or -1 */
+    for (mm = 0; mm < SSI_HB_NC(SSI_HB_H_MAX); mm++)
+        act[mm] = pos[mm] = 0;
+    for (mm = 0, a = 0; mm < nc; mm++) {
+        pos[mm] = ssi_hb_active(s, mm) ? a : -1;
+        if (pos[mm] >= 0)
+            act[a++] = mm;
+    }
     for (r = 0; r < n * n; r++)
         J[r] = SSI_C(0.0);
     r = 0;
@@ -219,51 +229,48 @@ static int ssi_hb_jac_assemble(ssi_hb *s, ssi_real *J)
             const ssi_real *sg = s->sg + (ptrdiff_t)k * nsig;
             ssi_real *Jr = J + (ptrdiff_t)r * n;
 
-            if (!ssi_hb_active(s, mm))
+            if (pos[mm] < 0)
                 continue;
-            /* linear part: block diagonal in the harmonics */
+            /* linear part: block diagonal in the harmonics; the mean and
+             * the cosine take ca, the sine cb */
             for (j = 0; j < ns; j++) {
                 const int h = SSI_DM_H(m, i, j);
                 ssi_real ca, cb;
 
                 ssi_hb_cmul_row(mm, sg[h], sg[h + 1], &ca, &cb);
-                c = j * s->na;
-                for (m2 = 0; m2 < nc; m2++) {
-                    if (!ssi_hb_active(s, m2))
-                        continue;
-                    if (ssi_hb_k(m2) == k) {
-                        /* the mean and the cosine take ca, the sine cb */
-                        Jr[c] += (m2 % 2 == 0 && m2 != 0) ? cb : ca;
-                    }
-                    c++;
+                ssi_real *Jj = Jr + (ptrdiff_t)j * na;
+
+                if (k == 0) {
+                    Jj[pos[0]] += ca;
+                } else {
+                    const int ic = 2 * k - 1;
+
+                    Jj[pos[ic]] += ca;
+                    Jj[pos[ic + 1]] += cb;
                 }
             }
-            /* elements: C_ie (row mm of dF_e) kappa_ej */
+            /* elements: C_ie (row mm of dF_e) kappa_ej, over the active
+             * columns */
             for (e = 0; e < ne; e++) {
                 const int ci = SSI_DM_C(m, i, e);
                 const ssi_real *dF = s->dFe + (ptrdiff_t)e * nc * nc;
+                const ssi_real *d1 = dF + (ptrdiff_t)(mm == 0 ? 0 : 2 * k - 1) * nc;
+                const ssi_real *d2 = dF + (ptrdiff_t)(2 * k) * nc;
                 ssi_real ca, cb;
 
                 ssi_hb_cmul_row(mm, sg[ci], sg[ci + 1], &ca, &cb);
-                for (m2 = 0; m2 < nc; m2++) {
-                    if (mm == 0)
-                        s->T[m2] = ca * dF[m2];
-                    else
-                        s->T[m2] = ca * dF[(2 * k - 1) * nc + m2] +
-                                   cb * dF[(2 * k) * nc + m2];
+                for (a = 0; a < na; a++) {
+                    m2 = act[a];
+                    s->T[a] = mm == 0 ? ca * d1[m2] : ca * d1[m2] + cb * d2[m2];
                 }
                 for (j = 0; j < ns; j++) {
                     const ssi_real kap = s->kappa[e * ns + j];
+                    ssi_real *Jj = Jr + (ptrdiff_t)j * na;
 
                     if (kap == SSI_C(0.0))
                         continue;
-                    c = j * s->na;
-                    for (m2 = 0; m2 < nc; m2++) {
-                        if (!ssi_hb_active(s, m2))
-                            continue;
-                        Jr[c] += kap * s->T[m2];
-                        c++;
-                    }
+                    for (a = 0; a < na; a++)
+                        Jj[a] += kap * s->T[a];
                 }
             }
             r++;

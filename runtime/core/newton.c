@@ -7,6 +7,7 @@
  * and the convergence test holds at any scale of the forcing.
  */
 #include <float.h>
+#include <stddef.h>
 #include "ssi_core.h"
 #include "ssi_internal.h"
 
@@ -50,16 +51,12 @@ int ssi_lu_solve_w(int n, ssi_real *a, ssi_real *b, ssi_real *rdiag)
     if (n < 1 || a == 0 || b == 0 || rdiag == 0)
         return SSI_EBADPARAM;
 
+    if (!ssi_all_finite(n * n, a) || !ssi_all_finite(n, b))
+        return SSI_ENONFINITE;
     for (i = 0; i < n * n; i++) {
-        if (!isfinite(a[i]))
-            return SSI_ENONFINITE;
         t = SSI_FABS(a[i]);
-        if (t > amax)
-            amax = t;
+        amax = t > amax ? t : amax;
     }
-    for (i = 0; i < n; i++)
-        if (!isfinite(b[i]))
-            return SSI_ENONFINITE;
     /* Relative to the original matrix, so a badly scaled but regular system
      * is not rejected while rank loss to rounding is. */
     tol = (ssi_real)n * SSI_EPS * amax;
@@ -85,10 +82,14 @@ int ssi_lu_solve_w(int n, ssi_real *a, ssi_real *b, ssi_real *rdiag)
         r = SSI_C(1.0) / a[k * n + k];
         rdiag[k] = r;
         for (i = k + 1; i < n; i++) {
-            ssi_real l = a[i * n + k] * r;
-            a[i * n + k] = l;
+            /* distinct rows: restrict lets the update vectorise */
+            ssi_real *restrict ai = a + (ptrdiff_t)i * n;
+            const ssi_real *restrict ak = a + (ptrdiff_t)k * n;
+            const ssi_real l = ai[k] * r;
+
+            ai[k] = l;
             for (j = k + 1; j < n; j++)
-                a[i * n + j] -= l * a[k * n + j];
+                ai[j] -= l * ak[j];
             b[i] -= l * b[k];
         }
     }
