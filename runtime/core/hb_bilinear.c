@@ -24,9 +24,6 @@
 /* Bisection alone halves 2 pi/SSI_HB_NSAMP down to HB_STEP_TOL in < 40. */
 #define HB_NEWTON_MAX 80
 #define HB_TWO_PI (SSI_C(2.0) * SSI_PI)
-/* Samples per block of hb_sample_block (its first angle from libm, the
- * others by rotation). */
-#define HB_BLOCK SSI_HB_SAMPLE_BLOCK
 /* Sample angles (i + HB_GRID_OFF) h: an irrational offset, so that the
  * zeros of symmetric signals (cos k theta at multiples of pi/2k) do not
  * fall on sample points. */
@@ -135,38 +132,86 @@ static ssi_real hb_zero(int H, const ssi_real *c, int which, ssi_real target,
     return x;
 }
 
-/* d' and d'' at nb consecutive sample angles t0 + b h (cos/sin of t0
- * given, the block's angles by rotation from it), harmonic by harmonic
- * over the block: independent chains the compiler can interleave. */
-static void hb_sample_block(ssi_hb_elem_ws *ws, int H, int nb, ssi_real cs,
-                            ssi_real sn, ssi_real ch, ssi_real sh)
+/* z_i = d'(t_i) + i d''(t_i) at the m = SSI_HB_NSAMP(H) sample angles t_i
+ * = (i + HB_GRID_OFF) h, h = 2 pi/m, into ws->sre, ws->sim: z is a complex
+ * trig polynomial with coefficients (P_k + i Q_k)/2 at e^{ik theta} and
+ * (conj P_k + i conj Q_k)/2 at e^{-ik theta}, P_k = ik X_k and Q_k =
+ * -k^2 X_k (X_k = c_{2k-1} - i c_{2k}), so one radix-2 FFT of size m (m >
+ * 2H, a power of two) gives all the samples.  Twiddles: the first octant
+ * by rotation, the rest by symmetry. */
+static void hb_sample_fft(ssi_hb_elem_ws *ws, int H, const ssi_real *c, int m)
 {
-    ssi_real *c1 = ws->blk[0], *s1 = ws->blk[1], *ck = ws->blk[2];
-    ssi_real *sk = ws->blk[3], *g1 = ws->blk[4], *g2 = ws->blk[5];
-    ssi_real t, ka, kb, k2a, k2b;
-    int b, k;
+    ssi_real *re = ws->sre, *im = ws->sim, *wr = ws->twr, *wi = ws->twi;
+    const ssi_real h = HB_TWO_PI / (ssi_real)m, ph = HB_GRID_OFF * h;
+    const ssi_real c1 = SSI_COS(ph), s1 = SSI_SIN(ph), ch = SSI_COS(h), sh = SSI_SIN(h);
+    const int m2 = m / 2, m4 = m / 4, m8 = m / 8;
+    ssi_real ck = c1, sk = s1, t, ur, ui, vr, vi;
+    int k, i, j, bit, len, half, step;
 
-    for (b = 0; b < nb; b++) {
-        c1[b] = ck[b] = cs;
-        s1[b] = sk[b] = sn;
-        g1[b] = g2[b] = SSI_C(0.0);
-        t = cs * ch - sn * sh;
-        sn = sn * ch + cs * sh;
-        cs = t;
+    for (i = 0; i < m; i++)
+        re[i] = im[i] = SSI_C(0.0);
+    for (k = 1; k <= H; k++) {
+        const int ia = 2 * k - 1;
+        const ssi_real a = c[ia], b = c[ia + 1], kf = (ssi_real)k, k2 = kf * kf;
+        const ssi_real pr = kf * b, pim = kf * a, qr = -k2 * a, qi = k2 * b;
+        const ssi_real zpr = SSI_C(0.5) * (pr - qi), zpi = SSI_C(0.5) * (pim + qr);
+        const ssi_real zmr = SSI_C(0.5) * (pr + qi), zmi = SSI_C(0.5) * (qr - pim);
+
+        /* times e^{+-ik ph}: the grid's offset */
+        re[k] = zpr * ck - zpi * sk;
+        im[k] = zpr * sk + zpi * ck;
+        re[m - k] = zmr * ck + zmi * sk;
+        im[m - k] = zmi * ck - zmr * sk;
+        t = ck * c1 - sk * s1;
+        sk = sk * c1 + ck * s1;
+        ck = t;
     }
-    for (k = 0; k < H; k++) {
-        const int i4 = 4 * k;
-        const ssi_real *kck = ws->kc + i4;
-        ka = kck[0];
-        kb = kck[1];
-        k2a = kck[2];
-        k2b = kck[3];
-        for (b = 0; b < nb; b++) {
-            g1[b] += kb * ck[b] - ka * sk[b];
-            g2[b] -= k2a * ck[b] + k2b * sk[b];
-            t = ck[b] * c1[b] - sk[b] * s1[b];
-            sk[b] = sk[b] * c1[b] + ck[b] * s1[b];
-            ck[b] = t;
+    /* w_t = e^{2 pi i t/m}, t < m/2 */
+    wr[0] = SSI_C(1.0);
+    wi[0] = SSI_C(0.0);
+    for (i = 1; i <= m8; i++) {
+        wr[i] = wr[i - 1] * ch - wi[i - 1] * sh;
+        wi[i] = wi[i - 1] * ch + wr[i - 1] * sh;
+    }
+    for (i = m8 + 1; i <= m4; i++) {
+        wr[i] = wi[m4 - i];
+        wi[i] = wr[m4 - i];
+    }
+    for (i = m4 + 1; i < m2; i++) {
+        wr[i] = -wi[i - m4];
+        wi[i] = wr[i - m4];
+    }
+    /* bit reversal, then the butterflies (decimation in time) */
+    for (i = 1, j = 0; i < m; i++) {
+        for (bit = m2; j & bit; bit >>= 1)
+            j ^= bit;
+        j ^= bit;
+        if (i < j) {
+            t = re[i];
+            re[i] = re[j];
+            re[j] = t;
+            t = im[i];
+            im[i] = im[j];
+            im[j] = t;
+        }
+    }
+    for (len = 2; len <= m; len <<= 1) {
+        half = len / 2;
+        step = m / len;
+        for (i = 0; i < m; i += len) {
+            for (j = 0; j < half; j++) {
+                const int p = i + j, q = p + half, w = j * step;
+                const ssi_real tr = wr[w], ti = wi[w];
+
+                vr = re[q] * tr - im[q] * ti;
+                vi = re[q] * ti + im[q] * tr;
+                ur = re[p];
+                ui = im[p];
+                re[p] = ur + vr;
+                im[p] = ui + vi;
+                re[q] = ur - vr;
+                im[q] = ui - vi;
+            }
         }
     }
 }
@@ -218,48 +263,35 @@ static void hb_reversals(ssi_hb_elem_ws *ws, int H, const ssi_real *c)
 {
     const int m = SSI_HB_NSAMP(H);
     const ssi_real h = HB_TWO_PI / (ssi_real)m;
-    const ssi_real ch = SSI_COS(h), sh = SSI_SIN(h);
-    ssi_real d3 = SSI_C(0.0), d1 = SSI_C(0.0), thr, kf, t;
-    ssi_real ta, tb, ga, gb, g2a, g2b, g0, g20;
-    int i0, ib, nb, k;
+    ssi_real d3 = SSI_C(0.0), d2 = SSI_C(0.0), d1 = SSI_C(0.0), thr, kf, t;
+    ssi_real ta, tb, ga, gb, g2a, g2b;
+    int i, k;
 
     for (k = 1; k <= H; k++) {
-        const int ia = 2 * k - 1, i4 = 4 * k - 4;
-        const ssi_real a = c[ia], b = c[ia + 1];
-        ssi_real *kck = ws->kc + i4;
+        const int ia = 2 * k - 1;
+
         kf = (ssi_real)k;
-        kck[0] = kf * a;
-        kck[1] = kf * b;
-        kck[2] = kf * kf * a;
-        kck[3] = kf * kf * b;
-        t = SSI_FABS(a) + SSI_FABS(b);
+        t = SSI_FABS(c[ia]) + SSI_FABS(c[ia + 1]);
         d1 += kf * t;
+        d2 += kf * kf * t;
         d3 += kf * kf * kf * t;
     }
-    /* + rounding of the sampled d' itself */
-    thr = d3 * h * h / SSI_C(8.0) + SSI_C(64.0) * HB_EPS * d1;
+    /* + rounding of the sampled d' itself (the FFT mixes d'' into it) */
+    thr = d3 * h * h / SSI_C(8.0) + SSI_C(64.0) * HB_EPS * (d1 + d2);
     ws->nrev = 0;
-    ta = ga = g2a = g0 = g20 = SSI_C(0.0);
-    for (i0 = 0; i0 < m; i0 += HB_BLOCK) {
-        nb = m - i0 < HB_BLOCK ? m - i0 : HB_BLOCK;
-        t = ((ssi_real)i0 + HB_GRID_OFF) * h;
-        hb_sample_block(ws, H, nb, SSI_COS(t), SSI_SIN(t), ch, sh);
-        for (ib = 0; ib < nb; ib++) {
-            tb = ((ssi_real)(i0 + ib) + HB_GRID_OFF) * h;
-            gb = ws->blk[4][ib];
-            g2b = ws->blk[5][ib];
-            if (i0 + ib == 0) {
-                g0 = gb;
-                g20 = g2b;
-            } else {
-                hb_interval(ws, H, c, thr, ta, tb, ga, gb, g2a, g2b);
-            }
-            ta = tb;
-            ga = gb;
-            g2a = g2b;
-        }
+    hb_sample_fft(ws, H, c, m);
+    ta = HB_GRID_OFF * h;
+    ga = ws->sre[0];
+    g2a = ws->sim[0];
+    for (i = 1; i <= m; i++) {
+        tb = ((ssi_real)i + HB_GRID_OFF) * h;
+        gb = ws->sre[i % m];
+        g2b = ws->sim[i % m];
+        hb_interval(ws, H, c, thr, ta, tb, ga, gb, g2a, g2b);
+        ta = tb;
+        ga = gb;
+        g2a = g2b;
     }
-    hb_interval(ws, H, c, thr, ta, ((ssi_real)m + HB_GRID_OFF) * h, ga, g0, g2a, g20);
 }
 
 /* The play operator once around the period from the global maximum

@@ -26,13 +26,19 @@ extern "C" {
  * (So the complex amplitude of harmonic k is c[2k-1] - i c[2k], d = Re sum X_k e^{ik theta}.) */
 
 /* The reversal search samples d' and d'' at SSI_HB_NSAMP(H) equally spaced
- * angles (spacing pi/(2H+2), half the closest spacing of the zeros of
- * cos((H+1) theta)).  Each sampling interval yields at most two reversals,
- * so the event arrays below cannot overflow. */
-#define SSI_HB_NSAMP(H) (4 * (H) + 4)
+ * angles: the power of two from 4H + 4 up (spacing at most pi/(2H+2), half
+ * the closest spacing of the zeros of cos((H+1) theta)), so that one FFT of
+ * that size gives them all.  Each sampling interval yields at most two
+ * reversals, so the event arrays below cannot overflow. */
+#if SSI_HB_H_MAX > 127
+#error "SSI_HB_H_MAX above 127: extend SSI_HB_POW2UP"
+#endif
+#define SSI_HB_POW2UP(x)                                                       \
+    ((x) <= 8 ? 8 : (x) <= 16 ? 16 : (x) <= 32 ? 32 : (x) <= 64 ? 64 : (x) <= 128 ? 128 : \
+     (x) <= 256 ? 256 : 512)
+#define SSI_HB_NSAMP(H) SSI_HB_POW2UP(4 * (H) + 4)
 #define SSI_HB_REV_MAX (2 * SSI_HB_NSAMP(SSI_HB_H_MAX))
 #define SSI_HB_SEG_MAX (2 * SSI_HB_REV_MAX + 1)
-#define SSI_HB_SAMPLE_BLOCK 16   /* samples evaluated together */
 
 typedef struct ssi_hb_elem_info {
     ssi_real dmax, dmin;   /* max and min of d over the period               */
@@ -70,13 +76,12 @@ typedef struct ssi_hb_elem_ws {
     signed char rev_max[SSI_HB_REV_MAX];
     ssi_real seg_theta[SSI_HB_SEG_MAX + 1];
     ssi_real seg_val[SSI_HB_SEG_MAX];
-    /* scratch: k a_k, k b_k, k^2 a_k, k^2 b_k; cos/sin m theta, m <= 2H, at
-     * two piece ends; the yield set's cos/sin moments of orders -2H..2H;
-     * one basis row; one block of samples */
-    ssi_real kc[4 * SSI_HB_H_MAX];
+    /* scratch: cos/sin m theta, m <= 2H, at two piece ends; the yield set's cos/sin moments of orders -2H..2H;
+     * one basis row; the samples (d' + i d'') and the FFT's twiddles */
     ssi_real trig[2][4 * SSI_HB_H_MAX];
     ssi_real ymom[2][4 * SSI_HB_H_MAX + 1];
-    ssi_real blk[6][SSI_HB_SAMPLE_BLOCK];
+    ssi_real sre[SSI_HB_NSAMP(SSI_HB_H_MAX)], sim[SSI_HB_NSAMP(SSI_HB_H_MAX)];
+    ssi_real twr[SSI_HB_NSAMP(SSI_HB_H_MAX) / 2], twi[SSI_HB_NSAMP(SSI_HB_H_MAX) / 2];
     ssi_real mu[SSI_HB_NC(SSI_HB_H_MAX)], phi[SSI_HB_NC(SSI_HB_H_MAX)];
     ssi_real fsc[SSI_HB_NC(SSI_HB_H_MAX)];
 } ssi_hb_elem_ws;
