@@ -282,11 +282,12 @@ static void check_gauge(void)
 }
 
 /* Half-wave symmetry: the full set's even harmonics vanish and its odd ones
- * are the odd-only solution. */
+ * are the odd-only solution, from KB and from a start with even harmonics;
+ * from KB every Newton step is by parity blocks, from the other not all. */
 static void check_odd(const ssi_dmodel *m)
 {
     double in[SSI_DM_NIN_MAX];
-    ssi_real p[SSI_DM_NP_MAX], z[2 * NS], X[NMAX], Xo[NMAX];
+    ssi_real p[SSI_DM_NP_MAX], z[2 * NS], X[NMAX], Xo[NMAX], Y[NMAX];
     ssi_hb s;
     int bad, i;
     double e = 0.0, sc;
@@ -299,6 +300,34 @@ static void check_odd(const ssi_dmodel *m)
     ssi_hb_from_kb(&s, z, X);
     if (ssi_hb_solve(&s, 1.1, X, 1e-11, 60) != SSI_SUCCESS)
         goto fail;
+    /* from KB the state stays half-wave symmetric: every step by parity
+     * blocks (ssi_hb_step) */
+    if (s.iters > 0 && s.nsplit != s.iters) {
+        failures++;
+        fprintf(stderr, "FAIL %s: %d of %d steps by parity blocks from KB\n", m->base.name,
+                s.nsplit, s.iters);
+    }
+    /* a start with even harmonics (second harmonic 0.05 of the first, the
+     * mean 0.02) couples the parities: the whole J until they have decayed,
+     * then the blocks; the end is the symmetric solution */
+    ssi_hb_from_kb(&s, z, Y);
+    for (i = 0; i < m->ns; i++) {
+        Y[i * s.nc] = 0.02 * (i + 1);
+        Y[i * s.nc + 3] = 0.05 * Y[i * s.nc + 1];
+        Y[i * s.nc + 4] = -0.05 * Y[i * s.nc + 2];
+    }
+    if (ssi_hb_solve(&s, 1.1, Y, 1e-11, 60) != SSI_SUCCESS || s.iters < 1 ||
+        s.nsplit >= s.iters) {
+        failures++;
+        fprintf(stderr, "FAIL %s: symmetry-broken start (%d of %d steps split)\n", m->base.name,
+                s.nsplit, s.iters);
+        return;
+    }
+    sc = maxabs(m->ns * s.nc, X);
+    for (i = 0; i < m->ns * s.nc; i++)
+        e = fmax(e, fabs(X[i] - Y[i]) / sc);
+    record(4, e, 1e-9, m->base.name, "H 7, omega 1.1, from even harmonics");
+    e = 0.0;
     ssi_hb_init(&s, m, p, 7, 1, buf, buflen);
     ssi_hb_from_kb(&s, z, Xo);
     if (ssi_hb_solve(&s, 1.1, Xo, 1e-11, 60) != SSI_SUCCESS)

@@ -93,6 +93,8 @@ int ssi_hb_init(ssi_hb *s, const ssi_dmodel *m, const ssi_real *p, int H,
     b += (ptrdiff_t)ns * nc;
     s->Rr = b;
     b += (ptrdiff_t)ns * nc;
+    s->bs = b;
+    b += (ptrdiff_t)ns * nc;
     s->J = b;
     b += (ptrdiff_t)ns * nc * ns * nc;
     s->ce = b;
@@ -104,7 +106,10 @@ int ssi_hb_init(ssi_hb *s, const ssi_dmodel *m, const ssi_real *p, int H,
     s->lawp = b;
     b += ne;
     s->T = b;
+    b += (ptrdiff_t)nc * nc;
+    s->Jo = b;
     s->iters = 0;
+    s->nsplit = 0;
     s->rnorm = SSI_C(0.0);
     for (e = 0; e < SSI_HB_NE_MAX; e++)
         s->kept[e].H = 0;
@@ -602,6 +607,72 @@ static int ssi_hb_jacobian_last(ssi_hb *s, ssi_real *J)
     return ssi_hb_jac_assemble(s, J);
 }
 
+/* The Newton step dx = -J^-1 R (J is overwritten).  With all harmonics,
+ * a half-wave-symmetric state (the building's, see "Odd harmonics only")
+ * leaves J with no coupling between the even harmonics (and the mean) and
+ * the odd ones but rounding: when every such entry is below 1e-12 of
+ * max |J| the two blocks are factored apart, a quarter of the flops of the
+ * whole; R itself is always the full one, so the solution is that of the
+ * full equations to ftol.  Otherwise, and with odd harmonics only, one LU. */
+static int ssi_hb_step(ssi_hb *s)
+{
+    const int n = s->n, na = s->na;
+    int par[SSI_HB_NS_MAX * SSI_HB_NC(SSI_HB_H_MAX)];
+    ssi_real jmax = SSI_C(0.0), cmax = SSI_C(0.0), t;
+    int i, j, ne = 0, no = 0, st;
+
+    for (i = 0; i < n; i++)
+        s->dx[i] = -s->R[i];
+    if (s->odd || s->H < 2)
+        return ssi_lu_solve_w(n, s->J, s->dx, s->rdiag);
+    /* full layout: active coefficient a of a DOF is coefficient a */
+    for (i = 0; i < n; i++)
+        par[i] = ssi_hb_k(i % na) % 2;
+    for (i = 0; i < n; i++)
+        for (j = 0; j < n; j++) {
+            t = SSI_FABS(s->J[(ptrdiff_t)i * n + j]);
+            jmax = t > jmax ? t : jmax;
+            if (par[i] != par[j])
+                cmax = t > cmax ? t : cmax;
+        }
+    if (!(cmax <= SSI_C(1e-12) * jmax))
+        return ssi_lu_solve_w(n, s->J, s->dx, s->rdiag);
+    /* the odd block into Jo first, then the even one compacted in place
+     * (each entry moves to an index no larger than its own) */
+    for (i = 0; i < n; i++) {
+        if (!par[i])
+            continue;
+        for (j = 0; j < n; j++)
+            if (par[j])
+                s->Jo[no++] = s->J[(ptrdiff_t)i * n + j];
+    }
+    for (i = 0; i < n; i++) {
+        if (par[i])
+            continue;
+        for (j = 0; j < n; j++)
+            if (!par[j])
+                s->J[ne++] = s->J[(ptrdiff_t)i * n + j];
+    }
+    for (i = 0, ne = 0, no = 0; i < n; i++)
+        if (par[i])
+            no++;
+        else
+            s->bs[ne++] = s->dx[i];
+    for (i = 0, j = ne; i < n; i++)
+        if (par[i])
+            s->bs[j++] = s->dx[i];
+    /* ne even and no odd unknowns: the blocks are ne x ne and no x no */
+    st = ssi_lu_solve_w(ne, s->J, s->bs, s->rdiag);
+    if (st == SSI_SUCCESS)
+        st = ssi_lu_solve_w(no, s->Jo, s->bs + ne, s->rdiag);
+    if (st != SSI_SUCCESS)
+        return st;
+    for (i = 0, j = 0, no = ne; i < n; i++)
+        s->dx[i] = par[i] ? s->bs[no++] : s->bs[j++];
+    s->nsplit++;
+    return SSI_SUCCESS;
+}
+
 int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
                  int max_iter)
 {
@@ -612,6 +683,7 @@ int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
         return SSI_EBADPARAM;
     n = s->n;
     s->iters = 0;
+    s->nsplit = 0;
     for (i = 0; i < s->m->ns * s->nc; i++)
         if (!ssi_hb_active(s, i % s->nc))
             X[i] = SSI_C(0.0);
@@ -652,9 +724,7 @@ int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
             return SSI_SUCCESS;
         if (it == max_iter)
             break;
-        for (i = 0; i < n; i++)
-            s->dx[i] = -s->R[i];
-        st = ssi_lu_solve_w(n, s->J, s->dx, s->rdiag);
+        st = ssi_hb_step(s);
         if (st != SSI_SUCCESS)
             return st;
         scale = rn;

@@ -41,9 +41,12 @@ extern "C" {
 /* Reals of workspace for a model with ns DOFs, ne elements, nsigma
  * coefficients at order H (a compile-time bound for static buffers). */
 #define SSI_HB_BUF_LEN(ns, ne, nsigma, H)                                     \
-    (2 * ((H) + 1) * (nsigma) + (ne) * (ns) + 6 * (ns) * SSI_HB_NC(H) +      \
+    (2 * ((H) + 1) * (nsigma) + (ne) * (ns) + 7 * (ns) * SSI_HB_NC(H) +      \
      (ns) * SSI_HB_NC(H) * (ns) * SSI_HB_NC(H) + 2 * (ne) * SSI_HB_NC(H) +   \
-     (ne) * SSI_HB_NC(H) * SSI_HB_NC(H) + (ne) + SSI_HB_NC(H) * SSI_HB_NC(H))
+     (ne) * SSI_HB_NC(H) * SSI_HB_NC(H) + (ne) + SSI_HB_NC(H) * SSI_HB_NC(H) + \
+     SSI_HB_NODD(ns, H) * SSI_HB_NODD(ns, H))
+/* Unknowns of the odd harmonics (1, 3, ... <= H) of ns DOFs. */
+#define SSI_HB_NODD(ns, H) ((ns) * 2 * (((H) + 1) / 2))
 
 typedef struct ssi_hb {
     const ssi_dmodel *m;
@@ -59,6 +62,8 @@ typedef struct ssi_hb {
     ssi_real *kappa;       /* ne x ns: delta_e/yield_e = sum_j kappa Gamma_j */
     ssi_real *X, *R, *dx, *Xt;  /* full layout ns nc (R, dx over n)         */
     ssi_real *Rr;          /* n: R without the gauge term, at Xt          */
+    ssi_real *bs;          /* n: right-hand side by parity                */
+    ssi_real *Jo;          /* the odd-harmonic block of J (parity split)  */
     ssi_real *rdiag;       /* n, LU scratch                                 */
     ssi_real *J;           /* n x n                                         */
     ssi_real *ce, *Fe;     /* ne x nc: element deformation and force        */
@@ -72,6 +77,7 @@ typedef struct ssi_hb {
     ssi_real gv[SSI_HB_NS_MAX * SSI_HB_NS_MAX]; /* their unit vectors (ns each) */
     ssi_real gmu;          /* weight of the gauge rows                      */
     int iters;             /* Newton iterations of the last solve           */
+    int nsplit;            /* of its steps, those solved by parity blocks   */
     ssi_real rnorm;        /* max |R| at the last solve's end               */
 } ssi_hb;
 
