@@ -71,13 +71,14 @@ int ssi_hb_eval(int H, const ssi_real *c, ssi_real theta, ssi_real *d, ssi_real 
 }
 
 /* A zero of v[which] - target (v from hb_eval4) in [a, b], where it takes
- * fa and fb of opposite signs: Newton on the derivative v[which + 1] from
- * the regula falsi point, bisecting whenever a step leaves the shrinking
- * bracket.  *dval (nullable) gets d at the zero, from the last evaluation's
- * Taylor expansion when the last step was short, else evaluated. */
+ * fa and fb of opposite signs, from x0 (regula falsi when x0 is not inside):
+ * Halley on v[which + 1], v[which + 2] (which < 2; Newton for which = 2),
+ * bisecting whenever a step leaves the shrinking bracket.  *dval
+ * (nullable) gets d at the zero, from the last evaluation's Taylor
+ * expansion when the last step was short, else evaluated. */
 static ssi_real hb_zero(int H, const ssi_real *c, int which, ssi_real target,
                         ssi_real a, ssi_real b, ssi_real fa, ssi_real fb,
-                        ssi_real *dval)
+                        ssi_real x0, ssi_real *dval)
 {
     ssi_real v[4], x, f, step = SSI_C(0.0), xn;
     const int neg_a = fa < SSI_C(0.0);
@@ -86,7 +87,7 @@ static ssi_real hb_zero(int H, const ssi_real *c, int which, ssi_real target,
     if (fa == SSI_C(0.0) || fb == SSI_C(0.0)) {
         x = fa == SSI_C(0.0) ? a : b;
     } else {
-        x = a + (b - a) * fa / (fa - fb);
+        x = x0 > a && x0 < b ? x0 : a + (b - a) * fa / (fa - fb);
         if (!(x > a && x < b))
             x = SSI_C(0.5) * (a + b);
         for (it = 0; it < HB_NEWTON_MAX; it++) {
@@ -102,6 +103,15 @@ static ssi_real hb_zero(int H, const ssi_real *c, int which, ssi_real target,
             else
                 b = x;
             step = v[which + 1] != SSI_C(0.0) ? -f / v[which + 1] : b - a;
+            if (which < 2 && v[which + 1] != SSI_C(0.0)) {
+                /* Halley: the Newton step corrected by the curvature, kept
+                 * where the correction is mild (|half the step's change in
+                 * slope| below half the slope) */
+                const ssi_real q = SSI_C(0.5) * step * v[which + 2] / v[which + 1];
+
+                if (SSI_FABS(q) < SSI_C(0.5))
+                    step /= SSI_C(1.0) + q;
+            }
             if (SSI_FABS(step) <= HB_STEP_TOL) {
                 /* converged: accepted even where x + step rounds onto an
                  * end of the bracket */
@@ -217,10 +227,10 @@ static void hb_sample_fft(ssi_hb_elem_ws *ws, int H, const ssi_real *c, int m)
 }
 
 static void hb_add_rev(ssi_hb_elem_ws *ws, int H, const ssi_real *c,
-                       ssi_real a, ssi_real b, ssi_real fa, ssi_real fb)
+                       ssi_real a, ssi_real b, ssi_real fa, ssi_real fb, ssi_real x0)
 {
     ssi_real d;
-    const ssi_real t = hb_zero(H, c, 1, SSI_C(0.0), a, b, fa, fb, &d);
+    const ssi_real t = hb_zero(H, c, 1, SSI_C(0.0), a, b, fa, fb, x0, &d);
 
     if (ws->nrev >= SSI_HB_REV_MAX)
         return;
@@ -228,6 +238,32 @@ static void hb_add_rev(ssi_hb_elem_ws *ws, int H, const ssi_real *c,
     ws->rev_d[ws->nrev] = d;
     ws->rev_max[ws->nrev] = (signed char)(fa >= SSI_C(0.0));
     ws->nrev++;
+}
+
+/* The zero in (ta, tb) of the cubic through g and its slope g2 at both
+ * ends (cubic Hermite, error O(h^4)), by Newton on the cubic from the
+ * regula falsi point; ta when it does not settle inside: hb_zero's start. */
+static ssi_real hb_hermite_root(ssi_real ta, ssi_real tb, ssi_real ga, ssi_real gb,
+                                ssi_real g2a, ssi_real g2b)
+{
+    const ssi_real h = tb - ta, ma = h * g2a, mb = h * g2b;
+    ssi_real u = ga / (ga - gb), p, dp, u2, u3;
+    int it;
+
+    for (it = 0; it < 6; it++) {
+        u2 = u * u;
+        u3 = u2 * u;
+        p = (SSI_C(2.0) * u3 - SSI_C(3.0) * u2 + SSI_C(1.0)) * ga + (u3 - SSI_C(2.0) * u2 + u) * ma +
+            (SSI_C(3.0) * u2 - SSI_C(2.0) * u3) * gb + (u3 - u2) * mb;
+        dp = (SSI_C(6.0) * u2 - SSI_C(6.0) * u) * (ga - gb) +
+             (SSI_C(3.0) * u2 - SSI_C(4.0) * u + SSI_C(1.0)) * ma + (SSI_C(3.0) * u2 - SSI_C(2.0) * u) * mb;
+        if (!(dp != SSI_C(0.0)))
+            return ta;
+        u -= p / dp;
+        if (!(u > SSI_C(0.0) && u < SSI_C(1.0)))
+            return ta;
+    }
+    return ta + u * h;
 }
 
 /* The reversals in one sampling interval [ta, tb] (see hb_reversals). */
@@ -239,14 +275,14 @@ static void hb_interval(ssi_hb_elem_ws *ws, int H, const ssi_real *c, ssi_real t
     ssi_real v[4], rho;
 
     if ((ga >= SSI_C(0.0)) != (gb >= SSI_C(0.0))) {
-        hb_add_rev(ws, H, c, ta, tb, ga, gb);
+        hb_add_rev(ws, H, c, ta, tb, ga, gb, hb_hermite_root(ta, tb, ga, gb, g2a, g2b));
     } else if (!(s * ga > thr && s * gb > thr) && s * g2a < SSI_C(0.0) &&
                s * g2b > SSI_C(0.0)) {
-        rho = hb_zero(H, c, 2, SSI_C(0.0), ta, tb, g2a, g2b, 0);
+        rho = hb_zero(H, c, 2, SSI_C(0.0), ta, tb, g2a, g2b, ta, 0);
         hb_eval4(H, c, rho, v);
         if ((v[1] >= SSI_C(0.0)) != (ga >= SSI_C(0.0))) {
-            hb_add_rev(ws, H, c, ta, rho, ga, v[1]);
-            hb_add_rev(ws, H, c, rho, tb, v[1], gb);
+            hb_add_rev(ws, H, c, ta, rho, ga, v[1], ta);
+            hb_add_rev(ws, H, c, rho, tb, v[1], gb, ta);
         }
     }
 }
@@ -294,6 +330,28 @@ static void hb_reversals(ssi_hb_elem_ws *ws, int H, const ssi_real *c)
     }
 }
 
+/* Where the cubic with zero slopes at both ends (d between two reversals,
+ * d(ta) = da, d(tb) = db) takes the value y: hb_zero's start for a yield
+ * point, 3u^2 - 2u^3 = (y - da)/(db - da) by Newton from the linear guess. */
+static ssi_real hb_monotone_root(ssi_real ta, ssi_real tb, ssi_real da, ssi_real db, ssi_real y)
+{
+    const ssi_real r = (y - da) / (db - da);
+    ssi_real u = r, dp;
+    int it;
+
+    if (!(r > SSI_C(0.0) && r < SSI_C(1.0)))
+        return ta;
+    for (it = 0; it < 6; it++) {
+        dp = SSI_C(6.0) * u * (SSI_C(1.0) - u);
+        if (!(dp > SSI_C(0.0)))
+            return ta;
+        u -= (u * u * (SSI_C(3.0) - SSI_C(2.0) * u) - r) / dp;
+        if (!(u > SSI_C(0.0) && u < SSI_C(1.0)))
+            return ta;
+    }
+    return ta + u * (tb - ta);
+}
+
 /* The play operator once around the period from the global maximum
  * (index imax), where the periodic state has xp = dmax - 1 when dmax -
  * dmin > 2: docs/harmonic-balance.md shows that any state is mapped onto
@@ -319,7 +377,9 @@ static int hb_march(ssi_hb_elem_ws *ws, int H, const ssi_real *c, int imax)
             dy = ws->rev_d[cur] - xp - s;
             ty = s * dy >= SSI_C(0.0)
                      ? ta
-                     : hb_zero(H, c, 0, xp + s, ta, tb, dy, ws->rev_d[nxt] - xp - s, 0);
+                     : hb_zero(H, c, 0, xp + s, ta, tb, dy, ws->rev_d[nxt] - xp - s,
+                               hb_monotone_root(ta, tb, ws->rev_d[cur], ws->rev_d[nxt], xp + s),
+                               0);
             ws->seg_theta[nseg] = ty;
             ws->seg_val[nseg] = s;
             nseg++;

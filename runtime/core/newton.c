@@ -81,8 +81,34 @@ int ssi_lu_solve_w(int n, ssi_real *a, ssi_real *b, ssi_real *rdiag)
         /* One division per pivot, not one per eliminated entry. */
         r = SSI_C(1.0) / a[k * n + k];
         rdiag[k] = r;
-        for (i = k + 1; i < n; i++) {
-            /* distinct rows: restrict lets the update vectorise */
+        /* four rows at a time, each updated exactly as alone: row k is
+         * read once per four rows, and restrict lets the update vectorise */
+        for (i = k + 1; i + 3 < n; i += 4) {
+            ssi_real *restrict a0 = a + (ptrdiff_t)i * n;
+            ssi_real *restrict a1 = a0 + n;
+            ssi_real *restrict a2 = a1 + n;
+            ssi_real *restrict a3 = a2 + n;
+            const ssi_real *restrict ak = a + (ptrdiff_t)k * n;
+            const ssi_real l0 = a0[k] * r, l1 = a1[k] * r, l2 = a2[k] * r, l3 = a3[k] * r;
+
+            a0[k] = l0;
+            a1[k] = l1;
+            a2[k] = l2;
+            a3[k] = l3;
+            for (j = k + 1; j < n; j++) {
+                const ssi_real v = ak[j];
+
+                a0[j] -= l0 * v;
+                a1[j] -= l1 * v;
+                a2[j] -= l2 * v;
+                a3[j] -= l3 * v;
+            }
+            b[i] -= l0 * b[k];
+            b[i + 1] -= l1 * b[k];
+            b[i + 2] -= l2 * b[k];
+            b[i + 3] -= l3 * b[k];
+        }
+        for (; i < n; i++) {
             ssi_real *restrict ai = a + (ptrdiff_t)i * n;
             const ssi_real *restrict ak = a + (ptrdiff_t)k * n;
             const ssi_real l = ai[k] * r;
