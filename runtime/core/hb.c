@@ -23,6 +23,9 @@
 #endif
 #define SSI_HB_ARMIJO SSI_C(1e-4)
 #define SSI_HB_HALVINGS 30
+/* A full Newton step that cuts max|R| by this factor or more lets the next
+ * step reuse its factors (ssi_hb_solve). */
+#define SSI_HB_REUSE SSI_C(1e-2)
 
 /* Harmonic of coefficient index mm (0, 1, 1, 2, 2, ...). */
 static int ssi_hb_k(int mm)
@@ -607,27 +610,35 @@ static int ssi_hb_jacobian_last(ssi_hb *s, ssi_real *J)
     return ssi_hb_jac_assemble(s, J);
 }
 
-/* The Newton step dx = -J^-1 R (J is overwritten).  With all harmonics,
- * a half-wave-symmetric state (the building's, see "Odd harmonics only")
+/* The parity of each active unknown's harmonic (the mean counts as even);
+ * with all harmonics active coefficient a of a DOF is coefficient a. */
+static void ssi_hb_parity(const ssi_hb *s, int *par)
+{
+    int i;
+
+    for (i = 0; i < s->n; i++)
+        par[i] = ssi_hb_k(i % s->na) % 2;
+}
+
+/* Factor J in place for the Newton steps.  With all harmonics, a
+ * half-wave-symmetric state (the building's, see "Odd harmonics only")
  * leaves J with no coupling between the even harmonics (and the mean) and
  * the odd ones but rounding: when every such entry is below 1e-12 of
  * max |J| the two blocks are factored apart, a quarter of the flops of the
- * whole; R itself is always the full one, so the solution is that of the
- * full equations to ftol.  Otherwise, and with odd harmonics only, one LU. */
-static int ssi_hb_step(ssi_hb *s)
+ * whole (the even block compacted in J, the odd one in Jo).  R itself is
+ * always the full one, so the solution is that of the full equations to
+ * ftol.  Otherwise, and with odd harmonics only, one LU. */
+static int ssi_hb_factor(ssi_hb *s)
 {
-    const int n = s->n, na = s->na;
+    const int n = s->n;
     int par[SSI_HB_NS_MAX * SSI_HB_NC(SSI_HB_H_MAX)];
     ssi_real jmax = SSI_C(0.0), cmax = SSI_C(0.0), t;
     int i, j, ne = 0, no = 0, st;
 
-    for (i = 0; i < n; i++)
-        s->dx[i] = -s->R[i];
+    s->lu_split = 0;
     if (s->odd || s->H < 2)
-        return ssi_lu_solve_w(n, s->J, s->dx, s->rdiag);
-    /* full layout: active coefficient a of a DOF is coefficient a */
-    for (i = 0; i < n; i++)
-        par[i] = ssi_hb_k(i % na) % 2;
+        return ssi_lu_factor_w(n, s->J, s->piv, s->rdiag);
+    ssi_hb_parity(s, par);
     for (i = 0; i < n; i++)
         for (j = 0; j < n; j++) {
             t = SSI_FABS(s->J[(ptrdiff_t)i * n + j]);
@@ -636,7 +647,7 @@ static int ssi_hb_step(ssi_hb *s)
                 cmax = t > cmax ? t : cmax;
         }
     if (!(cmax <= SSI_C(1e-12) * jmax))
-        return ssi_lu_solve_w(n, s->J, s->dx, s->rdiag);
+        return ssi_lu_factor_w(n, s->J, s->piv, s->rdiag);
     /* the odd block into Jo first, then the even one compacted in place
      * (each entry moves to an index no larger than its own) */
     for (i = 0; i < n; i++) {
@@ -653,30 +664,44 @@ static int ssi_hb_step(ssi_hb *s)
             if (!par[j])
                 s->J[ne++] = s->J[(ptrdiff_t)i * n + j];
     }
-    for (i = 0, ne = 0, no = 0; i < n; i++)
-        if (par[i])
-            no++;
-        else
-            s->bs[ne++] = s->dx[i];
-    for (i = 0, j = ne; i < n; i++)
-        if (par[i])
-            s->bs[j++] = s->dx[i];
-    /* ne even and no odd unknowns: the blocks are ne x ne and no x no */
-    st = ssi_lu_solve_w(ne, s->J, s->bs, s->rdiag);
+    for (i = 0, ne = 0; i < n; i++)
+        ne += !par[i];
+    st = ssi_lu_factor_w(ne, s->J, s->piv, s->rdiag);
     if (st == SSI_SUCCESS)
-        st = ssi_lu_solve_w(no, s->Jo, s->bs + ne, s->rdiag);
+        st = ssi_lu_factor_w(n - ne, s->Jo, s->piv + ne, s->rdiag + ne);
+    s->lu_split = st == SSI_SUCCESS;
+    s->lu_ne = ne;
+    return st;
+}
+
+/* The Newton step dx = -J^-1 R on the factors of ssi_hb_factor. */
+static int ssi_hb_apply(ssi_hb *s)
+{
+    const int n = s->n, ne = s->lu_ne;
+    int par[SSI_HB_NS_MAX * SSI_HB_NC(SSI_HB_H_MAX)];
+    int i, je, jo, st;
+
+    for (i = 0; i < n; i++)
+        s->dx[i] = -s->R[i];
+    if (!s->lu_split)
+        return ssi_lu_apply_w(n, s->J, s->piv, s->rdiag, s->dx);
+    ssi_hb_parity(s, par);
+    for (i = 0, je = 0, jo = ne; i < n; i++)
+        s->bs[par[i] ? jo++ : je++] = s->dx[i];
+    st = ssi_lu_apply_w(ne, s->J, s->piv, s->rdiag, s->bs);
+    if (st == SSI_SUCCESS)
+        st = ssi_lu_apply_w(n - ne, s->Jo, s->piv + ne, s->rdiag + ne, s->bs + ne);
     if (st != SSI_SUCCESS)
         return st;
-    for (i = 0, j = 0, no = ne; i < n; i++)
-        s->dx[i] = par[i] ? s->bs[no++] : s->bs[j++];
-    s->nsplit++;
+    for (i = 0, je = 0, jo = ne; i < n; i++)
+        s->dx[i] = s->bs[par[i] ? jo++ : je++];
     return SSI_SUCCESS;
 }
 
 int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
                  int max_iter)
 {
-    int it, i, h, st, n, have_rr = 0;
+    int it, i, h, st, n, have_rr = 0, reuse = 0;
     ssi_real rn, scale, f0, ft, t;
 
     if (s == 0 || X == 0 || !(ftol > SSI_C(0.0)) || max_iter < 1)
@@ -684,9 +709,11 @@ int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
     n = s->n;
     s->iters = 0;
     s->nsplit = 0;
+    s->nreuse = 0;
     for (i = 0; i < s->m->ns * s->nc; i++)
         if (!ssi_hb_active(s, i % s->nc))
             X[i] = SSI_C(0.0);
+    rn = SSI_C(0.0);
     for (it = 0; it <= max_iter; it++) {
         /* R and J at X, pinned as ssi_hb_residual_pinned pins them.  R comes
          * first (after an accepted step the line search has left X's
@@ -708,29 +735,40 @@ int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
                 return SSI_SUCCESS;
             }
         }
-        st = ssi_hb_jacobian_last(s, s->J);
-        if (st != SSI_SUCCESS)
-            return st;
-        for (i = 0; i < n; i++)
-            s->R[i] = s->Rr[i];
-        ssi_hb_gauge_find(s, s->J);
-        ssi_hb_gauge_apply(s, X, s->R, s->J);
-        rn = ssi_maxabs(n, s->R);
-        s->rnorm = rn;
-        if (rn <= ftol)
-            return SSI_SUCCESS;
-        ssi_hb_gather(s, X, s->X);
-        if (it > 0 && rn <= ssi_fround(n, s->X, s->R, s->J))
-            return SSI_SUCCESS;
-        if (it == max_iter)
+        if (!reuse) {
+            st = ssi_hb_jacobian_last(s, s->J);
+            if (st != SSI_SUCCESS)
+                return st;
+            for (i = 0; i < n; i++)
+                s->R[i] = s->Rr[i];
+            ssi_hb_gauge_find(s, s->J);
+            ssi_hb_gauge_apply(s, X, s->R, s->J);
+            rn = ssi_maxabs(n, s->R);
+            s->rnorm = rn;
+            if (rn <= ftol)
+                return SSI_SUCCESS;
+            ssi_hb_gather(s, X, s->X);
+            if (it > 0 && rn <= ssi_fround(n, s->X, s->R, s->J))
+                return SSI_SUCCESS;
+            if (it == max_iter)
+                break;
+            st = ssi_hb_factor(s);
+            if (st != SSI_SUCCESS)
+                return st;
+        } else if (it == max_iter) {
             break;
-        st = ssi_hb_step(s);
+        }
+        st = ssi_hb_apply(s);
         if (st != SSI_SUCCESS)
             return st;
+        s->nsplit += s->lu_split;
+        s->nreuse += reuse;
         scale = rn;
         f0 = ssi_hb_merit(n, s->R, scale);
         t = SSI_C(1.0);
-        for (h = 0; h <= SSI_HB_HALVINGS; h++) {
+        /* a step on reused factors gets the full step only: where it does
+         * not descend, J is evaluated afresh at X */
+        for (h = 0; h <= (reuse ? 0 : SSI_HB_HALVINGS); h++) {
             ssi_hb_axpy(s, X, t, s->dx, s->Xt);
             st = ssi_hb_residual(s, omega, s->Xt, s->Rr, 0, 0);
             if (st == SSI_SUCCESS) {
@@ -743,6 +781,11 @@ int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
             }
             t *= SSI_C(0.5);
         }
+        if (reuse && h > 0) {
+            reuse = 0;
+            have_rr = 0;
+            continue;
+        }
         if (h > SSI_HB_HALVINGS)
             return SSI_ENOPROG;
         for (i = 0; i < s->m->ns * s->nc; i++)
@@ -750,8 +793,13 @@ int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
         have_rr = 1;
         s->iters = it + 1;
         /* the line search evaluated R at the new X: a converged point needs
-         * no Jacobian there */
-        rn = ssi_maxabs(n, s->R);
+         * no Jacobian there.  Where a full step cut max|R| by SSI_HB_REUSE
+         * or more, Newton is in its quadratic phase and J has hardly moved:
+         * the next step reuses the factors (a chord step), until one does
+         * not cut it as much. */
+        ft = ssi_maxabs(n, s->R);
+        reuse = t == SSI_C(1.0) && ft <= SSI_HB_REUSE * rn;
+        rn = ft;
         s->rnorm = rn;
         if (rn <= ftol)
             return SSI_SUCCESS;

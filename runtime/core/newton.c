@@ -43,15 +43,15 @@ static int ssi_lu_solve4(const ssi_real *a, ssi_real *b);
 
 /* The elimination for any n (the 4 x 4 case has ssi_lu_solve4); rdiag[n]
  * is scratch. */
-int ssi_lu_solve_w(int n, ssi_real *a, ssi_real *b, ssi_real *rdiag)
+/* Gaussian elimination with partial pivoting of a (row-major n x n) in
+ * place: L below the diagonal, U on and above it, 1/U_kk in rdiag.  The
+ * interchanges go to piv and/or b (each nullable), the elimination to b. */
+static int ssi_lu_eliminate(int n, ssi_real *a, ssi_real *b, int *piv, ssi_real *rdiag)
 {
     ssi_real amax = SSI_C(0.0), tol, t, r;
-    int i, j, k, piv;
+    int i, j, k, p;
 
-    if (n < 1 || a == 0 || b == 0 || rdiag == 0)
-        return SSI_EBADPARAM;
-
-    if (!ssi_all_finite(n * n, a) || !ssi_all_finite(n, b))
+    if (!ssi_all_finite(n * n, a) || (b != 0 && !ssi_all_finite(n, b)))
         return SSI_ENONFINITE;
     for (i = 0; i < n * n; i++) {
         t = SSI_FABS(a[i]);
@@ -62,21 +62,25 @@ int ssi_lu_solve_w(int n, ssi_real *a, ssi_real *b, ssi_real *rdiag)
     tol = (ssi_real)n * SSI_EPS * amax;
 
     for (k = 0; k < n; k++) {
-        piv = k;
+        p = k;
         for (i = k + 1; i < n; i++)
-            if (SSI_FABS(a[i * n + k]) > SSI_FABS(a[piv * n + k]))
-                piv = i;
-        if (!(SSI_FABS(a[piv * n + k]) > tol))
+            if (SSI_FABS(a[i * n + k]) > SSI_FABS(a[p * n + k]))
+                p = i;
+        if (!(SSI_FABS(a[p * n + k]) > tol))
             return SSI_ESINGULAR;
-        if (piv != k) {
+        if (piv != 0)
+            piv[k] = p;
+        if (p != k) {
             for (j = 0; j < n; j++) {
                 t = a[k * n + j];
-                a[k * n + j] = a[piv * n + j];
-                a[piv * n + j] = t;
+                a[k * n + j] = a[p * n + j];
+                a[p * n + j] = t;
             }
-            t = b[k];
-            b[k] = b[piv];
-            b[piv] = t;
+            if (b != 0) {
+                t = b[k];
+                b[k] = b[p];
+                b[p] = t;
+            }
         }
         /* One division per pivot, not one per eliminated entry. */
         r = SSI_C(1.0) / a[k * n + k];
@@ -103,10 +107,12 @@ int ssi_lu_solve_w(int n, ssi_real *a, ssi_real *b, ssi_real *rdiag)
                 a2[j] -= l2 * v;
                 a3[j] -= l3 * v;
             }
-            b[i] -= l0 * b[k];
-            b[i + 1] -= l1 * b[k];
-            b[i + 2] -= l2 * b[k];
-            b[i + 3] -= l3 * b[k];
+            if (b != 0) {
+                b[i] -= l0 * b[k];
+                b[i + 1] -= l1 * b[k];
+                b[i + 2] -= l2 * b[k];
+                b[i + 3] -= l3 * b[k];
+            }
         }
         for (; i < n; i++) {
             ssi_real *restrict ai = a + (ptrdiff_t)i * n;
@@ -116,9 +122,19 @@ int ssi_lu_solve_w(int n, ssi_real *a, ssi_real *b, ssi_real *rdiag)
             ai[k] = l;
             for (j = k + 1; j < n; j++)
                 ai[j] -= l * ak[j];
-            b[i] -= l * b[k];
+            if (b != 0)
+                b[i] -= l * b[k];
         }
     }
+    return SSI_SUCCESS;
+}
+
+/* U x = b in place (U and 1/U_kk from ssi_lu_eliminate). */
+static int ssi_lu_back(int n, const ssi_real *a, const ssi_real *rdiag, ssi_real *b)
+{
+    ssi_real t;
+    int i, j;
+
     for (i = n - 1; i >= 0; i--) {
         t = b[i];
         for (j = i + 1; j < n; j++)
@@ -129,6 +145,50 @@ int ssi_lu_solve_w(int n, ssi_real *a, ssi_real *b, ssi_real *rdiag)
             return SSI_ENONFINITE;
     }
     return SSI_SUCCESS;
+}
+
+int ssi_lu_solve_w(int n, ssi_real *a, ssi_real *b, ssi_real *rdiag)
+{
+    int st;
+
+    if (n < 1 || a == 0 || b == 0 || rdiag == 0)
+        return SSI_EBADPARAM;
+    st = ssi_lu_eliminate(n, a, b, 0, rdiag);
+    return st != SSI_SUCCESS ? st : ssi_lu_back(n, a, rdiag, b);
+}
+
+int ssi_lu_factor_w(int n, ssi_real *a, int *piv, ssi_real *rdiag)
+{
+    if (n < 1 || a == 0 || piv == 0 || rdiag == 0)
+        return SSI_EBADPARAM;
+    return ssi_lu_eliminate(n, a, 0, piv, rdiag);
+}
+
+int ssi_lu_apply_w(int n, const ssi_real *a, const int *piv, const ssi_real *rdiag, ssi_real *b)
+{
+    ssi_real t;
+    int i, k;
+
+    if (n < 1 || a == 0 || piv == 0 || rdiag == 0 || b == 0)
+        return SSI_EBADPARAM;
+    if (!ssi_all_finite(n, b))
+        return SSI_ENONFINITE;
+    /* the interchanges first (L's rows moved with the later ones), then
+     * the elimination: each entry of b gets ssi_lu_eliminate's updates in
+     * its order */
+    for (k = 0; k < n; k++) {
+        const int p = piv[k];
+
+        if (p < k || p >= n)
+            return SSI_EBADPARAM;
+        t = b[k];
+        b[k] = b[p];
+        b[p] = t;
+    }
+    for (k = 0; k < n; k++)
+        for (i = k + 1; i < n; i++)
+            b[i] -= a[i * n + k] * b[k];
+    return ssi_lu_back(n, a, rdiag, b);
 }
 
 int ssi_lu_solve(int n, ssi_real *a, ssi_real *b)

@@ -78,6 +78,9 @@ typedef struct ssi_hb {
     ssi_real gmu;          /* weight of the gauge rows                      */
     int iters;             /* Newton iterations of the last solve           */
     int nsplit;            /* of its steps, those solved by parity blocks   */
+    int nreuse;            /* of its steps, those on the last factors       */
+    int lu_split, lu_ne;   /* the factors in J (and Jo): by parity, even size */
+    int piv[SSI_HB_NS_MAX * SSI_HB_NC(SSI_HB_H_MAX)]; /* their interchanges */
     ssi_real rnorm;        /* max |R| at the last solve's end               */
 } ssi_hb;
 
