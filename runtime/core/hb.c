@@ -211,14 +211,18 @@ static ssi_real ssi_hb_cmul(int mm, ssi_real wr, ssi_real wi,
 
 /* J = dR/dX over the active unknowns from the coefficients at s->omega and
  * the element Jacobians in s->dFe: the linear part, block diagonal in the
- * harmonics, plus C_ie (row of dF_e) kappa_ej for every element. */
-static int ssi_hb_jac_assemble(ssi_hb *s, ssi_real *J)
+ * harmonics, plus C_ie (row of dF_e) kappa_ej for every element.  sym
+ * (all harmonics, a half-wave-symmetric state, see ssi_hb_solve): only the
+ * entries its Newton step and gauge read, the odd rows' odd columns and
+ * every row's mean columns; the others are 0. */
+static int ssi_hb_jac_assemble(ssi_hb *s, ssi_real *J, int sym)
 {
     const ssi_dmodel *m = s->m;
     const int ns = m->ns, ne = m->base.ne, nc = s->nc, nsig = m->base.nsigma, n = s->n;
     const int na = s->na;
     int act[SSI_HB_NC(SSI_HB_H_MAX)], pos[SSI_HB_NC(SSI_HB_H_MAX)];
-    int i, j, e, mm, m2, r, a;
+    int codd[SSI_HB_NC(SSI_HB_H_MAX)], nodd = 0;
+    int i, j, e, mm, m2, r, a, q;
 
     /* act[a]: the a-th active coefficient; pos[mm]: its index a, or -1 */
     for (mm = 0; mm < SSI_HB_NC(SSI_HB_H_MAX); mm++)
@@ -228,6 +232,11 @@ static int ssi_hb_jac_assemble(ssi_hb *s, ssi_real *J)
         if (pos[mm] >= 0)
             act[a++] = mm;
     }
+    /* under sym: the columns an odd row needs (the mean, the odd ones); an
+     * even row needs the mean alone */
+    for (a = 0; a < na; a++)
+        if (act[a] == 0 || ssi_hb_k(act[a]) % 2 == 1)
+            codd[nodd++] = a;
     for (r = 0; r < n * n; r++)
         J[r] = SSI_C(0.0);
     r = 0;
@@ -236,6 +245,7 @@ static int ssi_hb_jac_assemble(ssi_hb *s, ssi_real *J)
             const int k = ssi_hb_k(mm);
             const ssi_real *sg = s->sg + (ptrdiff_t)k * nsig;
             ssi_real *Jr = J + (ptrdiff_t)r * n;
+            const int even_row = sym && k % 2 == 0;
 
             if (pos[mm] < 0)
                 continue;
@@ -243,14 +253,13 @@ static int ssi_hb_jac_assemble(ssi_hb *s, ssi_real *J)
              * the cosine take ca, the sine cb */
             for (j = 0; j < ns; j++) {
                 const int h = SSI_DM_H(m, i, j);
+                ssi_real *Jj = Jr + (ptrdiff_t)j * na;
                 ssi_real ca, cb;
 
                 ssi_hb_cmul_row(mm, sg[h], sg[h + 1], &ca, &cb);
-                ssi_real *Jj = Jr + (ptrdiff_t)j * na;
-
                 if (k == 0) {
                     Jj[pos[0]] += ca;
-                } else {
+                } else if (!even_row) {
                     const int ic = 2 * k - 1;
 
                     Jj[pos[ic]] += ca;
@@ -267,9 +276,25 @@ static int ssi_hb_jac_assemble(ssi_hb *s, ssi_real *J)
                 ssi_real ca, cb;
 
                 ssi_hb_cmul_row(mm, sg[ci], sg[ci + 1], &ca, &cb);
-                for (a = 0; a < na; a++) {
-                    m2 = act[a];
-                    s->T[a] = mm == 0 ? ca * d1[m2] : ca * d1[m2] + cb * d2[m2];
+                if (!sym) {
+                    for (a = 0; a < na; a++) {
+                        m2 = act[a];
+                        s->T[a] = mm == 0 ? ca * d1[m2] : ca * d1[m2] + cb * d2[m2];
+                    }
+                    for (j = 0; j < ns; j++) {
+                        const ssi_real kap = s->kappa[e * ns + j];
+                        ssi_real *Jj = Jr + (ptrdiff_t)j * na;
+
+                        if (kap == SSI_C(0.0))
+                            continue;
+                        for (a = 0; a < na; a++)
+                            Jj[a] += kap * s->T[a];
+                    }
+                    continue;
+                }
+                for (q = 0; q < (even_row ? 1 : nodd); q++) {
+                    m2 = act[codd[q]];
+                    s->T[q] = mm == 0 ? ca * d1[m2] : ca * d1[m2] + cb * d2[m2];
                 }
                 for (j = 0; j < ns; j++) {
                     const ssi_real kap = s->kappa[e * ns + j];
@@ -277,8 +302,8 @@ static int ssi_hb_jac_assemble(ssi_hb *s, ssi_real *J)
 
                     if (kap == SSI_C(0.0))
                         continue;
-                    for (a = 0; a < na; a++)
-                        Jj[a] += kap * s->T[a];
+                    for (q = 0; q < (even_row ? 1 : nodd); q++)
+                        Jj[codd[q]] += kap * s->T[q];
                 }
             }
             r++;
@@ -361,7 +386,7 @@ int ssi_hb_residual(ssi_hb *s, ssi_real omega, const ssi_real *X,
         return SSI_ENONFINITE;
     if (J == 0)
         return SSI_SUCCESS;
-    return ssi_hb_jac_assemble(s, J);
+    return ssi_hb_jac_assemble(s, J, 0);
 }
 
 void ssi_hb_from_kb(const ssi_hb *s, const ssi_real *z, ssi_real *X)
@@ -590,8 +615,9 @@ void ssi_hb_set_unknowns(const ssi_hb *s, const ssi_real *x, ssi_real *X)
 }
 
 /* J at the X of the last ssi_hb_residual call, from the pieces each
- * element left in its workspace (no new event search). */
-static int ssi_hb_jacobian_last(ssi_hb *s, ssi_real *J)
+ * element left in its workspace (no new event search); sym as for
+ * ssi_hb_jac_assemble. */
+static int ssi_hb_jacobian_last(ssi_hb *s, ssi_real *J, int sym)
 {
     const int nc = s->nc;
     int e, st;
@@ -607,7 +633,7 @@ static int ssi_hb_jacobian_last(ssi_hb *s, ssi_real *J)
         if (st != SSI_SUCCESS)
             return st;
     }
-    return ssi_hb_jac_assemble(s, J);
+    return ssi_hb_jac_assemble(s, J, sym);
 }
 
 /* The parity of each active unknown's harmonic (the mean counts as even);
@@ -628,7 +654,7 @@ static void ssi_hb_parity(const ssi_hb *s, int *par)
  * whole (the even block compacted in J, the odd one in Jo).  R itself is
  * always the full one, so the solution is that of the full equations to
  * ftol.  Otherwise, and with odd harmonics only, one LU. */
-static int ssi_hb_factor(ssi_hb *s)
+static int ssi_hb_factor(ssi_hb *s, int sym)
 {
     const int n = s->n;
     int par[SSI_HB_NS_MAX * SSI_HB_NC(SSI_HB_H_MAX)];
@@ -639,6 +665,21 @@ static int ssi_hb_factor(ssi_hb *s)
     if (s->odd || s->H < 2)
         return ssi_lu_factor_w(n, s->J, s->piv, s->rdiag);
     ssi_hb_parity(s, par);
+    if (sym) {
+        /* the odd block alone (ssi_hb_solve: the even step is 0) */
+        for (i = 0; i < n; i++) {
+            ne += !par[i];
+            if (!par[i])
+                continue;
+            for (j = 0; j < n; j++)
+                if (par[j])
+                    s->Jo[no++] = s->J[(ptrdiff_t)i * n + j];
+        }
+        st = ssi_lu_factor_w(n - ne, s->Jo, s->piv + ne, s->rdiag + ne);
+        s->lu_split = st == SSI_SUCCESS ? 2 : 0;
+        s->lu_ne = ne;
+        return st;
+    }
     for (i = 0; i < n; i++)
         for (j = 0; j < n; j++) {
             t = SSI_FABS(s->J[(ptrdiff_t)i * n + j]);
@@ -688,9 +729,12 @@ static int ssi_hb_apply(ssi_hb *s)
     ssi_hb_parity(s, par);
     for (i = 0, je = 0, jo = ne; i < n; i++)
         s->bs[par[i] ? jo++ : je++] = s->dx[i];
-    st = ssi_lu_apply_w(ne, s->J, s->piv, s->rdiag, s->bs);
+    st = s->lu_split == 2 ? SSI_SUCCESS : ssi_lu_apply_w(ne, s->J, s->piv, s->rdiag, s->bs);
     if (st == SSI_SUCCESS)
         st = ssi_lu_apply_w(n - ne, s->Jo, s->piv + ne, s->rdiag + ne, s->bs + ne);
+    if (s->lu_split == 2)
+        for (i = 0; i < ne; i++)
+            s->bs[i] = SSI_C(0.0);
     if (st != SSI_SUCCESS)
         return st;
     for (i = 0, je = 0, jo = ne; i < n; i++)
@@ -698,10 +742,34 @@ static int ssi_hb_apply(ssi_hb *s)
     return SSI_SUCCESS;
 }
 
+/* A half-wave-symmetric state of the full harmonic set: every even
+ * coefficient of X (the means among them) exactly 0, and the even rows of
+ * the ungauged R at X below 1e-3 ftol (rounding: the element's even
+ * harmonics of a symmetric period vanish, section "Odd harmonics only").
+ * Then J couples the parities only through rounding, the even rows and
+ * columns form a block whose right-hand side is rounding, and the Newton
+ * step's even part is 0: the step is the odd block's, and X stays
+ * symmetric.  The residual stays the full one. */
+static int ssi_hb_symmetric(const ssi_hb *s, const ssi_real *X, ssi_real ftol)
+{
+    int j, mm, i;
+
+    if (s->odd || s->H < 2)
+        return 0;
+    for (j = 0; j < s->m->ns; j++)
+        for (mm = 0; mm < s->nc; mm++)
+            if (ssi_hb_k(mm) % 2 == 0 && X[(ptrdiff_t)j * s->nc + mm] != SSI_C(0.0))
+                return 0;
+    for (i = 0; i < s->n; i++)
+        if (ssi_hb_k(i % s->na) % 2 == 0 && !(SSI_FABS(s->Rr[i]) <= SSI_C(1e-3) * ftol))
+            return 0;
+    return 1;
+}
+
 int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
                  int max_iter)
 {
-    int it, i, h, st, n, have_rr = 0, reuse = 0;
+    int it, i, h, st, n, have_rr = 0, reuse = 0, sym = 0;
     ssi_real rn, scale, f0, ft, t;
 
     if (s == 0 || X == 0 || !(ftol > SSI_C(0.0)) || max_iter < 1)
@@ -736,7 +804,8 @@ int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
             }
         }
         if (!reuse) {
-            st = ssi_hb_jacobian_last(s, s->J);
+            sym = ssi_hb_symmetric(s, X, ftol);
+            st = ssi_hb_jacobian_last(s, s->J, sym);
             if (st != SSI_SUCCESS)
                 return st;
             for (i = 0; i < n; i++)
@@ -752,7 +821,7 @@ int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
                 return SSI_SUCCESS;
             if (it == max_iter)
                 break;
-            st = ssi_hb_factor(s);
+            st = ssi_hb_factor(s, sym);
             if (st != SSI_SUCCESS)
                 return st;
         } else if (it == max_iter) {
@@ -761,7 +830,7 @@ int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
         st = ssi_hb_apply(s);
         if (st != SSI_SUCCESS)
             return st;
-        s->nsplit += s->lu_split;
+        s->nsplit += s->lu_split != 0;
         s->nreuse += reuse;
         scale = rn;
         f0 = ssi_hb_merit(n, s->R, scale);
