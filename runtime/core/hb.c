@@ -212,40 +212,53 @@ static ssi_real ssi_hb_cmul(int mm, ssi_real wr, ssi_real wi,
 /* J = dR/dX over the active unknowns from the coefficients at s->omega and
  * the element Jacobians in s->dFe: the linear part, block diagonal in the
  * harmonics, plus C_ie (row of dF_e) kappa_ej for every element.  sym
- * (all harmonics, a half-wave-symmetric state, see ssi_hb_solve): only the
- * entries its Newton step and gauge read, the odd rows' odd columns and
- * every row's mean columns; the others are 0. */
+ * (all harmonics, a half-wave-symmetric state, see ssi_hb_symmetric): only
+ * what its Newton step and gauge read, the odd rows' odd columns into s->Jo
+ * (in the odd unknowns' order) and every row's mean columns into J as an
+ * n x ns array. */
 static int ssi_hb_jac_assemble(ssi_hb *s, ssi_real *J, int sym)
 {
     const ssi_dmodel *m = s->m;
     const int ns = m->ns, ne = m->base.ne, nc = s->nc, nsig = m->base.nsigma, n = s->n;
     const int na = s->na;
+    /* act[a]: the a-th active coefficient; pos[mm]: its index a, or -1;
+     * cl: the columns of one DOF a row needs, all of them or (sym) the
+     * mean and the odd ones, qpos[a] the index of a in that list */
     int act[SSI_HB_NC(SSI_HB_H_MAX)], pos[SSI_HB_NC(SSI_HB_H_MAX)];
-    int codd[SSI_HB_NC(SSI_HB_H_MAX)], nodd = 0;
-    int i, j, e, mm, m2, r, a, q;
+    int cl[SSI_HB_NC(SSI_HB_H_MAX)], qpos[SSI_HB_NC(SSI_HB_H_MAX)];
+    int i, j, e, mm, m2, r, a, q, ncl = 0, no, ro = 0;
 
-    /* act[a]: the a-th active coefficient; pos[mm]: its index a, or -1 */
     for (mm = 0; mm < SSI_HB_NC(SSI_HB_H_MAX); mm++)
-        act[mm] = pos[mm] = 0;
+        act[mm] = pos[mm] = cl[mm] = qpos[mm] = 0;
     for (mm = 0, a = 0; mm < nc; mm++) {
         pos[mm] = ssi_hb_active(s, mm) ? a : -1;
         if (pos[mm] >= 0)
             act[a++] = mm;
     }
-    /* under sym: the columns an odd row needs (the mean, the odd ones); an
-     * even row needs the mean alone */
     for (a = 0; a < na; a++)
-        if (act[a] == 0 || ssi_hb_k(act[a]) % 2 == 1)
-            codd[nodd++] = a;
-    for (r = 0; r < n * n; r++)
-        J[r] = SSI_C(0.0);
+        if (!sym || act[a] == 0 || ssi_hb_k(act[a]) % 2 == 1) {
+            qpos[a] = ncl;
+            cl[ncl++] = a;
+        }
+    /* sym: odd unknowns per DOF ncl - 1, in all no */
+    no = ns * (ncl - 1);
+    if (sym) {
+        for (r = 0; r < no * no; r++)
+            s->Jo[r] = SSI_C(0.0);
+        for (r = 0; r < n * ns; r++)
+            J[r] = SSI_C(0.0);
+    } else {
+        for (r = 0; r < n * n; r++)
+            J[r] = SSI_C(0.0);
+    }
     r = 0;
     for (i = 0; i < ns; i++) {
         for (mm = 0; mm < nc; mm++) {
             const int k = ssi_hb_k(mm);
             const ssi_real *sg = s->sg + (ptrdiff_t)k * nsig;
-            ssi_real *Jr = J + (ptrdiff_t)r * n;
-            const int even_row = sym && k % 2 == 0;
+            const int even_row = sym && k % 2 == 0, nq = even_row ? 1 : ncl;
+            ssi_real *Jr = J + (ptrdiff_t)r * (sym ? ns : n);
+            ssi_real *Jor = s->Jo + (ptrdiff_t)ro * no;
 
             if (pos[mm] < 0)
                 continue;
@@ -253,21 +266,23 @@ static int ssi_hb_jac_assemble(ssi_hb *s, ssi_real *J, int sym)
              * the cosine take ca, the sine cb */
             for (j = 0; j < ns; j++) {
                 const int h = SSI_DM_H(m, i, j);
-                ssi_real *Jj = Jr + (ptrdiff_t)j * na;
                 ssi_real ca, cb;
 
                 ssi_hb_cmul_row(mm, sg[h], sg[h + 1], &ca, &cb);
                 if (k == 0) {
-                    Jj[pos[0]] += ca;
+                    Jr[sym ? j : j * na + pos[0]] += ca;
+                } else if (!sym) {
+                    Jr[j * na + pos[2 * k - 1]] += ca;
+                    Jr[j * na + pos[2 * k - 1] + 1] += cb;
                 } else if (!even_row) {
-                    const int ic = 2 * k - 1;
+                    const int c0 = j * (ncl - 1) + qpos[pos[2 * k - 1]] - 1;
 
-                    Jj[pos[ic]] += ca;
-                    Jj[pos[ic + 1]] += cb;
+                    Jor[c0] += ca;
+                    Jor[c0 + 1] += cb;
                 }
             }
-            /* elements: C_ie (row mm of dF_e) kappa_ej, over the active
-             * columns */
+            /* elements: C_ie (row mm of dF_e) kappa_ej, over the columns
+             * the row needs */
             for (e = 0; e < ne; e++) {
                 const int ci = SSI_DM_C(m, i, e);
                 const ssi_real *dF = s->dFe + (ptrdiff_t)e * nc * nc;
@@ -276,40 +291,33 @@ static int ssi_hb_jac_assemble(ssi_hb *s, ssi_real *J, int sym)
                 ssi_real ca, cb;
 
                 ssi_hb_cmul_row(mm, sg[ci], sg[ci + 1], &ca, &cb);
-                if (!sym) {
-                    for (a = 0; a < na; a++) {
-                        m2 = act[a];
-                        s->T[a] = mm == 0 ? ca * d1[m2] : ca * d1[m2] + cb * d2[m2];
-                    }
-                    for (j = 0; j < ns; j++) {
-                        const ssi_real kap = s->kappa[e * ns + j];
-                        ssi_real *Jj = Jr + (ptrdiff_t)j * na;
-
-                        if (kap == SSI_C(0.0))
-                            continue;
-                        for (a = 0; a < na; a++)
-                            Jj[a] += kap * s->T[a];
-                    }
-                    continue;
-                }
-                for (q = 0; q < (even_row ? 1 : nodd); q++) {
-                    m2 = act[codd[q]];
+                for (q = 0; q < nq; q++) {
+                    m2 = act[cl[q]];
                     s->T[q] = mm == 0 ? ca * d1[m2] : ca * d1[m2] + cb * d2[m2];
                 }
                 for (j = 0; j < ns; j++) {
                     const ssi_real kap = s->kappa[e * ns + j];
-                    ssi_real *Jj = Jr + (ptrdiff_t)j * na;
+                    /* sym: the mean (q = 0) to the n x ns array, the odd
+                     * columns q >= 1 to Jo */
+                    ssi_real *Jj = sym ? Jor + (ptrdiff_t)j * (ncl - 1) : Jr + (ptrdiff_t)j * na;
+                    const int off = sym ? 1 : 0;
 
                     if (kap == SSI_C(0.0))
                         continue;
-                    for (q = 0; q < (even_row ? 1 : nodd); q++)
-                        Jj[codd[q]] += kap * s->T[q];
+                    if (sym)
+                        Jr[j] += kap * s->T[0];
+                    for (q = off; q < nq; q++)
+                        Jj[q - off] += kap * s->T[q];
                 }
             }
+            ro += sym && !even_row;
             r++;
         }
     }
-    return ssi_all_finite(n * n, J) ? SSI_SUCCESS : SSI_ENONFINITE;
+    return sym ? ssi_all_finite(no * no, s->Jo) && ssi_all_finite(n * ns, J)
+                     ? SSI_SUCCESS
+                     : SSI_ENONFINITE
+               : ssi_all_finite(n * n, J) ? SSI_SUCCESS : SSI_ENONFINITE;
 }
 
 int ssi_hb_residual(ssi_hb *s, ssi_real omega, const ssi_real *X,
@@ -534,25 +542,24 @@ static void ssi_hb_jacobi(int ns, ssi_real *A, ssi_real *V)
  * ssi_hb_gauge_find reads the directions off J; ssi_hb_gauge_apply adds
  * the term to R (and J when non-NULL).
  */
-static void ssi_hb_gauge_find(ssi_hb *s, const ssi_real *J)
+/* The neutral directions from J's mean columns: column a at
+ * M[r ld + a cs] for the rows r, scaled by jmax (max |J|). */
+static void ssi_hb_gauge_find_cols(ssi_hb *s, const ssi_real *M, int ld, int cs,
+                                   ssi_real jmax)
 {
-    const int ns = s->m->ns, na = s->na, n = s->n;
+    const int ns = s->m->ns, n = s->n;
     ssi_real G[SSI_HB_NS_MAX * SSI_HB_NS_MAX], V[SSI_HB_NS_MAX * SSI_HB_NS_MAX];
-    ssi_real jmax;
     int a, b, r, q;
 
     s->ngauge = 0;
-    if (s->odd)
-        return;
-    jmax = ssi_maxabs(n * n, J);
-    if (!(jmax > SSI_C(0.0)))
+    if (s->odd || !(jmax > SSI_C(0.0)))
         return;
     for (a = 0; a < ns; a++)
         for (b = 0; b < ns; b++) {
             ssi_real v = SSI_C(0.0);
 
             for (r = 0; r < n; r++)
-                v += (J[r * n + a * na] / jmax) * (J[r * n + b * na] / jmax);
+                v += (M[r * ld + a * cs] / jmax) * (M[r * ld + b * cs] / jmax);
             G[a * ns + b] = v;
         }
     ssi_hb_jacobi(ns, G, V);
@@ -565,6 +572,11 @@ static void ssi_hb_gauge_find(ssi_hb *s, const ssi_real *J)
             s->gv[s->ngauge * ns + a] = V[a * ns + q];
         s->ngauge++;
     }
+}
+
+static void ssi_hb_gauge_find(ssi_hb *s, const ssi_real *J)
+{
+    ssi_hb_gauge_find_cols(s, J, s->n, s->na, s->odd ? SSI_C(0.0) : ssi_maxabs(s->n * s->n, J));
 }
 
 static void ssi_hb_gauge_apply(const ssi_hb *s, const ssi_real *X,
@@ -666,15 +678,10 @@ static int ssi_hb_factor(ssi_hb *s, int sym)
         return ssi_lu_factor_w(n, s->J, s->piv, s->rdiag);
     ssi_hb_parity(s, par);
     if (sym) {
-        /* the odd block alone (ssi_hb_solve: the even step is 0) */
-        for (i = 0; i < n; i++) {
+        /* the odd block alone, assembled in Jo (ssi_hb_solve: the even
+         * step is 0) */
+        for (i = 0; i < n; i++)
             ne += !par[i];
-            if (!par[i])
-                continue;
-            for (j = 0; j < n; j++)
-                if (par[j])
-                    s->Jo[no++] = s->J[(ptrdiff_t)i * n + j];
-        }
         st = ssi_lu_factor_w(n - ne, s->Jo, s->piv + ne, s->rdiag + ne);
         s->lu_split = st == SSI_SUCCESS ? 2 : 0;
         s->lu_ne = ne;
@@ -740,6 +747,25 @@ static int ssi_hb_apply(ssi_hb *s)
     for (i = 0, je = 0, jo = ne; i < n; i++)
         s->dx[i] = s->bs[par[i] ? jo++ : je++];
     return SSI_SUCCESS;
+}
+
+/* The rounding level of R at X (ssi_fround on J, or under sym on the odd
+ * block: the even rows are at rounding by ssi_hb_symmetric). */
+static ssi_real ssi_hb_fround(ssi_hb *s, const ssi_real *X, int sym)
+{
+    int par[SSI_HB_NS_MAX * SSI_HB_NC(SSI_HB_H_MAX)];
+    int i, o = 0;
+
+    ssi_hb_gather(s, X, s->X);
+    if (!sym)
+        return ssi_fround(s->n, s->X, s->R, s->J);
+    ssi_hb_parity(s, par);
+    for (i = 0; i < s->n; i++)
+        if (par[i]) {
+            s->X[o] = s->X[i];
+            s->bs[o++] = s->R[i];
+        }
+    return ssi_fround(o, s->X, s->bs, s->Jo);
 }
 
 /* A half-wave-symmetric state of the full harmonic set: every even
@@ -810,14 +836,21 @@ int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
                 return st;
             for (i = 0; i < n; i++)
                 s->R[i] = s->Rr[i];
-            ssi_hb_gauge_find(s, s->J);
-            ssi_hb_gauge_apply(s, X, s->R, s->J);
+            if (sym) {
+                /* the means are 0: the gauge term is too, whatever v */
+                const int no = SSI_HB_NODD(s->m->ns, s->H);
+                const ssi_real jo = ssi_maxabs(no * no, s->Jo), jm = ssi_maxabs(n * s->m->ns, s->J);
+
+                ssi_hb_gauge_find_cols(s, s->J, s->m->ns, 1, jo > jm ? jo : jm);
+            } else {
+                ssi_hb_gauge_find(s, s->J);
+                ssi_hb_gauge_apply(s, X, s->R, s->J);
+            }
             rn = ssi_maxabs(n, s->R);
             s->rnorm = rn;
             if (rn <= ftol)
                 return SSI_SUCCESS;
-            ssi_hb_gather(s, X, s->X);
-            if (it > 0 && rn <= ssi_fround(n, s->X, s->R, s->J))
+            if (it > 0 && rn <= ssi_hb_fround(s, X, sym))
                 return SSI_SUCCESS;
             if (it == max_iter)
                 break;
