@@ -728,6 +728,7 @@ static void test_jac_pieces(tu_rng *r)
     static ssi_hb_elem_kept kp;
     double c[NMAX], F1[NMAX], F2[NMAX], bad[3] = {0.0, 1.0, 0.0};
     int k, i, same = 1, ok = 1, nyield = 0;
+    double slope_err = 0.0;
 
     for (k = 0; k < 60; k++) {
         const int H = 1 + k % SSI_HB_H_MAX, n = SSI_HB_NC(H);
@@ -748,6 +749,9 @@ static void test_jac_pieces(tu_rng *r)
         call(H, c, 1.0 - 0.5 * al, F2, NULL, NULL);
         ok &= ssi_hb_bilinear_jac(H, c, al, &kp, dF2, &ws) == SSI_SUCCESS;
         call(H, c, al, F2, NULL, NULL);
+        /* column 0 of dF is the mean slope times e_0 */
+        for (i = 0; i < n; i++)
+            slope_err = fmax(slope_err, fabs(dF1[i * n] - (i == 0 ? ssi_hb_bilinear_mean_slope(&kp) : 0.0)));
         same &= memcmp(F1, F2, sizeof(double) * (size_t)n) == 0;
         same &= memcmp(dF1, dF2, sizeof(double) * (size_t)(n * n)) == 0;
         c[n - 1] += 1e-9;
@@ -771,9 +775,12 @@ static void test_jac_pieces(tu_rng *r)
     ok &= ssi_hb_bilinear_jac(1, bad, 0.5, NULL, dF2, &ws) == SSI_EBADPARAM;
     check(same, "ssi_hb_bilinear_jac equals the dF of the call, bit for bit", 0.0, 0.0);
     check(ok, "ssi_hb_bilinear_jac works after a call and refuses other c, H, alpha or no call", 0.0, 0.0);
+    check(slope_err <= 1e-13, "dF[:, 0] = mean slope e_0", slope_err, 1e-13);
+    ok &= ssi_hb_bilinear_mean_slope(NULL) == -1.0;
     check(nyield >= 20 && nyield <= 40, "yielding and elastic elements both covered", (double)nyield, 0.0);
     printf("7. dF from the stored pieces equals the call's, bit for bit, at 60 points (%d yielding); "
-           "other c, H, alpha refused\n", nyield);
+           "other c, H, alpha refused; max |dF[:, 0] - slope e_0| = %.3g (tol 1e-13)\n", nyield,
+           slope_err);
 }
 
 int main(void)

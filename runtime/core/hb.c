@@ -112,8 +112,11 @@ int ssi_hb_init(ssi_hb *s, const ssi_dmodel *m, const ssi_real *p, int H,
     b += (ptrdiff_t)nc * nc;
     s->Jo = b;
     s->iters = 0;
+    s->iters_coarse = 0;
     s->nsplit = 0;
     s->rnorm = SSI_C(0.0);
+    s->buf = buf;
+    s->buf_len = buf_len;
     for (e = 0; e < SSI_HB_NE_MAX; e++)
         s->kept[e].H = 0;
     /* delta_e/yield_e is linear in Gamma with real weights: read them off
@@ -792,8 +795,38 @@ static int ssi_hb_symmetric(const ssi_hb *s, const ssi_real *X, ssi_real ftol)
     return 1;
 }
 
-int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
-                 int max_iter)
+/* The neutral directions at a symmetric X without J: its mean columns are
+ * nonzero in the mean rows alone, H(0) + sum_e C_e(0) slope_e kappa_e
+ * (ssi_hb_bilinear_mean_slope: dF_e's column 0 is slope_e e_0), scaled by
+ * their own largest entry.  Into J as the n x ns array of the sym layout. */
+static void ssi_hb_gauge_means(ssi_hb *s)
+{
+    const ssi_dmodel *m = s->m;
+    const int ns = m->ns, ne = m->base.ne, n = s->n;
+    const ssi_real *sg = s->sg;
+    int i, j, e;
+
+    for (i = 0; i < n * ns; i++)
+        s->J[i] = SSI_C(0.0);
+    for (i = 0; i < ns; i++)
+        for (j = 0; j < ns; j++) {
+            const int h = SSI_DM_H(m, i, j);
+            ssi_real v = sg[h];
+
+            for (e = 0; e < ne; e++) {
+                const int ci = SSI_DM_C(m, i, e);
+
+                v += sg[ci] * ssi_hb_bilinear_mean_slope(&s->kept[e]) * s->kappa[e * ns + j];
+            }
+            s->J[(ptrdiff_t)i * s->na * ns + j] = v;
+        }
+    ssi_hb_gauge_find_cols(s, s->J, ns, 1, ssi_maxabs(n * ns, s->J));
+}
+
+/* ssi_hb_solve; want_gauge 0 (a coarse start) skips the neutral
+ * directions at a start that already meets ftol. */
+static int ssi_hb_newton(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
+                         int max_iter, int want_gauge)
 {
     int it, i, h, st, n, have_rr = 0, reuse = 0, sym = 0;
     ssi_real rn, scale, f0, ft, t;
@@ -821,11 +854,13 @@ int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
             if (st != SSI_SUCCESS)
                 return st;
             rn = ssi_maxabs(n, s->Rr);
-            if (s->odd && rn <= ftol) {
+            if (rn <= ftol && (s->odd || !want_gauge || ssi_hb_symmetric(s, X, ftol))) {
                 for (i = 0; i < n; i++)
                     s->R[i] = s->Rr[i];
                 s->rnorm = rn;
                 s->ngauge = 0;
+                if (!s->odd && want_gauge)
+                    ssi_hb_gauge_means(s);
                 return SSI_SUCCESS;
             }
         }
@@ -907,4 +942,48 @@ int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
             return SSI_SUCCESS;
     }
     return SSI_EMAXITER;
+}
+
+int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
+                 int max_iter)
+{
+    return ssi_hb_newton(s, omega, X, ftol, max_iter, 1);
+}
+
+int ssi_hb_solve_kb(ssi_hb *s, ssi_real omega, const ssi_real *z, ssi_real *X,
+                    ssi_real ftol, int max_iter)
+{
+    const ssi_dmodel *m;
+    const ssi_real *p;
+    int H, odd, st, j, mm, nch, ncl, coarse = 0;
+
+    if (s == 0 || z == 0 || X == 0)
+        return SSI_EBADPARAM;
+    m = s->m;
+    p = s->p;
+    H = s->H;
+    odd = s->odd;
+    nch = s->nc;
+    ncl = SSI_HB_NC(SSI_HB_COARSE_H);
+    if (H > SSI_HB_COARSE_H &&
+        ssi_hb_init(s, m, p, SSI_HB_COARSE_H, odd, s->buf, s->buf_len) == SSI_SUCCESS) {
+        /* the coarse harmonics in place, in the coarse layout */
+        ssi_hb_from_kb(s, z, X);
+        coarse = ssi_hb_newton(s, omega, X, SSI_HB_COARSE_TOL, max_iter, 0) == SSI_SUCCESS;
+        j = s->iters;
+        st = ssi_hb_init(s, m, p, H, odd, s->buf, s->buf_len);
+        if (st != SSI_SUCCESS)
+            return st;
+        s->iters_coarse = j;
+        if (coarse) {
+            /* spread the coarse layout out to order H, from the top */
+            for (j = m->ns - 1; j >= 0; j--)
+                for (mm = nch - 1; mm >= 0; mm--)
+                    X[(ptrdiff_t)j * nch + mm] =
+                        mm < ncl ? X[(ptrdiff_t)j * ncl + mm] : SSI_C(0.0);
+        }
+    }
+    if (!coarse)
+        ssi_hb_from_kb(s, z, X);
+    return ssi_hb_solve(s, omega, X, ftol, max_iter);
 }

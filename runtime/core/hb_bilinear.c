@@ -646,6 +646,13 @@ int ssi_hb_bilinear_keep(const ssi_hb_elem_ws *ws, ssi_hb_elem_kept *kp)
     return 1;
 }
 
+ssi_real ssi_hb_bilinear_mean_slope(const ssi_hb_elem_kept *kp)
+{
+    if (kp == 0 || kp->H < 1)
+        return SSI_C(-1.0);
+    return kp->yielding || kp->has_src ? kp->alpha : SSI_C(1.0);
+}
+
 int ssi_hb_bilinear_jac(int H, const ssi_real *c, ssi_real alpha,
                         const ssi_hb_elem_kept *kp, ssi_real *dF, ssi_hb_elem_ws *ws)
 {

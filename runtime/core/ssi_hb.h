@@ -77,6 +77,9 @@ typedef struct ssi_hb {
     ssi_real gv[SSI_HB_NS_MAX * SSI_HB_NS_MAX]; /* their unit vectors (ns each) */
     ssi_real gmu;          /* weight of the gauge rows                      */
     int iters;             /* Newton iterations of the last solve           */
+    int iters_coarse;      /* ssi_hb_solve_kb: those at the coarse order    */
+    ssi_real *buf;         /* the caller's buffer and its length (reals)    */
+    long buf_len;
     int nsplit;            /* of its steps, those solved by parity blocks   */
     int nreuse;            /* of its steps, those on the last factors       */
     int lu_split, lu_ne;   /* the factors in J (and Jo): by parity, even size */
@@ -127,6 +130,19 @@ void ssi_hb_first(const ssi_hb *s, const ssi_real *X, ssi_real *z);
  * s->info the element states at X. */
 int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
                  int max_iter);
+
+/* ssi_hb_solve from the KB solution z[2 ns] (ssi_hb_from_kb), for H above
+ * SSI_HB_COARSE_H through a coarse start: the same equations at order
+ * SSI_HB_COARSE_H solved to max|R| <= SSI_HB_COARSE_TOL, their harmonics
+ * the start at H (the rows k <= 7 are then near their solution, the higher
+ * ones carry the coarse solution's element harmonics).  Where the coarse
+ * solve fails, from KB's harmonics directly.  s is re-bound to the coarse
+ * order on its own buffer and back; s->iters counts the steps at H,
+ * s->iters_coarse those at the coarse order. */
+#define SSI_HB_COARSE_H 7
+#define SSI_HB_COARSE_TOL SSI_C(1e-3)
+int ssi_hb_solve_kb(ssi_hb *s, ssi_real omega, const ssi_real *z, ssi_real *X,
+                    ssi_real ftol, int max_iter);
 
 /* Relative size of the top harmonic: max_j |X_j,top| / max_j |X_j,1|,
  * top = the highest active harmonic (0 for H = 1). */

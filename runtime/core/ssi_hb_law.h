@@ -139,6 +139,12 @@ int ssi_hb_bilinear(int H, const ssi_real *c, ssi_real alpha, ssi_real *F, ssi_r
  * has more than SSI_HB_KEEP_MAX pieces. */
 int ssi_hb_bilinear_keep(const ssi_hb_elem_ws *ws, ssi_hb_elem_kept *kp);
 
+/* Column 0 of that call's dF, dF_i/dc_0 = slope delta_i0: a shift t of the
+ * mean of d shifts the periodic plastic offset by t where the element
+ * yields or its gauge clamps (slope alpha), and not at all otherwise
+ * (slope 1).  The slope, or -1 when nothing is kept. */
+ssi_real ssi_hb_bilinear_mean_slope(const ssi_hb_elem_kept *kp);
+
 /* dF[n*n] of the call kept in kp, without locating the events again: equal
  * bit for bit to the dF that call returns when asked.  H, c and alpha must
  * be that call's (checked: SSI_EBADPARAM otherwise, for a NULL argument or

@@ -65,8 +65,8 @@ static void spread(ssi_bench_hb_row *row, double *times, int repeats)
     row->us_max = times[repeats - 1];
 }
 
-/* HB at order H (odd: odd only) from the KB solution z at omega into X
- * (its first harmonics, the others 0: the start of ssi solve --harmonics). */
+/* HB at order H (odd: odd only) from the KB solution z at omega into X,
+ * as ssi solve --harmonics starts it (ssi_hb_solve_kb). */
 static int hb_point(ssi_hb *s, const ssi_bench_hb_model *bm, ssi_real *buf, long len, int H,
                     int odd, double omega, const double *z, ssi_real *X)
 {
@@ -76,8 +76,7 @@ static int hb_point(ssi_hb *s, const ssi_bench_hb_model *bm, ssi_real *buf, long
     for (k = 0; k < bm->kb->nz; k++)
         zk[k] = (ssi_real)z[k];
     ssi_hb_init(s, bm->dm, bm->dp, H, odd, buf, len);
-    ssi_hb_from_kb(s, zk, X);
-    return ssi_hb_solve(s, (ssi_real)omega, X, BHB_FTOL, BHB_MAX_ITER);
+    return ssi_hb_solve_kb(s, (ssi_real)omega, zk, X, BHB_FTOL, BHB_MAX_ITER);
 }
 
 void ssi_bench_hb_run(const ssi_bench_hb_model *bm, const double *omega, const double *kb,

@@ -76,10 +76,9 @@ static int point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
     ssi_hb_point_start(r, m, H, odd, omega, SSI_SUCCESS);
     st = ssi_hb_init(&w->s, m, p, H, odd, w->buf, w->len);
     if (st == SSI_SUCCESS) {
-        /* KB's first harmonics, the higher ones 0 (docs/harmonic-balance.md,
-         * "The Newton solve": a better start than ssi_hb_predict's) */
-        ssi_hb_from_kb(&w->s, z_kb, r->X);
-        st = ssi_hb_solve(&w->s, omega, r->X, SSI_HB_FTOL, SSI_HB_MAX_ITER);
+        /* from KB through the coarse order (docs/harmonic-balance.md, "The
+         * Newton solve") */
+        st = ssi_hb_solve_kb(&w->s, omega, z_kb, r->X, SSI_HB_FTOL, SSI_HB_MAX_ITER);
     }
     if (st != SSI_SUCCESS && st != SSI_EBADPARAM && st != SSI_EBADMODEL) {
         /* the order ladder: each order starts from the last one's solution */
