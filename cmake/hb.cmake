@@ -4,7 +4,7 @@
 # runtime/core/hb.c), the host side (`ssi solve --harmonics`, the
 # ssi-bench contenders), its tests and its micro-benchmark.
 # docs/harmonic-balance.md describes the method.
-set(SSI_HB_SOURCES runtime/core/hb_bilinear.c runtime/core/hb.c)
+set(SSI_HB_SOURCES runtime/core/hb_bilinear.c runtime/core/hb.c runtime/core/hb_lu.c)
 add_library(ssi_hb STATIC ${SSI_HB_SOURCES})
 target_include_directories(ssi_hb PUBLIC ${CMAKE_SOURCE_DIR}/generated
                            ${CMAKE_SOURCE_DIR}/runtime/core)

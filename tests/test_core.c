@@ -284,51 +284,6 @@ static void test_lu(void)
     }
 }
 
-/* ssi_lu_factor_w + ssi_lu_apply_w against ssi_lu_solve_w, bit for bit,
- * on random systems of sizes 1..130 (many interchanges: entries uniform in
- * [-1, 1]), two right-hand sides per factorisation; and their statuses. */
-static void test_lu_factor(void)
-{
-    static double a[130 * 130], f[130 * 130], b[130], c[130], d[130], rd[130], rd2[130];
-    static int piv[130];
-    tu_rng r;
-    int n, i, same = 1, ok = 1, swaps = 0;
-
-    tu_seed(&r, 77);
-    for (n = 1; n <= 130; n += (n < 8 ? 1 : 13)) {
-        for (i = 0; i < n * n; i++)
-            a[i] = f[i] = tu_uniform(&r, -1.0, 1.0);
-        for (i = 0; i < n; i++)
-            b[i] = c[i] = tu_uniform(&r, -1.0, 1.0);
-        ok &= ssi_lu_solve_w(n, a, b, rd) == SSI_SUCCESS;
-        ok &= ssi_lu_factor_w(n, f, piv, rd2) == SSI_SUCCESS;
-        ok &= ssi_lu_apply_w(n, f, piv, rd2, c) == SSI_SUCCESS;
-        same &= memcmp(a, f, sizeof(double) * (size_t)(n * n)) == 0 &&
-                memcmp(b, c, sizeof(double) * (size_t)n) == 0;
-        for (i = 0; i < n; i++)
-            swaps += piv[i] != i;
-        /* a second right-hand side on the same factors: A x = e_0 */
-        for (i = 0; i < n; i++)
-            d[i] = i == 0 ? 1.0 : 0.0;
-        ok &= ssi_lu_apply_w(n, f, piv, rd2, d) == SSI_SUCCESS;
-    }
-    CHECK(same, "factor + apply differ from ssi_lu_solve_w");
-    CHECK(ok, "factor/apply failed on a regular system");
-    CHECK(swaps > 100, "too few row interchanges exercised: %d", swaps);
-    {   /* singular, bad arguments, a corrupt pivot, a non-finite b */
-        double s2[4] = {1.0, 2.0, 2.0, 4.0}, e2[4] = {2.0, 0.0, 0.0, 1.0}, b2[2] = {1.0, NAN};
-        int p2[2] = {0, 0}, bad[2] = {1, 0};
-        CHECK(ssi_lu_factor_w(2, s2, p2, rd) == SSI_ESINGULAR, "singular 2x2 factored");
-        CHECK(ssi_lu_factor_w(0, s2, p2, rd) == SSI_EBADPARAM, "n = 0 factored");
-        CHECK(ssi_lu_factor_w(2, e2, p2, rd) == SSI_SUCCESS, "diag(2, 1) refused");
-        CHECK(ssi_lu_apply_w(2, e2, bad, rd, c) == SSI_EBADPARAM, "bad pivot index applied");
-        CHECK(ssi_lu_apply_w(2, e2, p2, rd, b2) == SSI_ENONFINITE, "NaN right-hand side applied");
-        CHECK(ssi_lu_apply_w(2, e2, p2, NULL, c) == SSI_EBADPARAM, "NULL rdiag applied");
-    }
-    printf("ssi_lu_factor_w + ssi_lu_apply_w: equal to ssi_lu_solve_w bit for bit, n = 1..130, "
-           "%d interchanges\n", swaps);
-}
-
 /* ---- Richart-Hall-Woods foundation -------------------------------------- */
 /* The foundation constants of derive/models/rhw.inc, as ssi_constants hands
  * them over from the model file, against the closed forms of eq. (28) with
@@ -668,7 +623,6 @@ int main(void)
     test_registry();
     test_is_builtin();
     test_lu();
-    test_lu_factor();
     test_inputs_at();
     test_foundation();
     test_inputs_match_model_files();

@@ -43,10 +43,9 @@ static int ssi_lu_solve4(const ssi_real *a, ssi_real *b);
 
 /* The elimination for any n (the 4 x 4 case has ssi_lu_solve4); rdiag[n]
  * is scratch. */
-/* Gaussian elimination with partial pivoting of a (row-major n x n) in
- * place: L below the diagonal, U on and above it, 1/U_kk in rdiag.  The
- * interchanges go to piv and/or b (each nullable), the elimination to b. */
-static int ssi_lu_eliminate(int n, ssi_real *a, ssi_real *b, int *piv, ssi_real *rdiag)
+/* ssi_internal.h: the elimination and back substitution behind
+ * ssi_lu_solve_w, shared with the factored LU of runtime/core/hb_lu.c. */
+int ssi_lu_eliminate(int n, ssi_real *a, ssi_real *b, int *piv, ssi_real *rdiag)
 {
     ssi_real amax = SSI_C(0.0), tol, t, r;
     int i, j, k, p;
@@ -85,36 +84,8 @@ static int ssi_lu_eliminate(int n, ssi_real *a, ssi_real *b, int *piv, ssi_real 
         /* One division per pivot, not one per eliminated entry. */
         r = SSI_C(1.0) / a[k * n + k];
         rdiag[k] = r;
-        /* four rows at a time, each updated exactly as alone: row k is
-         * read once per four rows, and restrict lets the update vectorise */
-        for (i = k + 1; i + 3 < n; i += 4) {
-            ssi_real *restrict a0 = a + (ptrdiff_t)i * n;
-            ssi_real *restrict a1 = a0 + n;
-            ssi_real *restrict a2 = a1 + n;
-            ssi_real *restrict a3 = a2 + n;
-            const ssi_real *restrict ak = a + (ptrdiff_t)k * n;
-            const ssi_real l0 = a0[k] * r, l1 = a1[k] * r, l2 = a2[k] * r, l3 = a3[k] * r;
-
-            a0[k] = l0;
-            a1[k] = l1;
-            a2[k] = l2;
-            a3[k] = l3;
-            for (j = k + 1; j < n; j++) {
-                const ssi_real v = ak[j];
-
-                a0[j] -= l0 * v;
-                a1[j] -= l1 * v;
-                a2[j] -= l2 * v;
-                a3[j] -= l3 * v;
-            }
-            if (b != 0) {
-                b[i] -= l0 * b[k];
-                b[i + 1] -= l1 * b[k];
-                b[i + 2] -= l2 * b[k];
-                b[i + 3] -= l3 * b[k];
-            }
-        }
-        for (; i < n; i++) {
+        /* distinct rows: restrict lets the update vectorise */
+        for (i = k + 1; i < n; i++) {
             ssi_real *restrict ai = a + (ptrdiff_t)i * n;
             const ssi_real *restrict ak = a + (ptrdiff_t)k * n;
             const ssi_real l = ai[k] * r;
@@ -129,8 +100,7 @@ static int ssi_lu_eliminate(int n, ssi_real *a, ssi_real *b, int *piv, ssi_real 
     return SSI_SUCCESS;
 }
 
-/* U x = b in place (U and 1/U_kk from ssi_lu_eliminate). */
-static int ssi_lu_back(int n, const ssi_real *a, const ssi_real *rdiag, ssi_real *b)
+int ssi_lu_back(int n, const ssi_real *a, const ssi_real *rdiag, ssi_real *b)
 {
     ssi_real t;
     int i, j;
@@ -155,40 +125,6 @@ int ssi_lu_solve_w(int n, ssi_real *a, ssi_real *b, ssi_real *rdiag)
         return SSI_EBADPARAM;
     st = ssi_lu_eliminate(n, a, b, 0, rdiag);
     return st != SSI_SUCCESS ? st : ssi_lu_back(n, a, rdiag, b);
-}
-
-int ssi_lu_factor_w(int n, ssi_real *a, int *piv, ssi_real *rdiag)
-{
-    if (n < 1 || a == 0 || piv == 0 || rdiag == 0)
-        return SSI_EBADPARAM;
-    return ssi_lu_eliminate(n, a, 0, piv, rdiag);
-}
-
-int ssi_lu_apply_w(int n, const ssi_real *a, const int *piv, const ssi_real *rdiag, ssi_real *b)
-{
-    ssi_real t;
-    int i, k;
-
-    if (n < 1 || a == 0 || piv == 0 || rdiag == 0 || b == 0)
-        return SSI_EBADPARAM;
-    if (!ssi_all_finite(n, b))
-        return SSI_ENONFINITE;
-    /* the interchanges first (L's rows moved with the later ones), then
-     * the elimination: each entry of b gets ssi_lu_eliminate's updates in
-     * its order */
-    for (k = 0; k < n; k++) {
-        const int p = piv[k];
-
-        if (p < k || p >= n)
-            return SSI_EBADPARAM;
-        t = b[k];
-        b[k] = b[p];
-        b[p] = t;
-    }
-    for (k = 0; k < n; k++)
-        for (i = k + 1; i < n; i++)
-            b[i] -= a[i * n + k] * b[k];
-    return ssi_lu_back(n, a, rdiag, b);
 }
 
 int ssi_lu_solve(int n, ssi_real *a, ssi_real *b)

@@ -164,14 +164,6 @@ int ssi_lu_solve(int n, ssi_real *a, ssi_real *b);
 /* The same for any n >= 1 with caller-owned scratch rdiag[n] (harmonic
  * balance solves systems of ns (2H + 1) unknowns). */
 int ssi_lu_solve_w(int n, ssi_real *a, ssi_real *b, ssi_real *rdiag);
-/* ssi_lu_solve_w in two halves, so that one factorisation serves several
- * right-hand sides: ssi_lu_factor_w factors a in place (L below the
- * diagonal, U on and above it, the row interchanges in piv[n], 1/U_kk in
- * rdiag[n]); ssi_lu_apply_w then solves for one b in place.  Together they
- * do ssi_lu_solve_w's operations in its order (the same bits) and return
- * its statuses. */
-int ssi_lu_factor_w(int n, ssi_real *a, int *piv, ssi_real *rdiag);
-int ssi_lu_apply_w(int n, const ssi_real *a, const int *piv, const ssi_real *rdiag, ssi_real *b);
 
 #ifdef __cplusplus
 }

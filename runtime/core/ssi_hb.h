@@ -30,6 +30,15 @@
 extern "C" {
 #endif
 
+/* ssi_lu_solve_w (ssi_core.h) in two halves (runtime/core/hb_lu.c), so that one factorisation serves several
+ * right-hand sides: ssi_lu_factor_w factors a in place (L below the
+ * diagonal, U on and above it, the row interchanges in piv[n], 1/U_kk in
+ * rdiag[n]); ssi_lu_apply_w then solves for one b in place.  Together they
+ * do ssi_lu_solve_w's operations in its order (the same bits) and return
+ * its statuses. */
+int ssi_lu_factor_w(int n, ssi_real *a, int *piv, ssi_real *rdiag);
+int ssi_lu_apply_w(int n, const ssi_real *a, const int *piv, const ssi_real *rdiag, ssi_real *b);
+
 /* Structure DOFs and elements a harmonic-balance solve supports. */
 #ifndef SSI_HB_NS_MAX
 #define SSI_HB_NS_MAX 4

@@ -9,6 +9,14 @@
 
 /* 1 if all n entries of v are finite. */
 int ssi_all_finite(int n, const ssi_real *v);
+
+/* Gaussian elimination with partial pivoting of a (row-major n x n) in
+ * place: L below the diagonal, U on and above it, 1/U_kk in rdiag.  The
+ * interchanges go to piv and/or b (each nullable), the elimination to b.
+ * Statuses of ssi_lu_solve_w. */
+int ssi_lu_eliminate(int n, ssi_real *a, ssi_real *b, int *piv, ssi_real *rdiag);
+/* U x = b in place (U and 1/U_kk from ssi_lu_eliminate). */
+int ssi_lu_back(int n, const ssi_real *a, const ssi_real *rdiag, ssi_real *b);
 /* max |v_i| over n entries (0 for n <= 0). */
 ssi_real ssi_maxabs(int n, const ssi_real *v);
 
