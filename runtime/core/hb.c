@@ -950,6 +950,26 @@ int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
     return ssi_hb_newton(s, omega, X, ftol, max_iter, 1);
 }
 
+/* Whether every element stays elastic at the KB solution z (its
+ * deformation there is harmonic 1 only: dmax - dmin = 2 |delta_e1|). */
+static int ssi_hb_kb_elastic(const ssi_hb *s, const ssi_real *z)
+{
+    const int ns = s->m->ns;
+    int e, j;
+
+    for (e = 0; e < s->m->base.ne; e++) {
+        ssi_real a = SSI_C(0.0), b = SSI_C(0.0);
+
+        for (j = 0; j < ns; j++) {
+            a += s->kappa[e * ns + j] * z[2 * j];
+            b += s->kappa[e * ns + j] * z[2 * j + 1];
+        }
+        if (!(a * a + b * b <= SSI_C(1.0)))
+            return 0;
+    }
+    return 1;
+}
+
 int ssi_hb_solve_kb(ssi_hb *s, ssi_real omega, const ssi_real *z, ssi_real *X,
                     ssi_real ftol, int max_iter)
 {
@@ -965,7 +985,10 @@ int ssi_hb_solve_kb(ssi_hb *s, ssi_real omega, const ssi_real *z, ssi_real *X,
     odd = s->odd;
     nch = s->nc;
     ncl = SSI_HB_NC(SSI_HB_COARSE_H);
-    if (H > SSI_HB_COARSE_H &&
+    /* KB's state with every element elastic (first-harmonic amplitude <= 1,
+     * the element's own test dmax - dmin <= 2) is already the solution at
+     * every order: the elastic law adds no harmonics.  No coarse start. */
+    if (H > SSI_HB_COARSE_H && !ssi_hb_kb_elastic(s, z) &&
         ssi_hb_init(s, m, p, SSI_HB_COARSE_H, odd, s->buf, s->buf_len) == SSI_SUCCESS) {
         /* the coarse harmonics in place, in the coarse layout */
         ssi_hb_from_kb(s, z, X);
