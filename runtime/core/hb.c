@@ -961,8 +961,11 @@ static int ssi_hb_kb_elastic(const ssi_hb *s, const ssi_real *z)
         ssi_real a = SSI_C(0.0), b = SSI_C(0.0);
 
         for (j = 0; j < ns; j++) {
-            a += s->kappa[e * ns + j] * z[2 * j];
-            b += s->kappa[e * ns + j] * z[2 * j + 1];
+            const ssi_real k = s->kappa[e * ns + j];
+            const ssi_real *zj = z + (ptrdiff_t)2 * j;
+
+            a += k * zj[0];
+            b += k * zj[1];
         }
         if (!(a * a + b * b <= SSI_C(1.0)))
             return 0;
