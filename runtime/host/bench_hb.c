@@ -113,7 +113,8 @@ void ssi_bench_hb_run(const ssi_bench_hb_model *bm, const double *omega, const d
     tidx = malloc(sizeof *tidx * (size_t)(th_points + 1));
     times = malloc(sizeof *times * (size_t)(repeats + 1));
     thq = malloc(sizeof *thq * (size_t)nq * (size_t)(th_points + 1));
-    thpk = malloc(sizeof *thpk * (size_t)(ne > 0 ? ne : 1) * (size_t)(th_points + 1));
+    /* per point: each element's true peak, then its half range */
+    thpk = malloc(sizeof *thpk * (size_t)(ne > 0 ? 2 * ne : 1) * (size_t)(th_points + 1));
     if (!buf || !hidx || !tidx || !times || !thq || !thpk) {
         out->why = "out of memory";
         goto done;
@@ -150,8 +151,10 @@ void ssi_bench_hb_run(const ssi_bench_hb_model *bm, const double *omega, const d
                     thq[nq * i + 2 * j] = tr.qr[j];
                     thq[nq * i + 2 * j + 1] = tr.qi[j];
                 }
-                for (j = 0; j < ne; j++)
-                    thpk[ne * i + j] = tr.peak[j];
+                for (j = 0; j < ne; j++) {
+                    thpk[2 * ne * i + j] = tr.peak[j];
+                    thpk[2 * ne * i + ne + j] = tr.half[j];
+                }
                 row->iters_per_point += (double)tr.cycles;
             }
             times[r] = (clock() - t0) * 1e6 / (double)(nt > 0 ? nt : 1);
@@ -186,21 +189,25 @@ void ssi_bench_hb_run(const ssi_bench_hb_model *bm, const double *omega, const d
         /* accuracy at the time-history points (untimed) */
         if (out->row[BHB_TH].available) {
             double dev = 0.0, q[2 * (SSI_HB_NS_MAX + SSI_HB_NE_MAX)], pk[SSI_HB_NE_MAX];
-            int j;
+            int j, hist[SSI_HB_NE_MAX];
 
             for (i = 0; i < nt; i++) {
-                const double *tq = thq + nq * i, *tp = thpk + ne * i;
+                const double *tq = thq + nq * i, *tp = thpk + 2 * ne * i;
 
                 if (!isfinite(tq[0]) ||
                     hb_point(&s, bm, buf, len, H, odd, omega[tidx[i]], kb + nz * tidx[i], X) !=
                         SSI_SUCCESS ||
-                    ssi_hb_observe(&s, omega[tidx[i]], X, q, pk) != SSI_SUCCESS)
+                    ssi_hb_observe(&s, omega[tidx[i]], X, q, pk, hist) != SSI_SUCCESS)
                     continue;
                 for (j = 0; j < nq / 2; j++)
                     dev = fmax(dev, hypot(q[2 * j] - tq[2 * j], q[2 * j + 1] - tq[2 * j + 1]) /
                                         hypot(tq[2 * j], tq[2 * j + 1]));
-                for (j = 0; j < ne; j++)
-                    dev = fmax(dev, fabs(pk[j] - tp[j]) / tp[j]);
+                /* a history-dependent peak is not compared: its half range is */
+                for (j = 0; j < ne; j++) {
+                    const double ref = tp[hist[j] ? ne + j : j];
+
+                    dev = fmax(dev, fabs(pk[j] - ref) / ref);
+                }
             }
             row->max_dev_th = dev;
         }

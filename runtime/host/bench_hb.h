@@ -56,7 +56,8 @@ typedef struct ssi_bench_hb_model {
  * the time history on th_points, each timed repeats times (the time
  * history at most 3) with clock() the benchmark's clock.  The accuracy
  * "vs TH" is over every structure DOF's and element's first harmonic and
- * every element's peak (ssi_hb_observe).  wanted[BHB_COUNT] selects. */
+ * every element's peak, or its half range where the peak is history-dependent
+ * (ssi_hb_observe).  wanted[BHB_COUNT] selects. */
 void ssi_bench_hb_run(const ssi_bench_hb_model *bm, const double *omega, const double *kb,
                       const unsigned char *kb_ok, long npts, long hb_points,
                       long th_points, int repeats, const int *wanted,

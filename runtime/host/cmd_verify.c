@@ -69,9 +69,11 @@ static const char verify_options_help[] =
           "(integer in [1, 31]):\n"
           "                              X_hb beside X_kb, err_X_hb beside err_X, "
           "the true peaks\n"
-          "                              mu_hb (err_mu_hb against mu_th), "
-          "mean_hb, top_harmonic,\n"
-          "                              hb_stable, hb_status\n"
+          "                              mu_hb (err_mu_hb against mu_th; empty where "
+          "the element's\n"
+          "                              peak is history-dependent, see ssi solve "
+          "--harmonics),\n"
+          "                              mean_hb, top_harmonic, hb_stable, hb_status\n"
           "  --odd                       with --harmonics: odd harmonics only\n";
 
 static void usage(FILE *fp)
@@ -450,8 +452,11 @@ static int verify_declared(const char *name, int argc, char **argv)
                     ssi_verify_put(out.fp, hbv);
                 ssi_verify_put(out.fp, pk);
                 ssi_verify_put(out.fp, ssi_verify_relerr(kbv, pk));
+                /* a history-dependent peak is not compared (left empty) */
                 if (hb)
-                    ssi_verify_put(out.fp, ssi_verify_relerr(hbv, pk));
+                    ssi_verify_put(out.fp, hb_ok && h.history[m->outputs[i].index]
+                                               ? NAN
+                                               : ssi_verify_relerr(hbv, pk));
             }
         for (i = 0; i < m->base.ne; ++i) {
             if (hb)

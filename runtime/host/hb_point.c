@@ -105,14 +105,12 @@ int ssi_hb_point_finish(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r, int 
 {
     const ssi_dmodel *m = r->m;
     const double omega = r->omega;
-    ssi_real z1[2 * SSI_HB_NS_MAX], c[SSI_HB_NC(SSI_HB_H_MAX)], alpha[SSI_HB_NE_MAX];
+    ssi_real z1[2 * SSI_HB_NS_MAX], c[SSI_HB_NC(SSI_HB_H_MAX)];
     int st, e;
 
     r->top = ssi_hb_top_harmonic(&w->s, r->X);
     ssi_hb_first(&w->s, r->X, z1);
     ssi_dm_outputs(m, z1, p, r->out);
-    if (m->base.ne > 0)
-        m->law_args(p, alpha);
     /* the element states at the solution */
     st = ssi_hb_residual(&w->s, omega, r->X, w->s.R, 0, 0);
     for (e = 0; st == SSI_SUCCESS && e < m->base.ne; e++) {
@@ -121,7 +119,7 @@ int ssi_hb_point_finish(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r, int 
         ssi_hb_element_coefs(&w->s, r->X, e, c);
         r->mu[e] = in->peak;
         r->mean[e] = c[0];
-        r->history[e] = alpha[e] < 1.0 && (!in->yielding || alpha[e] == 0.0);
+        r->history[e] = ssi_hb_history_dependent(&w->s, e);
     }
     r->status = st;
     if (st == SSI_SUCCESS && floquet) {
@@ -151,7 +149,15 @@ int ssi_hb_point_peaks(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
     return point_solve(w, m, p, omega, z_kb, H, odd, r, 0);
 }
 
-int ssi_hb_observe(ssi_hb *s, double omega, const ssi_real *X, double *q, double *pk)
+int ssi_hb_history_dependent(const ssi_hb *s, int e)
+{
+    const ssi_real alpha = s->lawp[e];
+
+    return alpha < SSI_C(1.0) && (!s->info[e].yielding || alpha == SSI_C(0.0));
+}
+
+int ssi_hb_observe(ssi_hb *s, double omega, const ssi_real *X, double *q, double *pk,
+                   int *hist)
 {
     ssi_real z[2 * SSI_HB_NS_MAX], c[SSI_HB_NC(SSI_HB_H_MAX)];
     const int ns = s->m->ns;
@@ -166,6 +172,11 @@ int ssi_hb_observe(ssi_hb *s, double omega, const ssi_real *X, double *q, double
         q[2 * (ns + e)] = (double)c[1];
         q[2 * (ns + e) + 1] = -(double)c[2];
         pk[e] = (double)s->info[e].peak;
+        if (hist != NULL) {
+            hist[e] = ssi_hb_history_dependent(s, e);
+            if (hist[e])
+                pk[e] = 0.5 * (double)(s->info[e].dmax - s->info[e].dmin);
+        }
     }
     return st;
 }

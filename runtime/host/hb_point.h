@@ -76,9 +76,19 @@ int ssi_hb_point_finish(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r, int 
  * harmonics and peaks): q[2 (ns + ne)], the first harmonics (re, im) of
  * the structure DOFs in KB's unknowns (ssi_hb_first) and then of each
  * element's delta_e/yield_e, and pk[ne], each element's true peak
- * max |delta_e|/yield_e.  Returns an ssi_status (of the residual that
- * gives the element states). */
-int ssi_hb_observe(ssi_hb *s, double omega, const ssi_real *X, double *q, double *pk);
+ * max |delta_e|/yield_e.  With hist[ne] (nullable) each element's
+ * history-dependence (ssi_hb_history_dependent) is reported, and such an
+ * element's pk is its half range (max - min)/2 instead, the part of its
+ * peak the steady state determines (compare ssi_th_result's half).
+ * Returns an ssi_status (of the residual that gives the element states). */
+int ssi_hb_observe(ssi_hb *s, double omega, const ssi_real *X, double *q, double *pk,
+                   int *hist);
+
+/* Whether element e's peak and mean at s's last residual are fixed by the
+ * steady state only up to its history: it stays elastic (any alpha < 1,
+ * keeping whatever offset its history left) or alpha = 0 (the neutral mean,
+ * docs/harmonic-balance.md, "Gauge and history-dependent peaks"). */
+int ssi_hb_history_dependent(const ssi_hb *s, int e);
 
 /* CSV: "omega,<named outputs>,mu1..,mean1..,top_harmonic,status,stable,
  * floquet_rho,residual,neutral,history_dependent,warning" (a named output

@@ -167,8 +167,9 @@ long ssi_verify_rows(FILE *fp, const char *key, const ssi_verify_case *v, const 
                 ssi_verify_put(fp, mh);
             ssi_verify_put(fp, th);
             ssi_verify_put(fp, ssi_verify_relerr(A[2 + j], th));
+            /* a history-dependent peak is not compared (left empty) */
             if (hb)
-                ssi_verify_put(fp, ssi_verify_relerr(mh, th));
+                ssi_verify_put(fp, hb_ok && h.history[j] ? NAN : ssi_verify_relerr(mh, th));
         }
         for (j = 0; j < 2; ++j) {
             double th = th_ok ? r.half[j] : NAN;

@@ -2,7 +2,7 @@
 # cli_hb_commands.sh SSI: `--harmonics H [--odd]` on spectrum, verify, peak
 # and findings (issue 11, "Interface"): the columns, odd-only H = 2 (which
 # is H = 1) against KB's own columns, HB errors against the time history
-# below KB's, the HB peak as the maximum of the true peak (variant and
+# below KB's, a history-dependent peak left uncompared, the HB peak as the maximum of the true peak (variant and
 # --model agree, a fine HB grid does not exceed it), the findings columns
 # and a finding HB overturns, and bad input (exit 2, one line, no output).
 set -uo pipefail
@@ -49,6 +49,15 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
     { e = $c["err_A4_peak_hb"]; k = $c["err_A4_peak"]; if (e < 0) e = -e; if (k < 0) k = -k
       if (e >= 5e-3 || k <= 1e-2 || $c["hb_status"] != "ok") exit 1 }' "$tmp/vd.csv" ||
     fail "verify --model HB peak error: $(cat "$tmp/vd.csv")"
+# a history-dependent peak is never compared: two-storey at omega 0.05, where
+# R4 stays elastic (ssi solve lists it), leaves err_mu4_peak_hb empty and
+# fills err_mu1_peak_hb (R1 yields)
+"$ssi" solve --model two-storey --omega 0.05 --harmonics 15 2>/dev/null | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { if ($c["history_dependent"] != "R4") exit 1 }' || fail "two-storey 0.05: R4 not the history-dependent element"
+"$ssi" verify --model two-storey --omega 0.05 --harmonics 15 >"$tmp/v2.csv" || fail "verify two-storey exit $?"
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { if ($c["err_mu4_peak_hb"] != "" || $c["err_mu1_peak_hb"] == "" || $c["mu4_peak_hb"] == "") exit 1 }' "$tmp/v2.csv" ||
+    fail "verify two-storey: history-dependent peak compared: $(cat "$tmp/v2.csv")"
 
 # ---- peak: the true peak maximised over Omega ----------------------------------
 pv=$("$ssi" peak --chi 5 --ebar 0.2 --harmonics 15 | tail -1) || fail "peak H=15 exit $?"

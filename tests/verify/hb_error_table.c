@@ -82,7 +82,7 @@ int main(void)
                         static ssi_real X[SSI_HB_NS_MAX * SSI_HB_NC(31)];
                         double q[8], peak[2], e = 0.0;
                         ssi_hb s;
-                        int el;
+                        int el, hist[SSI_HB_NE_MAX];
 
                         ssi_hb_init(&s, dm, p, orders[oi], 0, buf, len);
                         ssi_hb_from_kb(&s, kb.z, X);
@@ -90,20 +90,13 @@ int main(void)
                             worst[oi] = INFINITY;
                             continue;
                         }
-                        ssi_hb_observe(&s, w, X, q, peak);
+                        /* history-dependent peaks (alpha = 0, or an
+                         * element that stays elastic): the half range */
+                        ssi_hb_observe(&s, w, X, q, peak, hist);
                         for (el = 0; el < 2; el++) {
-                            double pk, ref;
+                            const double ref = hist[el] ? r.half[el] : r.peak[el];
 
-                            /* history-dependent peaks (alpha = 0, or an
-                             * element that stays elastic): the half range */
-                            if (alphas[ai] == 0.0 || (!s.info[el].yielding && alphas[ai] < 1.0)) {
-                                pk = 0.5 * (s.info[el].dmax - s.info[el].dmin);
-                                ref = r.half[el];
-                            } else {
-                                pk = peak[el];
-                                ref = r.peak[el];
-                            }
-                            e = fmax(e, fabs(pk - ref) / ref);
+                            e = fmax(e, fabs(peak[el] - ref) / ref);
                         }
                         for (j = 0; j < 4; j++)
                             e = fmax(e, hypot(q[2 * j] - r.qr[j], q[2 * j + 1] - r.qi[j]) /

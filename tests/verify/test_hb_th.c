@@ -33,19 +33,19 @@ static int hb(const ssi_dmodel *m, const ssi_real *p, double w, const ssi_real *
 {
     static ssi_real X[SSI_HB_NS_MAX * NC];
     ssi_hb s;
-    int e;
+    int e, hist[SSI_HB_NE_MAX];
 
     if (ssi_hb_init(&s, m, p, H, 0, buf, buflen) != SSI_SUCCESS)
         return -1;
     ssi_hb_from_kb(&s, z, X);
     if (ssi_hb_solve(&s, w, X, 1e-11, 60) != SSI_SUCCESS)
         return -1;
-    ssi_hb_observe(&s, w, X, q, peak);
-    /* an element that stays elastic has a history-dependent peak
-     * (docs/harmonic-balance.md, "Gauge"): its half range instead */
+    ssi_hb_observe(&s, w, X, q, peak, hist);
+    /* a history-dependent peak (docs/harmonic-balance.md, "Gauge"): its
+     * half range instead, marked by the sign for the caller */
     for (e = 0; e < 2; e++)
-        if (!s.info[e].yielding)
-            peak[e] = -0.5 * (s.info[e].dmax - s.info[e].dmin);
+        if (hist[e])
+            peak[e] = -peak[e];
     return 0;
 }
 
