@@ -136,7 +136,11 @@ void ssi_hb_first(const ssi_hb *s, const ssi_real *X, ssi_real *z);
 /* Damped Newton on the harmonic equations at omega from X (in/out, full
  * layout) until max|R| <= ftol or the step stalls at the rounding level
  * of R (as ssi_newton_test).  s->iters and s->rnorm report the solve and
- * s->info the element states at X. */
+ * s->info the element states at X.  J is assembled from the elements'
+ * kept pieces, its factors are reused while a full step cuts max|R|
+ * 100-fold, and at a half-wave-symmetric state of the full set only the
+ * odd block is factored (s->nsplit, s->nreuse count those steps;
+ * docs/harmonic-balance.md, "The Newton solve"). */
 int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
                  int max_iter);
 
