@@ -1,10 +1,12 @@
 # Harmonic balance (issue 11): the freestanding HB library ssi_hb (the
 # exact periodic bilinear element, runtime/core/hb_bilinear.c, and the
-# harmonic equations of any declared model with their Newton solve,
-# runtime/core/hb.c), the host side (`ssi solve --harmonics`, the
-# ssi-bench contenders), its tests and its micro-benchmark.
+# harmonic equations of any declared model, runtime/core/hb.c, their
+# Newton solve, hb_newton.c, and its LU, hb_lu.c), the host side (`ssi
+# solve --harmonics`, the ssi-bench contenders), its tests and its
+# micro-benchmark.
 # docs/harmonic-balance.md describes the method.
-set(SSI_HB_SOURCES runtime/core/hb_bilinear.c runtime/core/hb.c runtime/core/hb_lu.c)
+set(SSI_HB_SOURCES runtime/core/hb_bilinear.c runtime/core/hb.c runtime/core/hb_newton.c
+                   runtime/core/hb_lu.c)
 add_library(ssi_hb STATIC ${SSI_HB_SOURCES})
 target_include_directories(ssi_hb PUBLIC ${CMAKE_SOURCE_DIR}/generated
                            ${CMAKE_SOURCE_DIR}/runtime/core)

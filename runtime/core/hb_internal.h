@@ -1,0 +1,38 @@
+/*
+ * ssi core: what the harmonic-balance equations (hb.c) share with their
+ * Newton solve (hb_newton.c).  Not part of the public API.
+ */
+#ifndef SSI_HB_INTERNAL_H
+#define SSI_HB_INTERNAL_H
+
+#include "ssi_hb.h"
+
+/* Harmonic of coefficient index mm (0, 1, 1, 2, 2, ...). */
+static inline int ssi_hb_k(int mm)
+{
+    return (mm + 1) / 2;
+}
+
+/* Whether coefficient mm is an unknown (every one, or odd harmonics only). */
+static inline int ssi_hb_active(const ssi_hb *s, int mm)
+{
+    return !s->odd || (ssi_hb_k(mm) % 2) == 1;
+}
+
+/* Gather the active unknowns of X into a[n]. */
+void ssi_hb_gather(const ssi_hb *s, const ssi_real *X, ssi_real *a);
+/* X += t dx[n] over the active unknowns, into Y. */
+void ssi_hb_axpy(const ssi_hb *s, const ssi_real *X, ssi_real t, const ssi_real *dx,
+                 ssi_real *Y);
+/* J at the X of the last ssi_hb_residual call, from the elements' kept
+ * pieces; sym: the odd block alone, into s->Jo. */
+int ssi_hb_jacobian_last(ssi_hb *s, ssi_real *J, int sym);
+/* The neutral mean directions (the gauge, hb.c): from the mean columns of
+ * M (column a at M[r ld + a cs]), from J, or at a symmetric X from the
+ * mean rows alone; ssi_hb_gauge_apply adds the pinning term to R (and J). */
+void ssi_hb_gauge_find_cols(ssi_hb *s, const ssi_real *M, int ld, int cs, ssi_real jmax);
+void ssi_hb_gauge_find(ssi_hb *s, const ssi_real *J);
+void ssi_hb_gauge_means(ssi_hb *s);
+void ssi_hb_gauge_apply(const ssi_hb *s, const ssi_real *X, ssi_real *R, ssi_real *J);
+
+#endif
