@@ -434,6 +434,27 @@ ssi_real ssi_hb_top_harmonic(const ssi_hb *s, const ssi_real *X)
     return a1 > SSI_C(0.0) ? at / a1 : SSI_C(0.0);
 }
 
+ssi_real ssi_hb_element_top(const ssi_hb *s, const ssi_real *X, int e)
+{
+    ssi_real c[SSI_HB_NC(SSI_HB_H_MAX)], top = SSI_C(0.0), half;
+    int k;
+
+    if (s->H < 2)
+        return SSI_C(0.0);
+    half = SSI_C(0.5) * (s->info[e].dmax - s->info[e].dmin);
+    if (!(half > SSI_C(0.0)))
+        return SSI_C(0.0);
+    ssi_hb_element_coefs(s, X, e, c);
+    for (k = s->H - s->H / 4; k <= s->H; k++) {
+        const int i = 2 * k;
+        const ssi_real a = c[i - 1], b = c[i], v = SSI_SQRT(a * a + b * b);
+
+        if (ssi_hb_active(s, i) && v > top)
+            top = v;
+    }
+    return top / half;
+}
+
 /* Gather the active unknowns of X into a[n]. */
 void ssi_hb_gather(const ssi_hb *s, const ssi_real *X, ssi_real *a)
 {

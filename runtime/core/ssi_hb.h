@@ -161,6 +161,14 @@ int ssi_hb_solve_kb(ssi_hb *s, ssi_real omega, const ssi_real *z, ssi_real *X,
  * top = the highest active harmonic (0 for H = 1). */
 ssi_real ssi_hb_top_harmonic(const ssi_hb *s, const ssi_real *X);
 
+/* Relative size of element e's top harmonics: the largest |delta_e,k|
+ * over the top quarter of the active harmonics, k >= H - H/4, against
+ * the element's half range (dmax - dmin)/2 (0 for H = 1 or an element at
+ * rest).  A band, not harmonic H alone: near a mode the content is not
+ * monotonic in k, and a dip at H would hide the harmonics above it.
+ * Reads s->info[e], so call it after ssi_hb_residual at X. */
+ssi_real ssi_hb_element_top(const ssi_hb *s, const ssi_real *X, int e);
+
 /* Element e's deformation coefficients (nc) at X. */
 void ssi_hb_element_coefs(const ssi_hb *s, const ssi_real *X, int e,
                           ssi_real *c);

@@ -321,8 +321,8 @@ int ssi_cmd_spectrum(int argc, char **argv)
         return a.allow_partial ? SSI_EXIT_OK : SSI_EXIT_NOCONV;
     }
     if (w.hb != NULL && hb.truncated > 0)
-        ssi_opt_error("spectrum: warning: at %d of %d points the top harmonic is above %g of "
-                      "the first: raise --harmonics", hb.truncated, sum.points, SSI_HB_TOP_WARN);
+        ssi_opt_error("spectrum: warning: at %d of %d points the top harmonic (top_harmonic, "
+                      "or an element's, top_peak) is above %g: raise --harmonics", hb.truncated, sum.points, SSI_HB_TOP_WARN);
     return SSI_EXIT_OK;
 }
 

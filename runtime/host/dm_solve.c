@@ -43,6 +43,10 @@ static int solve_hb(const ssi_dmodel *m, const ssi_real *p, const ssi_dm_args *a
     if (r.top > SSI_HB_TOP_WARN)
         ssi_opt_error("solve: warning: the top harmonic is %.3g of the first (above %g): "
                       "raise --harmonics", r.top, SSI_HB_TOP_WARN);
+    else if (r.top_peak > SSI_HB_TOP_WARN)
+        ssi_opt_error("solve: warning: an element's top harmonics are %.3g of its half range "
+                      "(top_peak, above %g): its true peak is truncated; raise --harmonics",
+                      r.top_peak, SSI_HB_TOP_WARN);
     if (a->hout != NULL) {
         if (ssi_out_open(&ho, a->hout) != 0)
             return SSI_EXIT_FAILURE;

@@ -101,7 +101,7 @@ int ssi_hb_spec_put(ssi_hb_spec *s, const ssi_hb_point *h, int kb_ok, int branch
             s->first_status = h->status;
             s->omega_failed = h->omega;
         }
-    } else if (kb_ok && h->top > SSI_HB_TOP_WARN) {
+    } else if (kb_ok && ssi_hb_point_truncated(h)) {
         s->truncated++;
     }
     mem = open_memstream(&buf, &len);

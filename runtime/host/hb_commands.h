@@ -40,7 +40,7 @@ typedef struct ssi_hb_spec {
     int failures;            /* rows whose HB solve failed (KB was ok)   */
     int first_status;        /* status of the first of them              */
     double omega_failed;     /* where                                    */
-    int truncated;           /* rows with top_harmonic > SSI_HB_TOP_WARN */
+    int truncated;           /* rows where ssi_hb_point_truncated      */
 } ssi_hb_spec;
 
 int ssi_hb_spec_open(ssi_hb_spec *s, FILE *fp, const ssi_dmodel *m, const ssi_real *p, int H,

@@ -109,6 +109,7 @@ int ssi_hb_point_finish(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r, int 
     int st, e;
 
     r->top = ssi_hb_top_harmonic(&w->s, r->X);
+    r->top_peak = 0.0;
     ssi_hb_first(&w->s, r->X, z1);
     ssi_dm_outputs(m, z1, p, r->out);
     /* the element states at the solution */
@@ -120,6 +121,7 @@ int ssi_hb_point_finish(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r, int 
         r->mu[e] = in->peak;
         r->mean[e] = c[0];
         r->history[e] = ssi_hb_history_dependent(&w->s, e);
+        r->top_peak = fmax(r->top_peak, (double)ssi_hb_element_top(&w->s, r->X, e));
     }
     r->status = st;
     if (st == SSI_SUCCESS && floquet) {
@@ -181,6 +183,11 @@ int ssi_hb_observe(ssi_hb *s, double omega, const ssi_real *X, double *q, double
     return st;
 }
 
+int ssi_hb_point_truncated(const ssi_hb_point *r)
+{
+    return r->top > SSI_HB_TOP_WARN || r->top_peak > SSI_HB_TOP_WARN;
+}
+
 static int named_like_peak(const ssi_dmodel *m, const char *name)
 {
     int e;
@@ -209,7 +216,8 @@ void ssi_hb_csv_header(FILE *fp, const ssi_dmodel *m)
         fprintf(fp, ",mu%d", e + 1);
     for (e = 0; e < m->base.ne; e++)
         fprintf(fp, ",mean%d", e + 1);
-    fputs(",top_harmonic,status,stable,floquet_rho,residual,neutral,history_dependent,warning\n",
+    fputs(",top_harmonic,status,stable,floquet_rho,residual,neutral,history_dependent,"
+          "top_peak,warning\n",
           fp);
 }
 
@@ -248,7 +256,8 @@ void ssi_hb_csv_row(FILE *fp, const ssi_hb_point *r)
             fprintf(fp, "%s%s", any++ ? ";" : "", m->element_names[e]);
     if (!any)
         fputc('-', fp);
-    fprintf(fp, ",%s\n", ok && r->top > SSI_HB_TOP_WARN ? "truncation" : "-");
+    ok ? put(fp, r->top_peak) : (void)fputc(',', fp);
+    fprintf(fp, ",%s\n", ok && ssi_hb_point_truncated(r) ? "truncation" : "-");
 }
 
 void ssi_hb_csv_harmonics(FILE *fp, const ssi_hb_point *r)

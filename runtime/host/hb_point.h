@@ -29,6 +29,9 @@ typedef struct ssi_hb_point {
     int history[SSI_HB_NE_MAX]; /* 1: peak and mean not fixed by the steady
                                    state (elastic, or alpha = 0 yielding)   */
     double top;                 /* ssi_hb_top_harmonic                      */
+    double top_peak;            /* max_e ssi_hb_element_top: the elements'
+                                   truncation, which top misses where a
+                                   mode lies just above H Omega            */
     double rnorm;               /* max |R| of the harmonic equations        */
     int ngauge;                 /* neutral mean directions pinned           */
     int stable;                 /* Floquet verdict (hb_floquet.h): 1, 0, -1 */
@@ -90,9 +93,14 @@ int ssi_hb_observe(ssi_hb *s, double omega, const ssi_real *X, double *q, double
  * docs/harmonic-balance.md, "Gauge and history-dependent peaks"). */
 int ssi_hb_history_dependent(const ssi_hb *s, int e);
 
+/* Whether r's truncation indicators call for a higher H: top_harmonic or
+ * top_peak above SSI_HB_TOP_WARN. */
+int ssi_hb_point_truncated(const ssi_hb_point *r);
+
 /* CSV: "omega,<named outputs>,mu1..,mean1..,top_harmonic,status,stable,
- * floquet_rho,residual,neutral,history_dependent,warning" (a named output
- * called like a peak column gets the suffix _h1). */
+ * floquet_rho,residual,neutral,history_dependent,top_peak,warning" (a
+ * named output called like a peak column gets the suffix _h1; warning
+ * "truncation" where ssi_hb_point_truncated). */
 void ssi_hb_csv_header(FILE *fp, const ssi_dmodel *m);
 void ssi_hb_csv_row(FILE *fp, const ssi_hb_point *r);
 

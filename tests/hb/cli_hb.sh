@@ -11,7 +11,7 @@ pt=(--chi 5 --ebar 0.35 --omega-theta 1.3 --alpha 0.05 --h-ratio 2)
 
 out=$("$ssi" solve --model paper --omega 1.1 "${pt[@]}" --harmonics 15) || fail "H=15 exit $?"
 [ "$(echo "$out" | head -1)" = \
-  "omega,A1,phi1,A2,phi2,A3,A4,mu1,mu2,mean1,mean2,top_harmonic,status,stable,floquet_rho,residual,neutral,history_dependent,warning" ] \
+  "omega,A1,phi1,A2,phi2,A3,A4,mu1,mu2,mean1,mean2,top_harmonic,status,stable,floquet_rho,residual,neutral,history_dependent,top_peak,warning" ] \
     || fail "paper header: $(echo "$out" | head -1)"
 echo "$out" | tail -1 | awk -F, '$13 != "ok" || $12 <= 0 || $12 > 1e-3 || $14 != "stable" || $15 >= 1 || $16 > 1e-9 { exit 1 }' \
     || fail "H=15 row: $(echo "$out" | tail -1)"

@@ -8,13 +8,13 @@
 set -uo pipefail
 ssi=$1
 . "$(dirname "$0")/../cli_lib.sh"
-hbcols="omega,A1,phi1,A2,phi2,A3,A4,mu1,mu2,mean1,mean2,top_harmonic,status,stable,floquet_rho,residual,neutral,history_dependent,warning"
+hbcols="omega,A1,phi1,A2,phi2,A3,A4,mu1,mu2,mean1,mean2,top_harmonic,status,stable,floquet_rho,residual,neutral,history_dependent,top_peak,warning"
 
 # ---- spectrum ----------------------------------------------------------------
 "$ssi" spectrum --grid 0.3:2:5 --chi 5 --ebar 0.2 --harmonics 15 >"$tmp/s15.csv" || fail "spectrum H=15 exit $?"
 [ "$(head -1 "$tmp/s15.csv")" = "$hbcols,branch" ] || fail "spectrum header: $(head -1 "$tmp/s15.csv")"
 [ "$(wc -l <"$tmp/s15.csv")" = 6 ] || fail "spectrum rows: $(wc -l <"$tmp/s15.csv")"
-awk -F, 'NR > 1 && ($13 != "ok" || $12 > 1e-2 || $16 > 1e-9 || $20 != 0) { exit 1 }' "$tmp/s15.csv" ||
+awk -F, 'NR > 1 && ($13 != "ok" || $12 > 1e-2 || $16 > 1e-9 || $21 != 0) { exit 1 }' "$tmp/s15.csv" ||
     fail "spectrum H=15 rows: $(cat "$tmp/s15.csv")"
 # odd-only H = 2 is H = 1: KB's first seven columns to 1e-10
 "$ssi" spectrum --grid 0.3:2:5 --chi 5 --ebar 0.2 >"$tmp/kb.csv"
@@ -58,6 +58,25 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
 awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
     { if ($c["err_mu4_peak_hb"] != "" || $c["err_mu1_peak_hb"] == "" || $c["mu4_peak_hb"] == "") exit 1 }' "$tmp/v2.csv" ||
     fail "verify two-storey: history-dependent peak compared: $(cat "$tmp/v2.csv")"
+
+# the elements' truncation indicator top_peak: two-storey at omega 0.05,
+# H = 31, where the second mode (about 1.6) lies just above 31 omega.  The
+# DOFs' top harmonic is below 1e-3 of the first, but R4's top harmonics are
+# above 1e-3 of its half range: the row warns, and rightly, since R4's
+# half range misses the time history's by more than 5e-3 (its mean is 0,
+# so the time history's true peak is its half range).  Where H suffices
+# (paper, chi 100, omega 1, H 31) neither indicator warns.
+"$ssi" solve --model two-storey --omega 0.05 --harmonics 31 2>"$tmp/t.err" | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { if (!($c["top_harmonic"] < 1e-3) || !($c["top_peak"] > 1e-3) || $c["warning"] != "truncation") exit 1 }' ||
+    fail "two-storey 0.05 H=31: top_peak does not flag R4"
+grep -q "top_peak" "$tmp/t.err" || fail "two-storey 0.05 H=31: no top_peak warning: $(cat "$tmp/t.err")"
+"$ssi" verify --model two-storey --omega 0.05 --harmonics 31 | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { d = ($c["mu4_peak_hb"] - $c["mu4_peak_th"]) / $c["mu4_peak_th"]; if (d < 0) d = -d
+      m = $c["mean_R4_th"]; if (m < 0) m = -m
+      if (!(d > 5e-3) || !(m < 1e-6)) exit 1 }' || fail "two-storey 0.05 H=31: R4 half range not truncated"
+"$ssi" solve --omega 1 --harmonics 31 | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { if (!($c["top_peak"] < 1e-3) || !($c["top_peak"] > 0) || $c["warning"] != "-") exit 1 }' ||
+    fail "paper omega 1 H=31: a truncation warning where H suffices"
 
 # ---- peak: the true peak maximised over Omega ----------------------------------
 pv=$("$ssi" peak --chi 5 --ebar 0.2 --harmonics 15 | tail -1) || fail "peak H=15 exit $?"
