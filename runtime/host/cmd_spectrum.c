@@ -80,7 +80,9 @@ static void usage_peak(FILE *fp)
           "                              orbit with harmonics 0..H (HB at every\n"
           "                              continuation point, golden section in\n"
           "                              Omega to 1e-9 around the best); adds the\n"
-          "                              column top_harmonic; integer in [1, 31]\n"
+          "                              columns top_harmonic and top_peak (the\n"
+          "                              truncation indicators at the maxima);\n"
+          "                              integer in [1, 31]\n"
           "  --odd                       with --harmonics: odd harmonics only\n"
           "  -h, --help                  print this help and exit\n", fp);
     ssi_opt_model_usage(fp);
@@ -322,7 +324,8 @@ int ssi_cmd_spectrum(int argc, char **argv)
     }
     if (w.hb != NULL && hb.truncated > 0)
         ssi_opt_error("spectrum: warning: at %d of %d points the top harmonic (top_harmonic, "
-                      "or an element's, top_peak) is above %g: raise --harmonics", hb.truncated, sum.points, SSI_HB_TOP_WARN);
+                      "or an element's, top_peak) is above %g: raise --harmonics",
+                      hb.truncated, sum.points, SSI_HB_TOP_WARN);
     return SSI_EXIT_OK;
 }
 
@@ -375,13 +378,13 @@ int ssi_cmd_peak(int argc, char **argv)
         return SSI_EXIT_FAILURE;
     if (a.have_vary)
         fprintf(out.fp, "%s,", a.vary.name);
-    fputs(a.harmonics > 1 ? "mu1,omega_mu1,mu2,omega_mu2,top_harmonic,hb_failed,status\n"
+    fputs(a.harmonics > 1 ? "mu1,omega_mu1,mu2,omega_mu2,top_harmonic,top_peak,hb_failed,status\n"
                           : "mu1,omega_mu1,mu2,omega_mu2,status\n", out.fp);
     for (k = 0; k < nval; k++) {
         ssi_cli_model mk;
         const ssi_cli_model *use = &a.mo;
         ssi_peak pk;
-        double top = NAN;
+        double top = NAN, tpk = NAN;
         int ok, hb_failed = 0;
 
         if (a.have_vary) {
@@ -409,6 +412,7 @@ int ssi_cmd_peak(int argc, char **argv)
             pk.omega[0] = ph.omega[0];
             pk.omega[1] = ph.omega[1];
             top = fmax(ph.top[0], ph.top[1]);
+            tpk = fmax(ph.top_peak[0], ph.top_peak[1]);
             hb_failed = ph.hb_failures;
         } else {
             rc = ssi_peak_ductility(use->model, use->p, &so, &pk);
@@ -422,12 +426,13 @@ int ssi_cmd_peak(int argc, char **argv)
             put_num(out.fp, pk.omega[1], 0);
             if (a.harmonics > 1) {
                 put_num(out.fp, top, 0);
+                put_num(out.fp, tpk, 0);
                 fprintf(out.fp, ",%d", hb_failed);
             }
         } else {
             if (rc == SSI_SUCCESS)
                 rc = SSI_ENONFINITE;
-            fputs(a.harmonics > 1 ? ",,,,," : ",,,", out.fp);
+            fputs(a.harmonics > 1 ? ",,,,,," : ",,,", out.fp);
             if (nfail++ == 0)
                 first_fail = rc;
         }

@@ -56,7 +56,7 @@ static void usage(FILE *fp)
           "  --harmonics H               harmonic balance with harmonics 0..H of the\n"
           "                              declared model of the variant (docs/\n"
           "                              harmonic-balance.md): peak gives the true\n"
-          "                              peaks (+ top_harmonic, hb_failed), spectrum\n"
+          "                              peaks (+ top_harmonic, top_peak, hb_failed), spectrum\n"
           "                              the columns of `ssi spectrum --harmonics`;\n"
           "                              integer in [1, 31], default 1 (KB)\n"
           "  --odd                       with --harmonics: odd harmonics only\n"
@@ -276,9 +276,11 @@ static int hb_peak_case(const study_args *a, const ssi_cli_model *mk, const ssi_
         ssi_csv_num(fp, ph.omega[1]);
         fputc(',', fp);
         ssi_csv_num(fp, fmax(ph.top[0], ph.top[1]));
+        fputc(',', fp);
+        ssi_csv_num(fp, fmax(ph.top_peak[0], ph.top_peak[1]));
         fprintf(fp, ",%d", ph.hb_failures);
     } else {
-        fputs(",,,,,", fp);
+        fputs(",,,,,,", fp);
     }
     fprintf(fp, ",%s\n", ssi_status_name(rc));
     return rc;
@@ -425,7 +427,7 @@ int ssi_cmd_study(int argc, char **argv)
     for (i = 0; i < a.st.nvary; i++)
         fprintf(out.fp, "%s,", a.st.vary[i].name);
     if (a.o.what == SSI_STUDY_PEAK)
-        fputs(a.o.harmonics > 1 ? "mu1,omega_mu1,mu2,omega_mu2,top_harmonic,hb_failed,status\n"
+        fputs(a.o.harmonics > 1 ? "mu1,omega_mu1,mu2,omega_mu2,top_harmonic,top_peak,hb_failed,status\n"
                               : "mu1,omega_mu1,mu2,omega_mu2,status\n", out.fp);
     else if (a.o.harmonics > 1)
         hb_header(&a, out.fp, x.csv_flags);

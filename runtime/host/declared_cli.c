@@ -145,8 +145,8 @@ static void usage(const ssi_dmodel *m, const ssi_dm_args *a, FILE *fp)
                     "  --omega-min A, --omega-max B  the range, 0 < A < B (default %g, %g)\n"
                     "  --harmonics H               the true peak of the harmonic-balance orbit with\n"
                     "                              harmonics 0..H at every continuation point, refined\n"
-                    "                              by golden section in Omega (to %g); adds the column\n"
-                    "                              top_harmonic; integer in [1, %d], 1 = KB\n"
+                    "                              by golden section in Omega (to %g); adds the columns\n"
+                    "                              top_harmonic, top_peak; integer in [1, %d], 1 = KB\n"
                     "  --odd                       with --harmonics: odd harmonics only\n"
                     "  --model NAME                one of: ", m->base.name, m->base.name,
                 m->base.description, m->source, a->omin, a->omax, SSI_PEAK_HB_OMEGA_TOL,

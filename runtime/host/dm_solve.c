@@ -112,7 +112,7 @@ void ssi_dm_peak_header(FILE *fp, const ssi_dmodel *m, int H)
 
     for (e = 0; e < m->base.ne; e++)
         fprintf(fp, "%smu%d,omega_mu%d", e ? "," : "", e + 1, e + 1);
-    fputs(H > 1 ? ",top_harmonic,hb_failed,status\n" : ",status\n", fp);
+    fputs(H > 1 ? ",top_harmonic,top_peak,hb_failed,status\n" : ",status\n", fp);
 }
 
 int ssi_dm_peak_row(FILE *fp, const ssi_dmodel *m, const ssi_real *p, const ssi_spec_opts *so,
@@ -121,7 +121,7 @@ int ssi_dm_peak_row(FILE *fp, const ssi_dmodel *m, const ssi_real *p, const ssi_
     ssi_peak pk;
     ssi_peak_hb ph;
     int rc, e, ok, hb_failed = 0;
-    double top = NAN;
+    double top = NAN, tpk = NAN;
 
     if (H > 1) {
         /* the true peaks of the HB orbits (hb_commands.h) */
@@ -132,6 +132,7 @@ int ssi_dm_peak_row(FILE *fp, const ssi_dmodel *m, const ssi_real *p, const ssi_
             pk.mu[e] = ph.mu[e];
             pk.omega[e] = ph.omega[e];
             top = e ? fmax(top, ph.top[e]) : ph.top[e];
+            tpk = e ? fmax(tpk, ph.top_peak[e]) : ph.top_peak[e];
         }
     } else {
         rc = ssi_peak_ductility(&m->base, p, so, &pk);
@@ -152,6 +153,9 @@ int ssi_dm_peak_row(FILE *fp, const ssi_dmodel *m, const ssi_real *p, const ssi_
         fputc(',', fp);
         if (ok && isfinite(top))
             ssi_csv_num(fp, top);
+        fputc(',', fp);
+        if (ok && isfinite(tpk))
+            ssi_csv_num(fp, tpk);
         fputc(',', fp);
         if (ok)
             fprintf(fp, "%d", hb_failed);

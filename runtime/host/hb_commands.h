@@ -60,6 +60,7 @@ typedef struct ssi_peak_hb {
     double mu[SSI_PEAK_NE_MAX];     /* max over Omega of the true peak      */
     double omega[SSI_PEAK_NE_MAX];  /* where                                */
     double top[SSI_PEAK_NE_MAX];    /* top-harmonic indicator there         */
+    double top_peak[SSI_PEAK_NE_MAX]; /* the element's own top_peak there   */
     int at_end[SSI_PEAK_NE_MAX];    /* maximum at a range end (unrefined)   */
     int points;                     /* continuation points solved by HB     */
     int hb_failures;                /* of them, HB solves that failed (left

@@ -121,7 +121,8 @@ int ssi_hb_point_finish(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r, int 
         r->mu[e] = in->peak;
         r->mean[e] = c[0];
         r->history[e] = ssi_hb_history_dependent(&w->s, e);
-        r->top_peak = fmax(r->top_peak, (double)ssi_hb_element_top(&w->s, r->X, e));
+        r->top_el[e] = (double)ssi_hb_element_top(&w->s, r->X, e);
+        r->top_peak = fmax(r->top_peak, r->top_el[e]);
     }
     r->status = st;
     if (st == SSI_SUCCESS && floquet) {

@@ -29,9 +29,10 @@ typedef struct ssi_hb_point {
     int history[SSI_HB_NE_MAX]; /* 1: peak and mean not fixed by the steady
                                    state (elastic, or alpha = 0 yielding)   */
     double top;                 /* ssi_hb_top_harmonic                      */
-    double top_peak;            /* max_e ssi_hb_element_top: the elements'
-                                   truncation, which top misses where a
-                                   mode lies just above H Omega            */
+    double top_el[SSI_HB_NE_MAX]; /* ssi_hb_element_top of each element     */
+    double top_peak;            /* max of top_el: the elements' truncation,
+                                   which top misses where a mode lies just
+                                   above H Omega                            */
     double rnorm;               /* max |R| of the harmonic equations        */
     int ngauge;                 /* neutral mean directions pinned           */
     int stable;                 /* Floquet verdict (hb_floquet.h): 1, 0, -1 */

@@ -15,7 +15,7 @@ typedef struct kb_pt {
     double omega;
     ssi_real z[SSI_NZ_MAX];
     int branch, ok;
-    double mu[SSI_PEAK_NE_MAX], top;
+    double mu[SSI_PEAK_NE_MAX], top, tpk[SSI_PEAK_NE_MAX];
 } kb_pt;
 
 typedef struct kb_curve {
@@ -60,8 +60,9 @@ typedef struct refine {
 } refine;
 
 /* HB true peak of element e at omega in [a, b]: the KB start polished at
- * omega from the ends' interpolation.  NAN when a solve fails. */
-static double mu_at(refine *x, double omega, double *top)
+ * omega from the ends' interpolation, with the point's top_harmonic and
+ * the element's top_peak.  NAN when a solve fails. */
+static double mu_at(refine *x, double omega, double *top, double *tpk)
 {
     ssi_real z[SSI_NZ_MAX];
     ssi_cont_point pt;
@@ -78,6 +79,7 @@ static double mu_at(refine *x, double omega, double *top)
     if (ssi_hb_point_peaks(x->w, x->m, x->p, omega, pt.z, x->H, x->odd, &r) != SSI_SUCCESS)
         return NAN;
     *top = r.top;
+    *tpk = r.top_el[x->e];
     return r.mu[x->e];
 }
 
@@ -93,7 +95,7 @@ int ssi_peak_hb_ductility(const ssi_model *km, const ssi_real *kp, const ssi_dmo
 
     memset(out, 0, sizeof *out);
     for (e = 0; e < SSI_PEAK_NE_MAX; e++)
-        out->mu[e] = out->omega[e] = out->top[e] = NAN;
+        out->mu[e] = out->omega[e] = out->top[e] = out->top_peak[e] = NAN;
     if (m->base.ne < 1 || m->base.ne > SSI_PEAK_NE_MAX || km->nz != m->base.nz) {
         out->status = SSI_EBADMODEL;
         return out->status;
@@ -119,8 +121,10 @@ int ssi_peak_hb_ductility(const ssi_model *km, const ssi_real *kp, const ssi_dmo
             out->hb_failures++;
             continue;
         }
-        for (e = 0; e < m->base.ne; e++)
+        for (e = 0; e < m->base.ne; e++) {
             c.pt[i].mu[e] = r.mu[e];
+            c.pt[i].tpk[e] = r.top_el[e];
+        }
         c.pt[i].top = r.top;
     }
     for (e = 0; st == SSI_SUCCESS && e < m->base.ne; e++) {
@@ -139,12 +143,13 @@ int ssi_peak_hb_ductility(const ssi_model *km, const ssi_real *kp, const ssi_dmo
         out->mu[e] = best;
         out->omega[e] = c.pt[imax].omega;
         out->top[e] = c.pt[imax].top;
+        out->top_peak[e] = c.pt[imax].tpk[e];
         out->at_end[e] = imax == 0 || imax == c.n - 1;
         /* golden section on each side's segment that stays on the branch */
         for (side = -1; !out->at_end[e] && side <= 1; side += 2) {
             const kb_pt *q = &c.pt[imax + side];
             refine x;
-            double lo, hi, x1, x2, f1, f2, t1 = NAN, t2 = NAN;
+            double lo, hi, x1, x2, f1, f2, t1 = NAN, t2 = NAN, p1 = NAN, p2 = NAN;
 
             if (!q->ok || q->branch != c.pt[imax].branch || q->omega == c.pt[imax].omega)
                 continue;
@@ -165,8 +170,8 @@ int ssi_peak_hb_ductility(const ssi_model *km, const ssi_real *kp, const ssi_dmo
             hi = fmax(q->omega, c.pt[imax].omega);
             x1 = hi - gr * (hi - lo);
             x2 = lo + gr * (hi - lo);
-            f1 = mu_at(&x, x1, &t1);
-            f2 = mu_at(&x, x2, &t2);
+            f1 = mu_at(&x, x1, &t1, &p1);
+            f2 = mu_at(&x, x2, &t2, &p2);
             while (isfinite(f1) && isfinite(f2) &&
                    hi - lo > SSI_PEAK_HB_OMEGA_TOL * (1.0 + hi)) {
                 if (f1 >= f2) {
@@ -174,15 +179,17 @@ int ssi_peak_hb_ductility(const ssi_model *km, const ssi_real *kp, const ssi_dmo
                     x2 = x1;
                     f2 = f1;
                     t2 = t1;
+                    p2 = p1;
                     x1 = hi - gr * (hi - lo);
-                    f1 = mu_at(&x, x1, &t1);
+                    f1 = mu_at(&x, x1, &t1, &p1);
                 } else {
                     lo = x1;
                     x1 = x2;
                     f1 = f2;
                     t1 = t2;
+                    p1 = p2;
                     x2 = lo + gr * (hi - lo);
-                    f2 = mu_at(&x, x2, &t2);
+                    f2 = mu_at(&x, x2, &t2, &p2);
                 }
             }
             out->evals += x.evals;
@@ -190,11 +197,13 @@ int ssi_peak_hb_ductility(const ssi_model *km, const ssi_real *kp, const ssi_dmo
                 out->mu[e] = f1;
                 out->omega[e] = x1;
                 out->top[e] = t1;
+                out->top_peak[e] = p1;
             }
             if (isfinite(f2) && f2 > out->mu[e]) {
                 out->mu[e] = f2;
                 out->omega[e] = x2;
                 out->top[e] = t2;
+                out->top_peak[e] = p2;
             }
         }
     }

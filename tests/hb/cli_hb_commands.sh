@@ -82,7 +82,15 @@ grep -q "top_peak" "$tmp/t.err" || fail "two-storey 0.05 H=31: no top_peak warni
 pv=$("$ssi" peak --chi 5 --ebar 0.2 --harmonics 15 | tail -1) || fail "peak H=15 exit $?"
 pm=$("$ssi" peak --model paper --chi 5 --ebar 0.2 --harmonics 15 | tail -1) || fail "peak --model H=15 exit $?"
 pk=$("$ssi" peak --chi 5 --ebar 0.2 | tail -1)
-[ "$(echo "$pv" | cut -d, -f7)" = "ok" ] || fail "peak row: $pv"
+[ "$(echo "$pv" | cut -d, -f8)" = "ok" ] || fail "peak row: $pv"
+# top_peak: each element's own indicator at its maximum, the larger of the
+# two; ssi solve at omega_mu1 and omega_mu2 reports the larger over both
+# elements there, so the peak's is positive and no more than theirs
+read -r om1 om2 tpk < <(echo "$pv" | awk -F, '{ print $2, $4, $6 }')
+for om in "$om1" "$om2"; do "$ssi" solve --chi 5 --ebar 0.2 --omega "$om" --harmonics 15 2>/dev/null; done |
+    awk -F, -v t="$tpk" '$1 == "omega" { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { if ($c["top_peak"] > m) m = $c["top_peak"] } END { if (!(t > 0) || !(t <= m * (1 + 1e-6))) exit 1 }' ||
+    fail "peak top_peak $tpk against solve at $om1, $om2"
 paste -d, <(echo "$pv" | cut -d, -f1,3) <(echo "$pm" | cut -d, -f1,3) | awk -F, '{
     for (i = 1; i <= 2; i++) { d = ($i - $(i + 2)) / $i; if (d < 0) d = -d; if (d > 1e-9) exit 1 } }' ||
     fail "peak variant $pv against --model $pm"
@@ -97,8 +105,8 @@ read -r mu1 om1 < <(echo "$pv" | awk -F, '{ print $1, $2 }')
 awk -F, -v mu="$mu1" 'NR > 1 && $13 == "ok" && $8 > m { m = $8 } END { if (m > mu * (1 + 1e-12) || m < mu * (1 - 1e-6)) exit 1 }' "$tmp/g.csv" ||
     fail "peak mu1 $mu1 against the fine grid max $(awk -F, 'NR > 1 && $8 > m { m = $8 } END { print m }' "$tmp/g.csv")"
 out=$("$ssi" peak --vary chi=5,100 --harmonics 7) || fail "peak --vary H=7 exit $?"
-[ "$(echo "$out" | head -1)" = "chi,mu1,omega_mu1,mu2,omega_mu2,top_harmonic,hb_failed,status" ] || fail "peak --vary header: $out"
-[ "$(echo "$out" | tail -n +2 | cut -d, -f8 | sort -u)" = "ok" ] || fail "peak --vary rows: $out"
+[ "$(echo "$out" | head -1)" = "chi,mu1,omega_mu1,mu2,omega_mu2,top_harmonic,top_peak,hb_failed,status" ] || fail "peak --vary header: $out"
+[ "$(echo "$out" | tail -n +2 | cut -d, -f9 | sort -u)" = "ok" ] || fail "peak --vary rows: $out"
 
 # ---- findings: the HB columns, and a finding HB overturns ----------------------
 out=$("$ssi" findings --harmonics 15 --check alpha_lowers_peak_frequency_and_amplitude) || fail "findings H=15 exit $?"
