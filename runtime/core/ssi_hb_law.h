@@ -18,7 +18,7 @@ extern "C" {
 /* SSI_HB_H_MAX sizes the workspace: compile the library and its callers
  * with the same value (the embedded build uses 7). */
 #ifndef SSI_HB_H_MAX
-#define SSI_HB_H_MAX 31          /* largest harmonic order compiled in */
+#define SSI_HB_H_MAX 63          /* largest harmonic order compiled in */
 #endif
 #define SSI_HB_NC(H) (2 * (H) + 1)  /* coefficients of a trig polynomial of order H */
 /* A real trig polynomial of order H in theta = Omega tau, n = 2H+1 coefficients:

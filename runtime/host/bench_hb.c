@@ -17,17 +17,19 @@
 #define BHB_NX (SSI_HB_NS_MAX * SSI_HB_NC(SSI_HB_H_MAX))
 
 const char *const ssi_bench_hb_names[BHB_COUNT] = {
-    "ssi-hb-7", "ssi-hb-15", "ssi-hb-31", "ssi-hb-15-odd", "ssi-hb-31-odd", "time-history"};
+    "ssi-hb-7",      "ssi-hb-15", "ssi-hb-31",   "ssi-hb-15-odd",
+    "ssi-hb-31-odd", "ssi-hb-47", "time-history"};
 const char *const ssi_bench_hb_help[BHB_COUNT] = {
     "harmonic balance, harmonics 0..7, from KB",
     "harmonic balance, harmonics 0..15, from KB",
     "harmonic balance, harmonics 0..31, from KB",
     "odd harmonics 1..15 only (--odd)",
     "odd harmonics 1..31 only (--odd)",
+    "harmonic balance, harmonics 0..47 (2e-4 in every documented case)",
     "ssi's integrator to steady state (ssi verify)"};
 
-static const int bhb_order[BHB_NHB] = {7, 15, 31, 15, 31};
-static const int bhb_odd[BHB_NHB] = {0, 0, 0, 1, 1};
+static const int bhb_order[BHB_NHB] = {7, 15, 31, 15, 31, 47};
+static const int bhb_odd[BHB_NHB] = {0, 0, 0, 1, 1, 0};
 
 static int cmp_double(const void *a, const void *b)
 {

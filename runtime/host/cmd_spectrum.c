@@ -50,7 +50,7 @@ static void usage_spectrum(FILE *fp)
           "                              the variant's declared model at every\n"
           "                              row, from its KB solution; the columns\n"
           "                              of `ssi solve --harmonics` plus branch\n"
-          "                              [,kind]; integer in [1, 31], 1 = KB\n"
+          "                              [,kind]; integer in [1, " SSI_HB_H_MAX_S "], 1 = KB\n"
           "  --odd                       with --harmonics: odd harmonics only\n"
           "  -h, --help                  print this help and exit\n"
           "Exit status: 0 ok, 1 output error, 2 bad input, 3 a point did not\n"
@@ -82,7 +82,7 @@ static void usage_peak(FILE *fp)
           "                              Omega to 1e-9 around the best); adds the\n"
           "                              columns top_harmonic and top_peak (the\n"
           "                              truncation indicators at the maxima);\n"
-          "                              integer in [1, 31]\n"
+          "                              integer in [1, " SSI_HB_H_MAX_S "]\n"
           "  --odd                       with --harmonics: odd harmonics only\n"
           "  -h, --help                  print this help and exit\n", fp);
     ssi_opt_model_usage(fp);

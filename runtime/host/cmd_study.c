@@ -58,7 +58,7 @@ static void usage(FILE *fp)
           "                              harmonic-balance.md): peak gives the true\n"
           "                              peaks (+ top_harmonic, top_peak, hb_failed), spectrum\n"
           "                              the columns of `ssi spectrum --harmonics`;\n"
-          "                              integer in [1, 31], default 1 (KB)\n"
+          "                              integer in [1, " SSI_HB_H_MAX_S "], default 1 (KB)\n"
           "  --odd                       with --harmonics: odd harmonics only\n"
           "  --model NAME                a declared model instead, any of its inputs\n"
           "                              varied (ssi study --model NAME --help)\n"

@@ -66,7 +66,7 @@ static const char verify_options_help[] =
           "  --no-locate                 do not locate element reversals "
           "inside segments\n"
           "  --harmonics H               add harmonic balance with harmonics 0..H "
-          "(integer in [1, 31]):\n"
+          "(integer in [1, " SSI_HB_H_MAX_S "]):\n"
           "                              X_hb beside X_kb, err_X_hb beside err_X, "
           "the true peaks\n"
           "                              mu_hb (err_mu_hb against mu_th; empty where "

@@ -96,7 +96,7 @@ static void ds_usage(const ssi_dmodel *m, FILE *fp)
                 "  --omega-max b               continuation to b, in (a, inf); default 3\n"
                 "  --harmonics H               harmonic balance with harmonics 0..H: the\n"
                 "                              continuation of its equations, or each grid\n"
-                "                              row from its KB solution; integer in [1, 31]\n"
+                "                              row from its KB solution; integer in [1, " SSI_HB_H_MAX_S "]\n"
                 "  --odd                       with --harmonics: odd harmonics only\n"
                 "  --output FILE               CSV to FILE (default stdout '-')\n"
                 "  --allow-partial             exit 0 even if some point failed\n"

@@ -15,6 +15,10 @@
 
 /* The top harmonic above this fraction of the first gets a warning. */
 #define SSI_HB_TOP_WARN 1e-3
+/* SSI_HB_H_MAX as a string, for the help texts' ranges. */
+#define SSI_HB_XSTR(x) #x
+#define SSI_HB_STR(x) SSI_HB_XSTR(x)
+#define SSI_HB_H_MAX_S SSI_HB_STR(SSI_HB_H_MAX)
 
 typedef struct ssi_hb_point {
     const ssi_dmodel *m;

@@ -45,14 +45,14 @@ assert set(d) == {"points", "setup", "machine", "contenders",
 hb = d["harmonic_balance"]
 assert [c["name"] for c in hb["contenders"]] == ["ssi-hb-7", "ssi-hb-15", "ssi-hb-31",
                                                  "ssi-hb-15-odd", "ssi-hb-31-odd",
-                                                 "time-history"], hb
+                                                 "ssi-hb-47", "time-history"], hb
 for c in hb["contenders"]:
     assert set(c) == {"name", "points", "us_per_point", "us_per_point_min", "us_per_point_max",
                       "iterations_per_point", "max_deviation_from_time_history"}, c
     assert c["us_per_point_min"] <= c["us_per_point"] <= c["us_per_point_max"], c
-th = hb["contenders"][5]
+th = hb["contenders"][6]
 assert th["points"] == 2 and th["max_deviation_from_time_history"] is None, th
-for c in hb["contenders"][:5]:
+for c in hb["contenders"][:6]:
     assert c["points"] == 20 and c["us_per_point"] < th["us_per_point"], c
     # H = 7 still errs by several per cent in the superharmonic region
     assert c["max_deviation_from_time_history"] < (0.3 if c["name"] == "ssi-hb-7" else 0.01), c

@@ -55,7 +55,7 @@ for a in 1 0.1 0; do
 done
 [ "$n" = 12 ] || fail "$n of 12 overlay CSVs"
 
-expect_bad "--harmonics: invalid value '1': expected an integer in \[2, 31\]" \
+expect_bad "--harmonics: invalid value '1': expected an integer in \[2, 63\]" \
     figures --out "$tmp/bad" --harmonics 1
 expect_bad "--verify-points: invalid value '46'" figures --out "$tmp/bad" --harmonics 15 --verify-points 46
 expect_bad "--verify-points: invalid value '4': needs --harmonics" figures --out "$tmp/bad" --verify-points 4

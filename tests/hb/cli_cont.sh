@@ -82,11 +82,11 @@ expect_bad "--omega-max: invalid value '1': expected a number in (omega-min=2, i
     spectrum --model paper --omega-min 2 --omega-max 1
 expect_bad "--grid: invalid value '0.5:1:3': cannot be combined with --omega-min" \
     spectrum --model paper --grid 0.5:1:3 --omega-min 0.2
-expect_bad "--harmonics: invalid value '32': expected an integer in \[1, 31\]" \
-    spectrum --model paper --harmonics 32
-expect_bad "--harmonics: invalid value '2.5': expected an integer in \[1, 31\]" \
+expect_bad "--harmonics: invalid value '64': expected an integer in \[1, 63\]" \
+    spectrum --model paper --harmonics 64
+expect_bad "--harmonics: invalid value '2.5': expected an integer in \[1, 63\]" \
     spectrum --model paper --harmonics 2.5
-expect_bad "--odd: needs --harmonics H with H in \[2, 31\]" spectrum --model paper --odd
+expect_bad "--odd: needs --harmonics H with H in \[2, 63\]" spectrum --model paper --odd
 expect_bad "--ga" spectrum --model paper --ga -1 --harmonics 3
 
 [ $nfail -eq 0 ] && echo "PASS cli_cont" || echo "cli_cont: $nfail failure(s)"

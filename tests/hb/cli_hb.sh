@@ -63,12 +63,12 @@ sp=$("$ssi" spectrum --grid 0.5:1.5:3 --chi 30 --harmonics 7 | tail -n +2)
 [ "$("$ssi" study --vary chi=5,30 --what spectrum --grid 0.5:1.5:3 --harmonics 7 | awk -F, '$1 == 1' | cut -d, -f3-)" = "$sp" ] \
     || fail "study spectrum case differs from ssi spectrum --harmonics"
 
-expect_bad "invalid value '0': expected an integer in \[1, 31\]" solve --model paper --omega 1 --harmonics 0
-expect_bad "invalid value '-3': expected an integer in \[1, 31\]" solve --model paper --omega 1 --harmonics -3
-expect_bad "invalid value '2.5': expected an integer in \[1, 31\]" solve --model paper --omega 1 --harmonics 2.5
-expect_bad "invalid value '32': expected an integer in \[1, 31\]" solve --model paper --omega 1 --harmonics 32
+expect_bad "invalid value '0': expected an integer in \[1, 63\]" solve --model paper --omega 1 --harmonics 0
+expect_bad "invalid value '-3': expected an integer in \[1, 63\]" solve --model paper --omega 1 --harmonics -3
+expect_bad "invalid value '2.5': expected an integer in \[1, 63\]" solve --model paper --omega 1 --harmonics 2.5
+expect_bad "invalid value '64': expected an integer in \[1, 63\]" solve --model paper --omega 1 --harmonics 64
 expect_bad "--odd: needs --harmonics" solve --model paper --omega 1 --odd
-expect_bad "invalid value '0': expected an integer in \[1, 31\]" study --vary chi=5,30 --harmonics 0
+expect_bad "invalid value '0': expected an integer in \[1, 63\]" study --vary chi=5,30 --harmonics 0
 expect_bad "--odd: needs --harmonics" study --vary chi=5,30 --odd
 expect_bad "--variant: invalid value 'nosuch' with --harmonics" solve --variant nosuch --omega 1 --harmonics 7
 expect_bad "--harmonics-out: needs --harmonics" solve --model paper --omega 1 --harmonics-out "$tmp/x"

@@ -74,6 +74,14 @@ grep -q "top_peak" "$tmp/t.err" || fail "two-storey 0.05 H=31: no top_peak warni
     { d = ($c["mu4_peak_hb"] - $c["mu4_peak_th"]) / $c["mu4_peak_th"]; if (d < 0) d = -d
       m = $c["mean_R4_th"]; if (m < 0) m = -m
       if (!(d > 5e-3) || !(m < 1e-6)) exit 1 }' || fail "two-storey 0.05 H=31: R4 half range not truncated"
+# ... and at H = 63, past the mode, R4 is within 5e-4 of the time history
+# and the row no longer warns
+"$ssi" verify --model two-storey --omega 0.05 --harmonics 63 | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { d = ($c["mu4_peak_hb"] - $c["mu4_peak_th"]) / $c["mu4_peak_th"]; if (d < 0) d = -d
+      if (!(d < 5e-4)) exit 1 }' || fail "two-storey 0.05 H=63: R4 half range not converged"
+"$ssi" solve --model two-storey --omega 0.05 --harmonics 63 2>/dev/null | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { if (!($c["top_peak"] < 1e-3) || $c["warning"] != "-") exit 1 }' ||
+    fail "two-storey 0.05 H=63: still warns"
 "$ssi" solve --omega 1 --harmonics 31 | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
     { if (!($c["top_peak"] < 1e-3) || !($c["top_peak"] > 0) || $c["warning"] != "-") exit 1 }' ||
     fail "paper omega 1 H=31: a truncation warning where H suffices"
@@ -117,11 +125,11 @@ out=$("$ssi" findings --harmonics 15 --check short_elastic_less_on_soft_soil | t
 case "$out" in *,holds,*,holds,*,0,0) ;; *) fail "findings elastic under HB: $out" ;; esac
 
 # ---- bad input -----------------------------------------------------------------
-range="expected an integer in \[1, 31\]"
+range="expected an integer in \[1, 63\]"
 expect_bad "--harmonics: invalid value '0': $range" spectrum --grid 1:2:3 --harmonics 0
 expect_bad "--harmonics: invalid value '-2': $range" spectrum --harmonics -2
 expect_bad "--harmonics: invalid value '2.5': $range" peak --harmonics 2.5
-expect_bad "--harmonics: invalid value '32': $range" peak --model paper --harmonics 32
+expect_bad "--harmonics: invalid value '64': $range" peak --model paper --harmonics 64
 expect_bad "--harmonics: invalid value 'x': $range" verify --grid 1:2:2 --harmonics x
 expect_bad "--harmonics: invalid value '0': $range" verify --model paper --omega 1 --harmonics 0
 expect_bad "--harmonics: invalid value '99': $range" findings --harmonics 99

@@ -35,7 +35,7 @@ paste -d, <(echo "$hb") <(echo "$ref") | awk -F, '{
 
 expect_bad "--omega-min: invalid value" spectrum --model paper --omega-min -1
 expect_bad "--grid" spectrum --model paper --grid 1:0.5:3
-expect_bad "expected an integer in \[1, 31\]" spectrum --model paper --grid 0.5:1:3 --harmonics 0
+expect_bad "expected an integer in \[1, 63\]" spectrum --model paper --grid 0.5:1:3 --harmonics 0
 expect_bad "--chi" spectrum --model paper --grid 0.5:1:3 --chi -1
 expect_bad "unknown model" spectrum --model nosuch --grid 0.5:1:3
 

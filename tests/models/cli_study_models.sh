@@ -84,7 +84,7 @@ expect_bad "--ebar: invalid value '0.8'.*\[0, omega-theta) (here \[0, 0.5))" \
 expect_bad "middle-share is also set by --middle-share" \
     study --model three-element --vary middle-share=0.1,0.2 --middle-share 0.3
 expect_bad "needs --grid" study --model paper --what spectrum --vary chi=5,50
-expect_bad "expected an integer in \[1, 31\]" study --model paper --vary chi=5,50 --harmonics 0
+expect_bad "expected an integer in \[1, 63\]" study --model paper --vary chi=5,50 --harmonics 0
 expect_bad "unknown model" study --model nosuch --vary chi=5,50
 expect_bad "model paper is already selected" study --model paper --variant rotary --vary chi=5,50
 

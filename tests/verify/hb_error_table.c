@@ -22,15 +22,15 @@
 #include "ssi_hb.h"
 #include "timehistory.h"
 
-#define NH 5
+#define NH 7
 
 int main(void)
 {
     static const double alphas[] = {1.0, 0.1, 0.0}, hs[] = {4.0, 1.0}, chis[] = {100.0, 5.0};
-    static const int orders[NH] = {1, 3, 7, 15, 31};
+    static const int orders[NH] = {1, 3, 7, 15, 31, 47, 63};
     const ssi_dmodel *dm = ssi_dm_find("paper");
     const ssi_model *lm = ssi_models[0];
-    long len = ssi_hb_buf_len(dm, 31);
+    long len = ssi_hb_buf_len(dm, 63);
     ssi_real *buf = malloc(sizeof *buf * (size_t)len);
     double all[NH] = {0}, above[NH] = {0};
     int ai, hi, ci, k, oi;
@@ -79,7 +79,7 @@ int main(void)
                         continue;
                     points++;
                     for (oi = 0; oi < NH; oi++) {
-                        static ssi_real X[SSI_HB_NS_MAX * SSI_HB_NC(31)];
+                        static ssi_real X[SSI_HB_NS_MAX * SSI_HB_NC(63)];
                         double q[8], peak[2], e = 0.0;
                         ssi_hb s;
                         int el, hist[SSI_HB_NE_MAX];

@@ -10,6 +10,7 @@
  * delta_2 (complex, relative to their size) and the true element peaks
  * within 2e-3 at H = 15 and 2e-4 at H = 31; H = 1 is KB and errs by up to
  * tens of per cent (docs/verification.md), which the test shows too.
+ * H = 47 meets 2e-4 at every point (docs/verification.md's table).
  */
 #include <math.h>
 #include <stdio.h>
@@ -52,16 +53,17 @@ static int hb(const ssi_dmodel *m, const ssi_real *p, double w, const ssi_real *
 int main(void)
 {
     static const double hs[] = {4.0, 1.0}, chis[] = {100.0, 5.0}, ws[] = {0.5, 1.0, 1.5, 2.2};
-    static const int orders[] = {1, 15, 31};
+#define NORD 4
+    static const int orders[NORD] = {1, 15, 31, 47};
     /* Issue 11's targets are 2e-3 and 2e-4.  H = 31 misses its target at
      * one documented point, h1/R = 4, chi = 5, Omega = 0.5 (2.96e-4): the
      * convergence in H oscillates there (2 Omega and 3 Omega near the
      * first modes, docs/harmonic-balance.md), so the test holds H = 31 to
-     * 3.5e-4 and the docs state the miss. */
-    static const double tol[] = {1.0, 2e-3, 3.5e-4};
+     * 3.5e-4 and the docs state the miss; H = 47 to the 2e-4 itself. */
+    static const double tol[NORD] = {1.0, 2e-3, 3.5e-4, 2e-4};
     const ssi_dmodel *dm = ssi_dm_find("paper");
     const ssi_model *lm = ssi_models[0];
-    double worst[3] = {0, 0, 0};
+    double worst[NORD] = {0, 0, 0, 0};
     int failures = 0, points = 0, hi, ci, wi, oi, j;
     ssi_th_opts o;
 
@@ -113,7 +115,7 @@ int main(void)
                 }
                 thpk[0] = r.peak[0];
                 thpk[1] = r.peak[1];
-                for (oi = 0; oi < 3; oi++) {
+                for (oi = 0; oi < NORD; oi++) {
                     double q[8], pk[2], e = 0.0;
 
                     if (hb(dm, p, w, kb.z, orders[oi], q, pk) != 0) {
@@ -139,7 +141,7 @@ int main(void)
                 }
             }
         }
-    for (oi = 0; oi < 3; oi++)
+    for (oi = 0; oi < NORD; oi++)
         printf("H = %2d: worst relative error %.3g (target %g)\n", orders[oi], worst[oi], tol[oi]);
     printf("%d periodic points, %d failures\n", points, failures);
     free(buf);
