@@ -294,6 +294,42 @@ int chk_far_soil(const ssi_model *m, const ssi_inputs *base,
     return SSI_SUCCESS;
 }
 
+/* The near element's insensitivity to a parameter (chi or ebar, three
+ * values): over the Omega_theta grid, the largest relative spread of mu2
+ * and where, of mu1, and the largest absolute ones. */
+typedef struct fd_spreads {
+    double worst, wot, far, aw, af;
+} fd_spreads;
+
+static void fd_spreads_init(fd_spreads *s)
+{
+    s->worst = s->far = s->aw = s->af = 0.0;
+    s->wot = OT_LO;
+}
+
+/* v: mu2 at the three values, u: mu1, at Omega_theta ot. */
+static void fd_spreads_add(fd_spreads *s, const double *v, const double *u, double ot)
+{
+    if (fd_rel_spread(v, 3) > s->worst) {
+        s->worst = fd_rel_spread(v, 3);
+        s->wot = ot;
+    }
+    s->far = fmax(s->far, fd_rel_spread(u, 3));
+    s->aw = fmax(s->aw, fd_abs_spread(v, 3));
+    s->af = fmax(s->af, fd_abs_spread(u, 3));
+}
+
+/* "<curve>: largest spread of mu2 over <what> ...", and 0 where the
+ * spread of mu2 reaches MARGINAL. */
+static int fd_spreads_report(ssi_finding *f, const fd_spreads *s, const char *curve,
+                             const char *what)
+{
+    fd_addf(f, "%s: largest spread of mu2 over %s %.1f%% (at Omega_theta=%.1f), of mu1 "
+            "%.1f%%; largest absolute spread mu2 %.3f, mu1 %.3f", curve, what,
+            100.0 * s->worst, s->wot, 100.0 * s->far, s->aw, s->af);
+    return s->worst < MARGINAL;
+}
+
 /* mu2 (near) over chi = 100, 5, 3: spread < MARGINAL at every Omega_theta. */
 int chk_near_soil(const ssi_model *m, const ssi_inputs *base,
                          ssi_finding *f)
@@ -306,7 +342,10 @@ int chk_near_soil(const ssi_model *m, const ssi_inputs *base,
     if (dc->status != SSI_SUCCESS)
         return dc->status;
     for (h = 0; h < 2; ++h) {
-        double worst = 0.0, wot = OT_LO, far = 0.0, aw = 0.0, af = 0.0;
+        fd_spreads sp;
+        char curve[32];
+
+        fd_spreads_init(&sp);
         for (k = 0; k < OT_N; ++k) {
             double v[3], u[3];
             int c;
@@ -314,23 +353,11 @@ int chk_near_soil(const ssi_model *m, const ssi_inputs *base,
                 v[c] = dc->soil[h][c][k].mu[1];
                 u[c] = dc->soil[h][c][k].mu[0];
             }
-            if (fd_rel_spread(v, 3) > worst) {
-                worst = fd_rel_spread(v, 3);
-                wot = OT_AT(k);
-            }
-            if (fd_rel_spread(u, 3) > far)
-                far = fd_rel_spread(u, 3);
-            if (fd_abs_spread(v, 3) > aw)
-                aw = fd_abs_spread(v, 3);
-            if (fd_abs_spread(u, 3) > af)
-                af = fd_abs_spread(u, 3);
+            fd_spreads_add(&sp, v, u, OT_AT(k));
         }
-        if (!(worst < MARGINAL))
+        snprintf(curve, sizeof curve, "h=%g", fd_heights[h]);
+        if (!fd_spreads_report(f, &sp, curve, "chi"))
             ok = 0;
-        fd_addf(f, "h=%g: largest spread of mu2 over chi %.1f%% (at "
-             "Omega_theta=%.1f), of mu1 %.1f%%; largest absolute spread "
-             "mu2 %.3f, mu1 %.3f", fd_heights[h], 100.0 * worst, wot,
-             100.0 * far, aw, af);
     }
     f->verdict = ok ? SSI_HOLDS : SSI_DOES_NOT_HOLD;
     return SSI_SUCCESS;
@@ -388,30 +415,21 @@ int chk_near_ebar(const ssi_model *m, const ssi_inputs *base,
         return dc->status;
     for (h = 0; h < 2; ++h)
         for (c = 0; c < 2; ++c) {
-            double worst = 0.0, wot = OT_LO, far = 0.0, aw = 0.0, af = 0.0;
+            fd_spreads sp;
+            char curve[48];
+
+            fd_spreads_init(&sp);
             for (k = 0; k < OT_N; ++k) {
                 double v[3], u[3];
                 for (e = 0; e < 3; ++e) {
                     v[e] = dc->ecc[h][c][e][k].mu[1];
                     u[e] = dc->ecc[h][c][e][k].mu[0];
                 }
-                if (fd_rel_spread(v, 3) > worst) {
-                    worst = fd_rel_spread(v, 3);
-                    wot = OT_AT(k);
-                }
-                if (fd_rel_spread(u, 3) > far)
-                    far = fd_rel_spread(u, 3);
-                if (fd_abs_spread(v, 3) > aw)
-                    aw = fd_abs_spread(v, 3);
-                if (fd_abs_spread(u, 3) > af)
-                    af = fd_abs_spread(u, 3);
+                fd_spreads_add(&sp, v, u, OT_AT(k));
             }
-            if (!(worst < MARGINAL))
+            snprintf(curve, sizeof curve, "h=%g chi=%g", fd_heights[h], fd_eb_chi[c]);
+            if (!fd_spreads_report(f, &sp, curve, "ebar"))
                 ok = 0;
-            fd_addf(f, "h=%g chi=%g: largest spread of mu2 over ebar %.1f%% (at "
-                 "Omega_theta=%.1f), of mu1 %.1f%%; largest absolute spread "
-                 "mu2 %.3f, mu1 %.3f", fd_heights[h], fd_eb_chi[c], 100.0 * worst,
-                 wot, 100.0 * far, aw, af);
         }
     f->verdict = ok ? SSI_HOLDS : SSI_DOES_NOT_HOLD;
     return SSI_SUCCESS;
