@@ -51,8 +51,8 @@ if(GINAC_FOUND AND CLN_FOUND)
   # The generator's sources but main(), compiled once for ssi-derive and
   # the programs that test it (cmake/audit.cmake).
   add_library(ssi_derive_objs OBJECT derive/model.cpp derive/cse.cpp
-                            derive/emit.cpp derive/modelfile.cpp derive/reduce.cpp
-                            derive/emit_model.cpp derive/run_models.cpp)
+                            derive/emit.cpp derive/modelfile.cpp derive/modelfile_text.cpp
+                            derive/reduce.cpp derive/emit_model.cpp derive/run_models.cpp)
   target_include_directories(ssi_derive_objs PUBLIC derive)
   target_link_libraries(ssi_derive_objs PUBLIC PkgConfig::GINAC PkgConfig::CLN)
   target_compile_options(ssi_derive_objs PRIVATE ${SSI_WARN})

@@ -4,11 +4,11 @@
 // their ranges.  Every problem is one ModelError naming file:line, what is
 // wrong and what was expected.  docs/models.md is the format reference.
 #include "modelfile.h"
+#include "modelfile_text.h"
 #include "reduce.h"
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <regex>
 #include <set>
@@ -38,96 +38,7 @@ std::string Dim::str() const {
 
 namespace {
 
-struct Line {
-    std::string file, text;
-    int no;
-};
-
-std::string trim(const std::string &s) {
-    size_t a = s.find_first_not_of(" \t\r"), b = s.find_last_not_of(" \t\r");
-    return a == std::string::npos ? "" : s.substr(a, b - a + 1);
-}
-
-// Strips a comment (outside double quotes) and joins continuation lines
-// ending in '\'.  `include FILE` is expanded in place, relative to the file.
-void read_lines(const std::string &path, std::vector<Line> &out,
-                std::vector<std::string> &sources, int depth, const std::string &from,
-                int from_line) {
-    if (depth > 4) throw ModelError(from, from_line, "include nested deeper than 4 levels");
-    std::ifstream in(path);
-    if (!in) {
-        if (from.empty()) throw ModelError(path, 0, "cannot read the model file");
-        throw ModelError(from, from_line, "cannot read included file '" + path + "'");
-    }
-    sources.push_back(path);
-    std::string raw, acc;
-    int no = 0, start = 0;
-    while (std::getline(in, raw)) {
-        ++no;
-        bool q = false;
-        size_t cut = raw.size();
-        for (size_t i = 0; i < raw.size(); ++i) {
-            if (raw[i] == '"') q = !q;
-            if (raw[i] == '#' && !q) { cut = i; break; }
-        }
-        std::string t = trim(raw.substr(0, cut));
-        if (acc.empty()) start = no;
-        if (!t.empty() && t.back() == '\\') {
-            acc += t.substr(0, t.size() - 1) + " ";
-            continue;
-        }
-        acc += t;
-        std::string full = trim(acc);
-        acc.clear();
-        if (full.empty()) continue;
-        if (full.rfind("include ", 0) == 0) {
-            std::string f = trim(full.substr(8));
-            if (f.size() >= 2 && f.front() == '"' && f.back() == '"') f = f.substr(1, f.size() - 2);
-            std::string dir = path.find('/') == std::string::npos
-                                  ? std::string(".") : path.substr(0, path.rfind('/'));
-            read_lines(dir + "/" + f, out, sources, depth + 1, path, start);
-            continue;
-        }
-        out.push_back({path, full, start});
-    }
-    if (!acc.empty()) throw ModelError(path, start, "continuation '\\' at the end of the file");
-}
-
-// Decimal literals become exact rationals, so the derivation's exact
-// checks see exact numbers: "0.288" -> "(288/1000)".
-std::string exact_literals(const std::string &s) {
-    std::string r;
-    for (size_t i = 0; i < s.size();) {
-        bool start = std::isdigit(static_cast<unsigned char>(s[i]))
-                     && (i == 0 || !(std::isalnum(static_cast<unsigned char>(s[i - 1])) || s[i - 1] == '_'));
-        if (!start) { r += s[i++]; continue; }
-        size_t j = i;
-        while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) ++j;
-        std::string whole = s.substr(i, j - i), frac;
-        if (j < s.size() && s[j] == '.') {
-            size_t k = j + 1;
-            while (k < s.size() && std::isdigit(static_cast<unsigned char>(s[k]))) ++k;
-            frac = s.substr(j + 1, k - j - 1);
-            j = k;
-        }
-        long ex10 = 0;
-        if (j < s.size() && (s[j] == 'e' || s[j] == 'E')) {
-            size_t k = j + 1;
-            if (k < s.size() && (s[k] == '+' || s[k] == '-')) ++k;
-            if (k < s.size() && std::isdigit(static_cast<unsigned char>(s[k]))) {
-                while (k < s.size() && std::isdigit(static_cast<unsigned char>(s[k]))) ++k;
-                ex10 = std::stol(s.substr(j + 1, k - j - 1));
-                j = k;
-            }
-        }
-        std::string num = whole + frac;
-        long scale = ex10 - static_cast<long>(frac.size());
-        if (scale >= 0) r += "(" + num + std::string(static_cast<size_t>(scale), '0') + ")";
-        else r += "(" + num + "/1" + std::string(static_cast<size_t>(-scale), '0') + ")";
-        i = j;
-    }
-    return r;
-}
+using Line = ModelLine;
 
 std::string fmt(double v) {
     char b[40];
@@ -152,7 +63,7 @@ private:
     ex parse(const std::string &text, const std::string &what) const {
         parser p(tab_, true);
         try {
-            return p(exact_literals(text));
+            return p(model_exact_literals(text));
         } catch (const std::exception &e) {
             std::string w = e.what();
             const std::string nf = "find_or_insert_symbol: symbol \"";
@@ -167,7 +78,7 @@ private:
             w = w.substr(0, w.find('\n'));
             size_t c = w.find(": ", w.find("column"));
             if (w.rfind("GiNaC: parse error", 0) == 0 && c != std::string::npos) w = w.substr(c + 2);
-            fail("cannot parse " + what + " '" + trim(text) + "': " + w);
+            fail("cannot parse " + what + " '" + model_trim(text) + "': " + w);
         }
     }
     void declare(const std::string &name, const symbol &s, const std::string &kind) {
@@ -197,8 +108,8 @@ private:
         size_t q2 = rest.find('"', q + 1);
         if (q2 == std::string::npos) fail("unterminated string; expected a closing '\"'");
         std::string doc = rest.substr(q + 1, q2 - q - 1);
-        if (!trim(rest.substr(q2 + 1)).empty()) fail("text after the closing quote");
-        rest = trim(rest.substr(0, q));
+        if (!model_trim(rest.substr(q2 + 1)).empty()) fail("text after the closing quote");
+        rest = model_trim(rest.substr(0, q));
         return doc;
     }
     Dim parse_dim(const std::string &t) const;
@@ -309,7 +220,7 @@ void Reader::input(std::string rest) {
     d.sym = w[0];
     for (char &c : d.sym) if (c == '-') c = '_';
     d.def_text = w[1];
-    std::string range = trim(rest.substr(r));
+    std::string range = model_trim(rest.substr(r));
     if (range.size() < 5 || (range.back() != ']' && range.back() != ')'))
         fail("bad range '" + range + "'; expected e.g. [0, 1) or (0, inf)");
     size_t comma = range.find(',');
@@ -317,7 +228,7 @@ void Reader::input(std::string rest) {
     d.lo.closed = range.front() == '[';
     d.hi.closed = range.back() == ']';
     auto end = [&](const std::string &t, RangeEnd &e) {
-        std::string s = trim(t);
+        std::string s = model_trim(t);
         std::string key = s;
         for (char &c : key) if (c == '-') c = '_';
         auto it = input_index_.find(key);
@@ -369,8 +280,8 @@ static std::string split_keys(const std::string &s, const std::vector<std::strin
         }
         if (!hit) *dst += s[i++];
     }
-    for (auto &kv : out) kv.second = trim(kv.second);
-    return trim(head);
+    for (auto &kv : out) kv.second = model_trim(kv.second);
+    return model_trim(head);
 }
 
 void Reader::constant(std::string rest) {
@@ -385,7 +296,7 @@ void Reader::constant(std::string rest) {
     for (size_t i = 1; i < w.size(); ++i) dim += (i > 1 ? " " : "") + w[i];
     c.dim = dim.empty() ? Dim{} : parse_dim(dim);
     c.name = w[0];
-    c.value = parse(trim(rest.substr(eq + 1)), "the value of constant " + c.name);
+    c.value = parse(model_trim(rest.substr(eq + 1)), "the value of constant " + c.name);
     declare(c.name, c.s = symbol(c.name), "a constant");
     m_.dims[c.name] = c.dim;
     m_.constants.push_back(c);
@@ -477,7 +388,7 @@ void Reader::element(std::string rest) {
     size_t lp = law.find('(');
     if (lp == std::string::npos || law.back() != ')')
         fail("bad law '" + law + "'; expected e.g. bilinear(alpha)");
-    el.law = trim(law.substr(0, lp));
+    el.law = model_trim(law.substr(0, lp));
     std::string known;
     const LawRow *row = nullptr;
     for (const LawRow &r : law_table()) {
@@ -611,7 +522,7 @@ void Reader::output(std::string rest) {
     if (w.size() < 3) fail("expected 'output NAME amp|phase EXPR' or 'output NAME ductility ELEMENT'");
     o.name = w[0];
     o.kind = w[1];
-    std::string text = trim(rest.substr(rest.find(w[1], w[0].size()) + w[1].size()));
+    std::string text = model_trim(rest.substr(rest.find(w[1], w[0].size()) + w[1].size()));
     for (const OutputDecl &p : m_.outputs)
         if (p.name == o.name) fail("output " + o.name + " declared twice");
     if (o.kind == "ductility") {
@@ -664,7 +575,7 @@ void Reader::sigma(std::string rest) {
     };
     // re(H(a, b)) -> a symbol of m_.hparts; the parser sees plain names.
     static const std::regex part(R"((re|im)\s*\(\s*H\s*\(\s*([A-Za-z_]\w*)\s*,\s*([A-Za-z_]\w*)\s*\)\s*\))");
-    std::string text = trim(rest.substr(eq + 1)), out;
+    std::string text = model_trim(rest.substr(eq + 1)), out;
     symtab tab = tab_;
     tab["Omega"] = m_.omega_s;
     std::smatch mt;
@@ -691,7 +602,7 @@ void Reader::sigma(std::string rest) {
         fail("sigma " + sd.name + ": H(a, b) only inside re(...) or im(...)");
     parser p(tab, true);
     try {
-        sd.expr = p(exact_literals(out));
+        sd.expr = p(model_exact_literals(out));
     } catch (const std::exception &e) {
         std::string m = e.what();
         fail("cannot parse sigma " + sd.name + ": " + m.substr(0, m.find('\n'))
@@ -759,11 +670,11 @@ void Reader::check_all() {
 
 ModelDecl Reader::run() {
     std::vector<Line> lines;
-    read_lines(m_.path, lines, m_.sources, 0, "", 0);
+    model_read_lines(m_.path, lines, m_.sources, 0, "", 0);
     for (const Line &l : lines) {
         cur_ = &l;
         size_t sp = l.text.find_first_of(" \t");
-        std::string kw = l.text.substr(0, sp), rest = sp == std::string::npos ? "" : trim(l.text.substr(sp));
+        std::string kw = l.text.substr(0, sp), rest = sp == std::string::npos ? "" : model_trim(l.text.substr(sp));
         if (kw == "model") {
             if (!m_.name.empty()) fail("a second 'model' line");
             m_.description = quoted_tail(rest);
@@ -792,7 +703,7 @@ ModelDecl Reader::run() {
         } else if (kw == "check") {
             std::vector<std::string> w = words(rest);
             if (w.empty()) fail("expected 'check NAME INPUT=VALUE ...'");
-            m_.checks.push_back(input_set(w[0], trim(rest.substr(w[0].size()))));
+            m_.checks.push_back(input_set(w[0], model_trim(rest.substr(w[0].size()))));
         } else if (kw == "reduces-to") {
             std::map<std::string, std::string> kv;
             std::string head;
