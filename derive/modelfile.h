@@ -1,8 +1,8 @@
 // A model declared as data: the in-memory form of a derive/models/*.model
 // file (modelfile.cpp parses and checks it, on the lines modelfile_text.cpp
-// reads; docs/models.md is the format
-// reference).  Everything ssi-derive needs to build a solver for the model
-// is here; nothing about any particular model is hard-coded.
+// reads; docs/models.md is the format reference).  Everything ssi-derive
+// needs to build a solver for the model is here; nothing about any
+// particular model is hard-coded.
 #ifndef SSI_MODELFILE_H
 #define SSI_MODELFILE_H
 
