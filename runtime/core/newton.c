@@ -289,25 +289,19 @@ ssi_real ssi_fround(int n, const ssi_real *z, const ssi_real *F,
  * describing function switches form there), read from the model's
  * generated kinematics.  A quadratic model measured on one side says
  * nothing about the other, and next to a corner the curvature grows like
- * (A - 1)^(-1/2).  So the step test needs to know, for z: bit k set when
- * element k yields (Q_k >= 1), and *q the smallest Q_k - 1 of the yielding
- * elements (1e30 where none yields).  Other models are smooth: 0, 1e30. */
-static int ssi_newton_regime(const ssi_newton *s, const ssi_real *z,
-                             ssi_real *q)
+ * (A - 1)^(-1/2).  So the step test needs to know which piece z is on:
+ * bit k set when element k yields (Q_k >= 1).  Other models are smooth: 0. */
+static int ssi_newton_regime(const ssi_newton *s, const ssi_real *z)
 {
     ssi_real Q[SSI_NE_REGIME];
     int e, r = 0;
 
-    *q = SSI_C(1e30);
     if (s->m->kinematics == 0 || s->m->ne < 1 || s->m->ne > SSI_NE_REGIME)
         return 0;
     s->m->kinematics(z, s->p, 0, Q, 0);
     for (e = 0; e < s->m->ne; e++)
-        if (Q[e] >= SSI_C(1.0)) {
+        if (Q[e] >= SSI_C(1.0))
             r |= 1 << e;
-            if (Q[e] - SSI_C(1.0) < *q)
-                *q = Q[e] - SSI_C(1.0);
-        }
     return r;
 }
 
@@ -318,7 +312,7 @@ static int ssi_newton_regime(const ssi_newton *s, const ssi_real *z,
  * function's part of F is bounded), and kappa would be meaningless. */
 static void ssi_newton_measured(ssi_newton *s, ssi_real f0, ssi_real d)
 {
-    ssi_real kappa, q;
+    ssi_real kappa;
     int regime;
 
     if (!(d > SSI_C(0.0)) || !(d <= SSI_STEP_REL * ssi_maxabs(s->n, s->z)) ||
@@ -327,17 +321,15 @@ static void ssi_newton_measured(ssi_newton *s, ssi_real f0, ssi_real d)
         return;
     }
     kappa = s->fnorm / d / d;
-    regime = ssi_newton_regime(s, s->z, &q);
+    regime = ssi_newton_regime(s, s->z);
     /* One measurement sees the curvature along one step only: on the same
      * smooth piece, remember the earlier ones, halved per measurement. */
     if (s->kappa > SSI_C(0.0) && regime == s->regime &&
         SSI_C(0.5) * s->kappa > kappa)
         kappa = SSI_C(0.5) * s->kappa;
     s->kappa = kappa;
-    s->dz_meas = d;
     s->kappa_age = 0;
     s->regime = regime;
-    s->qmeas = q;
 }
 
 /* F (and J when non-NULL) at z for the solve's fixed omega. */
@@ -383,10 +375,8 @@ int ssi_newton_init(ssi_newton *s, const ssi_model *m, const ssi_real *p,
     if (s->have_sg)
         m->sigma(omega, p, s->sg, 0);
     s->kappa = SSI_C(0.0);
-    s->dz_meas = SSI_C(0.0);
     s->kappa_age = 0;
     s->regime = 0;
-    s->qmeas = SSI_C(0.0);
     ssi_newton_eval(s, s->z, s->F, s->J);
     if (!ssi_finite(n, s->F) || !ssi_finite(n * n, s->J))
         return SSI_ENONFINITE;

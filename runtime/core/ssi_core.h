@@ -126,10 +126,8 @@ typedef struct ssi_newton {
     int stalled;                       /* last step did not halve max|F|    */
     ssi_real kappa;                    /* |F(z+dz)|/|dz|^2 of the last full
                                         * step, 0 if none (step test)       */
-    ssi_real dz_meas;                  /* |dz| that measured kappa          */
     int kappa_age;                     /* solves since kappa was measured   */
     int regime;                        /* yielding elements where measured  */
-    ssi_real qmeas;                    /* their smallest A^2 - 1 there      */
 } ssi_newton;
 
 int ssi_newton_init(ssi_newton *s, const ssi_model *m, const ssi_real *p,
