@@ -347,7 +347,7 @@ int ssi_cmd_peak(int argc, char **argv)
     ssi_spec_opts so;
     ssi_out out;
     long k, nval;
-    int rc, nfail = 0, first_fail = SSI_SUCCESS;
+    int rc, nfail = 0, ntrunc = 0, first_fail = SSI_SUCCESS;
     const char *declared = ssi_dm_cli_model_arg(argc, argv);
 
     if (declared != NULL)
@@ -428,6 +428,7 @@ int ssi_cmd_peak(int argc, char **argv)
                 put_num(out.fp, top, 0);
                 put_num(out.fp, tpk, 0);
                 fprintf(out.fp, ",%d", hb_failed);
+                ntrunc += top > SSI_HB_TOP_WARN || tpk > SSI_HB_TOP_WARN;
             }
         } else {
             if (rc == SSI_SUCCESS)
@@ -444,6 +445,10 @@ int ssi_cmd_peak(int argc, char **argv)
     }
     if (ssi_out_commit(&out) != 0)
         return SSI_EXIT_FAILURE;
+    if (ntrunc > 0)
+        ssi_opt_error("peak: warning: in %d of %ld rows a truncation indicator at the maxima "
+                      "(top_harmonic or top_peak) is above %g: raise --harmonics",
+                      ntrunc, nval, SSI_HB_TOP_WARN);
     if (nfail > 0) {
         ssi_opt_error("peak: %d of %ld values did not converge (first: %s)",
                       nfail, nval, ssi_status_name(first_fail));

@@ -341,7 +341,7 @@ static void panel_sweep(dfig *x, const sweep_spec *sw)
         ssi_csv_num(out.fp, v);
         fputc(',', out.fp);
         ++x->st->spectra;
-        if (ssi_dm_peak_row(out.fp, m, p, &so, 1, 0) != SSI_SUCCESS) {
+        if (ssi_dm_peak_row(out.fp, m, p, &so, 1, 0, NULL) != SSI_SUCCESS) {
             ++x->st->failures;
             if (!x->o->quiet)
                 fprintf(stderr, "ssi: figures: peak ductility of model %s at %s=%g failed\n",

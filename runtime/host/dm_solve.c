@@ -116,7 +116,7 @@ void ssi_dm_peak_header(FILE *fp, const ssi_dmodel *m, int H)
 }
 
 int ssi_dm_peak_row(FILE *fp, const ssi_dmodel *m, const ssi_real *p, const ssi_spec_opts *so,
-                    int H, int odd)
+                    int H, int odd, int *truncated)
 {
     ssi_peak pk;
     ssi_peak_hb ph;
@@ -163,6 +163,8 @@ int ssi_dm_peak_row(FILE *fp, const ssi_dmodel *m, const ssi_real *p, const ssi_
     if (rc == SSI_SUCCESS && !ok)
         rc = SSI_ENONFINITE;
     fprintf(fp, ",%s\n", ssi_status_name(rc));
+    if (truncated != NULL)
+        *truncated = ok && (top > SSI_HB_TOP_WARN || tpk > SSI_HB_TOP_WARN);
     return rc;
 }
 
@@ -173,7 +175,7 @@ int ssi_dm_cmd_peak(const char *name, int argc, char **argv)
     ssi_real p[SSI_DM_NP_MAX];
     ssi_spec_opts so;
     ssi_dm_args a;
-    int rc, bad = 0;
+    int rc, bad = 0, trunc = 0;
 
     if (m == NULL)
         return SSI_EXIT_USAGE;
@@ -202,7 +204,10 @@ int ssi_dm_cmd_peak(const char *name, int argc, char **argv)
     so.omega_min = a.omin;
     so.omega_max = a.omax;
     ssi_dm_peak_header(stdout, m, (int)a.harmonics);
-    rc = ssi_dm_peak_row(stdout, m, p, &so, (int)a.harmonics, a.odd);
+    rc = ssi_dm_peak_row(stdout, m, p, &so, (int)a.harmonics, a.odd, &trunc);
+    if (trunc)
+        ssi_opt_error("peak: warning: a truncation indicator at the maxima (top_harmonic or "
+                      "top_peak) is above %g: raise --harmonics", SSI_HB_TOP_WARN);
     if (rc == SSI_SUCCESS)
         return SSI_EXIT_OK;
     ssi_opt_error("peak: %s: %s", ssi_status_name(rc), ssi_strerror(rc));

@@ -247,7 +247,7 @@ static int work_case(long j, char **buf, size_t *len, void *user)
     }
     if (a->o.what == SSI_STUDY_PEAK) {
         put_key(fp, &a->st, c);
-        rc = ssi_dm_peak_row(fp, a->m, p, &x->so, H, a->o.odd);
+        rc = ssi_dm_peak_row(fp, a->m, p, &x->so, H, a->o.odd, NULL);
     } else {
         char *key = NULL;
         size_t klen = 0;
