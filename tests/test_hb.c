@@ -10,6 +10,8 @@
  *    element forces as loads: an independent path around the elimination;
  *  - J and dR/dOmega against central differences, at the solution and at
  *    perturbed points, entries that straddle an element event excepted;
+ *  - ssi_hb_element_top against the same ratio from sampled coefficients
+ *    (the half range not from the event search);
  *  - odd-only against the full set (half-wave symmetry), the gauge of
  *    alpha = 0, bad orders.
  * The comparison with time histories is tests/verify/test_hb_th.c.
@@ -29,10 +31,11 @@
 #define NMAX (NS * NCMAX)
 
 static int failures, cases, skipped_kb;
-static double worst[6];
-static const char *const worst_name[6] = {
+#define NWORST 7
+static double worst[NWORST];
+static const char *const worst_name[NWORST] = {
     "H=1 vs KB", "full system per harmonic", "J vs FD", "dR/dOmega vs FD",
-    "odd vs full", "gauge neutrality"};
+    "odd vs full", "gauge neutrality", "element top vs sampled"};
 
 static void record(int k, double err, double tol, const char *model, const char *where)
 {
@@ -171,6 +174,41 @@ static void fd_check(ssi_hb *s, double w, const ssi_real *X, const char *model,
     }
 }
 
+/* ssi_hb_element_top at the solution X of s against the same ratio
+ * computed another way: the element's coefficients evaluated on 8192
+ * angles for its half range (not the event search's dmax, dmin), the
+ * band k = H - H/4 .. H by hand.  The sampled extrema err by about
+ * (pi/8192)^2 D2/2 (D2 = sum k^2 |c_k|), below 1e-5 of the half range at
+ * H = 5 here. */
+static void check_element_top(ssi_hb *s, const ssi_real *X, const char *model, const char *at)
+{
+    ssi_real c[NCMAX];
+    int e, i, k;
+
+    for (e = 0; e < s->m->base.ne; e++) {
+        double lo = INFINITY, hi = -INFINITY, top = 0.0, ref, got;
+
+        ssi_hb_element_coefs(s, X, e, c);
+        for (i = 0; i < 8192; i++) {
+            ssi_real d;
+
+            ssi_hb_eval(s->H, c, (ssi_real)(2.0 * SSI_PI * i / 8192.0), &d, NULL);
+            lo = fmin(lo, (double)d);
+            hi = fmax(hi, (double)d);
+        }
+        for (k = s->H - s->H / 4; k <= s->H; k++)
+            top = fmax(top, hypot((double)c[2 * k - 1], (double)c[2 * k]));
+        ref = hi > lo ? top / (0.5 * (hi - lo)) : 0.0;
+        got = (double)ssi_hb_element_top(s, X, e);
+        record(6, fabs(got - ref) / fmax(ref, 1e-300), 1e-4, model, at);
+    }
+    record(6, ssi_hb_element_top(s, X, s->m->base.ne) == 0.0 &&
+                      ssi_hb_element_top(s, X, -1) == 0.0 && ssi_hb_element_top(0, X, 0) == 0.0
+                  ? 0.0
+                  : 1.0,
+           1e-4, model, "element top: bad arguments give 0");
+}
+
 static void check_omega(const ssi_dmodel *m, const ssi_real *p, double w, const char *where)
 {
     ssi_hb s;
@@ -224,10 +262,18 @@ static void check_omega(const ssi_dmodel *m, const ssi_real *p, double w, const 
     /* the full nf-DOF solve at k omega is conditioned like the soil
      * (up to ~1e5 for soft soils): rounding there reaches ~1e-10 */
     record(1, full_check(&s, &f, w, X), 1e-8, m->base.name, at);
+    /* the elements' states of the last residual are X's (full_check
+     * evaluates it there) */
+    ssi_hb_residual(&s, w, X, s.R, 0, 0);
+    check_element_top(&s, X, m->base.name, at);
     fd_check(&s, w, X, m->base.name, at);
     /* a perturbed, non-solution point with every harmonic present */
     for (i = 0; i < m->ns * s.nc; i++)
         Y[i] = X[i] + 0.05 * zs * tu_uniform(&rng_, -1.0, 1.0);
+    /* there the even harmonics are not 0 (at a half-wave-symmetric X they
+     * are), so the band holds two nonzero ones */
+    ssi_hb_residual(&s, w, Y, s.R, 0, 0);
+    check_element_top(&s, Y, m->base.name, at);
     fd_check(&s, w, Y, m->base.name, at);
 }
 
@@ -444,7 +490,7 @@ int main(void)
     check_gauge();
     check_bad();
     test_lu_factor();
-    for (k = 0; k < 6; k++)
+    for (k = 0; k < NWORST; k++)
         printf("  worst err/tol %-26s %.3g\n", worst_name[k], worst[k]);
     printf("%d cases (%d skipped: no KB solution from the elastic guess), %d failures\n", cases,
            skipped_kb, failures);

@@ -439,7 +439,7 @@ ssi_real ssi_hb_element_top(const ssi_hb *s, const ssi_real *X, int e)
     ssi_real c[SSI_HB_NC(SSI_HB_H_MAX)], top = SSI_C(0.0), half;
     int k;
 
-    if (s->H < 2)
+    if (s == 0 || X == 0 || e < 0 || e >= s->m->base.ne || s->H < 2)
         return SSI_C(0.0);
     half = SSI_C(0.5) * (s->info[e].dmax - s->info[e].dmin);
     if (!(half > SSI_C(0.0)))

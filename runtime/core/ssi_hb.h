@@ -166,7 +166,8 @@ ssi_real ssi_hb_top_harmonic(const ssi_hb *s, const ssi_real *X);
  * the element's half range (dmax - dmin)/2 (0 for H = 1 or an element at
  * rest).  A band, not harmonic H alone: near a mode the content is not
  * monotonic in k, and a dip at H would hide the harmonics above it.
- * Reads s->info[e], so call it after ssi_hb_residual at X. */
+ * Reads s->info[e], so call it after ssi_hb_residual at X; 0 for a NULL
+ * argument or an e out of range. */
 ssi_real ssi_hb_element_top(const ssi_hb *s, const ssi_real *X, int e);
 
 /* Element e's deformation coefficients (nc) at X. */
