@@ -12,6 +12,7 @@
 
 #include "commands.h"
 #include "declared_cli.h"
+#include "hb_point.h"
 #include "ssi_declared.h"
 #include "options.h"
 #include "output.h"
@@ -94,12 +95,23 @@ static void usage_main(FILE *fp)
 
 static void usage_omega_cmd(const subcommand *sc, FILE *fp)
 {
-    fprintf(fp, "Usage: ssi %s --omega W [model options]\n%s.\n\n", sc->name,
+    fprintf(fp, "Usage: ssi %s --omega W%s [model options]\n%s.\n\n", sc->name,
+            strcmp(sc->name, "solve") == 0 ? " [--harmonics H [--odd] [--harmonics-out FILE]]" : "",
             sc->summary);
     fputs("Options:\n"
           "  --omega W                   frequency ratio w/w_x, in (0, inf); "
-          "required\n"
-          "  -h, --help                  print this help and exit\n", fp);
+          "required\n", fp);
+    if (strcmp(sc->name, "solve") == 0)
+        fputs("  --harmonics H               harmonic balance with harmonics 0..H of the\n"
+              "                              variant's declared model, from its KB solution:\n"
+              "                              first harmonics, true peaks, means, truncation\n"
+              "                              indicators, Floquet verdict (columns in\n"
+              "                              docs/harmonic-balance.md, \"Commands\"); integer\n"
+              "                              in [1, " SSI_HB_H_MAX_S "], 1 = KB\n"
+              "  --odd                       with --harmonics: odd harmonics only\n"
+              "  --harmonics-out FILE        with --harmonics: the harmonic content as CSV\n",
+              fp);
+    fputs("  -h, --help                  print this help and exit\n", fp);
     ssi_opt_model_usage(fp);
 }
 
