@@ -323,9 +323,7 @@ int ssi_cmd_spectrum(int argc, char **argv)
         return a.allow_partial ? SSI_EXIT_OK : SSI_EXIT_NOCONV;
     }
     if (w.hb != NULL && hb.truncated > 0)
-        ssi_opt_error("spectrum: warning: at %d of %d points the top harmonic (top_harmonic, "
-                      "or an element's, top_peak) is above %g: raise --harmonics",
-                      hb.truncated, sum.points, SSI_HB_TOP_WARN);
+        ssi_hb_warn_truncation("spectrum", hb.truncated, sum.points, "points");
     return SSI_EXIT_OK;
 }
 
@@ -428,7 +426,7 @@ int ssi_cmd_peak(int argc, char **argv)
                 put_num(out.fp, top, 0);
                 put_num(out.fp, tpk, 0);
                 fprintf(out.fp, ",%d", hb_failed);
-                ntrunc += top > SSI_HB_TOP_WARN || tpk > SSI_HB_TOP_WARN;
+                ntrunc += ssi_hb_truncated(top, tpk);
             }
         } else {
             if (rc == SSI_SUCCESS)
@@ -446,9 +444,7 @@ int ssi_cmd_peak(int argc, char **argv)
     if (ssi_out_commit(&out) != 0)
         return SSI_EXIT_FAILURE;
     if (ntrunc > 0)
-        ssi_opt_error("peak: warning: in %d of %ld rows a truncation indicator at the maxima "
-                      "(top_harmonic or top_peak) is above %g: raise --harmonics",
-                      ntrunc, nval, SSI_HB_TOP_WARN);
+        ssi_hb_warn_truncation("peak", ntrunc, nval, "rows");
     if (nfail > 0) {
         ssi_opt_error("peak: %d of %ld values did not converge (first: %s)",
                       nfail, nval, ssi_status_name(first_fail));

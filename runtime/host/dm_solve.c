@@ -164,7 +164,7 @@ int ssi_dm_peak_row(FILE *fp, const ssi_dmodel *m, const ssi_real *p, const ssi_
         rc = SSI_ENONFINITE;
     fprintf(fp, ",%s\n", ssi_status_name(rc));
     if (truncated != NULL)
-        *truncated = ok && (top > SSI_HB_TOP_WARN || tpk > SSI_HB_TOP_WARN);
+        *truncated = ok && ssi_hb_truncated(top, tpk);
     return rc;
 }
 
@@ -206,8 +206,7 @@ int ssi_dm_cmd_peak(const char *name, int argc, char **argv)
     ssi_dm_peak_header(stdout, m, (int)a.harmonics);
     rc = ssi_dm_peak_row(stdout, m, p, &so, (int)a.harmonics, a.odd, &trunc);
     if (trunc)
-        ssi_opt_error("peak: warning: a truncation indicator at the maxima (top_harmonic or "
-                      "top_peak) is above %g: raise --harmonics", SSI_HB_TOP_WARN);
+        ssi_hb_warn_truncation("peak", 1, 1, "rows");
     if (rc == SSI_SUCCESS)
         return SSI_EXIT_OK;
     ssi_opt_error("peak: %s: %s", ssi_status_name(rc), ssi_strerror(rc));

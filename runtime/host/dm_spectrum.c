@@ -272,8 +272,7 @@ static int cont_spectrum(const ssi_dmodel *m, const ssi_real *p, const ds_args *
         return a->allow_partial ? SSI_EXIT_OK : SSI_EXIT_NOCONV;
     }
     if (c.hb != NULL && hb.truncated > 0)
-        ssi_opt_error("spectrum: warning: at %d of %d points the top harmonic (top_harmonic, "
-                      "or an element's, top_peak) is above %g: raise --harmonics", hb.truncated, sum.points, SSI_HB_TOP_WARN);
+        ssi_hb_warn_truncation("spectrum", hb.truncated, sum.points, "points");
     return SSI_EXIT_OK;
 }
 

@@ -184,9 +184,21 @@ int ssi_hb_observe(ssi_hb *s, double omega, const ssi_real *X, double *q, double
     return st;
 }
 
+int ssi_hb_truncated(double top, double top_peak)
+{
+    return top > SSI_HB_TOP_WARN || top_peak > SSI_HB_TOP_WARN;
+}
+
 int ssi_hb_point_truncated(const ssi_hb_point *r)
 {
-    return r->top > SSI_HB_TOP_WARN || r->top_peak > SSI_HB_TOP_WARN;
+    return ssi_hb_truncated(r->top, r->top_peak);
+}
+
+void ssi_hb_warn_truncation(const char *cmd, long n, long of, const char *unit)
+{
+    ssi_opt_error("%s: warning: at %ld of %ld %s a truncation indicator (top_harmonic, or an "
+                  "element's top_peak) is above %g: raise --harmonics",
+                  cmd, n, of, unit, SSI_HB_TOP_WARN);
 }
 
 static int named_like_peak(const ssi_dmodel *m, const char *name)

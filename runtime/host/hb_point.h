@@ -98,9 +98,13 @@ int ssi_hb_observe(ssi_hb *s, double omega, const ssi_real *X, double *q, double
  * docs/harmonic-balance.md, "Gauge and history-dependent peaks"). */
 int ssi_hb_history_dependent(const ssi_hb *s, int e);
 
-/* Whether r's truncation indicators call for a higher H: top_harmonic or
- * top_peak above SSI_HB_TOP_WARN. */
+/* Whether truncation indicators call for a higher H: top_harmonic or
+ * top_peak above SSI_HB_TOP_WARN; for r's own, ssi_hb_point_truncated. */
+int ssi_hb_truncated(double top, double top_peak);
 int ssi_hb_point_truncated(const ssi_hb_point *r);
+/* The warning line of cmd where n of its `of` points or rows (unit) are
+ * ssi_hb_truncated. */
+void ssi_hb_warn_truncation(const char *cmd, long n, long of, const char *unit);
 
 /* CSV: "omega,<named outputs>,mu1..,mean1..,top_harmonic,status,stable,
  * floquet_rho,residual,neutral,history_dependent,top_peak,warning" (a
