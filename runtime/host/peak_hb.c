@@ -59,11 +59,17 @@ typedef struct refine {
     int evals;
 } refine;
 
-/* HB true peak of element e at omega in [a, b]: the KB start polished at
- * omega from the ends' interpolation, with the point's top_harmonic and
- * the element's top_peak.  NAN when a solve fails. */
-static double mu_at(refine *x, double omega, double *top, double *tpk)
+/* One trial of the golden section: element e's true peak at omega, the
+ * point's top_harmonic and the element's top_peak there. */
+typedef struct trial {
+    double omega, mu, top, tpk;
+} trial;
+
+/* The trial at omega in [a, b]: the KB start polished at omega from the
+ * ends' interpolation.  mu NAN when a solve fails. */
+static trial mu_at(refine *x, double omega)
 {
+    trial tr = {omega, NAN, NAN, NAN};
     ssi_real z[SSI_NZ_MAX];
     ssi_cont_point pt;
     ssi_hb_point r;
@@ -74,13 +80,14 @@ static double mu_at(refine *x, double omega, double *top, double *tpk)
         z[i] = (ssi_real)((1.0 - t) * (double)x->a->z[i] + t * (double)x->b->z[i]);
     if (ssi_cont_point_fixed(x->km, x->kp, &x->o->cont, (ssi_real)omega, z, 1, &pt) !=
         SSI_SUCCESS)
-        return NAN;
+        return tr;
     x->evals++;
     if (ssi_hb_point_peaks(x->w, x->m, x->p, omega, pt.z, x->H, x->odd, &r) != SSI_SUCCESS)
-        return NAN;
-    *top = r.top;
-    *tpk = r.top_el[x->e];
-    return r.mu[x->e];
+        return tr;
+    tr.mu = r.mu[x->e];
+    tr.top = r.top;
+    tr.tpk = r.top_el[x->e];
+    return tr;
 }
 
 int ssi_peak_hb_ductility(const ssi_model *km, const ssi_real *kp, const ssi_dmodel *m,
@@ -149,7 +156,9 @@ int ssi_peak_hb_ductility(const ssi_model *km, const ssi_real *kp, const ssi_dmo
         for (side = -1; !out->at_end[e] && side <= 1; side += 2) {
             const kb_pt *q = &c.pt[imax + side];
             refine x;
-            double lo, hi, x1, x2, f1, f2, t1 = NAN, t2 = NAN, p1 = NAN, p2 = NAN;
+            double lo, hi;
+            trial t1, t2;
+            int k;
 
             if (!q->ok || q->branch != c.pt[imax].branch || q->omega == c.pt[imax].omega)
                 continue;
@@ -168,42 +177,30 @@ int ssi_peak_hb_ductility(const ssi_model *km, const ssi_real *kp, const ssi_dmo
             x.evals = 0;
             lo = fmin(q->omega, c.pt[imax].omega);
             hi = fmax(q->omega, c.pt[imax].omega);
-            x1 = hi - gr * (hi - lo);
-            x2 = lo + gr * (hi - lo);
-            f1 = mu_at(&x, x1, &t1, &p1);
-            f2 = mu_at(&x, x2, &t2, &p2);
-            while (isfinite(f1) && isfinite(f2) &&
+            t1 = mu_at(&x, hi - gr * (hi - lo));
+            t2 = mu_at(&x, lo + gr * (hi - lo));
+            while (isfinite(t1.mu) && isfinite(t2.mu) &&
                    hi - lo > SSI_PEAK_HB_OMEGA_TOL * (1.0 + hi)) {
-                if (f1 >= f2) {
-                    hi = x2;
-                    x2 = x1;
-                    f2 = f1;
+                if (t1.mu >= t2.mu) {
+                    hi = t2.omega;
                     t2 = t1;
-                    p2 = p1;
-                    x1 = hi - gr * (hi - lo);
-                    f1 = mu_at(&x, x1, &t1, &p1);
+                    t1 = mu_at(&x, hi - gr * (hi - lo));
                 } else {
-                    lo = x1;
-                    x1 = x2;
-                    f1 = f2;
+                    lo = t1.omega;
                     t1 = t2;
-                    p1 = p2;
-                    x2 = lo + gr * (hi - lo);
-                    f2 = mu_at(&x, x2, &t2, &p2);
+                    t2 = mu_at(&x, lo + gr * (hi - lo));
                 }
             }
             out->evals += x.evals;
-            if (isfinite(f1) && f1 > out->mu[e]) {
-                out->mu[e] = f1;
-                out->omega[e] = x1;
-                out->top[e] = t1;
-                out->top_peak[e] = p1;
-            }
-            if (isfinite(f2) && f2 > out->mu[e]) {
-                out->mu[e] = f2;
-                out->omega[e] = x2;
-                out->top[e] = t2;
-                out->top_peak[e] = p2;
+            for (k = 0; k < 2; k++) {
+                const trial *t = k ? &t2 : &t1;
+
+                if (isfinite(t->mu) && t->mu > out->mu[e]) {
+                    out->mu[e] = t->mu;
+                    out->omega[e] = t->omega;
+                    out->top[e] = t->top;
+                    out->top_peak[e] = t->tpk;
+                }
             }
         }
     }
