@@ -15,6 +15,8 @@
 #define BHB_FTOL 1e-10
 #define BHB_MAX_ITER 60
 #define BHB_NX (SSI_HB_NS_MAX * SSI_HB_NC(SSI_HB_H_MAX))
+/* Rounds that time the time history (~0.3 s each at the default 8 points). */
+#define BHB_TH_ROUNDS 11
 
 const char *const ssi_bench_hb_names[BHB_COUNT] = {
     "ssi-hb-7",      "ssi-hb-15", "ssi-hb-31",   "ssi-hb-15-odd",
@@ -87,16 +89,17 @@ void ssi_bench_hb_run(const ssi_bench_hb_model *bm, const double *omega, const d
                       double (*clock)(void), ssi_bench_hb *out)
 {
     const ssi_dmodel *dm = bm->dm;
-    double *times = NULL, *thq = NULL, *thpk = NULL;
+    double *times = NULL, *thq = NULL, *thpk = NULL, ratio[BHB_TH_ROUNDS];
     ssi_real *buf = NULL, X[BHB_NX];
     long *hidx = NULL, *tidx = NULL, nh, nt, i, len;
-    int c, r, nq, ne, nz, rep_th = repeats < 3 ? repeats : 3;
+    int c, r, nq, ne, nz, rep_th = 0;
     ssi_hb s;
     ssi_th_opts o;
 
     memset(out, 0, sizeof *out);
     for (c = 0; c < BHB_COUNT; c++)
-        out->row[c].max_dev_th = NAN;
+        out->row[c].max_dev_th = out->row[c].th_ratio = out->row[c].th_ratio_min =
+            out->row[c].th_ratio_max = NAN;
     out->jac_us_analytic = out->jac_us_fd = NAN;
     if (dm == NULL) {
         out->why = bm->why;
@@ -113,7 +116,7 @@ void ssi_bench_hb_run(const ssi_bench_hb_model *bm, const double *omega, const d
     buf = malloc(sizeof *buf * (size_t)len);
     hidx = malloc(sizeof *hidx * (size_t)(hb_points + 1));
     tidx = malloc(sizeof *tidx * (size_t)(th_points + 1));
-    times = malloc(sizeof *times * (size_t)(repeats + 1));
+    times = malloc(sizeof *times * (size_t)BHB_COUNT * (size_t)(repeats + 1));
     thq = malloc(sizeof *thq * (size_t)nq * (size_t)(th_points + 1));
     /* per point: each element's true peak, then its half range */
     thpk = malloc(sizeof *thpk * (size_t)(ne > 0 ? 2 * ne : 1) * (size_t)(th_points + 1));
@@ -124,17 +127,23 @@ void ssi_bench_hb_run(const ssi_bench_hb_model *bm, const double *omega, const d
     nh = pick(kb_ok, npts, hb_points, hidx);
     nt = pick(kb_ok, npts, th_points, tidx);
     ssi_th_opts_default(&o);
+    if (wanted[BHB_TH] && bm->th != NULL)
+        rep_th = repeats < BHB_TH_ROUNDS ? repeats : BHB_TH_ROUNDS;
 
-    /* the time history first: its points are the accuracy reference */
-    if (wanted[BHB_TH] && bm->th != NULL) {
-        ssi_bench_hb_row *row = &out->row[BHB_TH];
-
-        row->available = 1;
-        row->points = nt;
-        for (r = 0; r < rep_th; r++) {
+    /* Round-robin: round r times one repeat of the time history (the first
+     * BHB_TH_ROUNDS rounds) and then one of every HB contender, so that a
+     * slow phase of the machine hits both sides of a ratio alike; each
+     * contender's ratio to the time history is the median over the rounds
+     * of the ratio within the round.  The time history's values at its
+     * points (the accuracy reference) come from its first round. */
+    for (r = 0; r < repeats; r++) {
+        if (r < rep_th) {
+            ssi_bench_hb_row *row = &out->row[BHB_TH];
             double t0 = clock();
             long conv = 0;
 
+            row->available = 1;
+            row->points = nt;
             for (i = 0; i < nt; i++) {
                 ssi_real zk[SSI_NZ_MAX];
                 ssi_th_result tr;
@@ -149,6 +158,9 @@ void ssi_bench_hb_run(const ssi_bench_hb_model *bm, const double *omega, const d
                     continue;
                 }
                 conv++;
+                row->iters_per_point += (double)tr.cycles;
+                if (r > 0)
+                    continue;
                 for (j = 0; j < nq / 2; j++) {
                     thq[nq * i + 2 * j] = tr.qr[j];
                     thq[nq * i + 2 * j + 1] = tr.qi[j];
@@ -157,37 +169,55 @@ void ssi_bench_hb_run(const ssi_bench_hb_model *bm, const double *omega, const d
                     thpk[2 * ne * i + j] = tr.peak[j];
                     thpk[2 * ne * i + ne + j] = tr.half[j];
                 }
-                row->iters_per_point += (double)tr.cycles;
             }
-            times[r] = (clock() - t0) * 1e6 / (double)(nt > 0 ? nt : 1);
+            times[BHB_TH * repeats + r] = (clock() - t0) * 1e6 / (double)(nt > 0 ? nt : 1);
             row->converged = conv;
         }
-        row->iters_per_point /= (double)(rep_th * (nt > 0 ? nt : 1));
-        spread(row, times, rep_th);
-    }
-    for (c = 0; c < BHB_NHB; c++) {
-        ssi_bench_hb_row *row = &out->row[c];
-        const int H = bhb_order[c], odd = bhb_odd[c];
-
-        if (!wanted[c] || H > SSI_HB_H_MAX)
-            continue;
-        row->available = 1;
-        row->points = nh;
-        for (r = 0; r < repeats; r++) {
-            double t0 = clock();
+        for (c = 0; c < BHB_NHB; c++) {
+            ssi_bench_hb_row *row = &out->row[c];
+            const int H = bhb_order[c], odd = bhb_odd[c];
+            double t0;
             long conv = 0, iters = 0;
 
+            if (!wanted[c] || H > SSI_HB_H_MAX)
+                continue;
+            row->available = 1;
+            row->points = nh;
+            t0 = clock();
             for (i = 0; i < nh; i++) {
                 if (hb_point(&s, bm, buf, len, H, odd, omega[hidx[i]], kb + nz * hidx[i], X) ==
                     SSI_SUCCESS)
                     conv++;
                 iters += s.iters;
             }
-            times[r] = (clock() - t0) * 1e6 / (double)(nh > 0 ? nh : 1);
+            times[c * repeats + r] = (clock() - t0) * 1e6 / (double)(nh > 0 ? nh : 1);
             row->converged = conv;
             row->iters_per_point = (double)iters / (double)(nh > 0 ? nh : 1);
         }
-        spread(row, times, repeats);
+    }
+    if (rep_th > 0) {
+        ssi_bench_hb_row *row = &out->row[BHB_TH];
+
+        row->iters_per_point /= (double)(rep_th * (nt > 0 ? nt : 1));
+        for (c = 0; c < BHB_NHB; c++) {
+            if (!out->row[c].available)
+                continue;
+            for (r = 0; r < rep_th; r++)
+                ratio[r] = times[BHB_TH * repeats + r] / times[c * repeats + r];
+            qsort(ratio, (size_t)rep_th, sizeof *ratio, cmp_double);
+            out->row[c].th_ratio = ratio[rep_th / 2];
+            out->row[c].th_ratio_min = ratio[0];
+            out->row[c].th_ratio_max = ratio[rep_th - 1];
+        }
+        spread(row, times + BHB_TH * repeats, rep_th);
+    }
+    for (c = 0; c < BHB_NHB; c++) {
+        ssi_bench_hb_row *row = &out->row[c];
+        const int H = bhb_order[c], odd = bhb_odd[c];
+
+        if (!row->available)
+            continue;
+        spread(row, times + c * repeats, repeats);
         /* accuracy at the time-history points (untimed) */
         if (out->row[BHB_TH].available) {
             double dev = 0.0, q[2 * (SSI_HB_NS_MAX + SSI_HB_NE_MAX)], pk[SSI_HB_NE_MAX];
@@ -272,8 +302,8 @@ void ssi_bench_hb_table(FILE *fp, const ssi_bench_hb *r)
         fprintf(fp, "  not run: %s\n", r->why);
         return;
     }
-    fprintf(fp, "%-17s %8s %10s %10s %10s %9s %10s %12s\n", "contender", "points", "us/point",
-            "min", "max", "iters", "vs TH", "TH/this");
+    fprintf(fp, "%-17s %8s %10s %10s %10s %9s %10s %12s %12s\n", "contender", "points",
+            "us/point", "min", "max", "iters", "vs TH", "TH/this", "min..max");
     for (c = 0; c < BHB_COUNT; c++) {
         const ssi_bench_hb_row *w = &r->row[c];
 
@@ -287,8 +317,11 @@ void ssi_bench_hb_table(FILE *fp, const ssi_bench_hb *r)
         cell(fp, w->us_max, 11, "%*.1f");
         cell(fp, w->iters_per_point, 10, "%*.2f");
         cell(fp, w->max_dev_th, 11, "%*.2e");
-        cell(fp, c != BHB_TH && th->available ? th->us_per_point / w->us_per_point : NAN, 13,
-             "%*.0f");
+        cell(fp, c != BHB_TH && th->available ? w->th_ratio : NAN, 13, "%*.0f");
+        if (c != BHB_TH && th->available && isfinite(w->th_ratio))
+            fprintf(fp, " %5.0f..%-5.0f", w->th_ratio_min, w->th_ratio_max);
+        else
+            fprintf(fp, " %12s", "-");
         fprintf(fp, "  %s\n", ssi_bench_hb_help[c]);
     }
     if (isfinite(r->jac_us_analytic))
@@ -296,7 +329,10 @@ void ssi_bench_hb_table(FILE *fp, const ssi_bench_hb *r)
                     "(%.1fx)\n", r->jac_H, r->jac_us_analytic, r->jac_us_fd,
                 r->jac_us_fd / r->jac_us_analytic);
     fputs("(iters: Newton iterations; cycles integrated for time-history.  vs TH: max\n"
-          " relative deviation of first harmonics and true peaks from the time history.)\n", fp);
+          " relative deviation of first harmonics and true peaks from the time history.\n"
+          " TH/this: median over the rounds of the time history's time over this one's in\n"
+          " the same round; the repeats go round-robin, the time history in the first\n"
+          " rounds.)\n", fp);
 }
 
 static void jnum(FILE *fp, double x)
@@ -329,6 +365,12 @@ void ssi_bench_hb_json(FILE *fp, const ssi_bench_hb *r)
         jnum(fp, on ? w->iters_per_point : NAN);
         fputs(", \"max_deviation_from_time_history\": ", fp);
         jnum(fp, on ? w->max_dev_th : NAN);
+        fputs(", \"time_history_ratio\": ", fp);
+        jnum(fp, on ? w->th_ratio : NAN);
+        fputs(", \"time_history_ratio_min\": ", fp);
+        jnum(fp, on ? w->th_ratio_min : NAN);
+        fputs(", \"time_history_ratio_max\": ", fp);
+        jnum(fp, on ? w->th_ratio_max : NAN);
         fputs("}", fp);
     }
     fputs("],\n  \"jacobian\": {\"H\": ", fp);

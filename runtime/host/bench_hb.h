@@ -28,6 +28,9 @@ typedef struct ssi_bench_hb_row {
     double max_dev_th;    /* HB: max relative deviation from the time
                              history at the time-history points (first
                              harmonics and peaks); NAN where not measured */
+    double th_ratio, th_ratio_min, th_ratio_max; /* HB: the time history's
+                             time over this one's, median and spread over
+                             the rounds that time both; NAN otherwise       */
 } ssi_bench_hb_row;
 
 typedef struct ssi_bench_hb {
@@ -55,7 +58,7 @@ typedef struct ssi_bench_hb_model {
 /* The contenders on the sweep omega[npts] with the KB solutions
  * kb[npts x nz] (kb_ok[i] set where converged): HB on hb_points of them,
  * the time history on th_points, each timed repeats times (the time
- * history at most 3) with clock() the benchmark's clock.  The accuracy
+ * history at most 11) round-robin with clock() the benchmark's clock.  The accuracy
  * "vs TH" is over every structure DOF's and element's first harmonic and
  * every element's peak, or its half range where the peak is history-dependent
  * (ssi_hb_observe).  wanted[BHB_COUNT] selects. */

@@ -48,12 +48,19 @@ assert [c["name"] for c in hb["contenders"]] == ["ssi-hb-7", "ssi-hb-15", "ssi-h
                                                  "ssi-hb-47", "time-history"], hb
 for c in hb["contenders"]:
     assert set(c) == {"name", "points", "us_per_point", "us_per_point_min", "us_per_point_max",
-                      "iterations_per_point", "max_deviation_from_time_history"}, c
+                      "iterations_per_point", "max_deviation_from_time_history",
+                      "time_history_ratio", "time_history_ratio_min",
+                      "time_history_ratio_max"}, c
     assert c["us_per_point_min"] <= c["us_per_point"] <= c["us_per_point_max"], c
 th = hb["contenders"][6]
 assert th["points"] == 2 and th["max_deviation_from_time_history"] is None, th
+assert th["time_history_ratio"] is None, th
 for c in hb["contenders"][:6]:
     assert c["points"] == 20 and c["us_per_point"] < th["us_per_point"], c
+    # the paired ratio (median over the rounds of TH time / HB time in the
+    # same round) lies within its spread and says HB is the faster
+    assert (1 < c["time_history_ratio_min"] <= c["time_history_ratio"]
+            <= c["time_history_ratio_max"]), c
     # H = 7 still errs by several per cent in the superharmonic region
     assert c["max_deviation_from_time_history"] < (0.3 if c["name"] == "ssi-hb-7" else 0.01), c
 assert hb["jacobian"]["H"] == 15, hb
