@@ -720,14 +720,16 @@ static void test_halfwave(tu_rng *r)
 /* ssi_hb_bilinear_jac from what ssi_hb_bilinear_keep kept of an F-only
  * call, with the workspace used by another call in between, equals the dF
  * of a call that asks for it, bit for bit, on yielding and elastic
- * elements of every order and slope; a changed c, H or alpha, nothing kept,
- * and a period of more than SSI_HB_KEEP_MAX pieces are refused. */
+ * elements of every order and slope; with odd = 1, column 0 and the odd
+ * block bit for bit and, on a yielding element, 0 elsewhere; a changed c,
+ * H or alpha, nothing kept, and a period of more than SSI_HB_KEEP_MAX
+ * pieces are refused. */
 static void test_jac_pieces(tu_rng *r)
 {
-    static double dF1[NMAX * NMAX], dF2[NMAX * NMAX];
+    static double dF1[NMAX * NMAX], dF2[NMAX * NMAX], dF3[NMAX * NMAX];
     static ssi_hb_elem_kept kp;
     double c[NMAX], F1[NMAX], F2[NMAX], bad[3] = {0.0, 1.0, 0.0};
-    int k, i, same = 1, ok = 1, nyield = 0;
+    int k, i, j, same = 1, same_odd = 1, ok = 1, nyield = 0;
     double slope_err = 0.0;
 
     for (k = 0; k < 60; k++) {
@@ -747,7 +749,18 @@ static void test_jac_pieces(tu_rng *r)
         ok &= ssi_hb_bilinear_keep(&ws, &kp) == 1;
         /* the workspace may serve another element in between */
         call(H, c, 1.0 - 0.5 * al, F2, NULL, NULL);
-        ok &= ssi_hb_bilinear_jac(H, c, al, &kp, dF2, &ws) == SSI_SUCCESS;
+        ok &= ssi_hb_bilinear_jac(H, c, al, &kp, 0, dF2, &ws) == SSI_SUCCESS;
+        for (i = 0; i < n * n; i++)
+            dF3[i] = -1.0;
+        ok &= ssi_hb_bilinear_jac(H, c, al, &kp, 1, dF3, &ws) == SSI_SUCCESS;
+        for (i = 0; i < n; i++)
+            for (j = 0; j < n; j++) {
+                /* coefficient i is of harmonic (i + 1)/2 */
+                const int kept = j == 0 || (((i + 1) / 2) % 2 == 1 && ((j + 1) / 2) % 2 == 1);
+                const double want = kept || !info.yielding ? dF1[i * n + j] : 0.0;
+
+                same_odd &= memcmp(&dF3[i * n + j], &want, sizeof want) == 0;
+            }
         call(H, c, al, F2, NULL, NULL);
         /* column 0 of dF is the mean slope times e_0 */
         for (i = 0; i < n; i++)
@@ -755,11 +768,11 @@ static void test_jac_pieces(tu_rng *r)
         same &= memcmp(F1, F2, sizeof(double) * (size_t)n) == 0;
         same &= memcmp(dF1, dF2, sizeof(double) * (size_t)(n * n)) == 0;
         c[n - 1] += 1e-9;
-        ok &= ssi_hb_bilinear_jac(H, c, al, &kp, dF2, &ws) == SSI_EBADPARAM;
+        ok &= ssi_hb_bilinear_jac(H, c, al, &kp, 0, dF2, &ws) == SSI_EBADPARAM;
         c[n - 1] -= 1e-9;
-        ok &= ssi_hb_bilinear_jac(H, c, al * 0.5 + 0.25, &kp, dF2, &ws) == SSI_EBADPARAM;
+        ok &= ssi_hb_bilinear_jac(H, c, al * 0.5 + 0.25, &kp, 0, dF2, &ws) == SSI_EBADPARAM;
         if (H > 1)
-            ok &= ssi_hb_bilinear_jac(H - 1, c, al, &kp, dF2, &ws) == SSI_EBADPARAM;
+            ok &= ssi_hb_bilinear_jac(H - 1, c, al, &kp, 0, dF2, &ws) == SSI_EBADPARAM;
     }
     /* many yield loops: 5 cos theta + 2.5 cos 13 theta, H = 13 */
     for (i = 0; i < NMAX; i++)
@@ -771,9 +784,11 @@ static void test_jac_pieces(tu_rng *r)
     /* a failed call leaves no pieces to differentiate */
     ok &= ssi_hb_bilinear(1, bad, 2.0, F1, NULL, NULL, &ws) == SSI_EBADPARAM;
     ok &= ssi_hb_bilinear_keep(&ws, &kp) == 0 && kp.H == 0;
-    ok &= ssi_hb_bilinear_jac(1, bad, 2.0, &kp, dF2, &ws) == SSI_EBADPARAM;
-    ok &= ssi_hb_bilinear_jac(1, bad, 0.5, NULL, dF2, &ws) == SSI_EBADPARAM;
+    ok &= ssi_hb_bilinear_jac(1, bad, 2.0, &kp, 0, dF2, &ws) == SSI_EBADPARAM;
+    ok &= ssi_hb_bilinear_jac(1, bad, 0.5, NULL, 0, dF2, &ws) == SSI_EBADPARAM;
     check(same, "ssi_hb_bilinear_jac equals the dF of the call, bit for bit", 0.0, 0.0);
+    check(same_odd, "ssi_hb_bilinear_jac, odd block: column 0 and the odd block bit for bit, "
+                    "0 elsewhere when yielding", 0.0, 0.0);
     check(ok, "ssi_hb_bilinear_jac works after a call and refuses other c, H, alpha or no call", 0.0, 0.0);
     check(slope_err <= 1e-13, "dF[:, 0] = mean slope e_0", slope_err, 1e-13);
     ok &= ssi_hb_bilinear_mean_slope(NULL) == -1.0;

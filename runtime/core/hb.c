@@ -639,7 +639,7 @@ int ssi_hb_jacobian_last(ssi_hb *s, ssi_real *J, int sym)
 
         /* a period with more pieces than kept: locate its events again */
         st = s->kept[e].H == s->H
-                 ? ssi_hb_bilinear_jac(s->H, ce, s->lawp[e], &s->kept[e], dF, &s->ews)
+                 ? ssi_hb_bilinear_jac(s->H, ce, s->lawp[e], &s->kept[e], sym, dF, &s->ews)
                  : ssi_hb_bilinear(s->H, ce, s->lawp[e], s->T, dF, 0, &s->ews);
         if (st != SSI_SUCCESS)
             return st;

@@ -28,6 +28,8 @@
  * zeros of symmetric signals (cos k theta at multiples of pi/2k) do not
  * fall on sample points. */
 #define HB_GRID_OFF SSI_C(0.3819660112501051)
+/* Whether coefficient i (layout of ssi_hb_law.h) is of an odd harmonic. */
+#define HB_ODD_INDEX(i) ((((i) + 1) / 2) % 2 == 1)
 
 /* v = d, d', d'', d''' at theta (cos/sin k theta by rotation). */
 static void hb_eval4(int H, const ssi_real *c, ssi_real th, ssi_real *v)
@@ -415,12 +417,13 @@ static void hb_trig(int mm, ssi_real th, ssi_real *tr)
     }
 }
 
-/* F (and dF) from the pieces: the closed-form integrals of f phi_i piece
- * by piece (f = d - (1 - alpha) xp elastic, alpha d + (1 - alpha) s
- * yielding), as F = c - (1 - alpha) int_Y d phi_i/N_i + sum of the constant
- * parts; *xpm gets the mean offset. */
-static void hb_assemble(ssi_hb_elem_ws *ws, int H, const ssi_real *c,
-                        ssi_real alpha, ssi_real *F, ssi_real *dF, ssi_real *xpm)
+/* F and dF (each nullable) from the pieces: the closed-form integrals of
+ * f phi_i piece by piece (f = d - (1 - alpha) xp elastic, alpha d +
+ * (1 - alpha) s yielding), as F = c - (1 - alpha) int_Y d phi_i/N_i + sum of
+ * the constant parts; *xpm gets the mean offset.  odd: dF's column 0 and
+ * its odd rows' odd columns only, the rest left 0 (ssi_hb_bilinear_jac). */
+static void hb_assemble(ssi_hb_elem_ws *ws, int H, const ssi_real *c, ssi_real alpha,
+                        ssi_real *F, ssi_real *dF, int odd, ssi_real *xpm)
 {
     const int n = SSI_HB_NC(H), nseg = ws->nseg, h2 = 2 * H;
     const ssi_real om = SSI_C(1.0) - alpha, ipi = SSI_C(1.0) / SSI_PI;
@@ -430,8 +433,9 @@ static void hb_assemble(ssi_hb_elem_ws *ws, int H, const ssi_real *c,
     ssi_real len, e, sd, xpint = SSI_C(0.0), mf;
     int i, j, k, l, m, seg;
 
-    for (i = 0; i < n; i++)
-        F[i] = SSI_C(0.0);
+    if (F != 0)
+        for (i = 0; i < n; i++)
+            F[i] = SSI_C(0.0);
     if (dF != 0)
         for (i = 0; i < n * n; i++)
             dF[i] = SSI_C(0.0);
@@ -460,8 +464,18 @@ static void hb_assemble(ssi_hb_elem_ws *ws, int H, const ssi_real *c,
                 for (i = 0; i < n; i++) {
                     const ssi_real w = om * mu[i];
                     const int i0 = i * n;
-                    for (j = 0; j < n; j++)
-                        dF[i0 + j] -= w * phi[j];
+
+                    if (!odd) {
+                        for (j = 0; j < n; j++)
+                            dF[i0 + j] -= w * phi[j];
+                        continue;
+                    }
+                    dF[i0] -= w * phi[0];
+                    if (HB_ODD_INDEX(i))
+                        for (j = 1; j < n; j += 4) {
+                            dF[i0 + j] -= w * phi[j];
+                            dF[i0 + j + 1] -= w * phi[j + 1];
+                        }
                 }
             }
         } else {
@@ -478,8 +492,9 @@ static void hb_assemble(ssi_hb_elem_ws *ws, int H, const ssi_real *c,
                 ys[m] += (ta[im - 1] - tb[im - 1]) / (ssi_real)m;
             }
         }
-        for (i = 0; i < n; i++)
-            F[i] += e * mu[i];
+        if (F != 0)
+            for (i = 0; i < n; i++)
+                F[i] += e * mu[i];
         sw = ta;
         ta = tb;
         tb = sw;
@@ -497,21 +512,26 @@ static void hb_assemble(ssi_hb_elem_ws *ws, int H, const ssi_real *c,
         const ssi_real wc = om / (k == 0 ? HB_TWO_PI : SSI_PI), wsn = om / SSI_PI;
         const ssi_real *yck = yc + k, *ysk = ys + k;
         const int r0 = rc * n, s0 = rs * n;
-        ssi_real accc = yck[0] * c[0], accs = ysk[0] * c[0];
+        /* odd: an even row takes column 0 alone, an odd one the odd l */
+        const int l1 = odd && k % 2 == 0 ? H + 1 : 1, dl = odd ? 2 : 1;
 
-        for (l = 1; l <= H; l++) {
-            const int il = 2 * l - 1;
-            const ssi_real cm = yck[-l], cp = yck[l], sm = ysk[-l], sp = ysk[l];
-            accc += SSI_C(0.5) * ((cm + cp) * c[il] + (sp - sm) * c[il + 1]);
-            accs += SSI_C(0.5) * ((sp + sm) * c[il] + (cm - cp) * c[il + 1]);
+        if (F != 0) {
+            ssi_real accc = yck[0] * c[0], accs = ysk[0] * c[0];
+
+            for (l = 1; l <= H; l++) {
+                const int il = 2 * l - 1;
+                const ssi_real cm = yck[-l], cp = yck[l], sm = ysk[-l], sp = ysk[l];
+                accc += SSI_C(0.5) * ((cm + cp) * c[il] + (sp - sm) * c[il + 1]);
+                accs += SSI_C(0.5) * ((sp + sm) * c[il] + (cm - cp) * c[il + 1]);
+            }
+            F[rc] += c[rc] - wc * accc;
+            if (k > 0)
+                F[rs] += c[rs] - wsn * accs;
         }
-        F[rc] += c[rc] - wc * accc;
-        if (k > 0)
-            F[rs] += c[rs] - wsn * accs;
         if (dF == 0)
             continue;
         dF[r0] -= wc * yck[0];
-        for (l = 1; l <= H; l++) {
+        for (l = l1; l <= H; l += dl) {
             const int il = 2 * l - 1;
             dF[r0 + il] -= SSI_C(0.5) * wc * (yck[-l] + yck[l]);
             dF[r0 + il + 1] -= SSI_C(0.5) * wc * (ysk[l] - ysk[-l]);
@@ -519,7 +539,7 @@ static void hb_assemble(ssi_hb_elem_ws *ws, int H, const ssi_real *c,
         if (k == 0)
             continue;
         dF[s0] -= wsn * ysk[0];
-        for (l = 1; l <= H; l++) {
+        for (l = l1; l <= H; l += dl) {
             const int il = 2 * l - 1;
             dF[s0 + il] -= SSI_C(0.5) * wsn * (ysk[l] + ysk[-l]);
             dF[s0 + il + 1] -= SSI_C(0.5) * wsn * (yck[-l] - yck[l]);
@@ -527,7 +547,8 @@ static void hb_assemble(ssi_hb_elem_ws *ws, int H, const ssi_real *c,
     }
     if (dF != 0)
         for (i = 0; i < n; i++)
-            dF[i * n + i] += SSI_C(1.0);
+            if (!odd || i == 0 || HB_ODD_INDEX(i))
+                dF[i * n + i] += SSI_C(1.0);
     *xpm = xpint / HB_TWO_PI;
 }
 
@@ -586,7 +607,7 @@ int ssi_hb_bilinear(int H, const ssi_real *c, ssi_real alpha, ssi_real *F, ssi_r
 
     if (yielding) {
         nyield = hb_march(ws, H, c, imax);
-        hb_assemble(ws, H, c, alpha, F, dF, &xp);
+        hb_assemble(ws, H, c, alpha, F, dF, 0, &xp);
         ws->src = -1;
     } else {
         /* the gauge: the offset a virgin element (xp = 0) reaches */
@@ -654,7 +675,7 @@ ssi_real ssi_hb_bilinear_mean_slope(const ssi_hb_elem_kept *kp)
 }
 
 int ssi_hb_bilinear_jac(int H, const ssi_real *c, ssi_real alpha,
-                        const ssi_hb_elem_kept *kp, ssi_real *dF, ssi_hb_elem_ws *ws)
+                        const ssi_hb_elem_kept *kp, int odd, ssi_real *dF, ssi_hb_elem_ws *ws)
 {
     ssi_real xp;
     int i;
@@ -674,6 +695,6 @@ int ssi_hb_bilinear_jac(int H, const ssi_real *c, ssi_real alpha,
         ws->seg_theta[i] = kp->seg_theta[i];
     for (i = 0; i < kp->nseg; i++)
         ws->seg_val[i] = kp->seg_val[i];
-    hb_assemble(ws, H, c, alpha, ws->fsc, dF, &xp);
+    hb_assemble(ws, H, c, alpha, 0, dF, odd, &xp);
     return SSI_SUCCESS;
 }

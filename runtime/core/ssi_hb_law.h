@@ -83,7 +83,6 @@ typedef struct ssi_hb_elem_ws {
     ssi_real sre[SSI_HB_NSAMP(SSI_HB_H_MAX)], sim[SSI_HB_NSAMP(SSI_HB_H_MAX)];
     ssi_real twr[SSI_HB_NSAMP(SSI_HB_H_MAX) / 2], twi[SSI_HB_NSAMP(SSI_HB_H_MAX) / 2];
     ssi_real mu[SSI_HB_NC(SSI_HB_H_MAX)], phi[SSI_HB_NC(SSI_HB_H_MAX)];
-    ssi_real fsc[SSI_HB_NC(SSI_HB_H_MAX)];
 } ssi_hb_elem_ws;
 
 /* What dF needs of one call, kept apart from the workspace so that one
@@ -149,9 +148,14 @@ ssi_real ssi_hb_bilinear_mean_slope(const ssi_hb_elem_kept *kp);
  * bit for bit to the dF that call returns when asked.  H, c and alpha must
  * be that call's (checked: SSI_EBADPARAM otherwise, for a NULL argument or
  * for nothing kept); ws is scratch.  A Newton line search evaluates F alone
- * at its trial points and asks for dF only at the one it accepts. */
+ * at its trial points and asks for dF only at the one it accepts.  odd = 1
+ * computes, on a yielding element, column 0 and the block of the odd
+ * harmonics' rows and columns only (those bit for bit, every other entry
+ * 0): all that the Newton step at a half-wave-symmetric state reads; an
+ * elastic element's dF is whole either way. */
 int ssi_hb_bilinear_jac(int H, const ssi_real *c, ssi_real alpha,
-                        const ssi_hb_elem_kept *kp, ssi_real *dF, ssi_hb_elem_ws *ws);
+                        const ssi_hb_elem_kept *kp, int odd, ssi_real *dF,
+                        ssi_hb_elem_ws *ws);
 
 /* d(theta) of the trig polynomial c of order H (layout above); dd
  * (nullable) gets d'(theta).  SSI_EBADPARAM for H outside [0, SSI_HB_H_MAX]
