@@ -303,10 +303,10 @@ static int ssi_hb_jac_assemble(ssi_hb *s, ssi_real *J, int sym)
             r++;
         }
     }
-    return sym ? ssi_all_finite(no * no, s->Jo) && ssi_all_finite(n * ns, J)
+    return sym ? ssi_all_finite_long(no * no, s->Jo) && ssi_all_finite_long(n * ns, J)
                      ? SSI_SUCCESS
                      : SSI_ENONFINITE
-               : ssi_all_finite(n * n, J) ? SSI_SUCCESS : SSI_ENONFINITE;
+               : ssi_all_finite_long(n * n, J) ? SSI_SUCCESS : SSI_ENONFINITE;
 }
 
 int ssi_hb_residual(ssi_hb *s, ssi_real omega, const ssi_real *X,
@@ -575,7 +575,7 @@ void ssi_hb_gauge_find_cols(ssi_hb *s, const ssi_real *M, int ld, int cs,
 
 void ssi_hb_gauge_find(ssi_hb *s, const ssi_real *J)
 {
-    ssi_hb_gauge_find_cols(s, J, s->n, s->na, s->odd ? SSI_C(0.0) : ssi_maxabs(s->n * s->n, J));
+    ssi_hb_gauge_find_cols(s, J, s->n, s->na, s->odd ? SSI_C(0.0) : ssi_maxabs_long(s->n * s->n, J));
 }
 
 void ssi_hb_gauge_apply(const ssi_hb *s, const ssi_real *X,
@@ -672,5 +672,5 @@ void ssi_hb_gauge_means(ssi_hb *s)
             }
             s->J[(ptrdiff_t)i * s->na * ns + j] = v;
         }
-    ssi_hb_gauge_find_cols(s, s->J, ns, 1, ssi_maxabs(n * ns, s->J));
+    ssi_hb_gauge_find_cols(s, s->J, ns, 1, ssi_maxabs_long(n * ns, s->J));
 }

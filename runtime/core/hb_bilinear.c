@@ -323,8 +323,8 @@ static void hb_reversals(ssi_hb_elem_ws *ws, int H, const ssi_real *c)
     g2a = ws->sim[0];
     for (i = 1; i <= m; i++) {
         tb = ((ssi_real)i + HB_GRID_OFF) * h;
-        gb = ws->sre[i % m];
-        g2b = ws->sim[i % m];
+        gb = ws->sre[i < m ? i : 0];
+        g2b = ws->sim[i < m ? i : 0];
         hb_interval(ws, H, c, thr, ta, tb, ga, gb, g2a, g2b);
         ta = tb;
         ga = gb;

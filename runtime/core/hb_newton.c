@@ -224,7 +224,8 @@ static int ssi_hb_newton(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
             if (sym) {
                 /* the means are 0: the gauge term is too, whatever v */
                 const int no = SSI_HB_NODD(s->m->ns, s->H);
-                const ssi_real jo = ssi_maxabs(no * no, s->Jo), jm = ssi_maxabs(n * s->m->ns, s->J);
+                const ssi_real jo = ssi_maxabs_long(no * no, s->Jo);
+                const ssi_real jm = ssi_maxabs_long(n * s->m->ns, s->J);
 
                 ssi_hb_gauge_find_cols(s, s->J, s->m->ns, 1, jo > jm ? jo : jm);
             } else {
