@@ -19,6 +19,14 @@ static inline int ssi_hb_active(const ssi_hb *s, int mm)
     return !s->odd || (ssi_hb_k(mm) % 2) == 1;
 }
 
+/* ssi_all_finite and ssi_maxabs (ssi_internal.h) over four independent
+ * accumulators, for the Jacobian-sized vectors of harmonic balance: one
+ * chain of adds or compares is bound by its latency there, and the short
+ * loops stay the cheaper ones for the KB solve's few entries (hb_lu.c).
+ * Equal results. */
+int ssi_all_finite_long(int n, const ssi_real *v);
+ssi_real ssi_maxabs_long(int n, const ssi_real *v);
+
 /* Gather the active unknowns of X into a[n]. */
 void ssi_hb_gather(const ssi_hb *s, const ssi_real *X, ssi_real *a);
 /* X += t dx[n] over the active unknowns, into Y. */

@@ -47,12 +47,24 @@ static int ssi_lu_solve4(const ssi_real *a, ssi_real *b);
  * ssi_lu_solve_w, shared with the factored LU of runtime/core/hb_lu.c. */
 int ssi_lu_eliminate(int n, ssi_real *a, ssi_real *b, int *piv, ssi_real *rdiag)
 {
-    ssi_real amax = SSI_C(0.0), tol, t, r;
+    ssi_real amax = SSI_C(0.0), t;
+    int i;
+
+    if (!ssi_all_finite(n * n, a) || (b != 0 && !ssi_all_finite(n, b)))
+        return SSI_ENONFINITE;
+    for (i = 0; i < n * n; i++) {
+        t = SSI_FABS(a[i]);
+        amax = t > amax ? t : amax;
+    }
+    return ssi_lu_eliminate_scaled(n, a, b, piv, rdiag, amax);
+}
+
+int ssi_lu_eliminate_scaled(int n, ssi_real *a, ssi_real *b, int *piv, ssi_real *rdiag,
+                            ssi_real amax)
+{
+    ssi_real tol, t, r;
     int i, j, k, p;
 
-    if (!ssi_all_finite_long(n * n, a) || (b != 0 && !ssi_all_finite(n, b)))
-        return SSI_ENONFINITE;
-    amax = ssi_maxabs_long(n * n, a);
     /* Relative to the original matrix, so a badly scaled but regular system
      * is not rejected while rank loss to rounding is. */
     tol = (ssi_real)n * SSI_EPS * amax;
@@ -158,22 +170,6 @@ int ssi_all_finite(int n, const ssi_real *v)
     return ssi_finite(n, v);
 }
 
-int ssi_all_finite_long(int n, const ssi_real *v)
-{
-    ssi_real s0 = SSI_C(0.0), s1 = SSI_C(0.0), s2 = SSI_C(0.0), s3 = SSI_C(0.0);
-    int i;
-
-    for (i = 0; i + 4 <= n; i += 4) {
-        s0 += v[i] * SSI_C(0.0);
-        s1 += v[i + 1] * SSI_C(0.0);
-        s2 += v[i + 2] * SSI_C(0.0);
-        s3 += v[i + 3] * SSI_C(0.0);
-    }
-    for (; i < n; i++)
-        s0 += v[i] * SSI_C(0.0);
-    return (s0 + s1) + (s2 + s3) == SSI_C(0.0);
-}
-
 /* The 4 x 4 case of Newton's direction: rows of the augmented matrix
  * [a | b] are addressed through pointers, so a pivot swaps two pointers,
  * and each elimination stage is its own call with a constant k, so that
@@ -261,30 +257,6 @@ ssi_real ssi_maxabs(int n, const ssi_real *v)
             m = t;
     }
     return m;
-}
-
-ssi_real ssi_maxabs_long(int n, const ssi_real *v)
-{
-    ssi_real m0 = SSI_C(0.0), m1 = SSI_C(0.0), m2 = SSI_C(0.0), m3 = SSI_C(0.0), t;
-    int i;
-
-    for (i = 0; i + 4 <= n; i += 4) {
-        t = SSI_FABS(v[i]);
-        m0 = t > m0 ? t : m0;
-        t = SSI_FABS(v[i + 1]);
-        m1 = t > m1 ? t : m1;
-        t = SSI_FABS(v[i + 2]);
-        m2 = t > m2 ? t : m2;
-        t = SSI_FABS(v[i + 3]);
-        m3 = t > m3 ? t : m3;
-    }
-    for (; i < n; i++) {
-        t = SSI_FABS(v[i]);
-        m0 = t > m0 ? t : m0;
-    }
-    m0 = m1 > m0 ? m1 : m0;
-    m2 = m3 > m2 ? m3 : m2;
-    return m2 > m0 ? m2 : m0;
 }
 
 /* |F/scale|^2: the common scale keeps the merit function from overflowing

@@ -9,23 +9,20 @@
 
 /* 1 if all n entries of v are finite. */
 int ssi_all_finite(int n, const ssi_real *v);
-/* The same over four independent sums, for long vectors (a Jacobian of
- * harmonic balance): one chain of adds is bound by the add's latency, and
- * the loop of ssi_all_finite is the cheaper one for the KB solve's few
- * entries. */
-int ssi_all_finite_long(int n, const ssi_real *v);
 
 /* Gaussian elimination with partial pivoting of a (row-major n x n) in
  * place: L below the diagonal, U on and above it, 1/U_kk in rdiag.  The
  * interchanges go to piv and/or b (each nullable), the elimination to b.
  * Statuses of ssi_lu_solve_w. */
 int ssi_lu_eliminate(int n, ssi_real *a, ssi_real *b, int *piv, ssi_real *rdiag);
+/* The same on a and b already checked finite, with amax = max |a_ij|. */
+int ssi_lu_eliminate_scaled(int n, ssi_real *a, ssi_real *b, int *piv, ssi_real *rdiag,
+                            ssi_real amax);
 /* U x = b in place (U and 1/U_kk from ssi_lu_eliminate). */
 int ssi_lu_back(int n, const ssi_real *a, const ssi_real *rdiag, ssi_real *b);
 /* max |v_i| over n entries (0 for n <= 0; NaN entries passed over). */
 ssi_real ssi_maxabs(int n, const ssi_real *v);
-/* The same with four running maxima (see ssi_all_finite_long); equal. */
-ssi_real ssi_maxabs_long(int n, const ssi_real *v);
+
 
 /* Rounding level of the residual F at z with Jacobian J (n x n, row-major):
  * 64 eps max_i(|F_i| + sum_j |J_ij z_j|).  A solve that stalls below it has
