@@ -386,7 +386,7 @@ struct find_args {
     const char *output;
     const char *check;
     int list, partial;
-    long harmonics;          /* > 1: the hb_verdict,hb_numbers,hb_top columns */
+    long harmonics;          /* > 1: the hb_verdict,...,hb_dropped columns */
 };
 
 static void usage_findings(FILE *fp)
@@ -410,10 +410,12 @@ static void usage_findings(FILE *fp)
           "                              with harmonics 0..H (integer in [1, " SSI_HB_H_MAX_S "]; "
           "15 is\n"
           "                              converged): adds hb_verdict, hb_numbers, "
-          "hb_top (the\n"
-          "                              largest top-harmonic indicator) and "
-          "hb_dropped (HB\n"
-          "                              points that failed, left out); A1, A2 "
+          "hb_top and\n"
+          "                              hb_top_peak (the largest truncation "
+          "indicators,\n"
+          "                              top_harmonic and top_peak), hb_dropped "
+          "(HB points\n"
+          "                              that failed, left out); A1, A2 "
           "are first\n"
           "                              harmonics, ductility the true peak "
           "(docs/findings.md)\n"
@@ -534,7 +536,8 @@ int ssi_cmd_findings(int argc, char **argv)
             fputc('\n', out.fp);
         }
     } else {
-        fputs(a.harmonics > 1 ? "name,verdict,numbers,hb_verdict,hb_numbers,hb_top,hb_dropped\n"
+        fputs(a.harmonics > 1 ? "name,verdict,numbers,hb_verdict,hb_numbers,hb_top,hb_top_peak,"
+                                "hb_dropped\n"
                               : "name,verdict,numbers\n", out.fp);
         for (i = 0; i < n; ++i) {
             if (only >= 0 && i != only)
@@ -551,7 +554,8 @@ int ssi_cmd_findings(int argc, char **argv)
             if (a.harmonics > 1) {
                 /* the same check on the exact periodic steady state */
                 ssi_finding fh;
-                char top[40];
+                char top[40], top_peak[40];
+                ssi_hb_tops t;
 
                 ssi_findings_set_harmonics((int)a.harmonics);
                 if (ssi_findings_check(i, mo.model, &mo.in, &fh) != SSI_SUCCESS)
@@ -561,8 +565,10 @@ int ssi_cmd_findings(int argc, char **argv)
                 csv_field(out.fp, ssi_verdict_name(fh.verdict));
                 fputc(',', out.fp);
                 csv_field(out.fp, fh.numbers);
-                ssi_opt_format_double(top, sizeof top, ssi_findings_hb_top());
-                fprintf(out.fp, ",%s,%ld", top, ssi_findings_hb_dropped());
+                t = ssi_findings_hb_top();
+                ssi_opt_format_double(top, sizeof top, t.harmonic);
+                ssi_opt_format_double(top_peak, sizeof top_peak, t.peak);
+                fprintf(out.fp, ",%s,%s,%ld", top, top_peak, ssi_findings_hb_dropped());
             }
             fputc('\n', out.fp);
         }

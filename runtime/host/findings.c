@@ -17,9 +17,9 @@
 
 
 /* Harmonic-balance order of the computations (1: KB) and the largest
- * top-harmonic indicator of the current check (ssi_findings_set_harmonics). */
+ * truncation indicators of the current check (ssi_findings_set_harmonics). */
 static int fd_H = 1;
-static double fd_top;
+static ssi_hb_tops fd_top;
 static long fd_dropped;
 
 void ssi_findings_set_harmonics(int H)
@@ -27,9 +27,15 @@ void ssi_findings_set_harmonics(int H)
     fd_H = H;
 }
 
-double ssi_findings_hb_top(void)
+ssi_hb_tops ssi_findings_hb_top(void)
 {
     return fd_top;
+}
+
+static void fd_raise(ssi_hb_tops *to, ssi_hb_tops by)
+{
+    to->harmonic = fmax(to->harmonic, by.harmonic);
+    to->peak = fmax(to->peak, by.peak);
 }
 
 long ssi_findings_hb_dropped(void)
@@ -43,8 +49,8 @@ static int fd_curve(const ssi_model *m, const ssi_inputs *in, ssi_fig_curve *c)
                     : ssi_fig_curve_compute(m, in, OMIN, OMAX, c);
 }
 
-static int fd_ductility(const ssi_model *m, const ssi_inputs *in, ssi_peak *out, double *top,
-                        long *dropped)
+static int fd_ductility(const ssi_model *m, const ssi_inputs *in, ssi_peak *out,
+                        ssi_hb_tops *top, long *dropped)
 {
     return fd_H > 1 ? ssi_fig_ductility_hb(m, in, OMIN, OMAX, fd_H, out, top, dropped)
                     : ssi_fig_ductility(m, in, OMIN, OMAX, out);
@@ -201,13 +207,13 @@ fd_duct_cache *fd_cache_get(const ssi_model *m, const ssi_inputs *base)
     dc = cache[fd_H > 1];
     if (dc->ready && dc->m == m && dc->H == fd_H &&
         memcmp(&dc->base, base, sizeof *base) == 0) {
-        fd_top = fmax(fd_top, dc->top);
+        fd_raise(&fd_top, dc->top);
         fd_dropped += dc->dropped;
         return dc;
     }
     dc->m = m;
     dc->H = fd_H;
-    dc->top = 0.0;
+    dc->top.harmonic = dc->top.peak = 0.0;
     dc->dropped = 0;
     dc->base = *base;
     dc->status = SSI_SUCCESS;
@@ -236,7 +242,7 @@ fd_duct_cache *fd_cache_get(const ssi_model *m, const ssi_inputs *base)
                 }
         }
     dc->ready = 1;
-    fd_top = fmax(fd_top, dc->top);
+    fd_raise(&fd_top, dc->top);
     fd_dropped += dc->dropped;
     return dc;
 }
@@ -388,7 +394,7 @@ int ssi_findings_check(int i, const ssi_model *m, const ssi_inputs *base,
     f->criterion = checks[i].criterion;
     if (m == NULL || base == NULL)
         return SSI_SUCCESS;
-    fd_top = 0.0;
+    fd_top.harmonic = fd_top.peak = 0.0;
     fd_dropped = 0;
     st = checks[i].fn(m, base, f);
     if (st != SSI_SUCCESS) {

@@ -78,20 +78,28 @@ int ssi_fig_curve_max(const ssi_fig_curve *c, int q, ssi_fig_peak *out);
 int ssi_fig_ductility(const ssi_model *m, const ssi_inputs *in,
                       double omega_min, double omega_max, ssi_peak *out);
 
+/* The largest truncation indicators of harmonic balance met by a
+ * computation (docs/harmonic-balance.md, "Truncation indicators"):
+ * top_harmonic over the structure DOFs, top_peak over the elements. */
+typedef struct ssi_hb_tops {
+    double harmonic, peak;
+} ssi_hb_tops;
+
 /* The same two under harmonic balance with harmonics 0..H (findings_hb.c)
  * of the declared model behind m: the curve's A1, A2 are the first
  * harmonics of the HB orbit at every KB continuation point, its A3, A4 the
  * true element peaks max|delta_e|/delta_y (what the findings read as
  * ductility); stable is -1.  The ductility is hb_commands.h's
- * ssi_peak_hb_ductility.  *top is raised to the largest top-harmonic
- * indicator met; *dropped counts the continuation points where the HB
+ * ssi_peak_hb_ductility.  *top's members are raised to the largest
+ * truncation indicators met; *dropped counts the continuation points where the HB
  * solve failed, left out of the curve or the maximum (KB failures still
  * fail the computation). */
 int ssi_fig_curve_compute_hb(const ssi_model *m, const ssi_inputs *in, double omega_min,
-                             double omega_max, int H, ssi_fig_curve *c, double *top,
+                             double omega_max, int H, ssi_fig_curve *c, ssi_hb_tops *top,
                              long *dropped);
 int ssi_fig_ductility_hb(const ssi_model *m, const ssi_inputs *in, double omega_min,
-                         double omega_max, int H, ssi_peak *out, double *top, long *dropped);
+                         double omega_max, int H, ssi_peak *out, ssi_hb_tops *top,
+                         long *dropped);
 
 /* Options of `ssi figures`. */
 typedef struct ssi_figures_opts {
@@ -144,10 +152,10 @@ typedef struct ssi_finding {
 /* Evaluate the checks that follow under harmonic balance with harmonics
  * 0..H (H >= 2; 1 restores KB): every spectrum and peak ductility comes
  * from ssi_fig_curve_compute_hb / ssi_fig_ductility_hb.  The largest
- * top-harmonic indicator met by the last check is ssi_findings_hb_top(), the
- * HB points it dropped ssi_findings_hb_dropped(). */
+ * truncation indicators met by the last check are ssi_findings_hb_top(),
+ * the HB points it dropped ssi_findings_hb_dropped(). */
 void ssi_findings_set_harmonics(int H);
-double ssi_findings_hb_top(void);
+ssi_hb_tops ssi_findings_hb_top(void);
 long ssi_findings_hb_dropped(void);
 
 /* Number of findings checks. */

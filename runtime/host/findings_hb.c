@@ -32,7 +32,7 @@ struct hb_collect {
     const ssi_real *dp;
     int H, ia[2], oom;
     ssi_hb_host w;
-    double top;
+    ssi_hb_tops top;
     long dropped;
 };
 
@@ -75,12 +75,13 @@ static int hb_row(const ssi_spec_row *r, void *user)
         c->a[q][c->n] = a[q];
     c->stable[c->n] = -1;
     ++c->n;
-    x->top = fmax(x->top, h.top);
+    x->top.harmonic = fmax(x->top.harmonic, h.top);
+    x->top.peak = fmax(x->top.peak, h.top_peak);
     return 0;
 }
 
 int ssi_fig_curve_compute_hb(const ssi_model *m, const ssi_inputs *in, double omega_min,
-                             double omega_max, int H, ssi_fig_curve *c, double *top,
+                             double omega_max, int H, ssi_fig_curve *c, ssi_hb_tops *top,
                              long *dropped)
 {
     ssi_real p[SSI_NP], dp[SSI_DM_NP_MAX];
@@ -113,7 +114,7 @@ int ssi_fig_curve_compute_hb(const ssi_model *m, const ssi_inputs *in, double om
     x.dp = dp;
     x.H = H;
     x.oom = 0;
-    x.top = 0.0;
+    x.top.harmonic = x.top.peak = 0.0;
     x.dropped = 0;
     st = ssi_spectrum_cont(m, p, &o, NULL, hb_row, &x, NULL);
     ssi_hb_host_free(&x.w);
@@ -121,14 +122,16 @@ int ssi_fig_curve_compute_hb(const ssi_model *m, const ssi_inputs *in, double om
         st = SSI_FIG_ENOMEM;
     if (st == SSI_SUCCESS && c->failures > 0)
         st = SSI_EMAXITER;
-    *top = fmax(*top, x.top);
+    top->harmonic = fmax(top->harmonic, x.top.harmonic);
+    top->peak = fmax(top->peak, x.top.peak);
     *dropped += x.dropped;
     c->status = st;
     return st;
 }
 
 int ssi_fig_ductility_hb(const ssi_model *m, const ssi_inputs *in, double omega_min,
-                         double omega_max, int H, ssi_peak *out, double *top, long *dropped)
+                         double omega_max, int H, ssi_peak *out, ssi_hb_tops *top,
+                         long *dropped)
 {
     ssi_real p[SSI_NP], dp[SSI_DM_NP_MAX];
     const ssi_dmodel *dm;
@@ -154,8 +157,10 @@ int ssi_fig_ductility_hb(const ssi_model *m, const ssi_inputs *in, double omega_
         out->omega[e] = ph.omega[e];
         out->at_end[e] = ph.at_end[e];
         out->stable[e] = -1;
-        if (st == SSI_SUCCESS)
-            *top = fmax(*top, ph.top[e]);
+        if (st == SSI_SUCCESS) {
+            top->harmonic = fmax(top->harmonic, ph.top[e]);
+            top->peak = fmax(top->peak, ph.top_peak[e]);
+        }
     }
     *dropped += ph.hb_failures;
     out->points = ph.points;

@@ -42,7 +42,7 @@ extern const double fd_soil_chi[3], fd_eb_chi[2], fd_eb_ebar[3], fd_heights[2];
 
 typedef struct fd_duct_cache {
     int ready, status, H;
-    double top;              /* largest top-harmonic indicator (HB)     */
+    ssi_hb_tops top;         /* largest truncation indicators (HB)      */
     long dropped;            /* HB points dropped                       */
     const ssi_model *m;
     ssi_inputs base;

@@ -125,11 +125,15 @@ out=$("$ssi" peak --vary chi=5,100 --harmonics 7) || fail "peak --vary H=7 exit 
 
 # ---- findings: the HB columns, and a finding HB overturns ----------------------
 out=$("$ssi" findings --harmonics 15 --check alpha_lowers_peak_frequency_and_amplitude) || fail "findings H=15 exit $?"
-[ "$(echo "$out" | head -1)" = "name,verdict,numbers,hb_verdict,hb_numbers,hb_top,hb_dropped" ] || fail "findings header: $out"
+[ "$(echo "$out" | head -1)" = "name,verdict,numbers,hb_verdict,hb_numbers,hb_top,hb_top_peak,hb_dropped" ] || fail "findings header: $out"
 echo "$out" | tail -1 | grep -q '^alpha_lowers_peak_frequency_and_amplitude,holds,.*,does not hold,' ||
     fail "findings alpha under HB: $out"
+# both truncation indicators are reported, each the largest met by the check:
+# yielding elements at H = 15 leave both above 0 and below 0.1
+echo "$out" | tail -1 | awk -F, '{ t = $(NF - 2); p = $(NF - 1); exit !(t > 0 && t < 0.1 && p > 0 && p < 0.1) }' ||
+    fail "findings alpha truncation indicators: $out"
 out=$("$ssi" findings --harmonics 15 --check short_elastic_less_on_soft_soil | tail -1)
-case "$out" in *,holds,*,holds,*,0,0) ;; *) fail "findings elastic under HB: $out" ;; esac
+case "$out" in *,holds,*,holds,*,0,0,0) ;; *) fail "findings elastic under HB: $out" ;; esac
 
 # ---- bad input -----------------------------------------------------------------
 range="expected an integer in \[1, 63\]"
