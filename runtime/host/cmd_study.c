@@ -184,6 +184,10 @@ typedef struct study_ctx {
     const study_args *a;
     ssi_spec_opts so;
     int csv_flags;
+    /* harmonic balance: the truncated rows (peak: a case whose either
+     * maximum is; spectrum: a point) and all rows, counted by the workers
+     * for the warning after the output */
+    long *trunc_rows, *rows;
 } study_ctx;
 
 /* "c,v1,...,vk," : the key columns of every row of case c. */
@@ -250,7 +254,7 @@ static void hb_header(const study_args *a, FILE *fp, int flags)
 
 /* The HB true peaks of a case, as `ssi peak --harmonics`. */
 static int hb_peak_case(const study_args *a, const ssi_cli_model *mk, const ssi_spec_opts *so,
-                        FILE *fp)
+                        FILE *fp, int *truncated)
 {
     const ssi_dmodel *dm;
     ssi_real dp[SSI_DM_NP_MAX];
@@ -279,11 +283,22 @@ static int hb_peak_case(const study_args *a, const ssi_cli_model *mk, const ssi_
         fputc(',', fp);
         ssi_csv_num(fp, fmax(ph.top_peak[0], ph.top_peak[1]));
         fprintf(fp, ",%d", ph.hb_failures);
+        *truncated = ssi_hb_truncated(fmax(ph.top[0], ph.top[1]),
+                                      fmax(ph.top_peak[0], ph.top_peak[1]));
     } else {
         fputs(",,,,,,", fp);
     }
     fprintf(fp, ",%s\n", ssi_status_name(rc));
     return rc;
+}
+
+/* A case's truncated HB rows out of its rows, into the shared counts. */
+static void study_count(const study_ctx *x, long truncated, long rows)
+{
+#pragma omp atomic update
+    *x->trunc_rows += truncated;
+#pragma omp atomic update
+    *x->rows += rows;
 }
 
 /* Case status: SSI_SUCCESS, or why it failed (its rows say so too). */
@@ -309,13 +324,17 @@ static int work_case(long j, char **buf, size_t *len, void *user)
     }
     if (a->o.what == SSI_STUDY_PEAK && a->o.harmonics > 1) {
         put_key(fp, &a->st, c);
-        rc = hb_peak_case(a, &mk, &x->so, fp);
+        int truncated = 0;
+
+        rc = hb_peak_case(a, &mk, &x->so, fp, &truncated);
+        study_count(x, truncated, 1);
     } else if (a->o.what == SSI_STUDY_SPECTRUM && a->o.harmonics > 1) {
         struct hb_row_ctx hx;
         const ssi_dmodel *dm;
         ssi_real dp[SSI_DM_NP_MAX];
         ssi_spec_summary sum;
 
+        memset(&sum, 0, sizeof sum);
         hx.st = &a->st;
         hx.c = c;
         if (ssi_hb_variant_model("study", &mk, &dm, dp) != 0 ||
@@ -331,6 +350,7 @@ static int work_case(long j, char **buf, size_t *len, void *user)
             rc = sum.status != SSI_SUCCESS ? sum.status : SSI_ENONFINITE;
         if (rc == SSI_SUCCESS && hx.hs.failures > 0)
             rc = hx.hs.first_status;
+        study_count(x, hx.hs.truncated, sum.points);
         ssi_hb_spec_close(&hx.hs);
     } else if (a->o.what == SSI_STUDY_PEAK) {
         ssi_peak pk;
@@ -383,7 +403,7 @@ int ssi_cmd_study(int argc, char **argv)
     study_ctx x;
     ssi_study_emit em;
     ssi_out out;
-    long c, count;
+    long c, count, trunc_rows = 0, rows = 0;
     int rc, i;
 
     {
@@ -434,6 +454,15 @@ int ssi_cmd_study(int argc, char **argv)
     else
         ssi_spec_write_header(out.fp, a.mo.model, x.csv_flags);
 
+    x.trunc_rows = &trunc_rows;
+    x.rows = &rows;
     rc = ssi_study_stream(count, (int)a.o.window, (int)a.o.threads, work_case, &x, out.fp, &em);
+    /* the rows come from the workers, so one line for the whole output */
+    if (a.o.harmonics > 1 && trunc_rows > 0) {
+        if (a.o.what == SSI_STUDY_PEAK)
+            ssi_hb_warn_truncation("study", trunc_rows, rows, "cases' maxima");
+        else
+            ssi_hb_warn_truncation("study", trunc_rows, rows, "points");
+    }
     return ssi_study_finish(&out, rc, &em, a.o.allow_partial);
 }

@@ -21,6 +21,8 @@ typedef struct ssi_dm_sweep_sum {
     int failures;      /* rows that failed                     */
     int first;         /* ssi_status of the first of them      */
     double wfail;      /* its frequency                        */
+    int truncated;     /* H > 1: solved rows that
+                          ssi_hb_point_truncated               */
 } ssi_dm_sweep_sum;
 
 /* The KB steady state of m (constants p) swept up grid g (a fold jumped

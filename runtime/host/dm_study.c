@@ -221,7 +221,18 @@ static void put_key(FILE *fp, const ssi_study *st, long c)
 typedef struct dy_ctx {
     const dy_args *a;
     ssi_spec_opts so;
+    /* harmonic balance: truncated rows (peak: a case whose either maximum
+     * is; grid: a point) and all rows, counted by the workers */
+    long *trunc_rows, *rows;
 } dy_ctx;
+
+static void dy_count(const dy_ctx *x, long truncated, long rows)
+{
+#pragma omp atomic update
+    *x->trunc_rows += truncated;
+#pragma omp atomic update
+    *x->rows += rows;
+}
 
 static int work_case(long j, char **buf, size_t *len, void *user)
 {
@@ -246,8 +257,11 @@ static int work_case(long j, char **buf, size_t *len, void *user)
         return SSI_EBADPARAM;
     }
     if (a->o.what == SSI_STUDY_PEAK) {
+        int truncated = 0;
+
         put_key(fp, &a->st, c);
-        rc = ssi_dm_peak_row(fp, a->m, p, &x->so, H, a->o.odd, NULL);
+        rc = ssi_dm_peak_row(fp, a->m, p, &x->so, H, a->o.odd, &truncated);
+        dy_count(x, truncated, 1);
     } else {
         char *key = NULL;
         size_t klen = 0;
@@ -266,6 +280,7 @@ static int work_case(long j, char **buf, size_t *len, void *user)
         put_key(kf, &a->st, c);
         fclose(kf);
         ssi_dm_sweep(fp, key, a->m, p, &a->o.grid, H, a->o.odd, &w, &sum);
+        dy_count(x, sum.truncated, a->o.grid.n);
         if (H > 1)
             ssi_hb_host_free(&w);
         free(key);
@@ -284,7 +299,7 @@ int ssi_dm_cmd_study(const char *name, int argc, char **argv)
     dy_ctx x;
     ssi_study_emit em;
     ssi_out out;
-    long count;
+    long count, trunc_rows = 0, rows = 0;
     int rc, i;
 
     if (m == NULL)
@@ -315,7 +330,12 @@ int ssi_dm_cmd_study(const char *name, int argc, char **argv)
         ssi_dm_peak_header(out.fp, m, (int)a->o.harmonics);
     else
         ssi_dm_sweep_header(out.fp, m, (int)a->o.harmonics);
+    x.trunc_rows = &trunc_rows;
+    x.rows = &rows;
     rc = ssi_study_stream(count, (int)a->o.window, (int)a->o.threads, work_case, &x, out.fp, &em);
+    if (a->o.harmonics > 1 && trunc_rows > 0)
+        ssi_hb_warn_truncation("study", trunc_rows, rows,
+                               a->o.what == SSI_STUDY_PEAK ? "cases' maxima" : "points");
     rc = ssi_study_finish(&out, rc, &em, a->o.allow_partial);
     free(a);
     return rc;

@@ -135,6 +135,38 @@ echo "$out" | tail -1 | awk -F, '{ t = $(NF - 2); p = $(NF - 1); exit !(t > 0 &&
 out=$("$ssi" findings --harmonics 15 --check short_elastic_less_on_soft_soil | tail -1)
 case "$out" in *,holds,*,holds,*,0,0,0) ;; *) fail "findings elastic under HB: $out" ;; esac
 
+# ---- study and --model grids: one truncation warning line that counts the rows
+# the output itself flags (warning column, or an indicator column above 1e-3);
+# silent where H is enough; the same for any thread count -----------------------
+wline() { echo "ssi: $1: warning: at $2 of $3 $4 a truncation indicator (top_harmonic, or an element's top_peak) is above 0.001: raise --harmonics"; }
+flagged() { awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "warning") w = i }
+                     NR > 1 && $w == "truncation" { n++ } END { print n + 0 }' "$1"; }
+for m in "" "--model paper"; do
+    for th in 1 2; do
+        # shellcheck disable=SC2086
+        "$ssi" study $m --vary chi=5,100 --what spectrum --grid 0.3:1.5:5 --harmonics 15 \
+            --threads $th >"$tmp/st.csv" 2>"$tmp/st.err" || fail "study $m spectrum exit $?"
+        n=$(flagged "$tmp/st.csv")
+        [ "$n" -gt 0 ] && [ "$(cat "$tmp/st.err")" = "$(wline study "$n" 10 points)" ] ||
+            fail "study $m spectrum warning ($n flagged rows): $(cat "$tmp/st.err")"
+        # shellcheck disable=SC2086
+        "$ssi" study $m --vary chi=5,100 --harmonics 15 --threads $th >"$tmp/sp.csv" 2>"$tmp/sp.err" ||
+            fail "study $m peak exit $?"
+        n=$(awk -F, 'NR > 1 && ($7 > 1e-3 || $8 > 1e-3) { n++ } END { print n + 0 }' "$tmp/sp.csv")
+        [ "$n" -gt 0 ] && [ "$(cat "$tmp/sp.err")" = "$(wline study "$n" 2 "cases' maxima")" ] ||
+            fail "study $m peak warning ($n flagged rows): $(cat "$tmp/sp.err")"
+    done
+    # shellcheck disable=SC2086
+    "$ssi" study $m --vary chi=5,100 --harmonics 63 >"$tmp/sp.csv" 2>"$tmp/sp.err" || fail "study $m H=63 exit $?"
+    [ -s "$tmp/sp.err" ] && fail "study $m H=63 warns: $(cat "$tmp/sp.err")"
+    awk -F, 'NR > 1 && ($7 > 1e-3 || $8 > 1e-3) { exit 1 }' "$tmp/sp.csv" || fail "study $m H=63 indicators"
+done
+"$ssi" spectrum --model paper --grid 0.3:1.5:5 --harmonics 15 --chi 5 >"$tmp/sg.csv" 2>"$tmp/sg.err" ||
+    fail "spectrum --model --grid exit $?"
+n=$(flagged "$tmp/sg.csv")
+[ "$n" -gt 0 ] && [ "$(cat "$tmp/sg.err")" = "$(wline spectrum "$n" 5 points)" ] ||
+    fail "spectrum --model --grid warning ($n flagged rows): $(cat "$tmp/sg.err")"
+
 # ---- bad input -----------------------------------------------------------------
 range="expected an integer in \[1, 63\]"
 expect_bad "--harmonics: invalid value '0': $range" spectrum --grid 1:2:3 --harmonics 0
