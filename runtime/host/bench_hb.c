@@ -355,22 +355,24 @@ void ssi_bench_hb_json(FILE *fp, const ssi_bench_hb *r)
         fprintf(fp, "%s{\"name\": \"%s\", \"points\": ", c ? ",\n   " : "",
                 ssi_bench_hb_names[c]);
         jnum(fp, on ? (double)w->points : NAN);
-        fputs(", \"us_per_point\": ", fp);
-        jnum(fp, on ? w->us_per_point : NAN);
-        fputs(", \"us_per_point_min\": ", fp);
-        jnum(fp, on ? w->us_min : NAN);
-        fputs(", \"us_per_point_max\": ", fp);
-        jnum(fp, on ? w->us_max : NAN);
-        fputs(", \"iterations_per_point\": ", fp);
-        jnum(fp, on ? w->iters_per_point : NAN);
-        fputs(", \"max_deviation_from_time_history\": ", fp);
-        jnum(fp, on ? w->max_dev_th : NAN);
-        fputs(", \"time_history_ratio\": ", fp);
-        jnum(fp, on ? w->th_ratio : NAN);
-        fputs(", \"time_history_ratio_min\": ", fp);
-        jnum(fp, on ? w->th_ratio_min : NAN);
-        fputs(", \"time_history_ratio_max\": ", fp);
-        jnum(fp, on ? w->th_ratio_max : NAN);
+        {
+            /* the row's numbers by name, null where the contender did not run */
+            const struct { const char *key; double v; } f[] = {
+                {"us_per_point", w->us_per_point},
+                {"us_per_point_min", w->us_min},
+                {"us_per_point_max", w->us_max},
+                {"iterations_per_point", w->iters_per_point},
+                {"max_deviation_from_time_history", w->max_dev_th},
+                {"time_history_ratio", w->th_ratio},
+                {"time_history_ratio_min", w->th_ratio_min},
+                {"time_history_ratio_max", w->th_ratio_max}};
+            size_t i;
+
+            for (i = 0; i < sizeof f / sizeof f[0]; i++) {
+                fprintf(fp, ", \"%s\": ", f[i].key);
+                jnum(fp, on ? f[i].v : NAN);
+            }
+        }
         fputs("}", fp);
     }
     fputs("],\n  \"jacobian\": {\"H\": ", fp);
