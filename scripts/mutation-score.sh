@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# mutation-score.sh: applies twelve one-token mutations to runtime/core,
+# mutation-score.sh: applies fourteen one-token mutations to runtime/core,
 # generated/ and the model files, one at a time, and checks that the test
 # suite kills each one (some test fails, or the build does).  Prints one
 # line per mutation and the score; exits 1 when a mutation survives (every
@@ -72,6 +72,8 @@ mutations=(
   "generated/ssi_gen_df.c|s/t4 = SSI_C(1.0)\/(SSI_C(2.0)\*SSI_PI/t4 = SSI_C(1.0)\/(SSI_C(2.5)*SSI_PI/|a constant of the describing function|generated_up_to_date|ssi-generate"
   "derive/models/rhw.inc|s/0.288\/sqrt(Bv)/0.289\/sqrt(Bv)/|RHW horizontal damping in a model file|generated_up_to_date|ssi-generate"
   "derive/models/paper.model|s/deformation u_1 + p\*theta /deformation u_1 + 0.9*p*theta /|an element position in a model file|generated_up_to_date|ssi-generate"
+  "runtime/core/hb_bilinear.c|s/            xp = ws->rev_d\[nxt\] - s;/            xp = ws->rev_d[nxt] + s;/|the play operator's offset after a yield (harmonic balance)|hb_bilinear|test_hb_bilinear"
+  "runtime/core/hb_bilinear.c|s/#define HB_ODD_INDEX(i) ((((i) + 1) \/ 2) % 2 == 1)/#define HB_ODD_INDEX(i) ((((i) + 1) \/ 2) % 2 == 0)/|the odd block of an element's Jacobian at a symmetric state (harmonic balance)|hb_bilinear|test_hb_bilinear"
 )
 
 current=
