@@ -73,7 +73,8 @@ static const char verify_options_help[] =
           "the element's\n"
           "                              peak is history-dependent, see ssi solve "
           "--harmonics),\n"
-          "                              mean_hb, top_harmonic, hb_stable, hb_status\n"
+          "                              mean_hb, top_harmonic, top_peak, hb_stable,\n"
+          "                              hb_status\n"
           "  --odd                       with --harmonics: odd harmonics only\n";
 
 static void usage(FILE *fp)
@@ -389,7 +390,7 @@ static int verify_declared(const char *name, int argc, char **argv)
             fprintf(out.fp, ",mean_%s_hb", m->element_names[i]);
         fprintf(out.fp, ",mean_%s_th", m->element_names[i]);
     }
-    fputs(hb ? ",top_harmonic,hb_stable,hb_status,cycles,kb_jump,status\n"
+    fputs(hb ? ",top_harmonic,top_peak,hb_stable,hb_status,cycles,kb_jump,status\n"
              : ",cycles,kb_jump,status\n", out.fp);
 
     kb_st = ssi_th_kb_start(&kb, &m->base, p,

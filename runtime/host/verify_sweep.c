@@ -55,6 +55,7 @@ void ssi_verify_put_hb_tail(FILE *fp, const ssi_hb_point *r)
     const int ok = r->status == SSI_SUCCESS;
 
     ssi_verify_put(fp, ok ? r->top : NAN);
+    ssi_verify_put(fp, ok ? r->top_peak : NAN);
     fprintf(fp, ",%s,%s", !ok || r->stable < 0 ? "undetermined" : r->stable ? "stable" : "unstable",
             ssi_status_name(r->status));
 }
@@ -66,7 +67,7 @@ void ssi_verify_header(FILE *fp, int H)
               "A3_kb,A3_hb,A3_th,err_A3,err_A3_hb,A4_kb,A4_hb,A4_th,err_A4,err_A4_hb,"
               "mu1_hb,mu1_th,err_mu1,err_mu1_hb,mu2_hb,mu2_th,err_mu2,err_mu2_hb,"
               "half1_th,err_half1,half2_th,err_half2,mean1_hb,mean1_th,mean2_hb,mean2_th,"
-              "top_harmonic,hb_stable,hb_status,cycles,kb_jump,status\n", fp);
+              "top_harmonic,top_peak,hb_stable,hb_status,cycles,kb_jump,status\n", fp);
     else
         fputs("omega,A1_kb,A1_th,err_A1,A2_kb,A2_th,err_A2,A3_kb,A3_th,err_A3,"
               "A4_kb,A4_th,err_A4,mu1_th,err_mu1,mu2_th,err_mu2,half1_th,"

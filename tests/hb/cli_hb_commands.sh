@@ -86,6 +86,18 @@ grep -q "top_peak" "$tmp/t.err" || fail "two-storey 0.05 H=31: no top_peak warni
     { if (!($c["top_peak"] < 1e-3) || !($c["top_peak"] > 0) || $c["warning"] != "-") exit 1 }' ||
     fail "paper omega 1 H=31: a truncation warning where H suffices"
 
+# verify reports both indicators beside the errors it measures, equal (to the
+# rounding of the KB start) to ssi solve's at the same point, on both paths
+ind() { awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } { print $c["top_harmonic"], $c["top_peak"] }'; }
+read -r st sp < <("$ssi" solve --omega 0.4 --chi 5 --harmonics 15 2>/dev/null | ind)
+for v in "verify --grid 0.4:0.4:1" "verify --model paper --omega 0.4"; do
+    # shellcheck disable=SC2086
+    read -r vt vp < <("$ssi" $v --chi 5 --harmonics 15 2>/dev/null | ind)
+    awk -v a="$st" -v b="$sp" -v x="$vt" -v y="$vp" 'function r(u, v) { d = (u - v) / v; return d < 0 ? -d : d }
+        BEGIN { exit !(b > 1e-3 && r(x, a) < 1e-9 && r(y, b) < 1e-9) }' ||
+        fail "$v: top_harmonic, top_peak $vt $vp against solve's $st $sp"
+done
+
 # ---- peak: the true peak maximised over Omega ----------------------------------
 pv=$("$ssi" peak --chi 5 --ebar 0.2 --harmonics 15 | tail -1) || fail "peak H=15 exit $?"
 pm=$("$ssi" peak --model paper --chi 5 --ebar 0.2 --harmonics 15 | tail -1) || fail "peak --model H=15 exit $?"
