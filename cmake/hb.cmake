@@ -48,6 +48,7 @@ function(ssi_hb_test name)
   add_test(NAME hb_${name} COMMAND test_hb_${name})
 endfunction()
 ssi_hb_test(bilinear)
+ssi_hb_test(bilinear_jac)
 
 # The harmonic equations of every declared model (tests/test_hb.c).
 add_executable(test_hb tests/test_hb.c)

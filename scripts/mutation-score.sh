@@ -73,7 +73,7 @@ mutations=(
   "derive/models/rhw.inc|s/0.288\/sqrt(Bv)/0.289\/sqrt(Bv)/|RHW horizontal damping in a model file|generated_up_to_date|ssi-generate"
   "derive/models/paper.model|s/deformation u_1 + p\*theta /deformation u_1 + 0.9*p*theta /|an element position in a model file|generated_up_to_date|ssi-generate"
   "runtime/core/hb_bilinear.c|s/            xp = ws->rev_d\[nxt\] - s;/            xp = ws->rev_d[nxt] + s;/|the play operator's offset after a yield (harmonic balance)|hb_bilinear|test_hb_bilinear"
-  "runtime/core/hb_bilinear.c|s/#define HB_ODD_INDEX(i) ((((i) + 1) \/ 2) % 2 == 1)/#define HB_ODD_INDEX(i) ((((i) + 1) \/ 2) % 2 == 0)/|the odd block of an element's Jacobian at a symmetric state (harmonic balance)|hb_bilinear|test_hb_bilinear"
+  "runtime/core/hb_bilinear.c|s/#define HB_ODD_INDEX(i) ((((i) + 1) \/ 2) % 2 == 1)/#define HB_ODD_INDEX(i) ((((i) + 1) \/ 2) % 2 == 0)/|the odd block of an element's Jacobian at a symmetric state (harmonic balance)|hb_bilinear_jac|test_hb_bilinear_jac"
 )
 
 current=
