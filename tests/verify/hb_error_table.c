@@ -8,8 +8,10 @@
  * harmonics of Gamma_x, Gamma_theta, delta_1, delta_2 and the elements'
  * true peaks, or their half ranges (max - min)/2 where the peak depends
  * on the history (alpha = 0, or an element that stays elastic:
- * docs/harmonic-balance.md, "Gauge").  Points
- * where the time history is not periodic (no steady state) are left out.
+ * docs/harmonic-balance.md, "Gauge").  A second table takes the
+ * amplitudes of those harmonics (A1..A4, what `ssi solve` prints) in place
+ * of the complex harmonics, which also carry the phases.  Points where the
+ * time history is not periodic (no steady state) are left out.
  *
  *   build/hb_error_table
  */
@@ -23,22 +25,15 @@
 #include "timehistory.h"
 
 #define NH 7
+/* the two error measures: complex first harmonics, or their amplitudes */
+#define NM 2
 
-int main(void)
+static const int orders[NH] = {1, 3, 7, 15, 31, 47, 63};
+
+static void print_header(void)
 {
-    static const double alphas[] = {1.0, 0.1, 0.0}, hs[] = {4.0, 1.0}, chis[] = {100.0, 5.0};
-    static const int orders[NH] = {1, 3, 7, 15, 31, 47, 63};
-    const ssi_dmodel *dm = ssi_dm_find("paper");
-    const ssi_model *lm = ssi_models[0];
-    long len = ssi_hb_buf_len(dm, 63);
-    ssi_real *buf = malloc(sizeof *buf * (size_t)len);
-    double all[NH] = {0}, above[NH] = {0};
-    int ai, hi, ci, k, oi;
-    ssi_th_opts o;
+    int oi;
 
-    if (!buf || !dm)
-        return 1;
-    ssi_th_opts_default(&o);
     printf("| alpha | h1/R | chi | points |");
     for (oi = 0; oi < NH; oi++)
         printf(" H = %d |", orders[oi]);
@@ -46,12 +41,31 @@ int main(void)
     for (oi = 0; oi < NH; oi++)
         printf("---|");
     printf("\n");
+}
+
+int main(void)
+{
+    static const double alphas[] = {1.0, 0.1, 0.0}, hs[] = {4.0, 1.0}, chis[] = {100.0, 5.0};
+    const ssi_dmodel *dm = ssi_dm_find("paper");
+    const ssi_model *lm = ssi_models[0];
+    long len = ssi_hb_buf_len(dm, 63);
+    ssi_real *buf = malloc(sizeof *buf * (size_t)len);
+    double all[NM][NH] = {{0}}, above[NM][NH] = {{0}};
+    /* each case's row of each table, printed after the sweep */
+    static double rows[NM][12][NH];
+    static int npts[12];
+    int ai, hi, ci, k, oi, mi, cs = 0;
+    ssi_th_opts o;
+
+    if (!buf || !dm)
+        return 1;
+    ssi_th_opts_default(&o);
     for (ai = 0; ai < 3; ai++)
         for (hi = 0; hi < 2; hi++)
             for (ci = 0; ci < 2; ci++) {
                 ssi_inputs in;
                 ssi_real lp[SSI_NP], p[SSI_DM_NP_MAX];
-                double din[SSI_DM_NIN_MAX], worst[NH] = {0};
+                double din[SSI_DM_NIN_MAX], worst[NM][NH] = {{0}};
                 ssi_th_kb kb;
                 int bad, points = 0;
 
@@ -80,14 +94,14 @@ int main(void)
                     points++;
                     for (oi = 0; oi < NH; oi++) {
                         static ssi_real X[SSI_HB_NS_MAX * SSI_HB_NC(63)];
-                        double q[8], peak[2], e = 0.0;
+                        double q[8], peak[2], e[NM] = {0.0, 0.0};
                         ssi_hb s;
                         int el, hist[SSI_HB_NE_MAX];
 
                         ssi_hb_init(&s, dm, p, orders[oi], 0, buf, len);
                         ssi_hb_from_kb(&s, kb.z, X);
                         if (ssi_hb_solve(&s, w, X, 1e-11, 60) != SSI_SUCCESS) {
-                            worst[oi] = INFINITY;
+                            worst[0][oi] = worst[1][oi] = INFINITY;
                             continue;
                         }
                         /* history-dependent peaks (alpha = 0, or an
@@ -96,29 +110,46 @@ int main(void)
                         for (el = 0; el < 2; el++) {
                             const double ref = hist[el] ? r.half[el] : r.peak[el];
 
-                            e = fmax(e, fabs(peak[el] - ref) / ref);
+                            e[0] = e[1] = fmax(e[0], fabs(peak[el] - ref) / ref);
                         }
-                        for (j = 0; j < 4; j++)
-                            e = fmax(e, hypot(q[2 * j] - r.qr[j], q[2 * j + 1] - r.qi[j]) /
-                                            hypot(r.qr[j], r.qi[j]));
-                        worst[oi] = fmax(worst[oi], e);
-                        all[oi] = fmax(all[oi], e);
-                        if (w >= 0.5)
-                            above[oi] = fmax(above[oi], e);
+                        for (j = 0; j < 4; j++) {
+                            const double a = hypot(r.qr[j], r.qi[j]);
+
+                            e[0] = fmax(e[0], hypot(q[2 * j] - r.qr[j], q[2 * j + 1] - r.qi[j]) / a);
+                            e[1] = fmax(e[1], fabs(hypot(q[2 * j], q[2 * j + 1]) - a) / a);
+                        }
+                        for (mi = 0; mi < NM; mi++) {
+                            worst[mi][oi] = fmax(worst[mi][oi], e[mi]);
+                            all[mi][oi] = fmax(all[mi][oi], e[mi]);
+                            if (w >= 0.5)
+                                above[mi][oi] = fmax(above[mi][oi], e[mi]);
+                        }
                     }
                 }
-                printf("| %g | %g | %g | %d |", alphas[ai], hs[hi], chis[ci], points);
-                for (oi = 0; oi < NH; oi++)
-                    printf(" %.2e |", worst[oi]);
-                printf("\n");
+                npts[cs] = points;
+                for (mi = 0; mi < NM; mi++)
+                    for (oi = 0; oi < NH; oi++)
+                        rows[mi][cs][oi] = worst[mi][oi];
+                cs++;
             }
-    printf("| all | | | |");
-    for (oi = 0; oi < NH; oi++)
-        printf(" %.2e |", all[oi]);
-    printf("\n| Omega >= 0.5 | | | |");
-    for (oi = 0; oi < NH; oi++)
-        printf(" %.2e |", above[oi]);
-    printf("\n");
+    for (mi = 0; mi < NM; mi++) {
+        printf(mi == 0 ? "Complex first harmonics and true peaks:\n\n"
+                       : "\nAmplitudes of the first harmonics (A1..A4) and true peaks:\n\n");
+        print_header();
+        for (cs = 0; cs < 12; cs++) {
+            printf("| %g | %g | %g | %d |", alphas[cs / 4], hs[cs / 2 % 2], chis[cs % 2], npts[cs]);
+            for (oi = 0; oi < NH; oi++)
+                printf(" %.2e |", rows[mi][cs][oi]);
+            printf("\n");
+        }
+        printf("| all | | | |");
+        for (oi = 0; oi < NH; oi++)
+            printf(" %.2e |", all[mi][oi]);
+        printf("\n| Omega >= 0.5 | | | |");
+        for (oi = 0; oi < NH; oi++)
+            printf(" %.2e |", above[mi][oi]);
+        printf("\n");
+    }
     free(buf);
     return 0;
 }
