@@ -11,7 +11,7 @@
  * docs/harmonic-balance.md, "Gauge").  A second table takes the
  * amplitudes of those harmonics (A1..A4, what `ssi solve` prints) in place
  * of the complex harmonics, which also carry the phases.  Points where the
- * time history is not periodic (no steady state) are left out.
+ * time history is not periodic (no steady state) are left out.  About 30 s.
  *
  *   build/hb_error_table
  */
@@ -59,7 +59,16 @@ int main(void)
 
     if (!buf || !dm)
         return 1;
+    /* The converged reference: with ssi_th_opts_default (256 segments,
+     * rtol 1e-10, ss_tol 1e-7) the time history itself errs by up to 1e-5
+     * in the stiff-soil yielding cases, the floor H = 47 and 63 reached;
+     * with these settings the linear rows are at 4e-12 and that floor
+     * below 8.3e-7 (docs/verification.md). */
     ssi_th_opts_default(&o);
+    o.ss_tol = 1e-10;
+    o.segments = 1024;
+    o.rtol = 1e-12;
+    o.atol = 1e-14;
     for (ai = 0; ai < 3; ai++)
         for (hi = 0; hi < 2; hi++)
             for (ci = 0; ci < 2; ci++) {
