@@ -323,9 +323,9 @@ static int work_case(long j, char **buf, size_t *len, void *user)
         return SSI_EBADPARAM;
     }
     if (a->o.what == SSI_STUDY_PEAK && a->o.harmonics > 1) {
-        put_key(fp, &a->st, c);
         int truncated = 0;
 
+        put_key(fp, &a->st, c);
         rc = hb_peak_case(a, &mk, &x->so, fp, &truncated);
         study_count(x, truncated, 1);
     } else if (a->o.what == SSI_STUDY_SPECTRUM && a->o.harmonics > 1) {
