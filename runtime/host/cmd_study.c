@@ -185,9 +185,8 @@ typedef struct study_ctx {
     ssi_spec_opts so;
     int csv_flags;
     /* harmonic balance: the truncated rows (peak: a case whose either
-     * maximum is; spectrum: a point) and all rows, counted by the workers
-     * for the warning after the output */
-    long *trunc_rows, *rows;
+     * maximum is; spectrum: a point) out of all rows */
+    ssi_study_tally *trunc;
 } study_ctx;
 
 /* "c,v1,...,vk," : the key columns of every row of case c. */
@@ -292,15 +291,6 @@ static int hb_peak_case(const study_args *a, const ssi_cli_model *mk, const ssi_
     return rc;
 }
 
-/* A case's truncated HB rows out of its rows, into the shared counts. */
-static void study_count(const study_ctx *x, long truncated, long rows)
-{
-#pragma omp atomic update
-    *x->trunc_rows += truncated;
-#pragma omp atomic update
-    *x->rows += rows;
-}
-
 /* Case status: SSI_SUCCESS, or why it failed (its rows say so too). */
 static int work_case(long j, char **buf, size_t *len, void *user)
 {
@@ -327,7 +317,7 @@ static int work_case(long j, char **buf, size_t *len, void *user)
 
         put_key(fp, &a->st, c);
         rc = hb_peak_case(a, &mk, &x->so, fp, &truncated);
-        study_count(x, truncated, 1);
+        ssi_study_tally_add(x->trunc, truncated, 1);
     } else if (a->o.what == SSI_STUDY_SPECTRUM && a->o.harmonics > 1) {
         struct hb_row_ctx hx;
         const ssi_dmodel *dm;
@@ -350,7 +340,7 @@ static int work_case(long j, char **buf, size_t *len, void *user)
             rc = sum.status != SSI_SUCCESS ? sum.status : SSI_ENONFINITE;
         if (rc == SSI_SUCCESS && hx.hs.failures > 0)
             rc = hx.hs.first_status;
-        study_count(x, hx.hs.truncated, sum.points);
+        ssi_study_tally_add(x->trunc, hx.hs.truncated, sum.points);
         ssi_hb_spec_close(&hx.hs);
     } else if (a->o.what == SSI_STUDY_PEAK) {
         ssi_peak pk;
@@ -403,7 +393,8 @@ int ssi_cmd_study(int argc, char **argv)
     study_ctx x;
     ssi_study_emit em;
     ssi_out out;
-    long c, count, trunc_rows = 0, rows = 0;
+    long c, count;
+    ssi_study_tally trunc = {0, 0};
     int rc, i;
 
     {
@@ -454,15 +445,11 @@ int ssi_cmd_study(int argc, char **argv)
     else
         ssi_spec_write_header(out.fp, a.mo.model, x.csv_flags);
 
-    x.trunc_rows = &trunc_rows;
-    x.rows = &rows;
+    x.trunc = &trunc;
     rc = ssi_study_stream(count, (int)a.o.window, (int)a.o.threads, work_case, &x, out.fp, &em);
     /* the rows come from the workers, so one line for the whole output */
-    if (a.o.harmonics > 1 && trunc_rows > 0) {
-        if (a.o.what == SSI_STUDY_PEAK)
-            ssi_hb_warn_truncation("study", trunc_rows, rows, "cases' maxima");
-        else
-            ssi_hb_warn_truncation("study", trunc_rows, rows, "points");
-    }
+    if (a.o.harmonics > 1 && trunc.flagged > 0)
+        ssi_hb_warn_truncation("study", trunc.flagged, trunc.rows,
+                               a.o.what == SSI_STUDY_PEAK ? "cases' maxima" : "points");
     return ssi_study_finish(&out, rc, &em, a.o.allow_partial);
 }

@@ -19,6 +19,7 @@
 #include "dm_study.h"
 #include "hb_commands.h"
 #include "options.h"
+#include "study.h"
 #include "study_emit.h"
 #include "study_opts.h"
 
@@ -222,17 +223,9 @@ typedef struct dy_ctx {
     const dy_args *a;
     ssi_spec_opts so;
     /* harmonic balance: truncated rows (peak: a case whose either maximum
-     * is; grid: a point) and all rows, counted by the workers */
-    long *trunc_rows, *rows;
+     * is; grid: a point) out of all rows */
+    ssi_study_tally *trunc;
 } dy_ctx;
-
-static void dy_count(const dy_ctx *x, long truncated, long rows)
-{
-#pragma omp atomic update
-    *x->trunc_rows += truncated;
-#pragma omp atomic update
-    *x->rows += rows;
-}
 
 static int work_case(long j, char **buf, size_t *len, void *user)
 {
@@ -261,7 +254,7 @@ static int work_case(long j, char **buf, size_t *len, void *user)
 
         put_key(fp, &a->st, c);
         rc = ssi_dm_peak_row(fp, a->m, p, &x->so, H, a->o.odd, &truncated);
-        dy_count(x, truncated, 1);
+        ssi_study_tally_add(x->trunc, truncated, 1);
     } else {
         char *key = NULL;
         size_t klen = 0;
@@ -280,7 +273,7 @@ static int work_case(long j, char **buf, size_t *len, void *user)
         put_key(kf, &a->st, c);
         fclose(kf);
         ssi_dm_sweep(fp, key, a->m, p, &a->o.grid, H, a->o.odd, &w, &sum);
-        dy_count(x, sum.truncated, a->o.grid.n);
+        ssi_study_tally_add(x->trunc, sum.truncated, a->o.grid.n);
         if (H > 1)
             ssi_hb_host_free(&w);
         free(key);
@@ -299,7 +292,8 @@ int ssi_dm_cmd_study(const char *name, int argc, char **argv)
     dy_ctx x;
     ssi_study_emit em;
     ssi_out out;
-    long count, trunc_rows = 0, rows = 0;
+    long count;
+    ssi_study_tally trunc = {0, 0};
     int rc, i;
 
     if (m == NULL)
@@ -330,11 +324,10 @@ int ssi_dm_cmd_study(const char *name, int argc, char **argv)
         ssi_dm_peak_header(out.fp, m, (int)a->o.harmonics);
     else
         ssi_dm_sweep_header(out.fp, m, (int)a->o.harmonics);
-    x.trunc_rows = &trunc_rows;
-    x.rows = &rows;
+    x.trunc = &trunc;
     rc = ssi_study_stream(count, (int)a->o.window, (int)a->o.threads, work_case, &x, out.fp, &em);
-    if (a->o.harmonics > 1 && trunc_rows > 0)
-        ssi_hb_warn_truncation("study", trunc_rows, rows,
+    if (a->o.harmonics > 1 && trunc.flagged > 0)
+        ssi_hb_warn_truncation("study", trunc.flagged, trunc.rows,
                                a->o.what == SSI_STUDY_PEAK ? "cases' maxima" : "points");
     rc = ssi_study_finish(&out, rc, &em, a->o.allow_partial);
     free(a);

@@ -32,7 +32,7 @@ ssi_hb_tops ssi_findings_hb_top(void)
     return fd_top;
 }
 
-static void fd_raise(ssi_hb_tops *to, ssi_hb_tops by)
+void ssi_hb_tops_raise(ssi_hb_tops *to, ssi_hb_tops by)
 {
     to->harmonic = fmax(to->harmonic, by.harmonic);
     to->peak = fmax(to->peak, by.peak);
@@ -207,7 +207,7 @@ fd_duct_cache *fd_cache_get(const ssi_model *m, const ssi_inputs *base)
     dc = cache[fd_H > 1];
     if (dc->ready && dc->m == m && dc->H == fd_H &&
         memcmp(&dc->base, base, sizeof *base) == 0) {
-        fd_raise(&fd_top, dc->top);
+        ssi_hb_tops_raise(&fd_top, dc->top);
         fd_dropped += dc->dropped;
         return dc;
     }
@@ -242,7 +242,7 @@ fd_duct_cache *fd_cache_get(const ssi_model *m, const ssi_inputs *base)
                 }
         }
     dc->ready = 1;
-    fd_raise(&fd_top, dc->top);
+    ssi_hb_tops_raise(&fd_top, dc->top);
     fd_dropped += dc->dropped;
     return dc;
 }

@@ -84,6 +84,8 @@ int ssi_fig_ductility(const ssi_model *m, const ssi_inputs *in,
 typedef struct ssi_hb_tops {
     double harmonic, peak;
 } ssi_hb_tops;
+/* Raises each member of *to to the one of by where that is larger. */
+void ssi_hb_tops_raise(ssi_hb_tops *to, ssi_hb_tops by);
 
 /* The same two under harmonic balance with harmonics 0..H (findings_hb.c)
  * of the declared model behind m: the curve's A1, A2 are the first

@@ -75,8 +75,11 @@ static int hb_row(const ssi_spec_row *r, void *user)
         c->a[q][c->n] = a[q];
     c->stable[c->n] = -1;
     ++c->n;
-    x->top.harmonic = fmax(x->top.harmonic, h.top);
-    x->top.peak = fmax(x->top.peak, h.top_peak);
+    {
+        const ssi_hb_tops t = {h.top, h.top_peak};
+
+        ssi_hb_tops_raise(&x->top, t);
+    }
     return 0;
 }
 
@@ -122,8 +125,7 @@ int ssi_fig_curve_compute_hb(const ssi_model *m, const ssi_inputs *in, double om
         st = SSI_FIG_ENOMEM;
     if (st == SSI_SUCCESS && c->failures > 0)
         st = SSI_EMAXITER;
-    top->harmonic = fmax(top->harmonic, x.top.harmonic);
-    top->peak = fmax(top->peak, x.top.peak);
+    ssi_hb_tops_raise(top, x.top);
     *dropped += x.dropped;
     c->status = st;
     return st;
@@ -158,8 +160,9 @@ int ssi_fig_ductility_hb(const ssi_model *m, const ssi_inputs *in, double omega_
         out->at_end[e] = ph.at_end[e];
         out->stable[e] = -1;
         if (st == SSI_SUCCESS) {
-            top->harmonic = fmax(top->harmonic, ph.top[e]);
-            top->peak = fmax(top->peak, ph.top_peak[e]);
+            const ssi_hb_tops t = {ph.top[e], ph.top_peak[e]};
+
+            ssi_hb_tops_raise(top, t);
         }
     }
     *dropped += ph.hb_failures;

@@ -126,6 +126,14 @@ long ssi_shard_case(const ssi_shard *sh, long j)
     return (sh->k - 1) + j * sh->n;
 }
 
+void ssi_study_tally_add(ssi_study_tally *t, long flagged, long rows)
+{
+#pragma omp atomic update
+    t->flagged += flagged;
+#pragma omp atomic update
+    t->rows += rows;
+}
+
 int ssi_study_default_threads(void)
 {
 #ifdef _OPENMP

@@ -86,4 +86,12 @@ int ssi_study_run(long count, int window, int threads,
 /* Threads the runner uses for threads <= 0 (1 without OpenMP). */
 int ssi_study_default_threads(void);
 
+/* Counts the workers add to while the runner runs (harmonic balance's
+ * truncated rows out of all rows, for one warning after the output). */
+typedef struct ssi_study_tally {
+    long flagged, rows;
+} ssi_study_tally;
+/* Adds flagged of rows to t, atomically. */
+void ssi_study_tally_add(ssi_study_tally *t, long flagged, long rows);
+
 #endif
