@@ -437,6 +437,15 @@ static void test_lu_factor(void)
         lu_check(ssi_lu_apply_w(2, e2, p2, rd, b2) == SSI_ENONFINITE, "NaN right-hand side applied", 0);
         lu_check(ssi_lu_apply_w(2, e2, p2, NULL, c) == SSI_EBADPARAM, "NULL rdiag applied", 0);
     }
+    /* rank 6 of 11: the loss shows inside the second panel of columns */
+    for (n = 0; n < 11 * 11; n++)
+        a[n] = f[n] = n / 11 < 6 ? tu_uniform(&r, -1.0, 1.0) : 0.0;
+    for (n = 6 * 11; n < 11 * 11; n++)   /* row r = row r-6 / 2 + row r-5 / 4 */
+        a[n] = f[n] = a[n - 6 * 11] * 0.5 + a[n - 5 * 11] * 0.25;
+    for (i = 0; i < 11; i++)
+        b[i] = 1.0;
+    lu_check(ssi_lu_solve_w(11, a, b, rd) == SSI_ESINGULAR, "rank-6 11x11 solved", 0);
+    lu_check(ssi_lu_factor_w(11, f, piv, rd2) == SSI_ESINGULAR, "rank-6 11x11 factored", 0);
     printf("ssi_lu_factor_w + ssi_lu_apply_w (hb_lu.c): equal to ssi_lu_solve_w bit for bit, "
            "n = 1..130, %d interchanges\n", swaps);
 }

@@ -6,16 +6,8 @@
  * step the measured curvature expects to converge is checked by F alone,
  * and the convergence test holds at any scale of the forcing.
  */
-#include <float.h>
-#include <stddef.h>
 #include "ssi_core.h"
 #include "ssi_internal.h"
-
-#ifdef SSI_SINGLE
-#define SSI_EPS FLT_EPSILON
-#else
-#define SSI_EPS DBL_EPSILON
-#endif
 
 /* Armijo constant and the backtracking limit of the line search. */
 #define SSI_ARMIJO SSI_C(1e-4)
@@ -62,7 +54,7 @@ int ssi_lu_eliminate(int n, ssi_real *a, ssi_real *b, int *piv, ssi_real *rdiag)
 int ssi_lu_eliminate_scaled(int n, ssi_real *a, ssi_real *b, int *piv, ssi_real *rdiag,
                             ssi_real amax)
 {
-    ssi_real tol, t, r;
+    ssi_real tol, r;
     int i, j, k, p;
 
     /* Relative to the original matrix, so a badly scaled but regular system
@@ -70,26 +62,10 @@ int ssi_lu_eliminate_scaled(int n, ssi_real *a, ssi_real *b, int *piv, ssi_real 
     tol = (ssi_real)n * SSI_EPS * amax;
 
     for (k = 0; k < n; k++) {
-        p = k;
-        for (i = k + 1; i < n; i++)
-            if (SSI_FABS(a[i * n + k]) > SSI_FABS(a[p * n + k]))
-                p = i;
-        if (!(SSI_FABS(a[p * n + k]) > tol))
+        if (!ssi_lu_pivot(n, a, b, k, tol, &p))
             return SSI_ESINGULAR;
         if (piv != 0)
             piv[k] = p;
-        if (p != k) {
-            for (j = 0; j < n; j++) {
-                t = a[k * n + j];
-                a[k * n + j] = a[p * n + j];
-                a[p * n + j] = t;
-            }
-            if (b != 0) {
-                t = b[k];
-                b[k] = b[p];
-                b[p] = t;
-            }
-        }
         /* One division per pivot, not one per eliminated entry. */
         r = SSI_C(1.0) / a[k * n + k];
         rdiag[k] = r;

@@ -9,10 +9,8 @@
 #include "ssi_internal.h"
 
 #ifdef SSI_SINGLE
-#define SSI_EPS FLT_EPSILON
 #define SSI_BIG FLT_MAX
 #else
-#define SSI_EPS DBL_EPSILON
 #define SSI_BIG DBL_MAX
 #endif
 
