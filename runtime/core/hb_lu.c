@@ -101,13 +101,34 @@ static int ssi_lu_blocked(int n, ssi_real *a, int *piv, ssi_real *rdiag, ssi_rea
             for (m = k0; m < k; m++)
                 ssi_lu_row_update(a, n, k, m, ke, n);
         /* the trailing matrix, once for the panel */
-        if (kb == SSI_LU_NB)
-            for (i = ke; i < n; i++) {
+        if (kb == SSI_LU_NB) {
+            const ssi_real *restrict u0 = a + (ptrdiff_t)k0 * n;
+            const ssi_real *restrict u1 = u0 + n;
+            const ssi_real *restrict u2 = u1 + n;
+            const ssi_real *restrict u3 = u2 + n;
+
+            /* two rows at a time: each load of U serves both */
+            for (i = ke; i + 1 < n; i += 2) {
                 ssi_real *restrict ai = a + (ptrdiff_t)i * n;
-                const ssi_real *restrict u0 = a + (ptrdiff_t)k0 * n;
-                const ssi_real *restrict u1 = u0 + n;
-                const ssi_real *restrict u2 = u1 + n;
-                const ssi_real *restrict u3 = u2 + n;
+                ssi_real *restrict bi = ai + n;
+                const ssi_real l0 = ai[k0], l1 = ai[k0 + 1], l2 = ai[k0 + 2], l3 = ai[k0 + 3];
+                const ssi_real m0 = bi[k0], m1 = bi[k0 + 1], m2 = bi[k0 + 2], m3 = bi[k0 + 3];
+
+                for (j = ke; j < n; j++) {
+                    const ssi_real v0 = u0[j], v1 = u1[j], v2 = u2[j], v3 = u3[j];
+
+                    t = ai[j] - l0 * v0;
+                    t -= l1 * v1;
+                    t -= l2 * v2;
+                    ai[j] = t - l3 * v3;
+                    t = bi[j] - m0 * v0;
+                    t -= m1 * v1;
+                    t -= m2 * v2;
+                    bi[j] = t - m3 * v3;
+                }
+            }
+            for (; i < n; i++) {
+                ssi_real *restrict ai = a + (ptrdiff_t)i * n;
                 const ssi_real l0 = ai[k0], l1 = ai[k0 + 1], l2 = ai[k0 + 2], l3 = ai[k0 + 3];
 
                 for (j = ke; j < n; j++) {
@@ -117,6 +138,7 @@ static int ssi_lu_blocked(int n, ssi_real *a, int *piv, ssi_real *rdiag, ssi_rea
                     ai[j] = t - l3 * u3[j];
                 }
             }
+        }
         else
             for (i = ke; i < n; i++)
                 for (m = k0; m < ke; m++)
