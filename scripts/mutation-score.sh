@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# mutation-score.sh: applies fourteen one-token mutations to runtime/core,
+# mutation-score.sh: applies fifteen one-token mutations to runtime/core,
 # generated/ and the model files, one at a time, and checks that the test
 # suite kills each one (some test fails, or the build does).  Prints one
 # line per mutation and the score; exits 1 when a mutation survives (every
@@ -74,6 +74,7 @@ mutations=(
   "derive/models/paper.model|s/deformation u_1 + p\*theta /deformation u_1 + 0.9*p*theta /|an element position in a model file|generated_up_to_date|ssi-generate"
   "runtime/core/hb_bilinear.c|s/            xp = ws->rev_d\[nxt\] - s;/            xp = ws->rev_d[nxt] + s;/|the play operator's offset after a yield (harmonic balance)|hb_bilinear|test_hb_bilinear"
   "runtime/core/hb_bilinear.c|s/#define HB_ODD_INDEX(i) ((((i) + 1) \/ 2) % 2 == 1)/#define HB_ODD_INDEX(i) ((((i) + 1) \/ 2) % 2 == 0)/|the odd block of an element's Jacobian at a symmetric state (harmonic balance)|hb_bilinear_jac|test_hb_bilinear_jac"
+  "runtime/core/hb_lu.c|s/                    t -= m2 \* v2;/                    t -= m2 * v1;/|the blocked LU's trailing update, second row (harmonic balance)|hb_models|test_hb"
 )
 
 current=
