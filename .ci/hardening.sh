@@ -54,7 +54,7 @@ echo "== hardening 2/3: libFuzzer, ${seconds} s per harness ($fuzz_dir)"
 command -v clang >/dev/null || { echo "FAIL: clang not installed"; exit 1; }
 cmake -S "$root/fuzz" -B "$fuzz_dir" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >/dev/null
 cmake --build "$fuzz_dir" -j"$jobs"
-for h in options params solver models audit; do
+for h in options params solver models hb audit; do
     work=$fuzz_dir/corpus-$h
     mkdir -p "$work" "$fuzz_dir/artifacts"
     # New inputs go to the build tree; the committed corpus only seeds.

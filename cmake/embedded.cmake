@@ -151,7 +151,7 @@ set_tests_properties(cppcheck_core clang_tidy_core PROPERTIES
 
 # Fuzz regressions: each harness without libFuzzer over its committed
 # corpus and every former crash input (fuzz/regressions/<harness>/).
-foreach(h options params solver models)
+foreach(h options params solver models hb)
   add_executable(fuzz_regress_${h} fuzz/fuzz_${h}.c fuzz/driver.c)
   target_link_libraries(fuzz_regress_${h} PRIVATE ssi_emb_core m)
   target_include_directories(fuzz_regress_${h} PRIVATE runtime/host fuzz)

@@ -1,6 +1,6 @@
 # fuzz: libFuzzer harnesses (Debian clang) for the CLI option parser, the
-# core's parameter validation and the solver entry points, built with
-# ASan + UBSan.  .ci/hardening.sh configures this with CC=clang and runs each.
+# core's parameter validation, the solver entry points, the declared models
+# and harmonic balance, built with ASan + UBSan.  .ci/hardening.sh configures this with CC=clang and runs each.
 cmake_minimum_required(VERSION 3.25)
 project(ssi_fuzz LANGUAGES C)
 set(CMAKE_C_STANDARD 99)
@@ -20,7 +20,7 @@ target_include_directories(ssi_fuzz_core PUBLIC ${SSI_ROOT}/generated
 target_compile_options(ssi_fuzz_core PRIVATE -g -O1 -fno-omit-frame-pointer
     -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
 
-foreach(h options params solver models)
+foreach(h options params solver models hb)
   add_executable(fuzz_${h} fuzz_${h}.c)
   target_compile_options(fuzz_${h} PRIVATE ${SSI_FUZZ_FLAGS})
   target_link_options(fuzz_${h} PRIVATE ${SSI_FUZZ_FLAGS})

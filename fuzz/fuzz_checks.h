@@ -14,7 +14,7 @@
 
 #include "ssi_core.h"
 
-static int all_finite(int n, const ssi_real *v)
+static inline int all_finite(int n, const ssi_real *v)
 {
     int i;
 
@@ -24,8 +24,8 @@ static int all_finite(int n, const ssi_real *v)
     return 1;
 }
 
-static int meets_ftol(const ssi_model *m, ssi_real omega, const ssi_real *z,
-                      const ssi_real *p, ssi_real ftol)
+static inline int meets_ftol(const ssi_model *m, ssi_real omega, const ssi_real *z,
+                             const ssi_real *p, ssi_real ftol)
 {
     ssi_real F[SSI_NZ_MAX], J[SSI_NZ_MAX * SSI_NZ_MAX];
     double fm = 0.0, lvl = 0.0, t;

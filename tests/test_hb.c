@@ -467,6 +467,28 @@ static void check_bad(void)
         failures++;
         fprintf(stderr, "FAIL bad orders or buffer accepted\n");
     }
+    {   /* finite X whose deformations, residual or pinning term overflow
+         * (found by fuzz_hb): a status, never a success with inf or NaN */
+        static ssi_real X[NS * SSI_HB_NC(3)], R[NS * SSI_HB_NC(3)];
+        static ssi_real J[NS * SSI_HB_NC(3) * NS * SSI_HB_NC(3)], dw[NS * SSI_HB_NC(3)];
+        int j, rc1, rc2;
+
+        ssi_hb_init(&s, m, p, 3, 0, buf, buflen);
+        for (j = 0; j < m->ns * s.nc; j++)
+            X[j] = j % s.nc == 0 ? 0.0 : 1e-3;
+        for (j = 0; j < m->ns; j++)
+            X[j * s.nc + 1] = 1.5e308;
+        rc1 = ssi_hb_residual(&s, 0.9, X, R, J, dw);
+        for (j = 0; j < m->ns; j++)
+            X[j * s.nc + 1] = 1e-3;
+        X[0] = 1e306;   /* a mean near the end of the range */
+        rc2 = ssi_hb_residual(&s, 0.9, X, R, NULL, dw);
+        if (rc1 != SSI_ENONFINITE || !(rc2 == SSI_ENONFINITE || rc2 == SSI_SUCCESS) ||
+            (rc2 == SSI_SUCCESS && !(isfinite(R[0]) && isfinite(dw[0])))) {
+            failures++;
+            fprintf(stderr, "FAIL overflowing X: statuses %d, %d\n", rc1, rc2);
+        }
+    }
 }
 
 int main(void)

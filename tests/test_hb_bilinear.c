@@ -422,6 +422,17 @@ static void test_gauge(tu_rng *r)
     bad[2] = 0.0;
     check(ssi_hb_bilinear(1, bad, 0.5, F, NULL, NULL, NULL) == SSI_EBADPARAM, "NULL workspace rejected", 0, 0);
     check(ssi_hb_bilinear(1, bad, 0.5, F, NULL, NULL, &ws) == SSI_SUCCESS, "valid input accepted", 0, 0);
+    {   /* finite coefficients whose sum or integrals overflow (fuzz_hb) */
+        ssi_hb_elem_kept kp;
+        double big[7] = {0.0, 1.5e308, 1.5e308, 0.0, 0.0, 0.0, 0.0};
+
+        check(ssi_hb_bilinear(3, big, 0.1, F, NULL, NULL, &ws) == SSI_ENONFINITE &&
+                  !ssi_hb_bilinear_keep(&ws, &kp),
+              "overflowing coefficients: ENONFINITE and nothing kept", 0, 0);
+        big[1] = big[2] = 1e300;
+        check(ssi_hb_bilinear(3, big, 0.1, F, NULL, NULL, &ws) == SSI_SUCCESS,
+              "large coefficients below the overflow accepted", 0, 0);
+    }
     printf("5. gauge: F = c and dF = I exactly for 20 elastic elements; alpha = 0: max |F(c0 + 0.37) - F(c0)|, "
            "|dF[:, 0]| = %.3g |c|_1 (tol 1e-13); bad input rejected\n",
            worst0);

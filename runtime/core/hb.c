@@ -332,6 +332,8 @@ int ssi_hb_residual(ssi_hb *s, ssi_real omega, const ssi_real *X,
         ssi_real *ce = s->ce + (ptrdiff_t)e * nc;
 
         ssi_hb_element_coefs(s, X, e, ce);
+        if (!ssi_all_finite(nc, ce))
+            return SSI_ENONFINITE;
         st = ssi_hb_bilinear(s->H, ce, s->lawp[e], s->Fe + (ptrdiff_t)e * nc,
                              J ? s->dFe + (ptrdiff_t)e * nc * nc : 0, &s->info[e],
                              &s->ews);
@@ -379,7 +381,7 @@ int ssi_hb_residual(ssi_hb *s, ssi_real omega, const ssi_real *X,
             r++;
         }
     }
-    if (!ssi_all_finite(n, R))
+    if (!ssi_all_finite(n, R) || (dRdw && !ssi_all_finite(n, dRdw)))
         return SSI_ENONFINITE;
     if (J == 0)
         return SSI_SUCCESS;
@@ -609,6 +611,9 @@ int ssi_hb_residual_pinned(ssi_hb *s, ssi_real omega, const ssi_real *X,
     if (J)
         ssi_hb_gauge_find(s, J);
     ssi_hb_gauge_apply(s, X, R, J);
+    /* the pinning term of means near the end of the range overflows */
+    if (s->ngauge > 0 && (!ssi_all_finite(s->n, R) || (J && !ssi_all_finite_long(s->n * s->n, J))))
+        return SSI_ENONFINITE;
     return SSI_SUCCESS;
 }
 

@@ -17,9 +17,11 @@
 #ifdef SSI_SINGLE
 #define HB_EPS FLT_EPSILON
 #define HB_STEP_TOL SSI_C(3e-4)
+#define HB_BIG (FLT_MAX / 64)
 #else
 #define HB_EPS DBL_EPSILON
 #define HB_STEP_TOL SSI_C(1e-9)
+#define HB_BIG (DBL_MAX / 64)
 #endif
 /* Bisection alone halves 2 pi/SSI_HB_NSAMP down to HB_STEP_TOL in < 40. */
 #define HB_NEWTON_MAX 80
@@ -578,7 +580,7 @@ static void hb_elastic_dF(ssi_hb_elem_ws *ws, int H, ssi_real alpha, int has_src
 int ssi_hb_bilinear(int H, const ssi_real *c, ssi_real alpha, ssi_real *F, ssi_real *dF,
                     ssi_hb_elem_info *info, ssi_hb_elem_ws *ws)
 {
-    ssi_real dmax, dmin, xp, lo, hi, v[4];
+    ssi_real dmax, dmin, xp, lo, hi, bound, v[4];
     int n, i, imax = 0, imin = 0, nyield = 0, yielding;
 
     if (H < 1 || H > SSI_HB_H_MAX || c == 0 || F == 0 || ws == 0 ||
@@ -588,6 +590,16 @@ int ssi_hb_bilinear(int H, const ssi_real *c, ssi_real alpha, ssi_real *F, ssi_r
     ws->last_H = 0;
     if (!ssi_all_finite(n, c))
         return SSI_EBADPARAM;
+    /* sum (k+1)^3 |c_k| bounds d and its first three derivatives (D3 of
+     * hb_reversals) and keeps the sampled search and the integrals in
+     * range; beyond it they would overflow */
+    for (i = 0, bound = SSI_C(0.0); i < n; i++) {
+        const int k1 = (i + 3) / 2;
+
+        bound += (ssi_real)(k1 * k1 * k1) * SSI_FABS(c[i]);
+    }
+    if (!(bound <= HB_BIG))
+        return SSI_ENONFINITE;
 
     hb_reversals(ws, H, c);
     if (ws->nrev == 0) {
@@ -626,6 +638,12 @@ int ssi_hb_bilinear(int H, const ssi_real *c, ssi_real alpha, ssi_real *F, ssi_r
         ws->seg_theta[1] = ws->seg_theta[0] + HB_TWO_PI;
         ws->seg_val[0] = xp;
     }
+    /* coefficients near the end of the range overflow d's extremes or the
+     * integrals (dF is bounded by the basis alone) */
+    v[0] = dmax;
+    v[1] = dmin;
+    if (!ssi_all_finite(n, F) || !ssi_all_finite(2, v))
+        return SSI_ENONFINITE;
     ws->yielding = yielding;
     ws->last_alpha = alpha;
     for (i = 0; i < n; i++)

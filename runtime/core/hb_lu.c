@@ -71,10 +71,11 @@ static void ssi_lu_row_update(ssi_real *a, int n, int i, int m, int j0, int j1)
  * columns: the pivots and multipliers of a panel first, then its rows of U,
  * then one pass over the trailing matrix for the whole panel.  The
  * right-looking elimination streams that matrix once per pivot, which at
- * harmonic balance's sizes (n in the hundreds) is bound by the cache, not
- * by the arithmetic.  Every entry still gets the same updates, l_im u_mj
- * subtracted in increasing m, so the factors are bit-identical to
- * ssi_lu_eliminate_scaled's (tests/test_hb.c, ctest hb_models, checks this).
+ * harmonic balance's sizes (96 odd unknowns at H = 47) is bound by the
+ * loads, not by the arithmetic.  Every entry still gets the same updates,
+ * l_im u_mj subtracted in increasing m, so the factors are bit-identical
+ * to ssi_lu_eliminate_scaled's (tests/test_hb.c, ctest hb_models, checks
+ * this).
  */
 static int ssi_lu_blocked(int n, ssi_real *a, int *piv, ssi_real *rdiag, ssi_real amax)
 {
@@ -138,8 +139,7 @@ static int ssi_lu_blocked(int n, ssi_real *a, int *piv, ssi_real *rdiag, ssi_rea
                     ai[j] = t - l3 * u3[j];
                 }
             }
-        }
-        else
+        } else
             for (i = ke; i < n; i++)
                 for (m = k0; m < ke; m++)
                     ssi_lu_row_update(a, n, i, m, ke, n);

@@ -108,7 +108,10 @@ int ssi_hb_init(ssi_hb *s, const ssi_dmodel *m, const ssi_real *p, int H,
 
 /* Residual R[n] at X (full layout) and omega; J[n x n] = dR/dX over the
  * active unknowns and dRdw[n] = dR/dOmega, each nullable.  Element states
- * land in s->info.  The coefficients are evaluated once per omega. */
+ * land in s->info.  The coefficients are evaluated once per omega.
+ * SSI_EBADPARAM for a NULL s, X or R or an omega negative or not finite;
+ * SSI_ENONFINITE for a non-finite X, or where X near the end of the range
+ * overflows an element's deformation, R, J or dRdw. */
 int ssi_hb_residual(ssi_hb *s, ssi_real omega, const ssi_real *X,
                     ssi_real *R, ssi_real *J, ssi_real *dRdw);
 
@@ -118,7 +121,8 @@ int ssi_hb_residual(ssi_hb *s, ssi_real omega, const ssi_real *X,
  * family of steady states and leaves every solution of that member exact.
  * With J the directions are read off it (into s->ngauge, s->gv); without,
  * the last ones are used.  The term does not depend on Omega: dRdw is
- * ssi_hb_residual's. */
+ * ssi_hb_residual's.  SSI_ENONFINITE where the term overflows (means near
+ * the end of the range), else ssi_hb_residual's status. */
 int ssi_hb_residual_pinned(ssi_hb *s, ssi_real omega, const ssi_real *X,
                            ssi_real *R, ssi_real *J, ssi_real *dRdw);
 

@@ -113,7 +113,9 @@ typedef struct ssi_hb_elem_kept {
  * element's 0), which is continuous with the yielding case where dmax-dmin -> 2.
  * Returns SSI_SUCCESS, or SSI_EBADPARAM for H < 1, H > SSI_HB_H_MAX, alpha outside [0,1]
  * or non-finite input (status codes of runtime/core/ssi_core.h / status.c), or a NULL
- * c, F or ws.
+ * c, F or ws; SSI_ENONFINITE for coefficients near the end of the range, sum (k+1)^3 |c_k|
+ * above its largest value / 64, where d's derivatives or F would overflow (nothing is
+ * kept then).
  *
  * The Jacobian.  With phi_j the basis functions (phi_0 = 1, phi_{2k-1} =
  * cos k theta, phi_{2k} = sin k theta), N_i = 2 pi for i = 0 and pi

@@ -1,0 +1,218 @@
+/*
+ * fuzz_hb: libFuzzer harness for harmonic balance in the core (issue 11):
+ * the exact bilinear element (ssi_hb_bilinear, its kept Jacobian and odd
+ * block) on any coefficients and slope, and every declared model's
+ * harmonic equations (residual, Jacobian, dR/dOmega, the pinned residual,
+ * the Newton solve) at any X, Omega and order.  The promises checked:
+ * documented statuses only; success with finite results; the kept
+ * Jacobian bit for bit the direct one (ssi_hb_law.h); a solve's success
+ * meeting ftol or the rounding level, recomputed here from the equations.
+ */
+#include "fuzz_checks.h"
+#include "fuzz_common.h"
+#include "ssi_declared.h"
+#include "ssi_hb.h"
+
+#define NCM SSI_HB_NC(SSI_HB_H_MAX)
+
+/* The order: small most of the time (fast runs), any up to the maximum. */
+static int fz_order(fz_reader *r, int hmax)
+{
+    const unsigned b = fz_byte(r);
+
+    return 1 + (int)((b & 0x80u ? (unsigned)fz_byte(r) : b & 0x0fu) % (unsigned)hmax);
+}
+
+/* Coefficients of order H: typical sizes falling like k^-2, any of them
+ * hostile.  Past the input's end fz_double returns NaN; the rest of the
+ * input then decides nothing, so those entries are set to 0. */
+static void fz_coefs(fz_reader *r, int H, ssi_real scale, ssi_real *c)
+{
+    int i;
+
+    for (i = 0; i < SSI_HB_NC(H); i++) {
+        const int k = (i + 1) / 2;
+
+        c[i] = r->n > 0 ? (ssi_real)fz_double(r, (double)scale / (double)(1 + k * k))
+                        : SSI_C(0.0);
+    }
+}
+
+static void fuzz_element(fz_reader *r)
+{
+    static ssi_hb_elem_ws ws, ws2;
+    static ssi_hb_elem_kept kp;
+    static ssi_real c[NCM], F[NCM], dF[NCM * NCM], dK[NCM * NCM];
+    ssi_hb_elem_info info;
+    const int H = fz_order(r, SSI_HB_H_MAX), n = SSI_HB_NC(H);
+    const unsigned sel = fz_byte(r);
+    const ssi_real alpha = sel < 64    ? SSI_C(0.0)
+                           : sel < 128 ? SSI_C(0.1)
+                           : sel < 160 ? SSI_C(1.0)
+                                       : (ssi_real)fz_double(r, 0.3);
+    const int want_dF = (fz_byte(r) & 1u) != 0;
+    int rc, i, fin, odd;
+
+    fz_coefs(r, H, (ssi_real)fz_double(r, 3.0), c);
+    fin = all_finite(n, c);
+    rc = ssi_hb_bilinear(H, c, alpha, F, want_dF ? dF : NULL, &info, &ws);
+    CHECK(rc == SSI_SUCCESS || rc == SSI_EBADPARAM || rc == SSI_ENONFINITE,
+          "element: a documented status");
+    if (!fin || !(alpha >= SSI_C(0.0) && alpha <= SSI_C(1.0))) {
+        CHECK(rc == SSI_EBADPARAM, "element: non-finite c or alpha outside [0, 1] accepted");
+        return;
+    }
+    if (rc != SSI_SUCCESS)
+        return;
+    CHECK(all_finite(n, F), "element: success with a non-finite F");
+    CHECK(info.dmin <= info.dmax && info.peak >= info.dmax && info.peak >= -info.dmin,
+          "element: info bounds out of order");
+    CHECK(info.yielding == (info.dmax - info.dmin > SSI_C(2.0)), "element: yielding flag");
+    if (!want_dF)
+        return;
+    CHECK(all_finite(n * n, dF), "element: success with a non-finite dF");
+    /* the kept pieces give the same dF without the event search, and the
+     * odd block of it where asked */
+    if (!ssi_hb_bilinear_keep(&ws, &kp))
+        return;
+    odd = (fz_byte(r) & 1u) != 0;
+    rc = ssi_hb_bilinear_jac(H, c, alpha, &kp, odd, dK, &ws2);
+    CHECK(rc == SSI_SUCCESS, "element: kept Jacobian refused its own call");
+    for (i = 0; i < n * n; i++) {
+        const int ri = i / n, cj = i % n;
+        const int in_block = cj == 0 || (((ri + 1) / 2) % 2 == 1 && ((cj + 1) / 2) % 2 == 1);
+
+        if (!odd || !info.yielding || in_block)
+            CHECK(dK[i] == dF[i], "element: kept Jacobian differs from the direct one");
+        else
+            CHECK(dK[i] == SSI_C(0.0), "element: odd Jacobian outside its block not 0");
+    }
+}
+
+/* max|R| and 64 eps max_i (|R_i| + sum_j |J_ij x_j|) over n unknowns. */
+static void levels(int n, const ssi_real *R, const ssi_real *J, const ssi_real *x,
+                   double *rmax, double *lvl)
+{
+    int i, j;
+
+    *rmax = *lvl = 0.0;
+    for (i = 0; i < n; i++) {
+        double t = fabs((double)R[i]);
+
+        *rmax = t > *rmax ? t : *rmax;
+        for (j = 0; j < n; j++)
+            t += fabs((double)J[(size_t)i * (size_t)n + (size_t)j] * (double)x[j]);
+        *lvl = t > *lvl ? t : *lvl;
+    }
+#ifdef SSI_SINGLE
+    *lvl *= 64.0 * (double)FLT_EPSILON;
+#else
+    *lvl *= 64.0 * DBL_EPSILON;
+#endif
+}
+
+/* The models' equations at orders up to 15 (higher orders are the
+ * element part's; the equations' code does not depend on the order). */
+#define HMOD 15
+#define NMAX (SSI_HB_NS_MAX * SSI_HB_NC(HMOD))
+
+/* Reals of the workspace buffer: every declared model fits at HMOD. */
+#define BUFLEN (1L << 17)
+
+static void fuzz_model(fz_reader *r)
+{
+    static ssi_real buf[BUFLEN];
+    static ssi_real X[NMAX], R[NMAX], J[NMAX * NMAX], dw[NMAX], x[NMAX];
+    const ssi_dmodel *m;
+    double in[SSI_DM_NIN_MAX], rmax, lvl;
+    ssi_real p[SSI_DM_NP_MAX], omega, ftol;
+    ssi_hb s;
+    long len;
+    int H, odd, rc, bad = -2, j, max_iter, nx;
+    unsigned mask;
+
+    if (ssi_dmodel_count < 1)
+        return;
+    m = ssi_dmodels[fz_byte(r) % (unsigned)ssi_dmodel_count];
+    ssi_dm_defaults(m, in);
+    /* inputs: some moved within or out of their ranges */
+    mask = fz_byte(r);
+    for (j = 0; j < m->n_in && j < 8; j++)
+        if (mask & (1u << j))
+            in[j] = fz_double(r, in[j]);
+    if (ssi_dm_validate(m, in, &bad) != SSI_SUCCESS ||
+        ssi_dm_constants(m, in, p, &bad) != SSI_SUCCESS)
+        return;
+    H = fz_order(r, HMOD);
+    odd = (fz_byte(r) & 1u) != 0;
+    len = ssi_hb_buf_len(m, H);
+    CHECK(len >= 1 && len <= BUFLEN, "model: buffer length within the harness's bound");
+    rc = ssi_hb_init(&s, m, p, H, odd, buf, len - 1);
+    CHECK(rc == SSI_EBADPARAM || rc == SSI_EBADMODEL, "model: a short buffer accepted");
+    rc = ssi_hb_init(&s, m, p, H, odd, buf, len);
+    if (rc != SSI_SUCCESS) {
+        CHECK(rc == SSI_EBADMODEL, "model: init refused a fitting buffer");
+        return;
+    }
+    nx = m->ns * s.nc;
+    CHECK(s.n >= 1 && s.n <= NMAX && nx <= NMAX, "model: unknowns within the bound");
+    omega = (ssi_real)fz_double(r, 1.0);
+    for (j = 0; j < nx; j++)
+        X[j] = SSI_C(0.0);
+    fz_coefs(r, H, (ssi_real)fz_double(r, 1.0), X);
+    for (j = 1; j < m->ns; j++)
+        fz_coefs(r, H, (ssi_real)fz_double(r, 1.0), X + (ptrdiff_t)j * s.nc);
+    if (odd)   /* the layout's inactive entries are the caller's to zero */
+        for (j = 0; j < nx; j++)
+            if (((j % s.nc + 1) / 2) % 2 == 0)
+                X[j] = SSI_C(0.0);
+
+    rc = ssi_hb_residual(&s, omega, X, R, J, dw);
+    CHECK(rc == SSI_SUCCESS || rc == SSI_EBADPARAM || rc == SSI_ENONFINITE,
+          "model: residual, a documented status");
+    if (rc == SSI_SUCCESS) {
+        CHECK(all_finite(s.n, R) && all_finite(s.n * s.n, J) && all_finite(s.n, dw),
+              "model: residual success with non-finite R, J or dR/dOmega");
+        rc = ssi_hb_residual_pinned(&s, omega, X, R, J, NULL);
+        CHECK(rc == SSI_SUCCESS || (rc == SSI_ENONFINITE && s.ngauge > 0),
+              "model: pinned residual refused where the residual passed, with no gauge");
+        if (rc == SSI_SUCCESS)
+            CHECK(all_finite(s.n, R) && all_finite(s.n * s.n, J),
+                  "model: pinned R or J non-finite");
+    }
+    if (!(omega > SSI_C(0.0)) || !all_finite(nx, X))
+        return;
+    ftol = (fz_byte(r) & 1u) ? (ssi_real)fz_double(r, 1e-10) : SSI_C(1e-10);
+    max_iter = (int)(fz_byte(r) % 12u) - 1;
+    rc = ssi_hb_solve(&s, omega, X, ftol, max_iter);
+    CHECK(rc == SSI_SUCCESS || rc == SSI_EBADPARAM || rc == SSI_ENONFINITE ||
+              rc == SSI_ESINGULAR || rc == SSI_ENOPROG || rc == SSI_EMAXITER,
+          "model: solve, a documented status");
+    if (rc != SSI_SUCCESS)
+        return;
+    CHECK(ftol > SSI_C(0.0) && max_iter >= 1, "model: solve accepted a bad ftol or max_iter");
+    CHECK(all_finite(nx, X), "model: solve success with a non-finite X");
+    /* R pinned by the gauge the solve ended with (J = NULL keeps it: a
+     * gauge read off J at X could differ in its scale), J for the level */
+    rc = ssi_hb_residual_pinned(&s, omega, X, R, NULL, NULL);
+    CHECK(rc == SSI_SUCCESS || (rc == SSI_ENONFINITE && s.ngauge > 0),
+          "model: the solution's residual refused");
+    if (rc != SSI_SUCCESS)
+        return;
+    rc = ssi_hb_residual(&s, omega, X, dw, J, NULL);
+    CHECK(rc == SSI_SUCCESS, "model: the solution's Jacobian refused");
+    ssi_hb_unknowns(&s, X, x);
+    levels(s.n, R, J, x, &rmax, &lvl);
+    CHECK(rmax <= (double)ftol || rmax <= lvl, "model: solve success above ftol and rounding");
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    fz_reader r = {data, size};
+
+    if (fz_byte(&r) & 1u)
+        fuzz_element(&r);
+    else
+        fuzz_model(&r);
+    return 0;
+}
