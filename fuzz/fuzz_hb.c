@@ -3,7 +3,8 @@
  * the exact bilinear element (ssi_hb_bilinear, its kept Jacobian and odd
  * block) on any coefficients and slope, and every declared model's
  * harmonic equations (residual, Jacobian, dR/dOmega, the pinned residual,
- * the Newton solve) at any X, Omega and order.  The promises checked:
+ * the elements' top_peak, the Newton solve from X or from a KB state) at
+ * any X, Omega and order.  The promises checked:
  * documented statuses only; success with finite results; the kept
  * Jacobian bit for bit the direct one (ssi_hb_law.h); a solve's success
  * meeting ftol or the rounding level, recomputed here from the equations.
@@ -179,12 +180,31 @@ static void fuzz_model(fz_reader *r)
         if (rc == SSI_SUCCESS)
             CHECK(all_finite(s.n, R) && all_finite(s.n * s.n, J),
                   "model: pinned R or J non-finite");
+        for (j = 0; j < m->base.ne; j++) {
+            const ssi_real t = ssi_hb_element_top(&s, X, j);
+
+            CHECK(t >= SSI_C(0.0), "model: an element's top_peak negative or NaN");
+        }
     }
     if (!(omega > SSI_C(0.0)) || !all_finite(nx, X))
         return;
     ftol = (fz_byte(r) & 1u) ? (ssi_real)fz_double(r, 1e-10) : SSI_C(1e-10);
     max_iter = (int)(fz_byte(r) % 12u) - 1;
-    rc = ssi_hb_solve(&s, omega, X, ftol, max_iter);
+    if (fz_byte(r) & 1u) {
+        rc = ssi_hb_solve(&s, omega, X, ftol, max_iter);
+    } else {
+        /* from a KB state: X's first harmonics, or any */
+        ssi_real z[2 * SSI_HB_NS_MAX];
+
+        ssi_hb_first(&s, X, z);
+        if (fz_byte(r) & 1u)
+            for (j = 0; j < 2 * m->ns; j++)
+                z[j] = (ssi_real)fz_double(r, 1.0);
+        rc = ssi_hb_solve_kb(&s, omega, z, X, ftol, max_iter);
+        CHECK(s.H == H && s.nc == SSI_HB_NC(H), "model: solve_kb left the coarse order bound");
+        if (!all_finite(2 * m->ns, z))
+            CHECK(rc != SSI_SUCCESS, "model: solve_kb success from a non-finite z");
+    }
     CHECK(rc == SSI_SUCCESS || rc == SSI_EBADPARAM || rc == SSI_ENONFINITE ||
               rc == SSI_ESINGULAR || rc == SSI_ENOPROG || rc == SSI_EMAXITER,
           "model: solve, a documented status");
