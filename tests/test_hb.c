@@ -397,17 +397,22 @@ static void lu_check(int ok, const char *what, int v)
 }
 
 /* ssi_lu_factor_w + ssi_lu_apply_w against ssi_lu_solve_w, bit for bit,
- * on random systems of sizes 1..130 (many interchanges: entries uniform in
- * [-1, 1]), two right-hand sides per factorisation; and their statuses. */
+ * on random systems of sizes 1..8, 21..125 by 13 and 254 (the full
+ * unknowns of two DOFs at H = 63; odd and even numbers of rows below a
+ * panel, panels of fewer than 4 columns at the end), many interchanges
+ * (entries uniform in [-1, 1]), two right-hand sides per factorisation;
+ * and their statuses. */
+#define LU_NMAX 254
 static void test_lu_factor(void)
 {
-    static double a[130 * 130], f[130 * 130], b[130], c[130], d[130], rd[130], rd2[130];
-    static int piv[130];
+    static double a[LU_NMAX * LU_NMAX], f[LU_NMAX * LU_NMAX], b[LU_NMAX], c[LU_NMAX], d[LU_NMAX];
+    static double rd[LU_NMAX], rd2[LU_NMAX];
+    static int piv[LU_NMAX];
     tu_rng r;
     int n, i, same = 1, ok = 1, swaps = 0;
 
     tu_seed(&r, 77);
-    for (n = 1; n <= 130; n += (n < 8 ? 1 : 13)) {
+    for (n = 1; n <= LU_NMAX; n = n < 8 ? n + 1 : n < 125 ? n + 13 : n == 125 ? LU_NMAX : LU_NMAX + 1) {
         for (i = 0; i < n * n; i++)
             a[i] = f[i] = tu_uniform(&r, -1.0, 1.0);
         for (i = 0; i < n; i++)
@@ -447,7 +452,7 @@ static void test_lu_factor(void)
     lu_check(ssi_lu_solve_w(11, a, b, rd) == SSI_ESINGULAR, "rank-6 11x11 solved", 0);
     lu_check(ssi_lu_factor_w(11, f, piv, rd2) == SSI_ESINGULAR, "rank-6 11x11 factored", 0);
     printf("ssi_lu_factor_w + ssi_lu_apply_w (hb_lu.c): equal to ssi_lu_solve_w bit for bit, "
-           "n = 1..130, %d interchanges\n", swaps);
+           "n = 1..%d, %d interchanges\n", LU_NMAX, swaps);
 }
 
 static void check_bad(void)
