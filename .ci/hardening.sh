@@ -54,7 +54,7 @@ echo "== hardening 2/3: libFuzzer, ${seconds} s per harness ($fuzz_dir)"
 command -v clang >/dev/null || { echo "FAIL: clang not installed"; exit 1; }
 cmake -S "$root/fuzz" -B "$fuzz_dir" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >/dev/null
 cmake --build "$fuzz_dir" -j"$jobs"
-for h in options params solver models hb audit; do
+for h in options params solver models hb hb_f7 audit; do
     work=$fuzz_dir/corpus-$h
     mkdir -p "$work" "$fuzz_dir/artifacts"
     # New inputs go to the build tree; the committed corpus only seeds.
@@ -66,7 +66,7 @@ for h in options params solver models hb audit; do
     if ! "$fuzz_dir/fuzz_$h" -max_total_time="$seconds" -timeout="$tmo" \
             -rss_limit_mb=2048 -print_final_stats=1 -close_fd_mask=2 \
             -artifact_prefix="$fuzz_dir/artifacts/$h-" \
-            "$work" "$root/fuzz/corpus/$h" >"$fuzz_dir/fuzz_$h.log" 2>&1; then
+            "$work" "$root/fuzz/corpus/${h%_f7}" >"$fuzz_dir/fuzz_$h.log" 2>&1; then
         echo "FAIL: fuzz_$h found a crash; reproducer in $fuzz_dir/artifacts/"
         echo "      (add it to fuzz/regressions/$h/ so ctest keeps checking it)"
         grep -E 'CHECK failed|ERROR|runtime error' "$fuzz_dir/fuzz_$h.log" | head -5

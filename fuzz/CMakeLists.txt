@@ -27,6 +27,19 @@ foreach(h options params solver models hb)
   target_link_libraries(fuzz_${h} PRIVATE ssi_fuzz_core m)
 endforeach()
 
+# fuzz_hb once more on the core as the Cortex-M4F firmware compiles it:
+# ssi_real = float and SSI_HB_H_MAX = 7 (docs/embedded.md); same corpus.
+add_library(ssi_fuzz_core_f7 STATIC ${SSI_CORE_SRCS})
+target_include_directories(ssi_fuzz_core_f7 PUBLIC ${SSI_ROOT}/generated
+                           ${SSI_ROOT}/runtime/core ${SSI_ROOT}/runtime/host)
+target_compile_definitions(ssi_fuzz_core_f7 PUBLIC SSI_SINGLE=1 SSI_HB_H_MAX=7)
+target_compile_options(ssi_fuzz_core_f7 PRIVATE -g -O1 -fno-omit-frame-pointer
+    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+add_executable(fuzz_hb_f7 fuzz_hb.c)
+target_compile_options(fuzz_hb_f7 PRIVATE ${SSI_FUZZ_FLAGS})
+target_link_options(fuzz_hb_f7 PRIVATE ${SSI_FUZZ_FLAGS})
+target_link_libraries(fuzz_hb_f7 PRIVATE ssi_fuzz_core_f7 m)
+
 # The audit harness (C++, GiNaC): a --printed file in, verdicts checked.
 # Built only where GiNaC is installed; the derive/ sources are instrumented,
 # libginac and libcln are not.

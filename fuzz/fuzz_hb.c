@@ -112,9 +112,10 @@ static void levels(int n, const ssi_real *R, const ssi_real *J, const ssi_real *
 #endif
 }
 
-/* The models' equations at orders up to 15 (higher orders are the
- * element part's; the equations' code does not depend on the order). */
-#define HMOD 15
+/* The models' equations at orders up to 15 or the compiled maximum
+ * (higher orders are the element part's; the equations' code does not
+ * depend on the order). */
+#define HMOD (SSI_HB_H_MAX < 15 ? SSI_HB_H_MAX : 15)
 #define NMAX (SSI_HB_NS_MAX * SSI_HB_NC(HMOD))
 
 /* Reals of the workspace buffer: every declared model fits at HMOD. */
