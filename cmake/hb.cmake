@@ -68,6 +68,11 @@ add_test(NAME verify_hb_th COMMAND test_verify_hb_th)
 add_executable(hb_element_bench tests/bench/hb_element_bench.c)
 target_link_libraries(hb_element_bench PRIVATE ssi_hb m)
 target_compile_options(hb_element_bench PRIVATE ${SSI_WARN} -Werror)
+# The factored LU against the unblocked elimination, same run:
+#   build-rel/hb_lu_bench [factorisations per batch at n = 96]
+add_executable(hb_lu_bench tests/bench/hb_lu_bench.c)
+target_link_libraries(hb_lu_bench PRIVATE ssi_hb m)
+target_compile_options(hb_lu_bench PRIVATE ${SSI_WARN} -Werror)
 
 # The command line of harmonic balance (tests/hb/cli_hb.sh).
 add_test(NAME hb_cli COMMAND bash ${CMAKE_SOURCE_DIR}/tests/hb/cli_hb.sh $<TARGET_FILE:ssi>)
