@@ -66,10 +66,12 @@ sp=$("$ssi" spectrum --grid 0.5:1.5:3 --chi 30 --harmonics 7 | tail -n +2)
 # every command that takes --harmonics says so in its --help, with the range
 for c in solve spectrum peak study verify findings; do
     h=$("$ssi" $c --help)
-    echo "$h" | grep -q -- "^  --harmonics H" || fail "$c --help: no --harmonics"
+    # a here-string, not a pipe: under pipefail, grep -q leaving early
+    # would fail the writer with SIGPIPE
+    grep -q -- "^  --harmonics H" <<<"$h" || fail "$c --help: no --harmonics"
 done
 h=$("$ssi" solve --help)
-echo "$h" | grep -q "in \[1, 63\]" || fail "solve --help: no --harmonics range"
+grep -q "in \[1, 63\]" <<<"$h" || fail "solve --help: no --harmonics range"
 
 expect_bad "invalid value '0': expected an integer in \[1, 63\]" solve --model paper --omega 1 --harmonics 0
 expect_bad "invalid value '-3': expected an integer in \[1, 63\]" solve --model paper --omega 1 --harmonics -3

@@ -105,10 +105,11 @@ pk=$("$ssi" peak --chi 5 --ebar 0.2 | tail -1)
 [ "$(echo "$pv" | cut -d, -f8)" = "ok" ] || fail "peak row: $pv"
 # a truncation indicator above 1e-3 at the maxima warns (top_peak 1.5e-3
 # there), for the variant and --model; where H suffices, no warning
-"$ssi" peak --chi 5 --ebar 0.2 --harmonics 15 2>&1 >/dev/null | grep -q "^ssi: peak: warning: .*top_peak" ||
-    fail "peak chi 5 H=15: no truncation warning"
-"$ssi" peak --model paper --chi 5 --ebar 0.2 --harmonics 15 2>&1 >/dev/null | grep -q "^ssi: peak: warning: .*top_peak" ||
-    fail "peak --model chi 5 H=15: no truncation warning"
+# (stderr captured first: a pipe into grep -q could end ssi by SIGPIPE)
+w=$("$ssi" peak --chi 5 --ebar 0.2 --harmonics 15 2>&1 >/dev/null)
+grep -q "^ssi: peak: warning: .*top_peak" <<<"$w" || fail "peak chi 5 H=15: no truncation warning"
+w=$("$ssi" peak --model paper --chi 5 --ebar 0.2 --harmonics 15 2>&1 >/dev/null)
+grep -q "^ssi: peak: warning: .*top_peak" <<<"$w" || fail "peak --model chi 5 H=15: no truncation warning"
 [ -z "$("$ssi" peak --harmonics 31 2>&1 >/dev/null)" ] || fail "peak chi 100 H=31: a warning where H suffices"
 # top_peak: each element's own indicator at its maximum, the larger of the
 # two; ssi solve at omega_mu1 and omega_mu2 reports the larger over both
