@@ -31,12 +31,9 @@ endif()
 target_sources(ssi-bench PRIVATE runtime/host/bench_hb.c)
 target_link_libraries(ssi-bench PRIVATE ssi_hb_host ssi_th)
 
-# The float build with a small compiled-in order, as firmware would use it
-# (the embedded feature also builds every core file with -DSSI_SINGLE).
-add_library(ssi_hb_single_h7 OBJECT ${SSI_HB_SOURCES})
-target_include_directories(ssi_hb_single_h7 PRIVATE generated runtime/core)
-target_compile_options(ssi_hb_single_h7 PRIVATE ${SSI_CORE_WARN})
-target_compile_definitions(ssi_hb_single_h7 PRIVATE SSI_SINGLE=1 SSI_HB_H_MAX=7)
+# The float build with a small compiled-in order, as firmware would use it,
+# is ssi_core_single_h7 (cmake/embedded.cmake: every core file, the strict
+# flags, and fuzz_hb's corpus replayed on it).
 
 # tests/test_hb_<name>.c against ssi_hb, the host return mapping
 # (runtime/host/hysteresis.c, an independent path) and GSL (testutil.h).

@@ -12,13 +12,18 @@ file(GLOB SSI_CORE_SRCS CONFIGURE_DEPENDS ${SSI_ROOT}/runtime/core/*.c
 set(SSI_FUZZ_FLAGS -g -O1 -fno-omit-frame-pointer
     -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
 
-add_library(ssi_fuzz_core STATIC ${SSI_CORE_SRCS}
-            ${SSI_ROOT}/runtime/host/options.c)
-target_include_directories(ssi_fuzz_core PUBLIC ${SSI_ROOT}/generated
-                           ${SSI_ROOT}/runtime/core ${SSI_ROOT}/runtime/host)
-# The library is instrumented for coverage but has no main.
-target_compile_options(ssi_fuzz_core PRIVATE -g -O1 -fno-omit-frame-pointer
-    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+# The core twice: as the host builds it, and (_f7) as the Cortex-M4F
+# firmware does, ssi_real = float and SSI_HB_H_MAX = 7 (docs/embedded.md),
+# for fuzz_hb_f7.  Instrumented for coverage; no main.
+foreach(v "" _f7)
+  add_library(ssi_fuzz_core${v} STATIC ${SSI_CORE_SRCS}
+              ${SSI_ROOT}/runtime/host/options.c)
+  target_include_directories(ssi_fuzz_core${v} PUBLIC ${SSI_ROOT}/generated
+                             ${SSI_ROOT}/runtime/core ${SSI_ROOT}/runtime/host)
+  target_compile_options(ssi_fuzz_core${v} PRIVATE -g -O1 -fno-omit-frame-pointer
+      -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+endforeach()
+target_compile_definitions(ssi_fuzz_core_f7 PUBLIC SSI_SINGLE=1 SSI_HB_H_MAX=7)
 
 foreach(h options params solver models hb)
   add_executable(fuzz_${h} fuzz_${h}.c)
@@ -26,15 +31,7 @@ foreach(h options params solver models hb)
   target_link_options(fuzz_${h} PRIVATE ${SSI_FUZZ_FLAGS})
   target_link_libraries(fuzz_${h} PRIVATE ssi_fuzz_core m)
 endforeach()
-
-# fuzz_hb once more on the core as the Cortex-M4F firmware compiles it:
-# ssi_real = float and SSI_HB_H_MAX = 7 (docs/embedded.md); same corpus.
-add_library(ssi_fuzz_core_f7 STATIC ${SSI_CORE_SRCS})
-target_include_directories(ssi_fuzz_core_f7 PUBLIC ${SSI_ROOT}/generated
-                           ${SSI_ROOT}/runtime/core ${SSI_ROOT}/runtime/host)
-target_compile_definitions(ssi_fuzz_core_f7 PUBLIC SSI_SINGLE=1 SSI_HB_H_MAX=7)
-target_compile_options(ssi_fuzz_core_f7 PRIVATE -g -O1 -fno-omit-frame-pointer
-    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+# fuzz_hb on the firmware's build; same corpus (.ci/hardening.sh: hb_f7).
 add_executable(fuzz_hb_f7 fuzz_hb.c)
 target_compile_options(fuzz_hb_f7 PRIVATE ${SSI_FUZZ_FLAGS})
 target_link_options(fuzz_hb_f7 PRIVATE ${SSI_FUZZ_FLAGS})

@@ -24,26 +24,37 @@ static inline int all_finite(int n, const ssi_real *v)
     return 1;
 }
 
+/* max|F| and the rounding level 64 eps max_i (|F_i| + sum_j |J_ij z_j|)
+ * of n equations with Jacobian J (row-major) at z. */
+static inline void fz_levels(int n, const ssi_real *F, const ssi_real *J, const ssi_real *z,
+                             double *fm, double *lvl)
+{
+    double t;
+    int i, j;
+
+    *fm = *lvl = 0.0;
+    for (i = 0; i < n; i++) {
+        t = fabs((double)F[i]);
+        *fm = t > *fm ? t : *fm;
+        for (j = 0; j < n; j++)
+            t += fabs((double)J[(size_t)i * (size_t)n + (size_t)j] * (double)z[j]);
+        *lvl = t > *lvl ? t : *lvl;
+    }
+#ifdef SSI_SINGLE
+    *lvl *= 64.0 * (double)FLT_EPSILON;
+#else
+    *lvl *= 64.0 * DBL_EPSILON;
+#endif
+}
+
 static inline int meets_ftol(const ssi_model *m, ssi_real omega, const ssi_real *z,
                              const ssi_real *p, ssi_real ftol)
 {
     ssi_real F[SSI_NZ_MAX], J[SSI_NZ_MAX * SSI_NZ_MAX];
-    double fm = 0.0, lvl = 0.0, t;
-    int i, j, n = m->nz;
+    double fm, lvl;
 
     m->residual(omega, z, p, F, J, NULL);
-    for (i = 0; i < n; i++) {
-        fm = fabs((double)F[i]) > fm ? fabs((double)F[i]) : fm;
-        t = fabs((double)F[i]);
-        for (j = 0; j < n; j++)
-            t += fabs((double)J[i * n + j] * (double)z[j]);
-        lvl = t > lvl ? t : lvl;
-    }
-#ifdef SSI_SINGLE
-    lvl *= 64.0 * (double)FLT_EPSILON;
-#else
-    lvl *= 64.0 * DBL_EPSILON;
-#endif
+    fz_levels(m->nz, F, J, z, &fm, &lvl);
     return fm <= (double)ftol || fm <= lvl;
 }
 

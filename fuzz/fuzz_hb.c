@@ -90,28 +90,6 @@ static void fuzz_element(fz_reader *r)
     }
 }
 
-/* max|R| and 64 eps max_i (|R_i| + sum_j |J_ij x_j|) over n unknowns. */
-static void levels(int n, const ssi_real *R, const ssi_real *J, const ssi_real *x,
-                   double *rmax, double *lvl)
-{
-    int i, j;
-
-    *rmax = *lvl = 0.0;
-    for (i = 0; i < n; i++) {
-        double t = fabs((double)R[i]);
-
-        *rmax = t > *rmax ? t : *rmax;
-        for (j = 0; j < n; j++)
-            t += fabs((double)J[(size_t)i * (size_t)n + (size_t)j] * (double)x[j]);
-        *lvl = t > *lvl ? t : *lvl;
-    }
-#ifdef SSI_SINGLE
-    *lvl *= 64.0 * (double)FLT_EPSILON;
-#else
-    *lvl *= 64.0 * DBL_EPSILON;
-#endif
-}
-
 /* The models' equations at orders up to 15 or the compiled maximum
  * (higher orders are the element part's; the equations' code does not
  * depend on the order). */
@@ -223,7 +201,7 @@ static void fuzz_model(fz_reader *r)
     rc = ssi_hb_residual(&s, omega, X, dw, J, NULL);
     CHECK(rc == SSI_SUCCESS, "model: the solution's Jacobian refused");
     ssi_hb_unknowns(&s, X, x);
-    levels(s.n, R, J, x, &rmax, &lvl);
+    fz_levels(s.n, R, J, x, &rmax, &lvl);
     CHECK(rmax <= (double)ftol || rmax <= lvl, "model: solve success above ftol and rounding");
 }
 
