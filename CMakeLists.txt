@@ -66,8 +66,8 @@ if(GINAC_FOUND AND CLN_FOUND)
   add_custom_command(
     OUTPUT ${SSI_GEN_OUTPUTS}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${SSI_GEN_DIR}
-    COMMAND ssi-derive --out ${SSI_GEN_DIR} --preamble ${CMAKE_SOURCE_DIR}/derive/preamble.h
-    DEPENDS ssi-derive derive/preamble.h
+    COMMAND ssi-derive --out ${SSI_GEN_DIR} --variants
+    DEPENDS ssi-derive
     COMMENT "ssi-derive: deriving sigma, residuals and Jacobians"
     VERBATIM)
   list(TRANSFORM SSI_MODEL_GENERATED PREPEND ${SSI_GEN_DIR}/

@@ -125,7 +125,7 @@ std::string markdown(const std::vector<Verdict> &vs, const std::vector<std::stri
          "  A sweep point without convergence is skipped and counted.\n\n"
          "## Auditing your own transcription\n\n"
          "`ssi-derive --audit OUT.json [--audit-md OUT.md] [--printed FILE]` runs the audit alone (no `--out` or\n"
-         "`--preamble`; it derives only the `paper` and `rotary` variants, well under a second). FILE holds one\n"
+         "`--variants`; it derives only the `paper` and `rotary` variants, well under a second). FILE holds one\n"
          "`label: expression` a line, with the labels of the summary below; `#` starts a comment line. The\n"
          "expressions use GiNaC's syntax (`GiNaC::parser` checks each line) restricted to + - * / ^, brackets,\n"
          "sin cos tan sqrt acos, pi, exact decimals, and exponents that are integers or rationals in brackets up\n"

@@ -208,14 +208,6 @@ private:
     EmitStats &st_;
 };
 
-inline std::string read_file(const std::string &path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::runtime_error("cannot read " + path);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
 inline void write_file(const std::string &path, const std::string &text) {
     std::string tmp = path + ".tmp";
     {

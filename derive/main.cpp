@@ -1,6 +1,6 @@
 // ssi-derive: derives sigma, the averaged equations and their Jacobians
 // from the model declaration (model.cpp) and writes generated/.
-// Usage: ssi-derive --out DIR --preamble derive/preamble.h
+// Usage: ssi-derive --out DIR --variants
 //        ssi-derive --out DIR --model derive/models/X.model [--model ...]
 //        ssi-derive --audit FILE.json [--audit-md FILE.md] [--printed FILE]
 #include "run_models.h"
@@ -19,14 +19,10 @@
 #include "audit.h"
 #endif
 
-namespace ssi {
-std::string read_text(const std::string &path);
-void write_text(const std::string &path, const std::string &text);
-}
-
 static int usage(const char *why) {
     std::cerr << "ssi-derive: " << why << "\n"
-              << "usage: ssi-derive --out DIR [--preamble FILE] [--model FILE.model ...] [--audit FILE.json] [--audit-md FILE.md]\n"
+              << "usage: ssi-derive --out DIR --variants [--audit FILE.json] [--audit-md FILE.md]\n"
+              << "       ssi-derive --out DIR --model FILE.model [--model ...]\n"
               << "       ssi-derive --audit FILE.json [--audit-md FILE.md] [--printed FILE]\n";
     return 2;
 }
@@ -66,11 +62,12 @@ static void stabilise_address_space(char **argv) {
 
 int main(int argc, char **argv) {
     stabilise_address_space(argv);
-    std::string out, preamble, audit_json, audit_md, printed;
+    std::string out, audit_json, audit_md, printed;
+    bool variants = false;
     std::vector<std::string> model_files;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
-        else if (!std::strcmp(argv[i], "--preamble") && i + 1 < argc) preamble = argv[++i];
+        else if (!std::strcmp(argv[i], "--variants")) variants = true;
         else if (!std::strcmp(argv[i], "--model") && i + 1 < argc) model_files.push_back(argv[++i]);
         else if (!std::strcmp(argv[i], "--audit") && i + 1 < argc) audit_json = argv[++i];
         else if (!std::strcmp(argv[i], "--audit-md") && i + 1 < argc) audit_md = argv[++i];
@@ -78,17 +75,17 @@ int main(int argc, char **argv) {
         else if (!std::strcmp(argv[i], "--help")) { usage("help"); return 0; }
         else return usage((std::string("unknown argument '") + argv[i] + "'").c_str());
     }
-    // The audit alone needs neither --out nor --preamble.
-    bool audit_only = out.empty() && preamble.empty() && model_files.empty()
+    // The audit alone needs neither --out nor --variants.
+    bool audit_only = out.empty() && !variants && model_files.empty()
                       && (!audit_json.empty() || !audit_md.empty());
-    if (!audit_only && (out.empty() || (preamble.empty() && model_files.empty())))
-        return usage("--out and --preamble or --model are required");
+    if (!audit_only && (out.empty() || (!variants && model_files.empty())))
+        return usage("--out and --variants or --model are required");
     if (!printed.empty() && audit_json.empty() && audit_md.empty()) return usage("--printed needs --audit");
     // GiNaC orders terms by symbol serial numbers, which count every symbol
     // the process made: a model derivation before the variants' would move
     // their term order, so the two are separate runs (as the build does).
-    if (!model_files.empty() && !preamble.empty())
-        return usage("--model and --preamble are separate runs (GiNaC's term order depends on what ran before)");
+    if (!model_files.empty() && variants)
+        return usage("--model and --variants are separate runs (GiNaC's term order depends on what ran before)");
     if (!model_files.empty()) {
         if (!audit_json.empty() || !audit_md.empty()) return usage("--audit is a separate run from --model");
         return ssi::run_models(model_files, out);
@@ -102,7 +99,7 @@ int main(int argc, char **argv) {
         if (!audit_only) {
             std::filesystem::create_directories(out);
             ssi::DerivedDuffing duff = ssi::derive_duffing();
-            ssi::EmitStats st = ssi::emit_all(out, ds, duff, ssi::read_text(preamble));
+            ssi::EmitStats st = ssi::emit_all(out, ds, duff);
             auto t2 = std::chrono::steady_clock::now();
             std::chrono::duration<double> dd = t1 - t0, de = t2 - t1;
             std::cout << "ssi-derive: derivation " << dd.count() << " s, CSE + emission "

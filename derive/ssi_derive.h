@@ -162,7 +162,7 @@ struct EmitStats {
 
 // Writes every file of generated/ into dir.  Returns the op counts.
 EmitStats emit_all(const std::string &dir, const std::vector<Derived> &ds,
-                   const DerivedDuffing &duff, const std::string &preamble);
+                   const DerivedDuffing &duff);
 
 } // namespace ssi
 

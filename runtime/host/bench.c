@@ -34,7 +34,7 @@
  * its caller, clear of the variants' model options too. */
 enum {
     BO_POINTS = SSI_DM_OPT_EXTRA, BO_OMEGA_MIN, BO_OMEGA_MAX, BO_REPEATS,
-    BO_JSON, BO_DERIVE, BO_PREAMBLE, BO_GEN_HEADER, BO_NO_DERIVE,
+    BO_JSON, BO_DERIVE, BO_GEN_HEADER, BO_NO_DERIVE,
     BO_DERIVE_REPEATS, BO_ONLY, BO_CLOCK, BO_START, BO_HB_POINTS,
     BO_TH_POINTS, BO_SOLUTIONS, BO_END, BO_HELP = 'h'
 };
@@ -46,7 +46,6 @@ static const struct option bench_opts[] = {
     {"repeats", required_argument, NULL, BO_REPEATS},
     {"json", no_argument, NULL, BO_JSON},
     {"derive", required_argument, NULL, BO_DERIVE},
-    {"preamble", required_argument, NULL, BO_PREAMBLE},
     {"derive-repeats", required_argument, NULL, BO_DERIVE_REPEATS},
     {"no-derive", no_argument, NULL, BO_NO_DERIVE},
     {"gen-header", required_argument, NULL, BO_GEN_HEADER},
@@ -68,7 +67,7 @@ typedef struct bench_args {
     const char *omax_arg;      /* as given, for the range message          */
     int json, no_derive, order, have_header;
     int wanted[C_COUNT], wanted_hb[BHB_COUNT];
-    char derive_path[PATH_MAX], preamble[PATH_MAX], header[PATH_MAX];
+    char derive_path[PATH_MAX], header[PATH_MAX];
     char model_file[PATH_MAX]; /* with --model: the file ssi-derive derives */
     const char *solutions;     /* --solutions FILE, or NULL                */
 } bench_args;
@@ -91,7 +90,6 @@ static void args_init(bench_args *a)
     for (c = 0; c < BHB_COUNT; ++c)
         a->wanted_hb[c] = 1;
     bench_default_derive_path(a->derive_path, sizeof a->derive_path);
-    snprintf(a->preamble, sizeof a->preamble, "%s/derive/preamble.h", SSI_SOURCE_DIR);
     snprintf(a->header, sizeof a->header, "%s/generated/ssi_gen.h", SSI_SOURCE_DIR);
 }
 
@@ -108,8 +106,6 @@ static void usage_options(FILE *fp)
           "  --derive PATH       ssi-derive to time (default: next to "
           "ssi-bench), run on\n                      the built-in variants, "
           "or with --model on the model's file\n"
-          "  --preamble PATH     its --preamble for the variants (default: the "
-          "source tree's)\n"
           "  --derive-repeats R  runs of ssi-derive, 1..64 (default 3)\n"
           "  --no-derive         do not run ssi-derive\n"
           "  --gen-header PATH   the generated file whose banner gives the op "
@@ -222,9 +218,6 @@ static int bench_option(int code, const char *arg, void *ctx)
         break;
     case BO_DERIVE:
         snprintf(a->derive_path, sizeof a->derive_path, "%s", arg);
-        break;
-    case BO_PREAMBLE:
-        snprintf(a->preamble, sizeof a->preamble, "%s", arg);
         break;
     case BO_GEN_HEADER:
         snprintf(a->header, sizeof a->header, "%s", arg);
@@ -446,7 +439,7 @@ static int run(const bench_args *a, const ssi_model *m, const ssi_real *p, run_i
         di.ran = 0;
         snprintf(di.why, sizeof di.why, "--no-derive");
     } else {
-        bench_time_derive(a->derive_path, a->preamble,
+        bench_time_derive(a->derive_path,
                           a->model_file[0] != '\0' ? a->model_file : NULL, (int)a->drep, &di);
     }
     bench_read_ops(a->header, &oi);

@@ -112,9 +112,9 @@ typedef struct ops_info {
     char path[PATH_MAX];
 } ops_info;
 
-/* Run `derive --out TMP --preamble preamble` (model NULL: the built-in
- * variants) or `derive --model model --out TMP` repeats times (<= 64). */
-void bench_time_derive(const char *derive, const char *preamble, const char *model,
+/* Run `derive --out TMP --variants` (model NULL: the built-in variants)
+ * or `derive --model model --out TMP` repeats times (<= 64). */
+void bench_time_derive(const char *derive, const char *model,
                        int repeats, derive_info *di);
 
 /* The operation counts of path: its banner's "total N -> M" line, or the

@@ -74,9 +74,9 @@ static int parse_derive_output(const char *text, int model, derive_info *di)
     return 0;
 }
 
-/* Run `derive --out TMP --preamble preamble` (or, with model non-NULL,
+/* Run `derive --out TMP --variants` (or, with model non-NULL,
  * `derive --model model --out TMP`) once; stdout into buf. */
-static int run_derive_once(const char *derive, const char *preamble, const char *model,
+static int run_derive_once(const char *derive, const char *model,
                            char *buf, size_t cap, double *wall, char *why,
                            size_t whylen)
 {
@@ -102,8 +102,8 @@ static int run_derive_once(const char *derive, const char *preamble, const char 
     argv[0] = strdup(derive);
     argv[1] = strdup(model != NULL ? "--model" : "--out");
     argv[2] = strdup(model != NULL ? model : dir);
-    argv[3] = strdup(model != NULL ? "--out" : "--preamble");
-    argv[4] = strdup(model != NULL ? dir : preamble);
+    argv[3] = strdup(model != NULL ? "--out" : "--variants");
+    argv[4] = model != NULL ? strdup(dir) : NULL;
     argv[5] = NULL;
     posix_spawn_file_actions_init(&fa);
     posix_spawn_file_actions_adddup2(&fa, pfd[1], STDOUT_FILENO);
@@ -144,7 +144,7 @@ done:
     return rc;
 }
 
-void bench_time_derive(const char *derive, const char *preamble, const char *model,
+void bench_time_derive(const char *derive, const char *model,
                        int repeats, derive_info *di)
 {
     char out[8192];
@@ -161,7 +161,7 @@ void bench_time_derive(const char *derive, const char *preamble, const char *mod
     if (repeats > 64)
         repeats = 64;
     for (r = 0; r < repeats; ++r) {
-        if (run_derive_once(derive, preamble, model, out, sizeof out, &walls[r],
+        if (run_derive_once(derive, model, out, sizeof out, &walls[r],
                             di->why, sizeof di->why) != 0) {
             di->ran = -1;
             return;

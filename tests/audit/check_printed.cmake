@@ -1,4 +1,4 @@
-# ssi-derive --audit OUT --printed FILE on its own (no --out, no --preamble):
+# ssi-derive --audit OUT --printed FILE on its own (no --out, no --variants):
 # exits 0 (within 60 s: this bound only catches a hang, and sanitizer builds
 # run ~10x slower; the < 1 s of a release build is measured in docs/audit.md),
 # audits every label, and gives the probes of

@@ -14,7 +14,7 @@ fail() { echo "FAIL: $*"; nfail=$((nfail + 1)); }
 # Stand-in ssi-derive: checks its arguments, writes into --out, records it.
 cat >"$tmp/derive" <<EOS
 #!/usr/bin/env bash
-[ "\$1" = --out ] && [ -d "\$2" ] && [ "\$3" = --preamble ] && [ -n "\$4" ] || exit 9
+[ "\$1" = --out ] && [ -d "\$2" ] && [ "\$3" = --variants ] && [ \$# = 3 ] || exit 9
 echo "\$2" >>"$tmp/outdirs"
 echo x >"\$2/ssi_gen.h"
 echo "ssi-derive: derivation 0.25 s, CSE + emission 0.0625 s; operations 12345 -> 678 after CSE"
@@ -26,7 +26,7 @@ printf '#!/bin/sh\nexit 1\n' >"$tmp/bad-derive"
 chmod +x "$tmp/bad-derive"
 
 common=(--points 300 --repeats 2 --derive-repeats 2 --gen-header "$tmp/gen.h"
-        --preamble /dev/null --hb-points 20 --th-points 2)
+        --hb-points 20 --th-points 2)
 "$bench" "${common[@]}" --json --derive "$tmp/derive" >"$tmp/json" 2>"$tmp/err" \
     || fail "--json exit $? ($(cat "$tmp/err"))"
 cat "$tmp/json"

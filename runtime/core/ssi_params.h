@@ -1,9 +1,12 @@
 /*
- * Fixed part of generated/ssi_gen.h: the compile-time maxima of the built-in
- * variants and their parameter layout.  The scalar type and the model
- * interface are the ABI in runtime/core/ssi_model.h.  ssi-derive copies this
- * text verbatim ahead of the generated declarations.
+ * The built-in variants' part of the model ABI (paper, rotary, rigid):
+ * the compile-time maxima that size workspaces of any model, and the
+ * parameter layout that runtime/core/params.c fills and the generated
+ * variants (generated/ssi_gen_*.c) read.  generated/ssi_gen.h includes
+ * it; the scalar type and the model interface are in ssi_model.h.
  */
+#ifndef SSI_PARAMS_H
+#define SSI_PARAMS_H
 #include "ssi_model.h"
 
 /* Largest unknown and time-domain state counts of any model (size caller
@@ -41,3 +44,5 @@ enum ssi_param {
     SSI_P_GA,          /* G_a = u_g/(delta_y w_x^2)                       */
     SSI_NP
 };
+
+#endif /* SSI_PARAMS_H */
