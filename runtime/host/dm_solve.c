@@ -24,8 +24,13 @@ static int solve_hb(const ssi_dmodel *m, const ssi_real *p, const ssi_dm_args *a
     ssi_out ho;
     int st = kb_st;
 
+    /* opened first: an unwritable FILE fails before any output */
+    if (a->hout != NULL && ssi_out_open(&ho, a->hout) != 0)
+        return SSI_EXIT_FAILURE;
     if (ssi_hb_host_alloc(&w) != 0) {
         ssi_opt_error("solve: out of memory for the harmonic-balance workspace");
+        if (a->hout != NULL)
+            ssi_out_abort(&ho);
         return SSI_EXIT_NOCONV;
     }
     ssi_hb_point_start(&r, m, (int)a->harmonics, a->odd, a->omega, st);
@@ -35,6 +40,9 @@ static int solve_hb(const ssi_dmodel *m, const ssi_real *p, const ssi_dm_args *a
     ssi_hb_csv_header(stdout, m);
     ssi_hb_csv_row(stdout, &r);
     if (st != SSI_SUCCESS) {
+        /* no harmonics of an unsolved point: FILE stays as it was */
+        if (a->hout != NULL)
+            ssi_out_abort(&ho);
         ssi_opt_error("solve: %s: harmonic balance with H = %ld %s: %s", ssi_status_name(st),
                       a->harmonics, kb_st == SSI_SUCCESS ? "did not converge" : "has no KB start",
                       ssi_strerror(st));
@@ -48,8 +56,6 @@ static int solve_hb(const ssi_dmodel *m, const ssi_real *p, const ssi_dm_args *a
                       "(top_peak, above %g): its true peak is truncated; raise --harmonics",
                       r.top_peak, SSI_HB_TOP_WARN);
     if (a->hout != NULL) {
-        if (ssi_out_open(&ho, a->hout) != 0)
-            return SSI_EXIT_FAILURE;
         ssi_hb_csv_harmonics(ho.fp, &r);
         if (ssi_out_commit(&ho) != 0)
             return SSI_EXIT_FAILURE;

@@ -377,8 +377,12 @@ int ssi_out_open(ssi_out *o, const char *path)
     /* O_EXCL: never write through a file or link someone left there. */
     fd = open(o->tmp, O_WRONLY | O_CREAT | O_EXCL, 0666);
     if (fd < 0) {
-        fprintf(stderr, "ssi: cannot write '%s': %s\n", o->tmp,
-                strerror(errno));
+        /* the path the user gave; the temporary only when it is in the way */
+        if (errno == EEXIST)
+            fprintf(stderr, "ssi: cannot write '%s': its temporary '%s' exists\n", path,
+                    o->tmp);
+        else
+            fprintf(stderr, "ssi: cannot write '%s': %s\n", path, strerror(errno));
         ssi_cleanup_drop(o->slot);
         return -1;
     }

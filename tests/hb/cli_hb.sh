@@ -84,5 +84,21 @@ expect_bad "--variant: invalid value 'nosuch' with --harmonics" solve --variant 
 expect_bad "--harmonics-out: needs --harmonics" solve --model paper --omega 1 --harmonics-out "$tmp/x"
 [ -e "$tmp/x" ] && fail "a refused run wrote its --harmonics-out file"
 
+# an unwritable --harmonics-out fails before any output: exit 1, one line
+# naming the path as given, nothing on stdout
+"$ssi" solve --model paper --omega 1 --harmonics 7 --harmonics-out "$tmp/no/h.csv" \
+    >"$tmp/o" 2>"$tmp/e"; rc=$?
+{ [ $rc -eq 1 ] && [ ! -s "$tmp/o" ] && [ "$(wc -l <"$tmp/e")" = 1 ] &&
+  grep -qF -- "cannot write '$tmp/no/h.csv': " "$tmp/e"; } ||
+    fail "unwritable --harmonics-out: exit $rc, stdout $(wc -c <"$tmp/o") B, $(cat "$tmp/e")"
+# a point HB does not solve (G_a 1e160 overflows the KB start: exit 3)
+# leaves an existing --harmonics-out untouched
+echo keep >"$tmp/k.csv"
+"$ssi" solve --model paper --omega 1 --harmonics 7 --harmonics-out "$tmp/k.csv" --ga 1e160 \
+    >/dev/null 2>&1; rc=$?
+{ [ $rc -eq 3 ] && [ "$(cat "$tmp/k.csv")" = keep ]; } ||
+    fail "unsolved point: exit $rc, --harmonics-out now $(head -2 "$tmp/k.csv")"
+ls "$tmp" | grep -q '\.tmp\.' && fail "a temporary left behind: $(ls "$tmp")"
+
 [ $nfail -eq 0 ] && echo "PASS cli_hb" || echo "cli_hb: $nfail failure(s)"
 exit $((nfail > 0))
