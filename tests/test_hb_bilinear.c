@@ -203,7 +203,7 @@ static void test_sampled(tu_rng *r)
                 for (i = 0; i < n; i++)
                     if (fabs(F[i] - ref.F[i]) > err)
                         err = fabs(F[i] - ref.F[i]);
-                /* Sampling error of the reference (docs/harmonic-balance.md):
+                /* Sampling error of the reference (docs/hb-element.md):
                  * the sampled play is the play of the linear interpolant,
                  * within D2 h^2/8 of d, so its offset is off by at most that
                  * (contributes 2 (1-alpha) D2 h^2/8 to F_k); the rectangle

@@ -4,7 +4,7 @@
  * forces, exactly"): reversals and yield points located, one march of the
  * play operator from the global maximum, the force harmonics integrated in
  * closed form on each piece and their Jacobian through the events.
- * docs/harmonic-balance.md, "Exact element forces", has the derivation.
+ * docs/hb-element.md has the derivation.
  */
 #include <float.h>
 
@@ -358,7 +358,7 @@ static ssi_real hb_monotone_root(ssi_real ta, ssi_real tb, ssi_real da, ssi_real
 
 /* The play operator once around the period from the global maximum
  * (index imax), where the periodic state has xp = dmax - 1 when dmax -
- * dmin > 2: docs/harmonic-balance.md shows that any state is mapped onto
+ * dmin > 2: docs/hb-element.md shows that any state is mapped onto
  * it by one period.  Fills the pieces; returns the number of yield points. */
 static int hb_march(ssi_hb_elem_ws *ws, int H, const ssi_real *c, int imax)
 {

@@ -4,7 +4,7 @@
  * the harmonics of a periodic deformation, ssi_hb_bilinear returns the
  * harmonics of the force and their exact Jacobian, integrated in closed form
  * between the located reversal and yield events; the event list stays in
- * the workspace.  Method: docs/harmonic-balance.md, "Exact element forces".
+ * the workspace.  Method: docs/hb-element.md.
  */
 #ifndef SSI_HB_LAW_H
 #define SSI_HB_LAW_H

@@ -1,7 +1,7 @@
 /*
  * Micro-timing of ssi_hb_bilinear (runtime/core/hb_bilinear.c): microseconds
  * per call at H = 7, 15, 31, with and without the Jacobian, on yielding
- * deformations (best of 10 batches).  Not a test; docs/harmonic-balance.md
+ * deformations (best of 10 batches).  Not a test; docs/hb-element.md
  * quotes its output.  Usage: hb_element_bench [calls per case]
  */
 #define _POSIX_C_SOURCE 199309L
