@@ -83,3 +83,5 @@ endif()
 
 # Operation counts quoted in docs/ against the banners of generated/.
 add_test(NAME docs_op_counts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_counts.sh ${CMAKE_SOURCE_DIR})
+# Every cross-reference into the docs (file, "Section", relative link) resolves.
+add_test(NAME docs_refs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_refs.sh ${CMAKE_SOURCE_DIR})
