@@ -13,7 +13,8 @@
  *  - ssi_hb_element_top against the same ratio from sampled coefficients
  *    (the half range not from the event search);
  *  - odd-only against the full set (half-wave symmetry), the gauge of
- *    alpha = 0, bad orders.
+ *    alpha = 0 (from KB, and from shifted means and broken symmetry, with
+ *    the pinned J against differences), bad orders.
  * The comparison with time histories is tests/verify/test_hb_th.c.
  */
 #include <math.h>
@@ -118,9 +119,14 @@ static double full_check(ssi_hb *s, const full *f, double w, const ssi_real *X)
     return err;
 }
 
-/* J and dR/dOmega against central differences at X. */
-static void fd_check(ssi_hb *s, double w, const ssi_real *X, const char *model,
-                     const char *where)
+typedef int (*residual_fn)(ssi_hb *, ssi_real, const ssi_real *, ssi_real *, ssi_real *,
+                           ssi_real *);
+
+/* J and dR/dOmega of res (ssi_hb_residual, or ssi_hb_residual_pinned: its
+ * call with J reads the gauge directions, the differences reuse them)
+ * against central differences at X. */
+static void fd_check_of(residual_fn res, ssi_hb *s, double w, const ssi_real *X,
+                        const char *model, const char *where)
 {
     static ssi_real J[NMAX * NMAX], R0[NMAX], Rp[NMAX], Rm[NMAX], Rp2[NMAX], Rm2[NMAX],
         dw[NMAX], Y[NMAX];
@@ -128,7 +134,7 @@ static void fd_check(ssi_hb *s, double w, const ssi_real *X, const char *model,
     double jmax, err = 0.0, errw = 0.0, h, hw = 1e-6 * w;
     int c, col = 0, r, skip = 0, tot = 0;
 
-    ssi_hb_residual(s, w, X, R0, J, dw);
+    res(s, w, X, R0, J, dw);
     jmax = maxabs(n * n, J);
     h = 1e-6 * fmax(1.0, maxabs(nfull, X));
     for (c = 0; c < nfull; c++) {
@@ -136,13 +142,13 @@ static void fd_check(ssi_hb *s, double w, const ssi_real *X, const char *model,
             continue;
         memcpy(Y, X, sizeof(ssi_real) * (size_t)nfull);
         Y[c] = X[c] + h;
-        ssi_hb_residual(s, w, Y, Rp, 0, 0);
+        res(s, w, Y, Rp, 0, 0);
         Y[c] = X[c] - h;
-        ssi_hb_residual(s, w, Y, Rm, 0, 0);
+        res(s, w, Y, Rm, 0, 0);
         Y[c] = X[c] + 0.5 * h;
-        ssi_hb_residual(s, w, Y, Rp2, 0, 0);
+        res(s, w, Y, Rp2, 0, 0);
         Y[c] = X[c] - 0.5 * h;
-        ssi_hb_residual(s, w, Y, Rm2, 0, 0);
+        res(s, w, Y, Rm2, 0, 0);
         for (r = 0; r < n; r++) {
             double fd = (Rp[r] - Rm[r]) / (2 * h), fd2 = (Rp2[r] - Rm2[r]) / h;
 
@@ -157,11 +163,19 @@ static void fd_check(ssi_hb *s, double w, const ssi_real *X, const char *model,
         }
         col++;
     }
-    ssi_hb_residual(s, w + hw, X, Rp, 0, 0);
-    ssi_hb_residual(s, w - hw, X, Rm, 0, 0);
-    for (r = 0; r < n; r++)
-        errw = fmax(errw, fabs((Rp[r] - Rm[r]) / (2 * hw) - dw[r]) /
-                              fmax(1.0, maxabs(n, dw)));
+    /* Richardson on steps hw and hw/2: the coefficients at k Omega can vary
+     * fast in Omega (near a resonance of the soil at random inputs dR/dOmega
+     * reaches 1e7), where the h^2 truncation of one central difference
+     * alone exceeds the tolerance */
+    res(s, w + hw, X, Rp, 0, 0);
+    res(s, w - hw, X, Rm, 0, 0);
+    res(s, w + 0.5 * hw, X, Rp2, 0, 0);
+    res(s, w - 0.5 * hw, X, Rm2, 0, 0);
+    for (r = 0; r < n; r++) {
+        const double d1 = (Rp[r] - Rm[r]) / (2 * hw), d2 = (Rp2[r] - Rm2[r]) / hw;
+
+        errw = fmax(errw, fabs((4.0 * d2 - d1) / 3.0 - dw[r]) / fmax(1.0, maxabs(n, dw)));
+    }
     /* central differences: truncation h^2 |R'''| and rounding eps |R|/h,
      * about 1e-10 of max|J| here; 1e-6 leaves room and still fails on a
      * wrong entry (errors of order 1) */
@@ -172,6 +186,12 @@ static void fd_check(ssi_hb *s, double w, const ssi_real *X, const char *model,
         fprintf(stderr, "FAIL %s (%s): %d of %d Jacobian entries straddle an event\n", model,
                 where, skip, tot);
     }
+}
+
+static void fd_check(ssi_hb *s, double w, const ssi_real *X, const char *model,
+                     const char *where)
+{
+    fd_check_of(ssi_hb_residual, s, w, X, model, where);
 }
 
 /* ssi_hb_element_top at the solution X of s against the same ratio
@@ -325,6 +345,62 @@ static void check_gauge(void)
     for (r = 0; r < s.n; r++)
         e = fmax(e, fabs(R1[r] - R2[r]));
     record(5, e, 1e-13, "paper", "alpha 0, shifted means");
+}
+
+/* The gauge at work, for every model at alpha = 0 (inputs in): from a
+ * start whose means are shifted off the pinned member and whose even
+ * harmonics break the half-wave symmetry, the solve must come back to the
+ * solution from KB's start (the pinned member, means v . Gamma_0 = 0 along
+ * every neutral direction v); and the pinned residual's J, with its gauge
+ * term, against central differences at that asymmetric start.  With KB's
+ * start the means stay 0 and the gauge term is 0, so the other checks do
+ * not exercise it. */
+static void check_gauge_pin(const ssi_dmodel *m, double *in, double w, const char *where)
+{
+    ssi_real p[SSI_DM_NP_MAX], z[2 * NS], X[NMAX], Y[NMAX];
+    ssi_hb s;
+    char at[256];
+    int bad, i, j, q, st;
+    double zs, e = 0.0, pin = 0.0;
+
+    in[ssi_dm_input_index(m, "alpha")] = 0.0;
+    snprintf(at, sizeof at, "%s, alpha 0, omega %g, shifted means", where, w);
+    if (ssi_dm_constants(m, in, p, &bad) != SSI_SUCCESS || !kb(m, p, w, z)) {
+        skipped_kb++;
+        return;
+    }
+    cases++;
+    zs = maxabs(2 * m->ns, z);
+    ssi_hb_init(&s, m, p, 5, 0, buf, buflen);
+    ssi_hb_from_kb(&s, z, X);
+    if (ssi_hb_solve(&s, w, X, 1e-11, 60) != SSI_SUCCESS) {
+        failures++;
+        fprintf(stderr, "FAIL %s (%s): solve from KB\n", m->base.name, at);
+        return;
+    }
+    for (j = 0; j < m->ns; j++) {
+        Y[j * s.nc] = X[j * s.nc] + 0.3 * zs * tu_uniform(&rng_, -1.0, 1.0);
+        for (i = 1; i < s.nc; i++)
+            Y[j * s.nc + i] = X[j * s.nc + i] +
+                              ((i + 1) / 2 % 2 == 0 ? 0.03 : 0.01) * zs * tu_uniform(&rng_, -1.0, 1.0);
+    }
+    fd_check_of(ssi_hb_residual_pinned, &s, w, Y, m->base.name, at);
+    st = ssi_hb_solve(&s, w, Y, 1e-11, 60);
+    if (st != SSI_SUCCESS) {
+        failures++;
+        fprintf(stderr, "FAIL %s (%s): solve %s\n", m->base.name, at, ssi_status_name(st));
+        return;
+    }
+    for (i = 0; i < m->ns * s.nc; i++)
+        e = fmax(e, fabs(Y[i] - X[i]) / zs);
+    for (q = 0; q < s.ngauge; q++) {
+        double vg = 0.0;
+
+        for (j = 0; j < m->ns; j++)
+            vg += s.gv[q * m->ns + j] * Y[j * s.nc];
+        pin = fmax(pin, fabs(vg) / zs);
+    }
+    record(5, fmax(e, pin), 1e-9, m->base.name, at);
 }
 
 /* Half-wave symmetry: the full set's even harmonics vanish and its odd ones
@@ -522,6 +598,10 @@ int main(void)
             check_inputs(m, in, where);
         }
         check_odd(m);
+        ssi_dm_defaults(m, in);
+        check_gauge_pin(m, in, 0.9, "defaults");
+        fs_random_inputs(&rng_, m, in);
+        check_gauge_pin(m, in, 1.3, "random");
     }
     check_gauge();
     check_bad();
