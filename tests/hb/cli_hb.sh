@@ -16,6 +16,20 @@ out=$("$ssi" solve --model paper --omega 1.1 "${pt[@]}" --harmonics 15) || fail 
 echo "$out" | tail -1 | awk -F, '$13 != "ok" || $12 <= 0 || $12 > 1e-3 || $14 != "stable" || $15 >= 1 || $16 > 1e-9 { exit 1 }' \
     || fail "H=15 row: $(echo "$out" | tail -1)"
 
+# the steady state is half-wave symmetric: both element means are 0 (to
+# 1e-12 of the element's amplitude A3, A4)
+echo "$out" | tail -1 | awk -F, '{ m1 = $10 < 0 ? -$10 : $10; m2 = $11 < 0 ? -$11 : $11
+    if (m1 > 1e-12 * $6 || m2 > 1e-12 * $7) exit 1 }' || fail "H=15 means: $(echo "$out" | tail -1)"
+
+# odd harmonics only, alpha 0.05 (both elements yield, none neutral): the
+# same orbit as the full set's, so the same Floquet verdict and largest
+# multiplier
+full=$("$ssi" solve --model paper --omega 1.1 "${pt[@]}" --harmonics 7 | tail -1)
+odd=$("$ssi" solve --model paper --omega 1.1 "${pt[@]}" --harmonics 7 --odd | tail -1)
+paste -d, <(echo "$full") <(echo "$odd") | awk -F, '{ d = $15 - $35; if (d < 0) d = -d
+    if ($14 != "stable" || $34 != "stable" || $17 != 0 || $37 != 0 || d > 1e-8) exit 1 }' \
+    || fail "odd-only Floquet verdict against the full set's: $full / $odd"
+
 # H = 1 is KB: the first seven columns of the KB solve to 1e-10
 kb=$("$ssi" solve --model paper --omega 1.1 "${pt[@]}" | tail -1)
 h1=$("$ssi" solve --model paper --omega 1.1 "${pt[@]}" --harmonics 2 --odd | tail -1)
