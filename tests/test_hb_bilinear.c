@@ -466,6 +466,99 @@ static void test_halfwave(tu_rng *r)
     printf("6. half-wave symmetry: max |even harmonic of F| / |c|_1 = %.3g (tol 1e-13)\n", worst);
 }
 
+/* ---- 8. events between the samples ---------------------------------------- */
+/* The element at order H against the same deformation at order 2H + 1
+ * (zero harmonics above H): the reversal search samples d' on a grid at
+ * least twice as fine there, with other offsets, so an event that falls
+ * between the coarse samples is found by the fine grid even where the
+ * coarse one misses it.  The exact F is the same: they must agree to
+ * rounding, with the same events.  Cases: the deformation of element R1 of
+ * three-element found by a random sweep of HB(7) continuations (three
+ * zeros of d' within one sampling interval near each extremum, missed at
+ * H = 7 and found at H = 8 before the bisection of hb_reversals: F
+ * differed by 9.5e-4 and Newton stalled there), and random deformations
+ * whose harmonics decay like 1/k, odd only (half-wave symmetric, as the
+ * building's) or all, with ductility 2 to 15.  The found case and 20 of
+ * its perturbations also against the sampled return mapping's reversal
+ * count. */
+static void test_between_samples(tu_rng *r)
+{
+    static const double found[15] = {
+        0.0, -12.978516091752244, -2.5936626352634922, 0.0, 0.0,
+        0.81674623261921464, 0.5345274035300146, 0.0, 0.0,
+        -0.32288541082239131, 0.48891238138101295, 0.0, 0.0,
+        0.29476670953265177, -0.20536126704014904};
+    const int Hs[] = {5, 7, 11, 15};
+    double worst = 0.0, F[NMAX], G[NMAX], c[NMAX];
+    int ih, i, rep, nev_diff = 0, ncase = 0, nclose = 0;
+    ssi_hb_elem_info a, b;
+
+    for (ih = -1; ih < 4; ih++)
+        for (rep = 0; rep < (ih < 0 ? 200 : 150); rep++) {
+            const int H = ih < 0 ? 7 : Hs[ih], n = SSI_HB_NC(H), n2 = SSI_HB_NC(2 * H + 1);
+            const double al = ih < 0 ? 0.2937 : tu_uniform(r, 0.0, 0.5);
+            double e = 0.0, sc;
+            int k;
+
+            if (ih < 0) {
+                /* the found deformation, then perturbed by up to 10 % per
+                 * coefficient and shifted in time by a random angle */
+                const double ph = rep == 0 ? 0.0 : tu_uniform(r, 0.0, 2.0 * PI);
+
+                c[0] = 0.0;
+                for (k = 1; k <= 7; k++) {
+                    const double u = rep == 0 ? 1.0 : 1.0 + tu_uniform(r, -0.1, 0.1);
+                    const double ca = u * found[2 * k - 1], sa = u * found[2 * k];
+
+                    c[2 * k - 1] = ca * cos(k * ph) - sa * sin(k * ph);
+                    c[2 * k] = ca * sin(k * ph) + sa * cos(k * ph);
+                }
+            } else {
+                rand_poly(r, H, 0.0, tu_uniform(r, 2.0, 15.0), 1.0, 0, 0.0, c);
+                if (rep % 2 == 0)
+                    for (k = 2; k <= H; k += 2)
+                        c[2 * k - 1] = c[2 * k] = 0.0;
+            }
+            for (i = n; i < n2; i++)
+                c[i] = 0.0;
+            if (call(2 * H + 1, c, al, G, NULL, &b) != SSI_SUCCESS ||
+                call(H, c, al, F, NULL, &a) != SSI_SUCCESS)
+                continue;
+            if (ih < 0 && rep < 20) {
+                /* and the reversals against the 2^16 samples, a path with
+                 * no event search (the closest pair here is 0.1 apart) */
+                static ref_out ref;
+
+                ref_sampled(H, c, al, &ref);
+                if (ws.nrev != ref.nrev) {
+                    ++nev_diff;
+                    printf("FAIL reversals: %d located, %d in the samples\n", ws.nrev, ref.nrev);
+                }
+            }
+            for (i = 0; i < n; i++)
+                e = fmax(e, fabs(F[i] - G[i]));
+            sc = norm1(n, c);
+            check(e <= 1e-12 * sc, "F at order H vs at order 2H + 1 (finer samples)", e, 1e-12 * sc);
+            if (a.nevents != b.nevents) {
+                ++nev_diff;
+                printf("FAIL events: %d at order %d, %d at order %d\n", a.nevents, H, b.nevents,
+                       2 * H + 1);
+            }
+            worst = fmax(worst, e / sc);
+            /* reversals closer than a coarse sampling interval */
+            for (i = 1; i < ws.nrev; i++)
+                if (ws.rev_theta[i] - ws.rev_theta[i - 1] < 2.0 * PI / SSI_HB_NSAMP(H)) {
+                    nclose++;
+                    break;
+                }
+            ncase++;
+        }
+    failures += nev_diff;
+    check(nclose >= 10, "cases with reversals closer than the sampling", (double)nclose, 10.0);
+    printf("8. events between the samples (%d cases, %d with reversals closer than the "
+           "sampling): max |F_H - F_2H+1| / |c|_1 = %.3g (tol 1e-12)\n", ncase, nclose, worst);
+}
+
 int main(void)
 {
     tu_rng r;
@@ -481,5 +574,6 @@ int main(void)
     test_continuity(&r);
     test_gauge(&r);
     test_halfwave(&r);
+    test_between_samples(&r);
     return tu_finish("test_hb_bilinear", failures);
 }

@@ -270,10 +270,24 @@ static ssi_real hb_hermite_root(ssi_real ta, ssi_real tb, ssi_real ga, ssi_real 
     return ta + u * h;
 }
 
-/* The reversals in one sampling interval [ta, tb] (see hb_reversals). */
-static void hb_interval(ssi_hb_elem_ws *ws, int H, const ssi_real *c, ssi_real thr,
-                        ssi_real ta, ssi_real tb, ssi_real ga, ssi_real gb,
-                        ssi_real g2a, ssi_real g2b)
+/* Bounds on d's derivatives (hb_reversals): |d'''| <= d3, |d''''| <= d4,
+ * and the rounding of the sampled d' (r1) and d'' (r2). */
+typedef struct hb_bounds {
+    ssi_real d3, d4, r1, r2;
+} hb_bounds;
+
+/* The bisection of a sampling interval (hb_interval) stops at width
+ * h/2^HB_SUB_DEPTH, and after HB_SUB_BUDGET(m) midpoints in one call. */
+#define HB_SUB_DEPTH 12
+#define HB_SUB_BUDGET(m) (8 * (m))
+
+/* The reversals of [ta, tb] by the sampling alone: a sign change of d' is
+ * one; equal signs hold a pair where s d'' goes from - to + (an interior
+ * minimum of s d') and d' changes sign there.  What the bisection falls
+ * back on at its finest width or when its budget is spent. */
+static void hb_interval_leaf(ssi_hb_elem_ws *ws, int H, const ssi_real *c, ssi_real thr,
+                             ssi_real ta, ssi_real tb, ssi_real ga, ssi_real gb,
+                             ssi_real g2a, ssi_real g2b)
 {
     const ssi_real s = ga >= SSI_C(0.0) ? SSI_C(1.0) : SSI_C(-1.0);
     ssi_real v[4], rho;
@@ -291,21 +305,114 @@ static void hb_interval(ssi_hb_elem_ws *ws, int H, const ssi_real *c, ssi_real t
     }
 }
 
-/* All reversals: sign changes of d' between samples, and pairs of zeros
- * inside one sampling interval where d' keeps its sign at both ends but may
- * dip through zero.  |d'''| <= D3 = sum k^3 (|a_k| + |b_k|) bounds that dip:
- * the interval's interior minimum of s d' is >= min(s d'(a), s d'(b)) -
- * D3 h^2/8, so intervals above that are skipped; otherwise, when s d''
- * goes from - to + (an interior minimum), the minimum is located (zero of
- * d'') and a negative value there gives the pair.  Missed only where d''
- * has two or more zeros inside one interval of width h. */
+/* The thresholds of hb_decide's tests at width w: the dip bound of d'
+ * (thr), the margin of d'' (thr2) and the change of d' that rules out a
+ * zero of d'' (thr3), each with the samples' rounding. */
+typedef struct hb_thr {
+    ssi_real thr, thr2, thr3;
+} hb_thr;
+
+static void hb_thresholds(const hb_bounds *bd, ssi_real w, hb_thr *t)
+{
+    const ssi_real w2 = w * w / SSI_C(8.0);
+
+    t->thr = bd->d3 * w2 + bd->r1;
+    t->thr2 = bd->d4 * w2 + bd->r2;
+    t->thr3 = SSI_C(4.0) * bd->d3 * w2 + SSI_C(2.0) * bd->r1;
+}
+
+/* How many reversals an interval [a, b] of width w holds, from d' (fa,
+ * fb) and d'' (f2a, f2b) at its ends: 0, 1, or 2 for undecided.
+ *  - Where d' keeps its sign s and s d' > d3 w^2/8 at both ends, no dip of
+ *    d' reaches 0 (|d'''| <= d3): none.
+ *  - Where d'' keeps one sign, d' is monotone: one reversal if d' changes
+ *    sign, none otherwise.  d'' keeps its sign where it exceeds d4 w^2/8 at
+ *    both ends with one sign (the most |d''''| <= d4 lets it fall inside),
+ *    or where |d'(b) - d'(a)| > d3 w^2/2 (a zero of d'' inside would bound
+ *    |d''| by d3 |theta - zero|, and the change of d' by d3 w^2/2).
+ *  - Otherwise undecided: a sign change can hide three zeros and equal
+ *    signs two, with d'' changing sign twice inside (a shallow dip next to
+ *    a reversal). */
+static int hb_decide(const hb_thr *t, ssi_real fa, ssi_real fb, ssi_real f2a, ssi_real f2b)
+{
+    const int change = (fa >= SSI_C(0.0)) != (fb >= SSI_C(0.0));
+
+    /* the common case first: d' far from 0 at both ends, with one sign */
+    if (!change && (fa >= SSI_C(0.0) ? fa > t->thr && fb > t->thr : fa < -t->thr && fb < -t->thr))
+        return 0;
+    /* d'' of one sign */
+    if ((f2a > t->thr2 && f2b > t->thr2) || (f2a < -t->thr2 && f2b < -t->thr2) ||
+        SSI_FABS(fb - fa) > t->thr3)
+        return change;
+    return 2;
+}
+
+/* The reversals of a sampling interval [ta, tb] that hb_decide leaves
+ * undecided, in ascending order: the current interval is halved, its left
+ * half decided first, then the right one, each halved again while
+ * undecided, down to width (tb - ta)/2^HB_SUB_DEPTH or until the call's
+ * budget is spent, where hb_interval_leaf decides. */
+static void hb_interval(ssi_hb_elem_ws *ws, int H, const ssi_real *c, const hb_bounds *bd,
+                        int *budget, ssi_real ta, ssi_real tb, ssi_real ga, ssi_real gb,
+                        ssi_real g2a, ssi_real g2b)
+{
+    /* the right ends still ahead, nearest last (angle, d', d''): the
+     * current interval is [a, et[top - 1]]; each one is half the width of
+     * the one below it */
+    ssi_real et[HB_SUB_DEPTH + 1], e1[HB_SUB_DEPTH + 1], e2[HB_SUB_DEPTH + 1], v[4];
+    ssi_real a = ta, fa = ga, f2a = g2a;
+    const ssi_real wmin = (tb - ta) / (ssi_real)(1L << HB_SUB_DEPTH);
+    int top = 1, r, first = 1;
+    hb_thr t;
+
+    et[0] = tb;
+    e1[0] = gb;
+    e2[0] = g2b;
+    while (top > 0) {
+        const ssi_real b = et[top - 1], fb = e1[top - 1], f2b = e2[top - 1];
+
+        hb_thresholds(bd, b - a, &t);
+        r = first ? 2 : hb_decide(&t, fa, fb, f2a, f2b);
+        first = 0;
+        if (r == 2 && (b - a <= wmin || top > HB_SUB_DEPTH || *budget <= 0)) {
+            hb_interval_leaf(ws, H, c, t.thr, a, b, fa, fb, f2a, f2b);
+            r = 0;
+        } else if (r == 1) {
+            hb_add_rev(ws, H, c, a, b, fa, fb, hb_hermite_root(a, b, fa, fb, f2a, f2b));
+        }
+        if (r < 2) {
+            /* on to the interval right of b */
+            a = b;
+            fa = fb;
+            f2a = f2b;
+            top--;
+            continue;
+        }
+        (*budget)--;
+        et[top] = SSI_C(0.5) * (a + b);
+        hb_eval4(H, c, et[top], v);
+        e1[top] = v[1];
+        e2[top] = v[2];
+        top++;
+    }
+}
+
+/* All reversals: the zeros of d' where it changes sign, interval by
+ * interval of the sampling grid (hb_interval), in ascending order.  The
+ * bounds D3 = sum k^3 (|a_k| + |b_k|) >= |d'''| and D4 = sum k^4 (...) >=
+ * |d''''| decide where an interval may hide zeros between its samples;
+ * those intervals are bisected.  A zero is missed only inside an interval
+ * of width h/2^HB_SUB_DEPTH where neither bound decides (or after the
+ * budget is spent), a dip of depth below D3 (h/2^HB_SUB_DEPTH)^2/8. */
 static void hb_reversals(ssi_hb_elem_ws *ws, int H, const ssi_real *c)
 {
     const int m = SSI_HB_NSAMP(H);
     const ssi_real h = HB_TWO_PI / (ssi_real)m;
-    ssi_real d3 = SSI_C(0.0), d2 = SSI_C(0.0), d1 = SSI_C(0.0), thr, kf, t;
+    ssi_real d4 = SSI_C(0.0), d3 = SSI_C(0.0), d2 = SSI_C(0.0), d1 = SSI_C(0.0), kf, t;
     ssi_real ta, tb, ga, gb, g2a, g2b;
-    int i, k;
+    hb_bounds bd;
+    hb_thr t0;
+    int i, k, r, budget = HB_SUB_BUDGET(m);
 
     for (k = 1; k <= H; k++) {
         const int ia = 2 * k - 1;
@@ -315,9 +422,15 @@ static void hb_reversals(ssi_hb_elem_ws *ws, int H, const ssi_real *c)
         d1 += kf * t;
         d2 += kf * kf * t;
         d3 += kf * kf * kf * t;
+        d4 += kf * kf * kf * kf * t;
     }
-    /* + rounding of the sampled d' itself (the FFT mixes d'' into it) */
-    thr = d3 * h * h / SSI_C(8.0) + SSI_C(64.0) * HB_EPS * (d1 + d2);
+    /* + rounding of the sampled d' and d'' themselves (the FFT mixes d''
+     * into d' and d' into d'') */
+    bd.d3 = d3;
+    bd.d4 = d4;
+    bd.r1 = SSI_C(64.0) * HB_EPS * (d1 + d2);
+    bd.r2 = SSI_C(64.0) * HB_EPS * (d1 + d2 + d3);
+    hb_thresholds(&bd, h, &t0);
     ws->nrev = 0;
     hb_sample_fft(ws, H, c, m);
     ta = HB_GRID_OFF * h;
@@ -327,7 +440,12 @@ static void hb_reversals(ssi_hb_elem_ws *ws, int H, const ssi_real *c)
         tb = ((ssi_real)i + HB_GRID_OFF) * h;
         gb = ws->sre[i < m ? i : 0];
         g2b = ws->sim[i < m ? i : 0];
-        hb_interval(ws, H, c, thr, ta, tb, ga, gb, g2a, g2b);
+        /* most sampling intervals are decided by their samples */
+        r = hb_decide(&t0, ga, gb, g2a, g2b);
+        if (r == 1)
+            hb_add_rev(ws, H, c, ta, tb, ga, gb, hb_hermite_root(ta, tb, ga, gb, g2a, g2b));
+        else if (r == 2)
+            hb_interval(ws, H, c, &bd, &budget, ta, tb, ga, gb, g2a, g2b);
         ta = tb;
         ga = gb;
         g2a = g2b;
