@@ -6,7 +6,8 @@
 # (no fold at these inputs, so one branch; 1e-8, the two KB solves'
 # tolerance); with --harmonics 3 the same for every column of `ssi solve
 # --harmonics 3` (1e-8, two HB solves from different starts); bad input
-# exits 2 with one line naming option, value and range, and no output.
+# exits 2 with one line naming option, value and range, and no output;
+# and a continuation that once stopped short runs to the end.
 set -uo pipefail
 ssi=$1
 tmp=$(mktemp -d)
@@ -74,6 +75,15 @@ expect_bad() {
         fail "$* -> rc=$rc, out=$(head -c 200 "$tmp/out"), err=$(cat "$tmp/err")"
     fi
 }
+# inputs where the HB(7) continuation of three-element once stopped at
+# Omega = 0.0789 (step_underflow): three zeros of an element's d' fell in
+# one sampling interval of the reversal search (docs/hb-element.md, "Event
+# location and its resolution"); it must run through to omega-max
+"$ssi" spectrum --model three-element --harmonics 7 --chi 27.61 --h-ratio 2.198 --alpha 0.2937 \
+    --ebar 0.02673 --omega-theta 1.147 --ga 4.2 --zeta-x 0.03261 --zeta-theta 0.0712 \
+    >"$tmp/s3.csv" 2>/dev/null || fail "three-element HB(7) at the former stop: exit $?"
+tail -1 "$tmp/s3.csv" | grep -q '^3,.*,end$' || fail "three-element HB(7): last row $(tail -1 "$tmp/s3.csv" | cut -c1-80)"
+
 expect_bad "--omega-min: invalid value '0': expected a number in (0, inf)" \
     spectrum --model rigid --omega-min 0
 expect_bad "--omega-max: invalid value '0.01': expected a number in (omega-min=0.05, inf)" \
