@@ -6,7 +6,9 @@
  * the elements' top_peak, the Newton solve from X or from a KB state) at
  * any X, Omega and order.  The promises checked:
  * documented statuses only; success with finite results; the kept
- * Jacobian bit for bit the direct one (ssi_hb_law.h); a solve's success
+ * Jacobian bit for bit the direct one (ssi_hb_law.h); the element's F the
+ * same at order H and at 2H + 1 with zeros above H (another sampling
+ * grid for its events); a solve's success
  * meeting ftol or the rounding level, recomputed here from the equations.
  */
 #include "fuzz_checks.h"
@@ -69,6 +71,29 @@ static void fuzz_element(fz_reader *r)
     CHECK(info.dmin <= info.dmax && info.peak >= info.dmax && info.peak >= -info.dmin,
           "element: info bounds out of order");
     CHECK(info.yielding == (info.dmax - info.dmin > SSI_C(2.0)), "element: yielding flag");
+    if (2 * H + 1 <= SSI_HB_H_MAX && (sel & 1u)) {
+        /* the same d at order 2H + 1 (zero harmonics above H): the
+         * reversal search samples it on a grid at least twice as fine,
+         * so an event one grid misses between its samples the other
+         * finds; the exact F does not depend on the grid */
+        static ssi_real c2[NCM], F2[NCM];
+        static ssi_hb_elem_ws ws3;
+        double nc1 = 0.0, e = 0.0;
+
+        for (i = 0; i < SSI_HB_NC(2 * H + 1); i++)
+            c2[i] = i < n ? c[i] : SSI_C(0.0);
+        for (i = 0; i < n; i++)
+            nc1 += fabs((double)c[i]);
+        if (ssi_hb_bilinear(2 * H + 1, c2, alpha, F2, NULL, NULL, &ws3) == SSI_SUCCESS) {
+            for (i = 0; i < n; i++)
+                e = fmax(e, fabs((double)F[i] - (double)F2[i]));
+#ifdef SSI_SINGLE
+            CHECK(e <= 2048.0 * (double)FLT_EPSILON * nc1, "element: F depends on the sampling grid");
+#else
+            CHECK(e <= 1e6 * DBL_EPSILON * nc1, "element: F depends on the sampling grid");
+#endif
+        }
+    }
     if (!want_dF)
         return;
     CHECK(all_finite(n * n, dF), "element: success with a non-finite dF");
