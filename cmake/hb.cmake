@@ -106,4 +106,12 @@ endif()
 if(SSI_HAVE_HB_CONT)
   add_test(NAME hb_cont_cli
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/hb/cli_cont.sh $<TARGET_FILE:ssi>)
+  # Opt-in with the long verification runs (cmake/verify.cmake's
+  # SSI_LONG_TESTS, ctest -L long): HB continuations of every model at
+  # random inputs of the documented box (tests/hb/sweep_random.sh), ~3 min.
+  if(SSI_LONG_TESTS)
+    add_test(NAME hb_sweep_long
+             COMMAND bash ${CMAKE_SOURCE_DIR}/tests/hb/sweep_random.sh $<TARGET_FILE:ssi>)
+    set_tests_properties(hb_sweep_long PROPERTIES LABELS long TIMEOUT 1800)
+  endif()
 endif()
