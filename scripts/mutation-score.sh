@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# mutation-score.sh: applies fifteen one-token mutations to runtime/core,
-# generated/ and the model files, one at a time, and checks that the test
-# suite kills each one (some test fails, or the build does).  Prints one
-# line per mutation and the score; exits 1 when a mutation survives (every
-# one is expected to be killed: docs/verification.md, "Mutation score").
+# mutation-score.sh: applies eighteen one-token mutations to runtime/core,
+# generated/, the model files and one host output, one at a time, and
+# checks that the test suite kills each one (some test fails, or the build
+# does).  Prints one line per mutation and the score; exits 1 when a
+# mutation survives (every one is expected to be killed:
+# docs/verification.md, "Mutation score").
 #
 #   mutation-score.sh [WORKDIR]   full run, for the score in the docs: a
 #                                 copy of the tracked tree, its own build,
@@ -75,6 +76,9 @@ mutations=(
   "runtime/core/hb_bilinear.c|s/            xp = ws->rev_d\[nxt\] - s;/            xp = ws->rev_d[nxt] + s;/|the play operator's offset after a yield (harmonic balance)|hb_bilinear|test_hb_bilinear"
   "runtime/core/hb_bilinear.c|s/#define HB_ODD_INDEX(i) ((((i) + 1) \/ 2) % 2 == 1)/#define HB_ODD_INDEX(i) ((((i) + 1) \/ 2) % 2 == 0)/|the odd block of an element's Jacobian at a symmetric state (harmonic balance)|hb_bilinear_jac|test_hb_bilinear_jac"
   "runtime/core/hb_lu.c|s/                    t -= m2 \* v2;/                    t -= m2 * v1;/|the blocked LU's trailing update, second row (harmonic balance)|hb_models|test_hb"
+  "runtime/core/hb.c|s/J\[(a \* na) \* n + b \* na\] += s->gmu \* v\[a\] \* v\[b\];/J[(a * na) * n + b * na] += s->gmu * v[a] * v[a];/|the gauge term of the pinned Jacobian (harmonic balance)|hb_models|test_hb"
+  "runtime/core/hb.c|s/dRdw\[r\] = (ssi_real)k \* dv;/dRdw[r] = dv;/|the factor k of dR/dOmega at harmonic k (harmonic balance)|hb_models|test_hb"
+  "runtime/host/hb_point.c|s/        r->mean\[e\] = c\[0\];/        r->mean[e] = c[1];/|an element's mean read from its first harmonic (ssi solve --harmonics)|hb_cli|ssi"
 )
 
 current=
