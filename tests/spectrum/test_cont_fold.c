@@ -2,7 +2,9 @@
  * test_cont_fold: pseudo-arclength continuation through the generic API on
  * the generated Duffing model (ssi_model_duffing), which folds: both folds
  * detected and located against their closed form, the three branches
- * traced with the right stability, every point cross-checked by HYBRD.
+ * traced with the right stability, every point cross-checked by HYBRD; and
+ * a run that leaves through omega-min (from the upper branch between the
+ * folds) ends exactly there.
  */
 #include <stdint.h>
 
@@ -284,6 +286,55 @@ int main(void)
              sfs.mismatches, sfs.failed, sfs.compared, sfs.points);
     st_check(&t, sfs.worst_eig <= SF_TOL,
              "slow-flow eigenvalues differ by %.2e kappa|A|", sfs.worst_eig);
+
+    /* The exit through omega-min: from the upper branch at a W between the
+     * two folds, the curve turns at the upper fold and the middle branch
+     * runs down past omega-min before it reaches the lower fold, so the
+     * run must end there, on the closed-form curve, after one fold. */
+    {
+        static ssi_cont_point q[CAP];
+        const double w0 = 0.5 * (wf[0] + wf[1]);
+        double zu[2] = {0.0, 0.0}, best = INFINITY, G, qq, u;
+        int nq = 0, j, nfq = 0;
+
+        for (j = 0; j < n; j++)
+            if (pts[j].branch == 0 && pts[j].kind != SSI_CONT_FOLD &&
+                fabs(pts[j].omega - w0) < best) {
+                best = fabs(pts[j].omega - w0);
+                zu[0] = pts[j].z[0];
+                zu[1] = pts[j].z[1];
+            }
+        o.omega_min = w0;
+        rc = ssi_cont_init(&c, m, p, &o, w0, zu, +1, NULL);
+        st_check(&t, rc == SSI_SUCCESS, "init at W = %.6f: %s", w0, ssi_strerror(rc));
+        rc = rc == SSI_SUCCESS ? ssi_cont_run(&c, q, CAP, &nq, NULL, NULL) : rc;
+        if (nq > CAP)
+            nq = CAP;
+        /* the start is the upper branch's (the first run's point nearest
+         * w0 is within one step of it), above the middle branch */
+        st_check(&t, nq > 0 && fabs(hypot(q[0].z[0], q[0].z[1]) - hypot(zu[0], zu[1])) <
+                                   1e-2 * hypot(zu[0], zu[1]) && q[0].stable == 1,
+                 "start at W = %.6f not on the upper branch (A = %.6f, upper %.6f)", w0,
+                 nq > 0 ? hypot(q[0].z[0], q[0].z[1]) : NAN, hypot(zu[0], zu[1]));
+        for (j = 0; j < nq; j++)
+            nfq += q[j].kind == SSI_CONT_FOLD;
+        qq = nq > 0 ? q[nq - 1].z[0] * q[nq - 1].z[0] + q[nq - 1].z[1] * q[nq - 1].z[1] : 0.0;
+        u = nq > 0 ? 1.0 + 0.75 * GAMMA * qq - q[nq - 1].omega * q[nq - 1].omega : 0.0;
+        G = nq > 0 ? qq * (u * u + 4 * ZETA * ZETA * q[nq - 1].omega * q[nq - 1].omega) -
+                         FAMP * FAMP
+                   : INFINITY;
+        printf("from W = %.6f on the upper branch: %d points, %d fold, end at W = %.15f "
+               "(stable %d), |G|/F^2 %.1e\n", w0, nq, nfq,
+               nq > 0 ? q[nq - 1].omega : NAN, nq > 0 ? q[nq - 1].stable : -9,
+               fabs(G) / (FAMP * FAMP));
+        st_check(&t, rc == SSI_SUCCESS && nq > 1 && q[nq - 1].kind == SSI_CONT_END &&
+                         fabs(q[nq - 1].omega - w0) < 1e-14,
+                 "exit through omega-min: kind %d at W = %.17g (omega-min %.17g)",
+                 nq > 0 ? q[nq - 1].kind : -1, nq > 0 ? q[nq - 1].omega : NAN, w0);
+        st_check(&t, nfq == 1 && fabs(G) / (FAMP * FAMP) <= TOL_G && q[nq - 1].stable == 0,
+                 "exit through omega-min: %d folds, |G|/F^2 %.2e, stable %d (the middle "
+                 "branch is unstable)", nfq, fabs(G) / (FAMP * FAMP), q[nq - 1].stable);
+    }
 
     printf("test_cont_fold: %s (%d checks, %d failed)\n",
            t.failures ? "FAIL" : "PASS", t.checks, t.failures);
