@@ -1,7 +1,8 @@
 /*
  * test_core: the solver core's small pieces: status names, input defaults and
  * validation (every bound, NaN, inf), the model registry, ssi_lu_solve, the
- * Richart-Hall-Woods foundation, ssi_constants, ssi_response, Newton errors.
+ * Richart-Hall-Woods foundation, ssi_constants, ssi_response, Newton errors,
+ * the linear guess.
  */
 #include <strings.h>
 
@@ -599,6 +600,62 @@ static void test_newton(void)
     }
 }
 
+/* ssi_linear_guess is the alpha = 1 (linear) solution: the linear model's
+ * residual vanishes there to rounding, and Newton on the linear model
+ * from it stays put, for every built-in variant at inputs and frequencies
+ * away from the defaults (alpha itself is set to 1 by the guess, whatever
+ * the inputs say). */
+static void test_linear_guess(void)
+{
+    static const double ws[] = {0.37, 0.93, 1.61};
+    int k, i, j;
+
+    for (k = 0; k < ssi_model_count; ++k) {
+        const ssi_model *m = ssi_models[k];
+        ssi_inputs in;
+        ssi_real p[SSI_NP], pl[SSI_NP];
+        double z[4], z1[4], F[4], J[16];
+        int rc, iters;
+
+        if (!ssi_model_is_builtin(m))
+            continue;
+        ssi_inputs_default(&in);
+        in.chi = 7.0;
+        in.h_ratio = 2.3;
+        in.ebar = 0.31;
+        in.alpha = 0.05;
+        in.omega_theta = 1.2;
+        if (ssi_constants(m, &in, p) != SSI_SUCCESS) {
+            CHECK(0, "%s: constants", m->name);
+            continue;
+        }
+        memcpy(pl, p, sizeof pl);
+        pl[SSI_P_ALPHA] = 1.0;
+        for (j = 0; j < 3; ++j) {
+            double fs = 0.0, r = 0.0, d = 0.0;
+
+            rc = ssi_linear_guess(m, p, ws[j], z);
+            CHECK(rc == SSI_SUCCESS, "%s: linear guess at %g: %s", m->name, ws[j],
+                  ssi_strerror(rc));
+            m->residual(ws[j], z, pl, F, J, 0);
+            for (i = 0; i < 4; ++i) {
+                r = fmax(r, fabs(F[i]));
+                fs = fmax(fs, fabs(z[i]));
+            }
+            /* the residual's terms are O(|J| |z|): rounding of a few eps */
+            CHECK(r <= 1e-12 * (1.0 + fs), "%s: linear residual %.3g at the guess (W = %g)",
+                  m->name, r, ws[j]);
+            memcpy(z1, z, sizeof z1);
+            rc = ssi_newton_solve(m, pl, ws[j], z1, 1e-13, 20, &iters);
+            for (i = 0; i < 4; ++i)
+                d = fmax(d, fabs(z1[i] - z[i]));
+            CHECK(rc == SSI_SUCCESS && d <= 1e-11 * (1.0 + fs),
+                  "%s: Newton on the linear model moved the guess by %.3g (W = %g)", m->name, d,
+                  ws[j]);
+        }
+    }
+}
+
 /* Built-in variants are told apart by their parameter table, not by np:
  * every declared model (whatever its np) and the Duffing model are not. */
 static void test_is_builtin(void)
@@ -629,5 +686,6 @@ int main(void)
     test_constants();
     test_response();
     test_newton();
+    test_linear_guess();
     return tu_finish("test_core", failures);
 }
