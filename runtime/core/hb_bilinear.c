@@ -270,6 +270,14 @@ static ssi_real hb_hermite_root(ssi_real ta, ssi_real tb, ssi_real ga, ssi_real 
     return ta + u * h;
 }
 
+/* The one reversal of [ta, tb], where d' changes sign once (ends ga, gb,
+ * slopes g2a, g2b), refined from the Hermite cubic's zero. */
+static void hb_add_one(ssi_hb_elem_ws *ws, int H, const ssi_real *c, ssi_real ta, ssi_real tb,
+                       ssi_real ga, ssi_real gb, ssi_real g2a, ssi_real g2b)
+{
+    hb_add_rev(ws, H, c, ta, tb, ga, gb, hb_hermite_root(ta, tb, ga, gb, g2a, g2b));
+}
+
 /* Bounds on d's derivatives (hb_reversals): |d'''| <= d3, |d''''| <= d4,
  * and the rounding of the sampled d' (r1) and d'' (r2). */
 typedef struct hb_bounds {
@@ -293,7 +301,7 @@ static void hb_interval_leaf(ssi_hb_elem_ws *ws, int H, const ssi_real *c, ssi_r
     ssi_real v[4], rho;
 
     if ((ga >= SSI_C(0.0)) != (gb >= SSI_C(0.0))) {
-        hb_add_rev(ws, H, c, ta, tb, ga, gb, hb_hermite_root(ta, tb, ga, gb, g2a, g2b));
+        hb_add_one(ws, H, c, ta, tb, ga, gb, g2a, g2b);
     } else if (!(s * ga > thr && s * gb > thr) && s * g2a < SSI_C(0.0) &&
                s * g2b > SSI_C(0.0)) {
         rho = hb_zero(H, c, 2, SSI_C(0.0), ta, tb, g2a, g2b, ta, 0);
@@ -378,7 +386,7 @@ static void hb_interval(ssi_hb_elem_ws *ws, int H, const ssi_real *c, const hb_b
             hb_interval_leaf(ws, H, c, t.thr, a, b, fa, fb, f2a, f2b);
             r = 0;
         } else if (r == 1) {
-            hb_add_rev(ws, H, c, a, b, fa, fb, hb_hermite_root(a, b, fa, fb, f2a, f2b));
+            hb_add_one(ws, H, c, a, b, fa, fb, f2a, f2b);
         }
         if (r < 2) {
             /* on to the interval right of b */
@@ -408,12 +416,13 @@ static void hb_reversals(ssi_hb_elem_ws *ws, int H, const ssi_real *c)
 {
     const int m = SSI_HB_NSAMP(H);
     const ssi_real h = HB_TWO_PI / (ssi_real)m;
-    ssi_real d4 = SSI_C(0.0), d3 = SSI_C(0.0), d2 = SSI_C(0.0), d1 = SSI_C(0.0), kf, t;
+    ssi_real d2 = SSI_C(0.0), d1 = SSI_C(0.0), kf, t;
     ssi_real ta, tb, ga, gb, g2a, g2b;
     hb_bounds bd;
     hb_thr t0;
     int i, k, r, budget = HB_SUB_BUDGET(m);
 
+    bd.d3 = bd.d4 = SSI_C(0.0);
     for (k = 1; k <= H; k++) {
         const int ia = 2 * k - 1;
 
@@ -421,15 +430,13 @@ static void hb_reversals(ssi_hb_elem_ws *ws, int H, const ssi_real *c)
         t = SSI_FABS(c[ia]) + SSI_FABS(c[ia + 1]);
         d1 += kf * t;
         d2 += kf * kf * t;
-        d3 += kf * kf * kf * t;
-        d4 += kf * kf * kf * kf * t;
+        bd.d3 += kf * kf * kf * t;
+        bd.d4 += kf * kf * kf * kf * t;
     }
     /* + rounding of the sampled d' and d'' themselves (the FFT mixes d''
      * into d' and d' into d'') */
-    bd.d3 = d3;
-    bd.d4 = d4;
     bd.r1 = SSI_C(64.0) * HB_EPS * (d1 + d2);
-    bd.r2 = SSI_C(64.0) * HB_EPS * (d1 + d2 + d3);
+    bd.r2 = SSI_C(64.0) * HB_EPS * (d1 + d2 + bd.d3);
     hb_thresholds(&bd, h, &t0);
     ws->nrev = 0;
     hb_sample_fft(ws, H, c, m);
@@ -443,7 +450,7 @@ static void hb_reversals(ssi_hb_elem_ws *ws, int H, const ssi_real *c)
         /* most sampling intervals are decided by their samples */
         r = hb_decide(&t0, ga, gb, g2a, g2b);
         if (r == 1)
-            hb_add_rev(ws, H, c, ta, tb, ga, gb, hb_hermite_root(ta, tb, ga, gb, g2a, g2b));
+            hb_add_one(ws, H, c, ta, tb, ga, gb, g2a, g2b);
         else if (r == 2)
             hb_interval(ws, H, c, &bd, &budget, ta, tb, ga, gb, g2a, g2b);
         ta = tb;
