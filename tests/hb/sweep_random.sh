@@ -32,7 +32,7 @@ for m in $models; do
         for i in $(seq "$n"); do
             key="$m-$H-$i"
             opts=()
-            if grep -q -- '--chi X' <<<"$help"; then
+            if grep -qE -- '^ *--chi( |$)' <<<"$help"; then
                 opts+=(--chi "$(draw 3 100 "$key-chi")" --h-ratio "$(draw 0.5 5 "$key-h")")
             fi
             opts+=(--alpha "$(draw 0 0.4 "$key-a")" --ebar "$(draw 0 0.5 "$key-e")"
