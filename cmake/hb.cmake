@@ -6,7 +6,7 @@
 # micro-benchmark.
 # docs/harmonic-balance.md describes the method.
 set(SSI_HB_SOURCES runtime/core/hb_bilinear.c runtime/core/hb.c runtime/core/hb_newton.c
-                   runtime/core/hb_lu.c)
+                   runtime/core/hb_lu.c runtime/core/hb_tail.c)
 add_library(ssi_hb STATIC ${SSI_HB_SOURCES})
 target_include_directories(ssi_hb PUBLIC ${CMAKE_SOURCE_DIR}/generated
                            ${CMAKE_SOURCE_DIR}/runtime/core)

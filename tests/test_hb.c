@@ -32,11 +32,12 @@
 #define NMAX (NS * NCMAX)
 
 static int failures, cases, skipped_kb;
-#define NWORST 7
+#define NWORST 8
 static double worst[NWORST];
 static const char *const worst_name[NWORST] = {
     "H=1 vs KB", "full system per harmonic", "J vs FD", "dR/dOmega vs FD",
-    "odd vs full", "gauge neutrality", "element top vs sampled"};
+    "odd vs full", "gauge neutrality", "element top vs sampled",
+    "tail vs order 2H+1"};
 
 static void record(int k, double err, double tol, const char *model, const char *where)
 {
@@ -403,6 +404,62 @@ static void check_gauge_pin(const ssi_dmodel *m, double *in, double w, const cha
     record(5, fmax(e, pin), 1e-9, m->base.name, at);
 }
 
+/* The slaved tail (ssi_hb_tail) of an order-7 solution against the order-15
+ * solution it approximates: over all harmonics and over the solved ones
+ * 0..7 the tail must bring the state 50 times closer (measured: at least
+ * 98 times over every model at defaults and random inputs; 40 times when
+ * the blocks leave out the elements' mean tangent); where the elements
+ * add no harmonics (elastic) Y is the order-15 solution. */
+#define TAIL_GAIN 0.02
+static ssi_real tbuf_[SSI_HB_BUF_LEN(NS, SSI_HB_NE_MAX, SSI_DM_NSIGMA_MAX, 15)];
+static void check_tail(const ssi_dmodel *m, const double *in, double w, const char *where)
+{
+    ssi_real p[SSI_DM_NP_MAX], z[2 * NS], X[NMAX], XK[NMAX], Y[NMAX];
+    ssi_hb s, t;
+    char at[256];
+    int bad, j, mm, st;
+    double zs, eh = 0.0, et = 0.0, ehl = 0.0, etl = 0.0;
+
+    snprintf(at, sizeof at, "%s, omega %g, tail 7 -> 15", where, w);
+    if (ssi_dm_constants(m, in, p, &bad) != SSI_SUCCESS || !kb(m, p, w, z)) {
+        skipped_kb++;
+        return;
+    }
+    cases++;
+    zs = maxabs(2 * m->ns, z);
+    ssi_hb_init(&t, m, p, 15, 0, tbuf_, (long)(sizeof tbuf_ / sizeof *tbuf_));
+    st = ssi_hb_solve_kb(&t, w, z, XK, 1e-12, 60);
+    ssi_hb_init(&s, m, p, 7, 0, buf, buflen);
+    ssi_hb_from_kb(&s, z, X);
+    if (st == SSI_SUCCESS)
+        st = ssi_hb_solve(&s, w, X, 1e-12, 60);
+    if (st == SSI_SUCCESS)
+        st = ssi_hb_tail(&s, &t, w, X, Y);
+    if (st != SSI_SUCCESS) {
+        failures++;
+        fprintf(stderr, "FAIL %s (%s): %s\n", m->base.name, at, ssi_status_name(st));
+        return;
+    }
+    for (j = 0; j < m->ns; j++)
+        for (mm = 0; mm < t.nc; mm++) {
+            const double x = mm < s.nc ? X[j * s.nc + mm] : 0.0, xk = XK[j * t.nc + mm];
+            const double dh = fabs(x - xk) / zs, dt = fabs(Y[j * t.nc + mm] - xk) / zs;
+
+            eh = fmax(eh, dh);
+            et = fmax(et, dt);
+            if (mm < s.nc) {
+                ehl = fmax(ehl, dh);
+                etl = fmax(etl, dt);
+            }
+        }
+    if (eh <= 1e-12) {
+        record(7, et, 1e-10, m->base.name, at);
+        return;
+    }
+    record(7, et, TAIL_GAIN * eh, m->base.name, at);
+    record(7, etl, TAIL_GAIN * ehl, m->base.name, at);
+}
+
 /* Half-wave symmetry: the full set's even harmonics vanish and its odd ones
  * are the odd-only solution, from KB and from a start with even harmonics;
  * from KB every Newton step is by parity blocks, from the other not all. */
@@ -548,6 +605,25 @@ static void check_bad(void)
         failures++;
         fprintf(stderr, "FAIL bad orders or buffer accepted\n");
     }
+    {   /* a tail order not above the solve's, the other parity, a bad omega */
+        static ssi_real X[NMAX], Y[NMAX];
+        ssi_hb t;
+        int rc[4];
+
+        ssi_hb_init(&s, m, p, 7, 0, buf, buflen);
+        ssi_hb_init(&t, m, p, 7, 0, tbuf_, (long)(sizeof tbuf_ / sizeof *tbuf_));
+        rc[0] = ssi_hb_tail(&s, &t, 0.9, X, Y);
+        ssi_hb_init(&t, m, p, 15, 1, tbuf_, (long)(sizeof tbuf_ / sizeof *tbuf_));
+        rc[1] = ssi_hb_tail(&s, &t, 0.9, X, Y);
+        ssi_hb_init(&t, m, p, 15, 0, tbuf_, (long)(sizeof tbuf_ / sizeof *tbuf_));
+        rc[2] = ssi_hb_tail(&s, &t, -1.0, X, Y);
+        rc[3] = ssi_hb_tail(&s, &t, 0.9, X, NULL);
+        if (rc[0] != SSI_EBADPARAM || rc[1] != SSI_EBADPARAM || rc[2] != SSI_EBADPARAM ||
+            rc[3] != SSI_EBADPARAM) {
+            failures++;
+            fprintf(stderr, "FAIL bad tail accepted: %d %d %d %d\n", rc[0], rc[1], rc[2], rc[3]);
+        }
+    }
     {   /* finite X whose deformations, residual or pinning term overflow
          * (found by fuzz_hb): a status, never a success with inf or NaN */
         static ssi_real X[NS * SSI_HB_NC(3)], R[NS * SSI_HB_NC(3)];
@@ -598,6 +674,14 @@ int main(void)
             check_inputs(m, in, where);
         }
         check_odd(m);
+        ssi_dm_defaults(m, in);
+        check_tail(m, in, 0.9, "defaults");
+        check_tail(m, in, 1.6, "defaults");
+        for (i = 0; i < 3; i++) {
+            fs_random_inputs(&rng_, m, in);
+            snprintf(where, sizeof where, "random %d", i);
+            check_tail(m, in, tu_uniform(&rng_, 0.4, 2.2), where);
+        }
         ssi_dm_defaults(m, in);
         check_gauge_pin(m, in, 0.9, "defaults");
         fs_random_inputs(&rng_, m, in);

@@ -100,6 +100,7 @@ int ssi_hb_init(ssi_hb *s, const ssi_dmodel *m, const ssi_real *p, int H,
     s->iters = 0;
     s->iters_coarse = 0;
     s->nsplit = 0;
+    s->lu_ok = 0;
     s->rnorm = SSI_C(0.0);
     s->buf = buf;
     s->buf_len = buf_len;
@@ -217,6 +218,8 @@ static int ssi_hb_jac_assemble(ssi_hb *s, ssi_real *J, int sym)
     int cl[SSI_HB_NC(SSI_HB_H_MAX)], qpos[SSI_HB_NC(SSI_HB_H_MAX)];
     int i, j, e, mm, m2, r, a, q, ncl = 0, no, ro = 0;
 
+    if (J == s->J)
+        s->lu_ok = 0;
     for (mm = 0; mm < SSI_HB_NC(SSI_HB_H_MAX); mm++)
         act[mm] = pos[mm] = cl[mm] = qpos[mm] = 0;
     for (mm = 0, a = 0; mm < nc; mm++) {
@@ -663,6 +666,7 @@ void ssi_hb_gauge_means(ssi_hb *s)
     const ssi_real *sg = s->sg;
     int i, j, e;
 
+    s->lu_ok = 0;
     for (i = 0; i < n * ns; i++)
         s->J[i] = SSI_C(0.0);
     for (i = 0; i < ns; i++)

@@ -781,6 +781,10 @@ int ssi_hb_bilinear(int H, const ssi_real *c, ssi_real alpha, ssi_real *F, ssi_r
         info->offset_mean = xp;
         info->yielding = yielding;
         info->nevents = ws->nrev + nyield;
+        info->yield_frac = SSI_C(0.0);
+        for (i = 1; yielding && i < ws->nseg; i += 2)
+            info->yield_frac += ws->seg_theta[i + 1] - ws->seg_theta[i];
+        info->yield_frac /= HB_TWO_PI;
     }
     return SSI_SUCCESS;
 }

@@ -43,4 +43,11 @@ void ssi_hb_gauge_find(ssi_hb *s, const ssi_real *J);
 void ssi_hb_gauge_means(ssi_hb *s);
 void ssi_hb_gauge_apply(const ssi_hb *s, const ssi_real *X, ssi_real *R, ssi_real *J);
 
+/* Factors of J for ssi_hb_step_on_factors: those of the last Newton solve
+ * (s->lu_ok), or else J's at X and omega factored afresh (which
+ * overwrites s->R, s->dx and the element states). */
+int ssi_hb_factors_at(ssi_hb *s, ssi_real omega, const ssi_real *X);
+/* dx = -J^-1 s->R into s->dx on those factors (SSI_EBADPARAM without). */
+int ssi_hb_step_on_factors(ssi_hb *s);
+
 #endif

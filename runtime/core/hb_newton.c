@@ -130,6 +130,25 @@ static int ssi_hb_apply(ssi_hb *s)
     return SSI_SUCCESS;
 }
 
+int ssi_hb_factors_at(ssi_hb *s, ssi_real omega, const ssi_real *X)
+{
+    int st;
+
+    if (s->lu_ok)
+        return SSI_SUCCESS;
+    /* R into dx, which the step overwrites anyway */
+    st = ssi_hb_residual_pinned(s, omega, X, s->dx, s->J, 0);
+    if (st == SSI_SUCCESS)
+        st = ssi_hb_factor(s, 0);
+    s->lu_ok = st == SSI_SUCCESS;
+    return st;
+}
+
+int ssi_hb_step_on_factors(ssi_hb *s)
+{
+    return s->lu_ok ? ssi_hb_apply(s) : SSI_EBADPARAM;
+}
+
 /* The rounding level of R at X (ssi_fround on J, or under sym on the odd
  * block: the even rows are at rounding by ssi_hb_symmetric). */
 static ssi_real ssi_hb_fround(ssi_hb *s, const ssi_real *X, int sym)
@@ -184,6 +203,7 @@ static int ssi_hb_newton(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
     if (s == 0 || X == 0 || !(ftol > SSI_C(0.0)) || max_iter < 1)
         return SSI_EBADPARAM;
     n = s->n;
+    s->lu_ok = 0;
     s->iters = 0;
     s->nsplit = 0;
     s->nreuse = 0;
@@ -243,6 +263,7 @@ static int ssi_hb_newton(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
             st = ssi_hb_factor(s, sym);
             if (st != SSI_SUCCESS)
                 return st;
+            s->lu_ok = 1;
         } else if (it == max_iter) {
             break;
         }

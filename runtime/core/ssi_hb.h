@@ -92,6 +92,7 @@ typedef struct ssi_hb {
     int nsplit;            /* of its steps, those solved by parity blocks   */
     int nreuse;            /* of its steps, those on the last factors       */
     int lu_split, lu_ne;   /* the factors in J (and Jo): by parity, even size */
+    int lu_ok;             /* J (and Jo) hold the factors of a Newton step  */
     int piv[SSI_HB_NS_MAX * SSI_HB_NC(SSI_HB_H_MAX)]; /* their interchanges */
     ssi_real rnorm;        /* max |R| at the last solve's end               */
 } ssi_hb;
@@ -160,6 +161,22 @@ int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
 #define SSI_HB_COARSE_TOL SSI_C(1e-3)
 int ssi_hb_solve_kb(ssi_hb *s, ssi_real omega, const ssi_real *z, ssi_real *X,
                     ssi_real ftol, int max_iter);
+
+/* The slaved tail (docs/harmonic-balance.md, "The slaved tail"): from X
+ * solved by ssi_hb_solve on s at omega (order H), the state Y of order
+ * K = t->H > H whose harmonics H+1..K are slaved to X, one small linear
+ * solve per harmonic with the elements' mean tangents, and whose harmonics
+ * 0..H take one chord step on the solve's last factors for the feedback
+ * of that tail through the elements (hb_tail.c).  Not a solution of the
+ * order-K equations: an approximation of theirs at about the cost of two
+ * element evaluations at K, where the order-H solution errs by the tail's
+ * sum.  t: bound by ssi_hb_init to s's model, constants and odd at K, on
+ * a buffer of its own; SSI_HB_TAIL_K(H) is the K the host uses.  Y
+ * (ns (2K + 1) reals) may not alias X.  SSI_EBADPARAM for a t not so
+ * bound or a bad omega; else the statuses of ssi_hb_residual and the LU.
+ * Where s has no factors (the solve's start met ftol) J is factored at X. */
+#define SSI_HB_TAIL_K(H) (2 * (H) + 1 < SSI_HB_H_MAX ? 2 * (H) + 1 : SSI_HB_H_MAX)
+int ssi_hb_tail(ssi_hb *s, ssi_hb *t, ssi_real omega, const ssi_real *X, ssi_real *Y);
 
 /* Relative size of the top harmonic: max_j |X_j,top| / max_j |X_j,1|,
  * top = the highest active harmonic (0 for H = 1). */

@@ -47,6 +47,8 @@ typedef struct ssi_hb_elem_info {
     int yielding;          /* 1: the element yields in the periodic state (dmax - dmin > 2);
                               0: it stays elastic and xp is the gauge value below */
     int nevents;           /* reversals + yield points located in the period */
+    ssi_real yield_frac;   /* fraction of the period on yielding pieces: the mean
+                              tangent slope is 1 - (1 - alpha) yield_frac */
 } ssi_hb_elem_info;
 
 /* Caller-owned workspace; one may serve any number of elements in turn.

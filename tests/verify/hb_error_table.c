@@ -18,17 +18,20 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "hb_point.h"
 #include "ssi_declared.h"
 #include "ssi_hb.h"
 #include "timehistory.h"
 
-#define NH 7
+#define NH 9
 /* the two error measures: complex first harmonics, or their amplitudes */
 #define NM 2
 
-static const int orders[NH] = {1, 3, 7, 15, 31, 47, 63};
+/* order H, and with the slaved tail (ssi_hb_tail) to order tails[] */
+static const int orders[NH] = {1, 3, 7, 15, 31, 47, 63, 15, 31};
+static const int tails[NH] = {0, 0, 0, 0, 0, 0, 0, 31, 63};
 
 static void print_header(void)
 {
@@ -36,7 +39,10 @@ static void print_header(void)
 
     printf("| alpha | h1/R | chi | points |");
     for (oi = 0; oi < NH; oi++)
-        printf(" H = %d |", orders[oi]);
+        if (tails[oi])
+            printf(" H = %d, tail %d |", orders[oi], tails[oi]);
+        else
+            printf(" H = %d |", orders[oi]);
     printf("\n|---|---|---|---|");
     for (oi = 0; oi < NH; oi++)
         printf("---|");
@@ -49,7 +55,7 @@ int main(void)
     const ssi_dmodel *dm = ssi_dm_find("paper");
     const ssi_model *lm = ssi_models[0];
     long len = ssi_hb_buf_len(dm, 63);
-    ssi_real *buf = malloc(sizeof *buf * (size_t)len);
+    ssi_real *buf = malloc(sizeof *buf * (size_t)len), *tbuf = malloc(sizeof *buf * (size_t)len);
     double all[NM][NH] = {{0}}, above[NM][NH] = {{0}};
     /* each case's row of each table, printed after the sweep */
     static double rows[NM][12][NH];
@@ -57,7 +63,7 @@ int main(void)
     int ai, hi, ci, k, oi, mi, cs = 0;
     ssi_th_opts o;
 
-    if (!buf || !dm)
+    if (!buf || !tbuf || !dm)
         return 1;
     /* The converged reference: with ssi_th_opts_default (256 segments,
      * rtol 1e-10, ss_tol 1e-7) the time history itself errs by up to 1e-5
@@ -102,9 +108,9 @@ int main(void)
                         continue;
                     points++;
                     for (oi = 0; oi < NH; oi++) {
-                        static ssi_real X[SSI_HB_NS_MAX * SSI_HB_NC(63)];
+                        static ssi_real X[SSI_HB_NS_MAX * SSI_HB_NC(63)], Y[SSI_HB_NS_MAX * SSI_HB_NC(63)];
                         double q[8], peak[2], e[NM] = {0.0, 0.0};
-                        ssi_hb s;
+                        ssi_hb s, t;
                         int el, hist[SSI_HB_NE_MAX];
 
                         ssi_hb_init(&s, dm, p, orders[oi], 0, buf, len);
@@ -112,6 +118,15 @@ int main(void)
                         if (ssi_hb_solve(&s, w, X, 1e-11, 60) != SSI_SUCCESS) {
                             worst[0][oi] = worst[1][oi] = INFINITY;
                             continue;
+                        }
+                        if (tails[oi] > 0) {
+                            if (ssi_hb_init(&t, dm, p, tails[oi], 0, tbuf, len) != SSI_SUCCESS ||
+                                ssi_hb_tail(&s, &t, w, X, Y) != SSI_SUCCESS) {
+                                worst[0][oi] = worst[1][oi] = INFINITY;
+                                continue;
+                            }
+                            s = t;
+                            memcpy(X, Y, sizeof Y);
                         }
                         /* history-dependent peaks (alpha = 0, or an
                          * element that stays elastic): the half range */
@@ -160,5 +175,6 @@ int main(void)
         printf("\n");
     }
     free(buf);
+    free(tbuf);
     return 0;
 }
