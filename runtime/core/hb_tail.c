@@ -12,9 +12,15 @@
  * an elastic element and off by the tangent's harmonics 2k and up for a
  * yielding one, which are small against k^2 Omega^2 at high k.  Then the
  * low harmonics take one chord step on the Newton solve's factors for the
- * residual the tail leaves in their rows.  That is the postprocessed
+ * residual the tail leaves in their rows, and the tail takes its step
+ * again from the same residual.  That is the postprocessed
  * Galerkin method (Garcia-Archilla, Novo and Titi, SIAM J. Numer. Anal. 35,
- * 1998) with one defect correction of the low modes.
+ * 1998) with one defect correction of the low modes.  Where the tail
+ * harmonics lie near a mode (H Omega below it) the blocks miss the
+ * elements' coupling between harmonics and the step is poor: the rounds
+ * then repeat, each an element evaluation, until the tail's step has
+ * fallen to SSI_HB_TAIL_DROP of its first; their fixed point is the
+ * order-K solution.
  */
 #include "ssi_hb.h"
 #include "hb_internal.h"
@@ -31,8 +37,9 @@ static int hb_tail_pos(const ssi_hb *s, int mm)
     return s->odd ? mm - k : mm;
 }
 
-/* Y's harmonics H_s+1..t->H take the block solve above for t->R's rows. */
-static int hb_tail_step(const ssi_hb *s, ssi_hb *t, ssi_real *Y)
+/* Y's harmonics H_s+1..t->H take the block solve above for t->R's rows;
+ * *dmax gets the step's largest |dX|. */
+static int hb_tail_step(const ssi_hb *s, ssi_hb *t, ssi_real *Y, ssi_real *dmax)
 {
     const ssi_dmodel *m = t->m;
     const int ns = m->ns, ne = m->base.ne, nsig = m->base.nsigma, nk = t->nc;
@@ -40,6 +47,7 @@ static int hb_tail_step(const ssi_hb *s, ssi_hb *t, ssi_real *Y)
     ssi_real rd[2 * SSI_HB_NS_MAX], kbar[SSI_HB_NE_MAX];
     int k, i, j, e, r, st;
 
+    *dmax = SSI_C(0.0);
     for (e = 0; e < ne; e++)
         kbar[e] = SSI_C(1.0) - (SSI_C(1.0) - t->lawp[e]) * t->info[e].yield_frac;
     for (k = s->H + 1; k <= t->H; k++) {
@@ -76,13 +84,16 @@ static int hb_tail_step(const ssi_hb *s, ssi_hb *t, ssi_real *Y)
             Y[(ptrdiff_t)j * nk + c0] += b[(ptrdiff_t)2 * j];
             Y[(ptrdiff_t)j * nk + c0 + 1] += b[2 * j + 1];
         }
+        for (j = 0; j < n2; j++)
+            *dmax = SSI_FABS(b[j]) > *dmax ? SSI_FABS(b[j]) : *dmax;
     }
     return SSI_SUCCESS;
 }
 
 int ssi_hb_tail(ssi_hb *s, ssi_hb *t, ssi_real omega, const ssi_real *X, ssi_real *Y)
 {
-    int ns, nl, nk, i, j, mm, st;
+    ssi_real d1 = SSI_C(0.0), d = SSI_C(0.0);
+    int ns, nl, nk, i, j, mm, st, round;
 
     if (s == 0 || t == 0 || X == 0 || Y == 0 || t->m != s->m || t->p != s->p ||
         t->odd != s->odd || t->H <= s->H || !isfinite(omega) || omega < SSI_C(0.0))
@@ -90,37 +101,56 @@ int ssi_hb_tail(ssi_hb *s, ssi_hb *t, ssi_real omega, const ssi_real *X, ssi_rea
     ns = s->m->ns;
     nl = s->nc;
     nk = t->nc;
-    st = ssi_hb_factors_at(s, omega, X);
-    if (st != SSI_SUCCESS)
-        return st;
+    t->iters = 0;
+    t->tail_ratio = SSI_C(0.0);
     for (j = 0; j < ns; j++)
         for (mm = 0; mm < nk; mm++)
             Y[(ptrdiff_t)j * nk + mm] = mm < nl ? X[(ptrdiff_t)j * nl + mm] : SSI_C(0.0);
-    /* the tail the solved harmonics drive */
-    st = ssi_hb_residual(t, omega, Y, t->R, 0, 0);
-    if (st == SSI_SUCCESS)
-        st = hb_tail_step(s, t, Y);
-    if (st == SSI_SUCCESS)
+    /* round 0: the tail the solved harmonics drive (their rows are at the
+     * solve's tolerance); then rounds of both steps from one residual */
+    for (round = 0; round < SSI_HB_TAIL_ROUNDS; round++) {
         st = ssi_hb_residual(t, omega, Y, t->R, 0, 0);
-    if (st != SSI_SUCCESS)
-        return st;
-    /* what the tail leaves in the low rows (the active ones of harmonics
-     * <= H come first in each DOF's rows), with the solve's gauge */
-    for (i = 0; i < ns; i++)
-        for (j = 0; j < s->na; j++)
-            s->R[i * s->na + j] = t->R[i * t->na + j];
-    for (j = 0; j < ns; j++)
-        for (mm = 0; mm < nl; mm++)
-            s->Xt[j * nl + mm] = Y[(ptrdiff_t)j * nk + mm];
-    ssi_hb_gauge_apply(s, s->Xt, s->R, 0);
-    st = ssi_hb_step_on_factors(s);
-    if (st == SSI_SUCCESS)
-        st = hb_tail_step(s, t, Y);
-    if (st != SSI_SUCCESS)
-        return st;
-    ssi_hb_axpy(s, s->Xt, SSI_C(1.0), s->dx, s->Xt);
-    for (j = 0; j < ns; j++)
-        for (mm = 0; mm < nl; mm++)
-            Y[(ptrdiff_t)j * nk + mm] = s->Xt[j * nl + mm];
-    return ssi_all_finite(ns * nk, Y) ? SSI_SUCCESS : SSI_ENONFINITE;
+        if (st != SSI_SUCCESS)
+            return st;
+        if (round > 0) {
+            st = ssi_hb_factors_at(s, omega, X);
+            if (st != SSI_SUCCESS)
+                return st;
+            /* what the tail leaves in the low rows (the active ones of
+             * harmonics <= H come first in each DOF's rows), with the
+             * solve's gauge */
+            for (i = 0; i < ns; i++)
+                for (j = 0; j < s->na; j++)
+                    s->R[i * s->na + j] = t->R[i * t->na + j];
+            for (j = 0; j < ns; j++)
+                for (mm = 0; mm < nl; mm++)
+                    s->Xt[j * nl + mm] = Y[(ptrdiff_t)j * nk + mm];
+            ssi_hb_gauge_apply(s, s->Xt, s->R, 0);
+            st = ssi_hb_step_on_factors(s);
+            if (st != SSI_SUCCESS)
+                return st;
+        }
+        st = hb_tail_step(s, t, Y, &d);
+        if (st != SSI_SUCCESS)
+            return st;
+        if (round > 0) {
+            ssi_hb_axpy(s, s->Xt, SSI_C(1.0), s->dx, s->Xt);
+            for (j = 0; j < ns; j++)
+                for (mm = 0; mm < nl; mm++)
+                    Y[(ptrdiff_t)j * nk + mm] = s->Xt[j * nl + mm];
+        }
+        if (!ssi_all_finite(ns * nk, Y))
+            return SSI_ENONFINITE;
+        t->iters = round + 1;
+        /* elements that add no harmonics above H (elastic ones) leave
+         * no tail: Y is the order-K solution */
+        if (round == 0 && d == SSI_C(0.0))
+            return SSI_SUCCESS;
+        if (round == 0)
+            d1 = d;
+        t->tail_ratio = d1 > SSI_C(0.0) ? d / d1 : SSI_C(0.0);
+        if (round > 0 && !(t->tail_ratio > SSI_HB_TAIL_DROP))
+            return SSI_SUCCESS;
+    }
+    return SSI_EMAXITER;
 }

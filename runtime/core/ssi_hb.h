@@ -95,6 +95,8 @@ typedef struct ssi_hb {
     int lu_ok;             /* J (and Jo) hold the factors of a Newton step  */
     int piv[SSI_HB_NS_MAX * SSI_HB_NC(SSI_HB_H_MAX)]; /* their interchanges */
     ssi_real rnorm;        /* max |R| at the last solve's end               */
+    ssi_real tail_ratio;   /* ssi_hb_tail (on its t): the tail's last step
+                              against its first, max |dX| each            */
 } ssi_hb;
 
 /* Reals the buffer of ssi_hb_init needs. */
@@ -170,12 +172,19 @@ int ssi_hb_solve_kb(ssi_hb *s, ssi_real omega, const ssi_real *z, ssi_real *X,
  * of that tail through the elements (hb_tail.c).  Not a solution of the
  * order-K equations: an approximation of theirs at about the cost of two
  * element evaluations at K, where the order-H solution errs by the tail's
- * sum.  t: bound by ssi_hb_init to s's model, constants and odd at K, on
+ * sum (more where the tail lies near a mode, below).  t: bound by ssi_hb_init to s's model, constants and odd at K, on
  * a buffer of its own; SSI_HB_TAIL_K(H) is the K the host uses.  Y
  * (ns (2K + 1) reals) may not alias X.  SSI_EBADPARAM for a t not so
  * bound or a bad omega; else the statuses of ssi_hb_residual and the LU.
- * Where s has no factors (the solve's start met ftol) J is factored at X. */
+ * Where s has no factors (the solve's start met ftol) and the tail is
+ * not 0, J is factored at X. */
 #define SSI_HB_TAIL_K(H) (2 * (H) + 1 < SSI_HB_H_MAX ? 2 * (H) + 1 : SSI_HB_H_MAX)
+/* Rounds of the two steps: at most SSI_HB_TAIL_ROUNDS element evaluations
+ * at K, until the tail's step is SSI_HB_TAIL_DROP of its first or less
+ * (two rounds in the documented cases); else SSI_EMAXITER, and Y is not
+ * to be used.  t->iters gets the rounds, t->tail_ratio the last drop. */
+#define SSI_HB_TAIL_ROUNDS 8
+#define SSI_HB_TAIL_DROP SSI_C(0.05)
 int ssi_hb_tail(ssi_hb *s, ssi_hb *t, ssi_real omega, const ssi_real *X, ssi_real *Y);
 
 /* Relative size of the top harmonic: max_j |X_j,top| / max_j |X_j,1|,
