@@ -88,6 +88,9 @@ add_executable(hb_error_table tests/verify/hb_error_table.c runtime/host/options
 target_link_libraries(hb_error_table PRIVATE ssi_hb_host ssi_th m)
 target_compile_options(hb_error_table PRIVATE ${SSI_WARN} -Werror)
 
+# --tail, the slaved tail, on solve and spectrum --grid (tests/hb/cli_tail.sh).
+add_test(NAME hb_tail_cli COMMAND bash ${CMAKE_SOURCE_DIR}/tests/hb/cli_tail.sh $<TARGET_FILE:ssi>)
+
 # --harmonics on spectrum, verify, peak and findings (tests/hb/cli_hb_commands.sh).
 add_test(NAME hb_cli_commands
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/hb/cli_hb_commands.sh $<TARGET_FILE:ssi>)

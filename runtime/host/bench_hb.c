@@ -20,7 +20,7 @@
 
 const char *const ssi_bench_hb_names[BHB_COUNT] = {
     "ssi-hb-7",      "ssi-hb-15", "ssi-hb-31",   "ssi-hb-15-odd",
-    "ssi-hb-31-odd", "ssi-hb-47", "time-history"};
+    "ssi-hb-31-odd", "ssi-hb-47", "ssi-hb-15-tail", "ssi-hb-31-tail", "time-history"};
 const char *const ssi_bench_hb_help[BHB_COUNT] = {
     "harmonic balance, harmonics 0..7, from KB",
     "harmonic balance, harmonics 0..15, from KB",
@@ -28,10 +28,14 @@ const char *const ssi_bench_hb_help[BHB_COUNT] = {
     "odd harmonics 1..15 only (--odd)",
     "odd harmonics 1..31 only (--odd)",
     "harmonic balance, harmonics 0..47 (2e-4 in every documented case)",
+    "harmonics 0..15 and the slaved tail to 31 (ssi_hb_tail)",
+    "harmonics 0..31 and the slaved tail to 63 (ssi_hb_tail)",
     "ssi's integrator to steady state (ssi verify)"};
 
-static const int bhb_order[BHB_NHB] = {7, 15, 31, 15, 31, 47};
-static const int bhb_odd[BHB_NHB] = {0, 0, 0, 1, 1, 0};
+static const int bhb_order[BHB_NHB] = {7, 15, 31, 15, 31, 47, 15, 31};
+static const int bhb_odd[BHB_NHB] = {0, 0, 0, 1, 1, 0, 0, 0};
+/* the slaved tail's order, or 0 */
+static const int bhb_tail[BHB_NHB] = {0, 0, 0, 0, 0, 0, 31, 63};
 
 static int cmp_double(const void *a, const void *b)
 {
@@ -70,17 +74,33 @@ static void spread(ssi_bench_hb_row *row, double *times, int repeats)
 }
 
 /* HB at order H (odd: odd only) from the KB solution z at omega into X,
- * as ssi solve --harmonics starts it (ssi_hb_solve_kb). */
-static int hb_point(ssi_hb *s, const ssi_bench_hb_model *bm, ssi_real *buf, long len, int H,
-                    int odd, double omega, const double *z, ssi_real *X)
+ * as ssi solve --harmonics starts it (ssi_hb_solve_kb); with K > 0 its
+ * slaved tail to order K (ssi_hb_tail, on tbuf), s then bound to K
+ * (unless the tail does not settle). */
+static int hb_point(ssi_hb *s, const ssi_bench_hb_model *bm, ssi_real *buf, ssi_real *tbuf,
+                    long len, int H, int odd, int K, double omega, const double *z,
+                    ssi_real *X)
 {
     ssi_real zk[SSI_NZ_MAX];
-    int k;
+    static ssi_real Y[BHB_NX];
+    ssi_hb t;
+    int k, st;
 
     for (k = 0; k < bm->kb->nz; k++)
         zk[k] = (ssi_real)z[k];
     ssi_hb_init(s, bm->dm, bm->dp, H, odd, buf, len);
-    return ssi_hb_solve_kb(s, (ssi_real)omega, zk, X, BHB_FTOL, BHB_MAX_ITER);
+    st = ssi_hb_solve_kb(s, (ssi_real)omega, zk, X, BHB_FTOL, BHB_MAX_ITER);
+    if (st != SSI_SUCCESS || K == 0)
+        return st;
+    /* as ssi solve --tail: where the tail does not settle, the order-H
+     * solution stands */
+    if (ssi_hb_init(&t, bm->dm, bm->dp, K, odd, tbuf, len) != SSI_SUCCESS ||
+        ssi_hb_tail(s, &t, (ssi_real)omega, X, Y) != SSI_SUCCESS)
+        return SSI_SUCCESS;
+    t.iters = s->iters;
+    *s = t;
+    memcpy(X, Y, sizeof(ssi_real) * (size_t)(bm->dm->ns * t.nc));
+    return SSI_SUCCESS;
 }
 
 void ssi_bench_hb_run(const ssi_bench_hb_model *bm, const double *omega, const double *kb,
@@ -90,7 +110,7 @@ void ssi_bench_hb_run(const ssi_bench_hb_model *bm, const double *omega, const d
 {
     const ssi_dmodel *dm = bm->dm;
     double *times = NULL, *thq = NULL, *thpk = NULL, ratio[BHB_TH_ROUNDS];
-    ssi_real *buf = NULL, X[BHB_NX];
+    ssi_real *buf = NULL, *tbuf = NULL, X[BHB_NX];
     long *hidx = NULL, *tidx = NULL, nh, nt, i, len;
     int c, r, nq, ne, nz, rep_th = 0;
     ssi_hb s;
@@ -114,13 +134,14 @@ void ssi_bench_hb_run(const ssi_bench_hb_model *bm, const double *omega, const d
     nq = 2 * (dm->ns + ne);
     len = ssi_hb_buf_len(dm, SSI_HB_H_MAX);
     buf = malloc(sizeof *buf * (size_t)len);
+    tbuf = malloc(sizeof *tbuf * (size_t)len);
     hidx = malloc(sizeof *hidx * (size_t)(hb_points + 1));
     tidx = malloc(sizeof *tidx * (size_t)(th_points + 1));
     times = malloc(sizeof *times * (size_t)BHB_COUNT * (size_t)(repeats + 1));
     thq = malloc(sizeof *thq * (size_t)nq * (size_t)(th_points + 1));
     /* per point: each element's true peak, then its half range */
     thpk = malloc(sizeof *thpk * (size_t)(ne > 0 ? 2 * ne : 1) * (size_t)(th_points + 1));
-    if (!buf || !hidx || !tidx || !times || !thq || !thpk) {
+    if (!buf || !tbuf || !hidx || !tidx || !times || !thq || !thpk) {
         out->why = "out of memory";
         goto done;
     }
@@ -185,8 +206,8 @@ void ssi_bench_hb_run(const ssi_bench_hb_model *bm, const double *omega, const d
             row->points = nh;
             t0 = clock();
             for (i = 0; i < nh; i++) {
-                if (hb_point(&s, bm, buf, len, H, odd, omega[hidx[i]], kb + nz * hidx[i], X) ==
-                    SSI_SUCCESS)
+                if (hb_point(&s, bm, buf, tbuf, len, H, odd, bhb_tail[c], omega[hidx[i]],
+                             kb + nz * hidx[i], X) == SSI_SUCCESS)
                     conv++;
                 iters += s.iters;
             }
@@ -227,8 +248,8 @@ void ssi_bench_hb_run(const ssi_bench_hb_model *bm, const double *omega, const d
                 const double *tq = thq + nq * i, *tp = thpk + 2 * ne * i;
 
                 if (!isfinite(tq[0]) ||
-                    hb_point(&s, bm, buf, len, H, odd, omega[tidx[i]], kb + nz * tidx[i], X) !=
-                        SSI_SUCCESS ||
+                    hb_point(&s, bm, buf, tbuf, len, H, odd, bhb_tail[c], omega[tidx[i]],
+                             kb + nz * tidx[i], X) != SSI_SUCCESS ||
                     ssi_hb_observe(&s, omega[tidx[i]], X, q, pk, hist) != SSI_SUCCESS)
                     continue;
                 for (j = 0; j < nq / 2; j++)
@@ -253,7 +274,7 @@ void ssi_bench_hb_run(const ssi_bench_hb_model *bm, const double *omega, const d
         double t0, h;
         int n, rr, col;
 
-        hb_point(&s, bm, buf, len, 15, 0, omega[k], kb + nz * k, X);
+        hb_point(&s, bm, buf, tbuf, len, 15, 0, 0, omega[k], kb + nz * k, X);
         n = dm->ns * s.nc;
         out->jac_H = 15;
         t0 = clock();
@@ -277,6 +298,7 @@ void ssi_bench_hb_run(const ssi_bench_hb_model *bm, const double *omega, const d
     }
 done:
     free(buf);
+    free(tbuf);
     free(hidx);
     free(tidx);
     free(times);

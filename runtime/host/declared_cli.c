@@ -18,7 +18,7 @@
 
 #define DM_OPT_INPUT 1000
 enum { DM_OPT_MODEL = 900, DM_OPT_OMEGA, DM_OPT_HELP, DM_OPT_OMIN, DM_OPT_OMAX,
-       DM_OPT_HARM, DM_OPT_ODD, DM_OPT_HOUT };
+       DM_OPT_HARM, DM_OPT_ODD, DM_OPT_HOUT, DM_OPT_TAIL };
 
 
 /* A built-in variant of generated/ssi_gen.h of that name. */
@@ -160,8 +160,11 @@ static void usage(const ssi_dmodel *m, const ssi_dm_args *a, FILE *fp)
                     "                              [1, %d]; default 1, the KB solution (eq. (24))\n"
                     "  --odd                       odd harmonics only (half-wave symmetric response)\n"
                     "  --harmonics-out FILE        with --harmonics: the harmonic content as CSV\n"
+                    "  --tail                      with --harmonics H: add the slaved tail, harmonics\n"
+                    "                              H+1..min(2H+1, %d) (docs/harmonic-balance.md,\n"
+                    "                              \"The slaved tail\"); column tail\n"
                     "  --model NAME                one of: ", m->base.name, m->base.name,
-                m->base.description, m->source, SSI_HB_H_MAX);
+                m->base.description, m->source, SSI_HB_H_MAX, SSI_HB_H_MAX);
     print_models(fp);
     fputs("\n  -h, --help                  print this help and exit\n\nModel options:\n", fp);
     for (i = 0; i < m->n_in; ++i) {
@@ -199,6 +202,7 @@ int ssi_dm_cli_parse_args(const ssi_dmodel *m, int argc, char **argv, ssi_dm_arg
         opts[i++] = (struct option){"harmonics", required_argument, NULL, DM_OPT_HARM};
         opts[i++] = (struct option){"odd", no_argument, NULL, DM_OPT_ODD};
         opts[i++] = (struct option){"harmonics-out", required_argument, NULL, DM_OPT_HOUT};
+        opts[i++] = (struct option){"tail", no_argument, NULL, DM_OPT_TAIL};
     }
     opts[i++] = (struct option){"help", no_argument, NULL, DM_OPT_HELP};
     opts[i] = (struct option){NULL, 0, NULL, 0};
@@ -239,6 +243,10 @@ int ssi_dm_cli_parse_args(const ssi_dmodel *m, int argc, char **argv, ssi_dm_arg
             a->odd = 1;
             continue;
         }
+        if (code == DM_OPT_TAIL) {
+            a->tail = 1;
+            continue;
+        }
         if (code == DM_OPT_HOUT) {
             a->hout = optarg;
             continue;
@@ -275,6 +283,8 @@ int ssi_dm_cli_parse_args(const ssi_dmodel *m, int argc, char **argv, ssi_dm_arg
         ssi_opt_error("--harmonics-out: needs --harmonics H with H in [2, %d]", SSI_HB_H_MAX);
         return SSI_EXIT_USAGE;
     }
+    if (a->tail && ssi_hb_opt_tail(a->harmonics) != 0)
+        return SSI_EXIT_USAGE;
     if (a->odd && a->harmonics < 2) {
         ssi_opt_error("--odd: needs --harmonics H with H in [2, %d]", SSI_HB_H_MAX);
         return SSI_EXIT_USAGE;
@@ -330,7 +340,7 @@ int ssi_dm_cli_parse(const ssi_dmodel *m, const char *cmd, int argc, char **argv
 int ssi_dm_cli_parse_given(const ssi_dmodel *m, const char *cmd, int argc, char **argv,
                            const ssi_dm_extra *x, double *in, const char **given)
 {
-    ssi_dm_args a = {cmd, 0, 0.0, 0.0, 0.0, 1, 0, NULL, x, given};
+    ssi_dm_args a = {cmd, 0, 0.0, 0.0, 0.0, 1, 0, NULL, x, given, 0};
 
     return ssi_dm_cli_parse_args(m, argc, argv, &a, in);
 }

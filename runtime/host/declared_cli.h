@@ -104,6 +104,7 @@ typedef struct ssi_dm_args {
                                   --omega or the range                       */
     const char **given;        /* nullable: each input's option text, NULL
                                   where the default applies                 */
+    int tail;                  /* solve: the slaved tail (--tail)             */
 } ssi_dm_args;
 
 /* ssi_dm_cli_parse with a's options (a->x NULL: solve's or peak's). */

@@ -33,11 +33,13 @@ static int solve_hb(const ssi_dmodel *m, const ssi_real *p, const ssi_dm_args *a
             ssi_out_abort(&ho);
         return SSI_EXIT_NOCONV;
     }
+    w.tail = a->tail;
     ssi_hb_point_start(&r, m, (int)a->harmonics, a->odd, a->omega, st);
+    r.tail = a->tail;
     if (st == SSI_SUCCESS)
         st = ssi_hb_point_solve(&w, m, p, a->omega, z, (int)a->harmonics, a->odd, &r);
     ssi_hb_host_free(&w);
-    ssi_hb_csv_header(stdout, m);
+    ssi_hb_csv_header(stdout, m, a->tail);
     ssi_hb_csv_row(stdout, &r);
     if (st != SSI_SUCCESS) {
         /* no harmonics of an unsolved point: FILE stays as it was */
@@ -67,7 +69,7 @@ int ssi_dm_cmd_solve(const char *name, int argc, char **argv)
 {
     const ssi_dmodel *m = ssi_dm_cli_find(name);
     double in[SSI_DM_NIN_MAX], omega, reached;
-    ssi_dm_args a = {"solve", 0, 0.0, 0.0, 0.0, 1, 0, NULL, NULL, NULL};
+    ssi_dm_args a = {"solve", 0, 0.0, 0.0, 0.0, 1, 0, NULL, NULL, NULL, 0};
     ssi_real p[SSI_DM_NP_MAX], z[SSI_NZ_MAX], out[SSI_DM_NOUT_MAX];
     int rc, bad = 0, halvings = 0, i, st;
 

@@ -27,7 +27,8 @@
 #include "spectrum.h"
 #include "timehistory.h"
 
-enum { DS_GRID = SSI_DM_OPT_EXTRA, DS_OUTPUT, DS_PARTIAL, DS_HARM, DS_ODD, DS_WMIN, DS_WMAX };
+enum { DS_GRID = SSI_DM_OPT_EXTRA, DS_OUTPUT, DS_PARTIAL, DS_HARM, DS_ODD, DS_TAIL, DS_WMIN,
+       DS_WMAX };
 
 typedef struct ds_args {
     int have_grid;
@@ -38,6 +39,7 @@ typedef struct ds_args {
     int allow_partial;
     long harmonics;
     int odd;
+    int tail;
 } ds_args;
 
 static int ds_handle(int code, const char *arg, void *ctx)
@@ -74,6 +76,9 @@ static int ds_handle(int code, const char *arg, void *ctx)
     case DS_ODD:
         a->odd = 1;
         return 0;
+    case DS_TAIL:
+        a->tail = 1;
+        return 0;
     default:
         return SSI_EXIT_USAGE;
     }
@@ -98,18 +103,22 @@ static void ds_usage(const ssi_dmodel *m, FILE *fp)
                 "                              continuation of its equations, or each grid\n"
                 "                              row from its KB solution; integer in [1, " SSI_HB_H_MAX_S "]\n"
                 "  --odd                       with --harmonics: odd harmonics only\n"
+                "  --tail                      with --grid and --harmonics H: each point takes\n"
+                "                              the slaved tail, harmonics H+1..min(2H+1, "
+                SSI_HB_H_MAX_S ")\n"
+                "                              (docs/harmonic-balance.md, \"The slaved tail\")\n"
                 "  --output FILE               CSV to FILE (default stdout '-')\n"
                 "  --allow-partial             exit 0 even if some point failed\n"
                 "Exit status: 0 ok, 1 output error, 2 bad input, 3 a point failed.\n\n",
             m->base.name, m->base.name, m->base.description, m->source);
 }
 
-void ssi_dm_sweep_header(FILE *fp, const ssi_dmodel *m, int H)
+void ssi_dm_sweep_header(FILE *fp, const ssi_dmodel *m, int H, int tail)
 {
     int i;
 
     if (H > 1) {
-        ssi_hb_csv_header(fp, m);
+        ssi_hb_csv_header(fp, m, tail);
         return;
     }
     fputs("omega", fp);
@@ -143,6 +152,7 @@ int ssi_dm_sweep(FILE *fp, const char *key, const ssi_dmodel *m, const ssi_real 
             ssi_hb_point r;
 
             ssi_hb_point_start(&r, m, H, odd, omega, pst);
+            r.tail = w->tail;
             if (pst == SSI_SUCCESS)
                 pst = ssi_hb_point_solve(w, m, p, omega, kb.z, H, odd, &r);
             ssi_hb_csv_row(fp, &r);
@@ -286,6 +296,7 @@ int ssi_dm_cmd_spectrum(const char *name, int argc, char **argv)
         {"allow-partial", no_argument, NULL, DS_PARTIAL},
         {"harmonics", required_argument, NULL, DS_HARM},
         {"odd", no_argument, NULL, DS_ODD},
+        {"tail", no_argument, NULL, DS_TAIL},
         {"omega-min", required_argument, NULL, DS_WMIN},
         {"omega-max", required_argument, NULL, DS_WMAX},
         {NULL, 0, NULL, 0}};
@@ -322,6 +333,12 @@ int ssi_dm_cmd_spectrum(const char *name, int argc, char **argv)
                       "(an extreme combination of in-range inputs)", m->base.name);
         return SSI_EXIT_USAGE;
     }
+    if (a.tail && (!a.have_grid || ssi_hb_opt_tail(a.harmonics) != 0)) {
+        if (!a.have_grid)
+            ssi_opt_error("--tail: needs --grid a:b:n (the continuation solves the order-H "
+                          "equations)");
+        return SSI_EXIT_USAGE;
+    }
     if (!a.have_grid)
         return cont_spectrum(m, p, &a);
     if (a.harmonics > 1 && ssi_hb_host_alloc(&w) != 0) {
@@ -333,7 +350,8 @@ int ssi_dm_cmd_spectrum(const char *name, int argc, char **argv)
             ssi_hb_host_free(&w);
         return SSI_EXIT_FAILURE;
     }
-    ssi_dm_sweep_header(o.fp, m, (int)a.harmonics);
+    w.tail = a.tail;
+    ssi_dm_sweep_header(o.fp, m, (int)a.harmonics, a.tail);
     ssi_dm_sweep(o.fp, "", m, p, &a.grid, (int)a.harmonics, a.odd, &w, &sum);
     if (a.harmonics > 1)
         ssi_hb_host_free(&w);

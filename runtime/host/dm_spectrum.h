@@ -14,8 +14,9 @@
 int ssi_dm_cmd_spectrum(const char *model, int argc, char **argv);
 
 /* Columns of the sweep rows: omega,<named outputs>,status (H = 1), or
- * ssi_hb_csv_header's (H > 1). */
-void ssi_dm_sweep_header(FILE *fp, const ssi_dmodel *m, int H);
+ * ssi_hb_csv_header's (H > 1; tail: with the tail column, for a w->tail
+ * sweep). */
+void ssi_dm_sweep_header(FILE *fp, const ssi_dmodel *m, int H, int tail);
 
 typedef struct ssi_dm_sweep_sum {
     int failures;      /* rows that failed                     */

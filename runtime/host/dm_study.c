@@ -323,7 +323,7 @@ int ssi_dm_cmd_study(const char *name, int argc, char **argv)
     if (a->o.what == SSI_STUDY_PEAK)
         ssi_dm_peak_header(out.fp, m, (int)a->o.harmonics);
     else
-        ssi_dm_sweep_header(out.fp, m, (int)a->o.harmonics);
+        ssi_dm_sweep_header(out.fp, m, (int)a->o.harmonics, 0);
     x.trunc = &trunc;
     rc = ssi_study_stream(count, (int)a->o.window, (int)a->o.threads, work_case, &x, out.fp, &em);
     if (a->o.harmonics > 1 && trunc.flagged > 0)

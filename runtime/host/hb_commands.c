@@ -79,7 +79,7 @@ void ssi_hb_spec_header(ssi_hb_spec *s)
         s->fp = NULL;
         return;
     }
-    ssi_hb_csv_header(mem, s->m);
+    ssi_hb_csv_header(mem, s->m, 0);
     fclose(mem);
     put_trimmed(s->fp, buf, len);
     free(buf);

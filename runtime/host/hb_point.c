@@ -20,6 +20,7 @@ void ssi_hb_point_start(ssi_hb_point *r, const ssi_dmodel *m, int H, int odd, do
     memset(r, 0, sizeof *r);
     r->m = m;
     r->H = H;
+    r->K = H;
     r->odd = odd;
     r->omega = omega;
     r->status = status;
@@ -32,8 +33,10 @@ int ssi_hb_host_alloc(ssi_hb_host *w)
     w->len = SSI_HB_BUF_LEN((long)SSI_HB_NS_MAX, (long)SSI_HB_NE_MAX,
                             (long)SSI_DM_NSIGMA_MAX, (long)SSI_HB_H_MAX);
     w->buf = malloc((size_t)w->len * sizeof *w->buf);
+    w->tbuf = malloc((size_t)w->len * sizeof *w->tbuf);
     w->td = malloc(sizeof *w->td);
-    if (w->buf == NULL || w->td == NULL) {
+    w->tail = 0;
+    if (w->buf == NULL || w->tbuf == NULL || w->td == NULL) {
         ssi_hb_host_free(w);
         return -1;
     }
@@ -43,8 +46,10 @@ int ssi_hb_host_alloc(ssi_hb_host *w)
 void ssi_hb_host_free(ssi_hb_host *w)
 {
     free(w->buf);
+    free(w->tbuf);
     free(w->td);
     w->buf = NULL;
+    w->tbuf = NULL;
     w->td = NULL;
 }
 
@@ -64,6 +69,24 @@ static int solve_order(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
     st = ssi_hb_solve(&w->s, omega, Y, SSI_HB_FTOL, SSI_HB_MAX_ITER);
     memcpy(X, Y, sizeof(ssi_real) * (size_t)(m->ns * nc));
     return st;
+}
+
+/* The slaved tail of r's order-H solution in w->s, into r->X at order K
+ * with w->s re-bound to K; where it does not settle, r stays as it was. */
+static void apply_tail(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p, ssi_hb_point *r)
+{
+    static ssi_real Y[SSI_HB_NS_MAX * SSI_HB_NC(SSI_HB_H_MAX)];
+    const int K = SSI_HB_TAIL_K(r->H);
+    ssi_hb t;
+
+    if (ssi_hb_init(&t, m, p, K, r->odd, w->tbuf, w->len) != SSI_SUCCESS ||
+        ssi_hb_tail(&w->s, &t, (ssi_real)r->omega, r->X, Y) != SSI_SUCCESS)
+        return;
+    t.rnorm = w->s.rnorm;
+    t.ngauge = w->s.ngauge;
+    w->s = t;
+    memcpy(r->X, Y, sizeof(ssi_real) * (size_t)(m->ns * SSI_HB_NC(K)));
+    r->K = K;
 }
 
 static int point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
@@ -98,6 +121,9 @@ static int point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
     r->ngauge = w->s.ngauge;
     if (st != SSI_SUCCESS)
         return st;
+    r->tail = w->tail;
+    if (w->tail && H > 1 && H < SSI_HB_H_MAX)
+        apply_tail(w, m, p, r);
     return ssi_hb_point_finish(w, p, r, floquet);
 }
 
@@ -184,6 +210,15 @@ int ssi_hb_observe(ssi_hb *s, double omega, const ssi_real *X, double *q, double
     return st;
 }
 
+int ssi_hb_opt_tail(long H)
+{
+    if (H >= 2 && H < SSI_HB_H_MAX)
+        return 0;
+    ssi_opt_error("--tail: needs --harmonics H with H in [2, %d] (the tail's order "
+                  "min(2H + 1, %d) must lie above H)", SSI_HB_H_MAX - 1, SSI_HB_H_MAX);
+    return -1;
+}
+
 int ssi_hb_truncated(double top, double top_peak)
 {
     return top > SSI_HB_TOP_WARN || top_peak > SSI_HB_TOP_WARN;
@@ -217,7 +252,7 @@ static int named_like_peak(const ssi_dmodel *m, const char *name)
     return 0;
 }
 
-void ssi_hb_csv_header(FILE *fp, const ssi_dmodel *m)
+void ssi_hb_csv_header(FILE *fp, const ssi_dmodel *m, int tail)
 {
     int i, e;
 
@@ -230,8 +265,9 @@ void ssi_hb_csv_header(FILE *fp, const ssi_dmodel *m)
     for (e = 0; e < m->base.ne; e++)
         fprintf(fp, ",mean%d", e + 1);
     fputs(",top_harmonic,status,stable,floquet_rho,residual,neutral,history_dependent,"
-          "top_peak,warning\n",
+          "top_peak,warning",
           fp);
+    fputs(tail ? ",tail\n" : "\n", fp);
 }
 
 static void put(FILE *fp, double x)
@@ -270,18 +306,28 @@ void ssi_hb_csv_row(FILE *fp, const ssi_hb_point *r)
     if (!any)
         fputc('-', fp);
     ok ? put(fp, r->top_peak) : (void)fputc(',', fp);
-    fprintf(fp, ",%s\n", ok && ssi_hb_point_truncated(r) ? "truncation" : "-");
+    {
+        const int tr = ok && ssi_hb_point_truncated(r), un = ok && r->tail && r->K == r->H;
+
+        fprintf(fp, ",%s%s%s", tr ? "truncation" : "", tr && un ? ";" : "",
+                un ? "tail_unsettled" : tr ? "" : "-");
+    }
+    if (r->tail && ok)
+        fprintf(fp, ",%d", r->K);
+    else if (r->tail)
+        fputc(',', fp);
+    fputc('\n', fp);
 }
 
 void ssi_hb_csv_harmonics(FILE *fp, const ssi_hb_point *r)
 {
     const ssi_dmodel *m = r->m;
-    const int nc = SSI_HB_NC(r->H);
+    const int nc = SSI_HB_NC(r->K);
     int j, k;
 
     fputs("dof,k,cos,sin,amplitude\n", fp);
     for (j = 0; j < m->ns; j++) {
-        for (k = 0; k <= r->H; k++) {
+        for (k = 0; k <= r->K; k++) {
             const ssi_real *x = r->X + j * nc;
             double a = k ? x[2 * k - 1] : x[0], b = k ? x[2 * k] : 0.0;
 

@@ -23,6 +23,9 @@
 typedef struct ssi_hb_point {
     const ssi_dmodel *m;
     int H, odd;
+    int tail;                   /* the slaved tail was asked for (--tail)    */
+    int K;                      /* the order of X's layout: H, or 2H + 1 where
+                                   the tail was applied (ssi_hb_tail)        */
     double omega;
     int status;                 /* ssi_status of the solve                  */
     int iters;                  /* Newton iterations at the final order     */
@@ -51,6 +54,8 @@ typedef struct ssi_hb_host {
     ssi_real *buf;
     long len;
     struct ssi_dm_td *td;       /* the time-domain form, for Floquet        */
+    int tail;                   /* 1: each point takes the slaved tail       */
+    ssi_real *tbuf;             /* its order's workspace (len reals)         */
 } ssi_hb_host;
 
 int ssi_hb_host_alloc(ssi_hb_host *w);
@@ -62,7 +67,12 @@ void ssi_hb_point_start(ssi_hb_point *r, const ssi_dmodel *m, int H, int odd, do
                         int status);
 
 /* Solve at omega from the KB solution z_kb (ssi_solve_continuation) with H
- * harmonics (odd: odd ones only).  Returns r->status. */
+ * harmonics (odd: odd ones only).  With w->tail and 1 < H < SSI_HB_H_MAX
+ * the solution then takes its slaved tail to K = SSI_HB_TAIL_K(H)
+ * (ssi_hb_tail; docs/harmonic-balance.md, "The slaved tail"): r->X has
+ * order K, and w->s is bound to K for the outputs.  Where the tail does not
+ * settle, the order-H solution stands (r->K = H) and the warning column
+ * says so.  Returns r->status. */
 int ssi_hb_point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
                        double omega, const ssi_real *z_kb, int H, int odd,
                        ssi_hb_point *r);
@@ -98,6 +108,10 @@ int ssi_hb_observe(ssi_hb *s, double omega, const ssi_real *X, double *q, double
  * docs/harmonic-balance.md, "Gauge and history-dependent peaks"). */
 int ssi_hb_history_dependent(const ssi_hb *s, int e);
 
+/* --tail's check: 0 where H leaves the tail room (2 <= H < SSI_HB_H_MAX),
+ * else -1 after one line naming the valid range. */
+int ssi_hb_opt_tail(long H);
+
 /* Whether truncation indicators call for a higher H: top_harmonic or
  * top_peak above SSI_HB_TOP_WARN; for r's own, ssi_hb_point_truncated. */
 int ssi_hb_truncated(double top, double top_peak);
@@ -107,10 +121,13 @@ int ssi_hb_point_truncated(const ssi_hb_point *r);
 void ssi_hb_warn_truncation(const char *cmd, long n, long of, const char *unit);
 
 /* CSV: "omega,<named outputs>,mu1..,mean1..,top_harmonic,status,stable,
- * floquet_rho,residual,neutral,history_dependent,top_peak,warning" (a
- * named output called like a peak column gets the suffix _h1; warning
- * "truncation" where ssi_hb_point_truncated). */
-void ssi_hb_csv_header(FILE *fp, const ssi_dmodel *m);
+ * floquet_rho,residual,neutral,history_dependent,top_peak,warning" and
+ * with tail ",tail" (the order K of the slaved tail, or the row's H where
+ * it did not settle) (a named output called like a peak column gets the
+ * suffix _h1; warning "truncation" where ssi_hb_point_truncated,
+ * "tail_unsettled" where the tail was asked and did not settle, both
+ * joined by ';'). */
+void ssi_hb_csv_header(FILE *fp, const ssi_dmodel *m, int tail);
 void ssi_hb_csv_row(FILE *fp, const ssi_hb_point *r);
 
 /* The harmonic content: "dof,k,cos,sin,amplitude" per structure DOF and

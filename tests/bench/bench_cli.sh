@@ -45,17 +45,18 @@ assert set(d) == {"points", "setup", "machine", "contenders",
 hb = d["harmonic_balance"]
 assert [c["name"] for c in hb["contenders"]] == ["ssi-hb-7", "ssi-hb-15", "ssi-hb-31",
                                                  "ssi-hb-15-odd", "ssi-hb-31-odd",
-                                                 "ssi-hb-47", "time-history"], hb
+                                                 "ssi-hb-47", "ssi-hb-15-tail",
+                                                 "ssi-hb-31-tail", "time-history"], hb
 for c in hb["contenders"]:
     assert set(c) == {"name", "points", "us_per_point", "us_per_point_min", "us_per_point_max",
                       "iterations_per_point", "max_deviation_from_time_history",
                       "time_history_ratio", "time_history_ratio_min",
                       "time_history_ratio_max"}, c
     assert c["us_per_point_min"] <= c["us_per_point"] <= c["us_per_point_max"], c
-th = hb["contenders"][6]
+th = hb["contenders"][-1]
 assert th["points"] == 2 and th["max_deviation_from_time_history"] is None, th
 assert th["time_history_ratio"] is None, th
-for c in hb["contenders"][:6]:
+for c in hb["contenders"][:-1]:
     assert c["points"] == 20 and c["us_per_point"] < th["us_per_point"], c
     # the paired ratio (median over the rounds of TH time / HB time in the
     # same round) lies within its spread and says HB is the faster

@@ -65,10 +65,11 @@ assert d["contenders"][0]["iterations_per_point"] < 4, d["contenders"][0]
 hb = d["harmonic_balance"]
 names = [c["name"] for c in hb["contenders"]]
 assert names == ["ssi-hb-7", "ssi-hb-15", "ssi-hb-31", "ssi-hb-15-odd",
-                 "ssi-hb-31-odd", "ssi-hb-47", "time-history"], names
-th = hb["contenders"][6]
+                 "ssi-hb-31-odd", "ssi-hb-47", "ssi-hb-15-tail", "ssi-hb-31-tail",
+                 "time-history"], names
+th = hb["contenders"][-1]
 assert th["points"] == 1 and th["iterations_per_point"] >= 4, th
-for c in hb["contenders"][:6]:
+for c in hb["contenders"][:-1]:
     assert c["points"] == 2 and c["iterations_per_point"] is not None, c
     # every DOF's and element's first harmonic and every element's peak
     # against the time history: close, and measured (not null)

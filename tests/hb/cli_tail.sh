@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# cli_tail.sh SSI: `--tail` (the slaved tail, ssi_hb_tail) end to end on
+# `ssi solve` and `ssi spectrum --grid`: the tail column, the state it
+# reports against the order-(2H + 1) solve it approximates, the harmonic
+# content up to 2H + 1, an elastic point (the tail is exactly 0), and bad
+# input (exit 2, one line naming the option and the range, no output).
+set -uo pipefail
+ssi=$1
+. "$(dirname "$0")/../cli_lib.sh"
+# a soft tall building that yields (the documented worst case), off the defaults
+pt=(--chi 5 --alpha 0.1 --ebar 0.3 --omega-theta 1.2)
+
+h=$("$ssi" solve --model paper --omega 0.5 "${pt[@]}" --harmonics 15 2>/dev/null | tail -1)
+t=$("$ssi" solve --model paper --omega 0.5 "${pt[@]}" --harmonics 15 --tail 2>/dev/null) ||
+    fail "--tail exit $?"
+k=$("$ssi" solve --model paper --omega 0.5 "${pt[@]}" --harmonics 31 2>/dev/null | tail -1)
+[ "$(echo "$t" | head -1 | awk -F, '{ print $NF }')" = tail ] || fail "tail header: $(echo "$t" | head -1)"
+t=$(echo "$t" | tail -1)
+[ "$(echo "$t" | awk -F, '{ print $NF }')" = 31 ] || fail "tail column: $t"
+# A1..A4 (columns 2, 4, 6, 7) and the true peaks mu1, mu2 (8, 9): the tail
+# brings H = 15 at least five times closer to H = 31 (measured 9.8 times
+# on A1, 25 to 540 on the others)
+paste -d, <(echo "$h") <(echo "$t") <(echo "$k") | awk -F, '{
+    n = 20; split("2 4 6 7 8 9", c, " ")  # h: 1..20, t: 21..41 (tail), k: 42..61
+    for (i in c) { j = c[i]; dh = $j - $(j + 2 * n + 1); dt = $(j + n) - $(j + 2 * n + 1)
+        if (dh < 0) dh = -dh; if (dt < 0) dt = -dt
+        if (!(dh > 1e-6) || dt > 0.2 * dh) exit 1 } }' ||
+    fail "H = 15 with the tail against H = 31: $h / $t / $k"
+
+# the harmonic content of the tailed state runs to k = 31
+"$ssi" solve --model paper --omega 0.5 "${pt[@]}" --harmonics 15 --tail \
+    --harmonics-out "$tmp/h.csv" >/dev/null 2>&1 || fail "--harmonics-out exit $?"
+[ "$(wc -l <"$tmp/h.csv")" = $((1 + 2 * 32)) ] || fail "harmonic rows: $(wc -l <"$tmp/h.csv")"
+awk -F, 'NR > 1 && $2 > 15 && $5 > 0 { n++ } END { exit !(n > 0) }' "$tmp/h.csv" ||
+    fail "no harmonic above 15 in the tailed content"
+
+# an elastic point (alpha = 1): no tail, the row is the plain one
+e1=$("$ssi" solve --model paper --omega 0.7 --alpha 1 --harmonics 7 | tail -1)
+e2=$("$ssi" solve --model paper --omega 0.7 --alpha 1 --harmonics 7 --tail | tail -1)
+[ "$e2" = "$e1,15" ] || fail "elastic tail: $e1 / $e2"
+
+# spectrum --grid: every row carries the column
+"$ssi" spectrum --model paper "${pt[@]}" --grid 0.4:1.6:4 --harmonics 7 --tail >"$tmp/s.csv" 2>/dev/null ||
+    fail "spectrum --tail exit $?"
+awk -F, 'NR == 1 && $NF != "tail" { exit 1 } NR > 1 && $NF != 15 { exit 1 }
+         END { exit NR != 5 }' "$tmp/s.csv" || fail "spectrum tail column: $(cat "$tmp/s.csv")"
+
+expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" solve --model paper --omega 1 --tail
+expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" solve --model paper --omega 1 --harmonics 63 --tail
+expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" spectrum --model paper --grid 0.5:1:3 --tail
+expect_bad "--tail: needs --grid" spectrum --model paper --harmonics 7 --tail
+
+[ $nfail -eq 0 ] && echo "PASS cli_tail" || echo "cli_tail: $nfail failure(s)"
+exit $((nfail > 0))
