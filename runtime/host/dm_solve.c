@@ -50,6 +50,8 @@ static int solve_hb(const ssi_dmodel *m, const ssi_real *p, const ssi_dm_args *a
                       ssi_strerror(st));
         return SSI_EXIT_NOCONV;
     }
+    if (ssi_hb_point_unsettled(&r))
+        ssi_hb_warn_unsettled("solve", 1, 1);
     if (r.top > SSI_HB_TOP_WARN)
         ssi_opt_error("solve: warning: the top harmonic is %.3g of the first (above %g): "
                       "raise --harmonics", r.top, SSI_HB_TOP_WARN);

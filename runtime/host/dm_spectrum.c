@@ -139,6 +139,7 @@ int ssi_dm_sweep(FILE *fp, const char *key, const ssi_dmodel *m, const ssi_real 
     sum->first = SSI_SUCCESS;
     sum->wfail = NAN;
     sum->truncated = 0;
+    sum->unsettled = 0;
     st = ssi_th_kb_start(&kb, &m->base, p, ssi_grid_value(g, 0) < 0.05
                                                ? ssi_grid_value(g, 0) : 0.05);
     for (k = 0; k < g->n; k++) {
@@ -157,6 +158,7 @@ int ssi_dm_sweep(FILE *fp, const char *key, const ssi_dmodel *m, const ssi_real 
                 pst = ssi_hb_point_solve(w, m, p, omega, kb.z, H, odd, &r);
             ssi_hb_csv_row(fp, &r);
             sum->truncated += pst == SSI_SUCCESS && ssi_hb_point_truncated(&r);
+            sum->unsettled += pst == SSI_SUCCESS && ssi_hb_point_unsettled(&r);
         } else {
             char buf[40];
 
@@ -363,6 +365,8 @@ int ssi_dm_cmd_spectrum(const char *name, int argc, char **argv)
         return SSI_EXIT_FAILURE;
     if (sum.truncated > 0)
         ssi_hb_warn_truncation("spectrum", sum.truncated, a.grid.n, "points");
+    if (sum.unsettled > 0)
+        ssi_hb_warn_unsettled("spectrum", sum.unsettled, a.grid.n);
     if (sum.failures > 0) {
         ssi_opt_error("spectrum: %d of %ld points failed (first: %s at omega %.10g)%s",
                       sum.failures, a.grid.n, ssi_status_name(sum.first), sum.wfail,

@@ -24,6 +24,8 @@ typedef struct ssi_dm_sweep_sum {
     double wfail;      /* its frequency                        */
     int truncated;     /* H > 1: solved rows that
                           ssi_hb_point_truncated               */
+    int unsettled;     /* w->tail: solved rows whose tail did not
+                          settle (ssi_hb_point_unsettled)      */
 } ssi_dm_sweep_sum;
 
 /* The KB steady state of m (constants p) swept up grid g (a fold jumped

@@ -229,6 +229,19 @@ int ssi_hb_point_truncated(const ssi_hb_point *r)
     return ssi_hb_truncated(r->top, r->top_peak);
 }
 
+int ssi_hb_point_unsettled(const ssi_hb_point *r)
+{
+    return r->tail && r->K == r->H;
+}
+
+void ssi_hb_warn_unsettled(const char *cmd, long n, long of)
+{
+    ssi_opt_error("%s: warning: at %ld of %ld points the slaved tail did not settle (its "
+                  "harmonics lie near a mode): the order-H solution stands (warning "
+                  "tail_unsettled); raise --harmonics",
+                  cmd, n, of);
+}
+
 void ssi_hb_warn_truncation(const char *cmd, long n, long of, const char *unit)
 {
     ssi_opt_error("%s: warning: at %ld of %ld %s a truncation indicator (top_harmonic, or an "
@@ -307,7 +320,7 @@ void ssi_hb_csv_row(FILE *fp, const ssi_hb_point *r)
         fputc('-', fp);
     ok ? put(fp, r->top_peak) : (void)fputc(',', fp);
     {
-        const int tr = ok && ssi_hb_point_truncated(r), un = ok && r->tail && r->K == r->H;
+        const int tr = ok && ssi_hb_point_truncated(r), un = ok && ssi_hb_point_unsettled(r);
 
         fprintf(fp, ",%s%s%s", tr ? "truncation" : "", tr && un ? ";" : "",
                 un ? "tail_unsettled" : tr ? "" : "-");

@@ -116,6 +116,11 @@ int ssi_hb_opt_tail(long H);
  * top_peak above SSI_HB_TOP_WARN; for r's own, ssi_hb_point_truncated. */
 int ssi_hb_truncated(double top, double top_peak);
 int ssi_hb_point_truncated(const ssi_hb_point *r);
+/* Whether r asked for the slaved tail and it did not settle (r->K = H). */
+int ssi_hb_point_unsettled(const ssi_hb_point *r);
+/* The warning line of cmd where n of its `of` points did not settle their
+ * tail. */
+void ssi_hb_warn_unsettled(const char *cmd, long n, long of);
 /* The warning line of cmd where n of its `of` points or rows (unit) are
  * ssi_hb_truncated. */
 void ssi_hb_warn_truncation(const char *cmd, long n, long of, const char *unit);

@@ -45,6 +45,14 @@ e2=$("$ssi" solve --model paper --omega 0.7 --alpha 1 --harmonics 7 --tail | tai
 awk -F, 'NR == 1 && $NF != "tail" { exit 1 } NR > 1 && $NF != 15 { exit 1 }
          END { exit NR != 5 }' "$tmp/s.csv" || fail "spectrum tail column: $(cat "$tmp/s.csv")"
 
+# near a mode (H Omega below the first, 1): the tail does not settle, the
+# order-H row stands with the warning and tail = H, and stderr says so
+u=$("$ssi" solve --model paper --omega 0.05 --harmonics 15 --tail 2>"$tmp/e" | tail -1)
+p=$("$ssi" solve --model paper --omega 0.05 --harmonics 15 2>/dev/null | tail -1)
+[ "$u" = "$p;tail_unsettled,15" ] || fail "unsettled tail: $u / $p"
+grep -q "warning: at 1 of 1 points the slaved tail did not settle" "$tmp/e" ||
+    fail "unsettled tail warning: $(cat "$tmp/e")"
+
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" solve --model paper --omega 1 --tail
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" solve --model paper --omega 1 --harmonics 63 --tail
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" spectrum --model paper --grid 0.5:1:3 --tail
