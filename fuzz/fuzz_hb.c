@@ -9,7 +9,8 @@
  * Jacobian bit for bit the direct one (ssi_hb_law.h); the element's F the
  * same at order H and at 2H + 1 with zeros above H (another sampling
  * grid for its events); a solve's success
- * meeting ftol or the rounding level, recomputed here from the equations.
+ * meeting ftol or the rounding level, recomputed here from the equations;
+ * the slaved tail of a solution settled where it succeeds.
  */
 #include "fuzz_checks.h"
 #include "fuzz_common.h"
@@ -124,6 +125,31 @@ static void fuzz_element(fz_reader *r)
 /* Reals of the workspace buffer: every declared model fits at HMOD. */
 #define BUFLEN (1L << 17)
 
+/* The slaved tail of a solution X of s (ssi_hb_tail) to the host's order:
+ * documented statuses; success with a finite Y whose tail settled (its
+ * last step at most SSI_HB_TAIL_DROP of its first, or no tail at all). */
+static void fuzz_tail(ssi_hb *s, ssi_real omega, const ssi_real *X)
+{
+    static ssi_real tbuf[BUFLEN], Y[SSI_HB_NS_MAX * SSI_HB_NC(SSI_HB_H_MAX)];
+    const int K = SSI_HB_TAIL_K(s->H);
+    ssi_hb t;
+    int rc;
+
+    if (K <= s->H || ssi_hb_buf_len(s->m, K) > BUFLEN ||
+        ssi_hb_init(&t, s->m, s->p, K, s->odd, tbuf, BUFLEN) != SSI_SUCCESS)
+        return;
+    rc = ssi_hb_tail(s, &t, omega, X, Y);
+    CHECK(rc == SSI_SUCCESS || rc == SSI_ENONFINITE || rc == SSI_ESINGULAR ||
+              rc == SSI_EMAXITER,
+          "tail: a documented status");
+    if (rc != SSI_SUCCESS)
+        return;
+    CHECK(all_finite(s->m->ns * t.nc, Y), "tail: success with a non-finite Y");
+    CHECK(t.iters >= 1 && t.iters <= SSI_HB_TAIL_ROUNDS &&
+              (t.iters == 1 || t.tail_ratio <= SSI_HB_TAIL_DROP),
+          "tail: success without settling");
+}
+
 static void fuzz_model(fz_reader *r)
 {
     static ssi_real buf[BUFLEN];
@@ -228,6 +254,7 @@ static void fuzz_model(fz_reader *r)
     ssi_hb_unknowns(&s, X, x);
     fz_levels(s.n, R, J, x, &rmax, &lvl);
     CHECK(rmax <= (double)ftol || rmax <= lvl, "model: solve success above ftol and rounding");
+    fuzz_tail(&s, omega, X);
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
