@@ -10,7 +10,9 @@
  * delta_2 (complex, relative to their size) and the true element peaks
  * within 2e-3 at H = 15 and 2e-4 at H = 31; H = 1 is KB and errs by up to
  * tens of per cent (docs/verification.md), which the test shows too.
- * H = 47 meets 2e-4 at every point (docs/verification.md's table).
+ * H = 47 meets 2e-4 at every point (docs/verification.md's table), and
+ * so do H = 15 and 31 with the slaved tail (ssi_hb_tail) their 2e-3 and
+ * 2e-4.
  */
 #include <math.h>
 #include <stdio.h>
@@ -24,16 +26,17 @@
 
 #define NC SSI_HB_NC(SSI_HB_H_MAX)
 
-static ssi_real *buf;
+static ssi_real *buf, *tbuf;
 static long buflen;
 
-/* HB at order H from the KB solution z; fills q (first harmonics of
- * Gamma_x, Gamma_theta, delta_1, delta_2 as re/im) and the peaks. */
+/* HB at order H from the KB solution z, and with K > 0 its slaved tail to
+ * order K; fills q (first harmonics of Gamma_x, Gamma_theta, delta_1,
+ * delta_2 as re/im) and the peaks. */
 static int hb(const ssi_dmodel *m, const ssi_real *p, double w, const ssi_real *z, int H,
-              double *q, double *peak)
+              int K, double *q, double *peak)
 {
-    static ssi_real X[SSI_HB_NS_MAX * NC];
-    ssi_hb s;
+    static ssi_real X[SSI_HB_NS_MAX * NC], Y[SSI_HB_NS_MAX * NC];
+    ssi_hb s, t;
     int e, hist[SSI_HB_NE_MAX];
 
     if (ssi_hb_init(&s, m, p, H, 0, buf, buflen) != SSI_SUCCESS)
@@ -41,6 +44,13 @@ static int hb(const ssi_dmodel *m, const ssi_real *p, double w, const ssi_real *
     ssi_hb_from_kb(&s, z, X);
     if (ssi_hb_solve(&s, w, X, 1e-11, 60) != SSI_SUCCESS)
         return -1;
+    if (K > 0) {
+        if (ssi_hb_init(&t, m, p, K, 0, tbuf, buflen) != SSI_SUCCESS ||
+            ssi_hb_tail(&s, &t, w, X, Y) != SSI_SUCCESS)
+            return -1;
+        s = t;
+        memcpy(X, Y, sizeof X);
+    }
     ssi_hb_observe(&s, w, X, q, peak, hist);
     /* a history-dependent peak (docs/harmonic-balance.md, "Gauge"): its
      * half range instead, marked by the sign for the caller */
@@ -53,23 +63,26 @@ static int hb(const ssi_dmodel *m, const ssi_real *p, double w, const ssi_real *
 int main(void)
 {
     static const double hs[] = {4.0, 1.0}, chis[] = {100.0, 5.0}, ws[] = {0.5, 1.0, 1.5, 2.2};
-#define NORD 4
-    static const int orders[NORD] = {1, 15, 31, 47};
+#define NORD 6
+    static const int orders[NORD] = {1, 15, 31, 47, 15, 31};
+    /* the slaved tail's order, or 0 */
+    static const int tails[NORD] = {0, 0, 0, 0, 31, 63};
     /* Issue 11's targets are 2e-3 and 2e-4.  H = 31 misses its target at
      * one documented point, h1/R = 4, chi = 5, Omega = 0.5 (2.96e-4): the
      * convergence in H oscillates there (2 Omega and 3 Omega near the
      * first modes, docs/harmonic-balance.md), so the test holds H = 31 to
      * 3.5e-4 and the docs state the miss; H = 47 to the 2e-4 itself. */
-    static const double tol[NORD] = {1.0, 2e-3, 3.5e-4, 2e-4};
+    static const double tol[NORD] = {1.0, 2e-3, 3.5e-4, 2e-4, 2e-3, 2e-4};
     const ssi_dmodel *dm = ssi_dm_find("paper");
     const ssi_model *lm = ssi_models[0];
-    double worst[NORD] = {0, 0, 0, 0};
+    double worst[NORD] = {0, 0, 0, 0, 0, 0};
     int failures = 0, points = 0, hi, ci, wi, oi, j;
     ssi_th_opts o;
 
     buflen = ssi_hb_buf_len(dm, SSI_HB_H_MAX);
     buf = malloc(sizeof *buf * (size_t)buflen);
-    if (!buf || !dm || strcmp(lm->name, "paper") != 0)
+    tbuf = malloc(sizeof *tbuf * (size_t)buflen);
+    if (!buf || !tbuf || !dm || strcmp(lm->name, "paper") != 0)
         return 1;
     ssi_th_opts_default(&o);
     for (hi = 0; hi < 2; hi++)
@@ -118,7 +131,7 @@ int main(void)
                 for (oi = 0; oi < NORD; oi++) {
                     double q[8], pk[2], e = 0.0;
 
-                    if (hb(dm, p, w, kb.z, orders[oi], q, pk) != 0) {
+                    if (hb(dm, p, w, kb.z, orders[oi], tails[oi], q, pk) != 0) {
                         printf("FAIL hb H=%d h=%g chi=%g W=%g\n", orders[oi], hs[hi], chis[ci], w);
                         failures++;
                         continue;
@@ -142,9 +155,11 @@ int main(void)
             }
         }
     for (oi = 0; oi < NORD; oi++)
-        printf("H = %2d: worst relative error %.3g (target %g)\n", orders[oi], worst[oi], tol[oi]);
+        printf("H = %2d%s: worst relative error %.3g (target %g)\n", orders[oi],
+               tails[oi] ? ", tail" : "      ", worst[oi], tol[oi]);
     printf("%d periodic points, %d failures\n", points, failures);
     free(buf);
+    free(tbuf);
     /* H = 1 (KB) must be visibly worse than H = 31, else the comparison
      * would not be resolving anything */
     return failures || points < 8 || !(worst[0] > 10 * worst[2]) ? 1 : 0;
