@@ -1,6 +1,6 @@
 /*
  * ssi core: the slaved tail of a harmonic-balance solve (ssi_hb.h,
- * ssi_hb_tail; docs/harmonic-balance.md, "The slaved tail").  An order-H
+ * ssi_hb_tail; docs/hb-tail.md).  An order-H
  * solution leaves out the harmonics above H, and through the elements'
  * event times that tail feeds back on the low harmonics: with the massless
  * footing's k^-3.2 decay the first harmonics err by about the tail's

@@ -164,7 +164,7 @@ int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
 int ssi_hb_solve_kb(ssi_hb *s, ssi_real omega, const ssi_real *z, ssi_real *X,
                     ssi_real ftol, int max_iter);
 
-/* The slaved tail (docs/harmonic-balance.md, "The slaved tail"): from X
+/* The slaved tail (docs/hb-tail.md): from X
  * solved by ssi_hb_solve on s at omega (order H), the state Y of order
  * K = t->H > H whose harmonics H+1..K are slaved to X, one small linear
  * solve per harmonic with the elements' mean tangents, and whose harmonics

@@ -161,8 +161,7 @@ static void usage(const ssi_dmodel *m, const ssi_dm_args *a, FILE *fp)
                     "  --odd                       odd harmonics only (half-wave symmetric response)\n"
                     "  --harmonics-out FILE        with --harmonics: the harmonic content as CSV\n"
                     "  --tail                      with --harmonics H: add the slaved tail, harmonics\n"
-                    "                              H+1..min(2H+1, %d) (docs/harmonic-balance.md,\n"
-                    "                              \"The slaved tail\"); column tail\n"
+                    "                              H+1..min(2H+1, %d) (docs/hb-tail.md); column tail\n"
                     "  --model NAME                one of: ", m->base.name, m->base.name,
                 m->base.description, m->source, SSI_HB_H_MAX, SSI_HB_H_MAX);
     print_models(fp);

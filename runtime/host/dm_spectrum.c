@@ -106,7 +106,7 @@ static void ds_usage(const ssi_dmodel *m, FILE *fp)
                 "  --tail                      with --grid and --harmonics H: each point takes\n"
                 "                              the slaved tail, harmonics H+1..min(2H+1, "
                 SSI_HB_H_MAX_S ")\n"
-                "                              (docs/harmonic-balance.md, \"The slaved tail\")\n"
+                "                              (docs/hb-tail.md); column tail\n"
                 "  --output FILE               CSV to FILE (default stdout '-')\n"
                 "  --allow-partial             exit 0 even if some point failed\n"
                 "Exit status: 0 ok, 1 output error, 2 bad input, 3 a point failed.\n\n",

@@ -69,7 +69,7 @@ void ssi_hb_point_start(ssi_hb_point *r, const ssi_dmodel *m, int H, int odd, do
 /* Solve at omega from the KB solution z_kb (ssi_solve_continuation) with H
  * harmonics (odd: odd ones only).  With w->tail and 1 < H < SSI_HB_H_MAX
  * the solution then takes its slaved tail to K = SSI_HB_TAIL_K(H)
- * (ssi_hb_tail; docs/harmonic-balance.md, "The slaved tail"): r->X has
+ * (ssi_hb_tail; docs/hb-tail.md): r->X has
  * order K, and w->s is bound to K for the outputs.  Where the tail does not
  * settle, the order-H solution stands (r->K = H) and the warning column
  * says so.  Returns r->status. */
