@@ -26,7 +26,7 @@
 
 enum {
     OPT_GRID = SSI_OPT_USER, OPT_OUTPUT, OPT_SEGMENTS, OPT_TOL, OPT_MAX_CYCLES,
-    OPT_START, OPT_STEPPER, OPT_RTOL, OPT_NO_LOCATE, OPT_OMEGA, OPT_HARMONICS, OPT_ODD,
+    OPT_START, OPT_STEPPER, OPT_RTOL, OPT_NO_LOCATE, OPT_OMEGA, OPT_HARMONICS, OPT_ODD, OPT_TAIL,
     OPT_HELP = 'h'
 };
 
@@ -44,6 +44,7 @@ static const struct option verify_opts[] = {
     {"no-locate", no_argument, NULL, OPT_NO_LOCATE},
     {"harmonics", required_argument, NULL, OPT_HARMONICS},
     {"odd", no_argument, NULL, OPT_ODD},
+    {"tail", no_argument, NULL, OPT_TAIL},
     {"help", no_argument, NULL, OPT_HELP},
     {NULL, 0, NULL, 0}
 };
@@ -75,7 +76,9 @@ static const char verify_options_help[] =
           "--harmonics),\n"
           "                              mean_hb, top_harmonic, top_peak, hb_stable,\n"
           "                              hb_status\n"
-          "  --odd                       with --harmonics: odd harmonics only\n";
+          "  --odd                       with --harmonics: odd harmonics only\n"
+          "  --tail                      with --harmonics H: HB with the slaved tail\n"
+          "                              (docs/hb-tail.md); column hb_tail\n";
 
 static void usage(FILE *fp)
 {
@@ -163,6 +166,7 @@ typedef struct verify_cfg {
     const char *output;
     long harmonics;          /* > 1: harmonic balance columns            */
     int odd;
+    int tail;                /* --tail: HB with the slaved tail          */
 } verify_cfg;
 
 static void verify_cfg_init(verify_cfg *c)
@@ -175,6 +179,7 @@ static void verify_cfg_init(verify_cfg *c)
     c->output = "-";
     c->harmonics = 1;
     c->odd = 0;
+    c->tail = 0;
 }
 
 /* One of the command's own options: 1 handled, 0 not one of them, -1 after
@@ -249,6 +254,9 @@ static int verify_option(verify_cfg *c, int code, const char *arg)
         return ssi_hb_opt_harmonics(arg, &c->harmonics) != 0 ? -1 : 1;
     case OPT_ODD:
         c->odd = 1;
+        return 1;
+    case OPT_TAIL:
+        c->tail = 1;
         return 1;
     default:
         return 0;
@@ -345,7 +353,8 @@ static int verify_declared(const char *name, int argc, char **argv)
         ssi_opt_error("verify: expected exactly one of --omega W and --grid a:b:n");
         return SSI_EXIT_USAGE;
     }
-    if (ssi_hb_opt_check("verify", c.harmonics, c.odd) != 0)
+    if (ssi_hb_opt_check("verify", c.harmonics, c.odd) != 0 ||
+        (c.tail && ssi_hb_opt_tail(c.harmonics) != 0))
         return SSI_EXIT_USAGE;
     hb = c.harmonics > 1;
     if (ssi_dm_constants(m, in, p, &bad) != SSI_SUCCESS) {
@@ -363,6 +372,8 @@ static int verify_declared(const char *name, int argc, char **argv)
         ssi_opt_error("verify: out of memory for the harmonic-balance workspace");
         return SSI_EXIT_FAILURE;
     }
+    if (hb)
+        hw.tail = c.tail;
     if (ssi_out_open(&out, c.output) != 0) {
         if (hb)
             ssi_hb_host_free(&hw);
@@ -390,8 +401,9 @@ static int verify_declared(const char *name, int argc, char **argv)
             fprintf(out.fp, ",mean_%s_hb", m->element_names[i]);
         fprintf(out.fp, ",mean_%s_th", m->element_names[i]);
     }
-    fputs(hb ? ",top_harmonic,top_peak,hb_stable,hb_status,cycles,kb_jump,status\n"
-             : ",cycles,kb_jump,status\n", out.fp);
+    fputs(hb ? ",top_harmonic,top_peak,hb_stable,hb_status,cycles,kb_jump,status"
+             : ",cycles,kb_jump,status", out.fp);
+    fputs(c.tail ? ",hb_tail\n" : "\n", out.fp);
 
     kb_st = ssi_th_kb_start(&kb, &m->base, p,
                             c.g.a < SSI_VERIFY_OMEGA_START ? c.g.a : SSI_VERIFY_OMEGA_START);
@@ -466,7 +478,10 @@ static int verify_declared(const char *name, int argc, char **argv)
         }
         if (hb)
             ssi_verify_put_hb_tail(out.fp, &h);
-        fprintf(out.fp, ",%d,%d,%s\n", r.cycles, jumped, status);
+        fprintf(out.fp, ",%d,%d,%s", r.cycles, jumped, status);
+        if (hb)
+            ssi_verify_put_tail(out.fp, &h);
+        fputc('\n', out.fp);
         if (ferror(out.fp))
             break;
     }
@@ -478,7 +493,7 @@ static int verify_declared(const char *name, int argc, char **argv)
 /* ---- the built-in variants ---------------------------------------------- */
 int ssi_cmd_verify(int argc, char **argv)
 {
-    struct option longopts[SSI_OPT_MODEL_COUNT + 13];
+    struct option longopts[SSI_OPT_MODEL_COUNT + 14];
     const char *declared = ssi_dm_cli_model_arg(argc, argv);
     ssi_cli_model mo;
     verify_cfg cfg;
@@ -545,7 +560,8 @@ int ssi_cmd_verify(int argc, char **argv)
                       "model with a time-domain form", mo.model->name);
         return SSI_EXIT_USAGE;
     }
-    if (ssi_hb_opt_check("verify", cfg.harmonics, cfg.odd) != 0)
+    if (ssi_hb_opt_check("verify", cfg.harmonics, cfg.odd) != 0 ||
+        (cfg.tail && ssi_hb_opt_tail(cfg.harmonics) != 0))
         return SSI_EXIT_USAGE;
     hb = cfg.harmonics > 1;
     if (hb && ssi_hb_variant_model("verify", &mo, &dm, dp) != 0)
@@ -560,7 +576,8 @@ int ssi_cmd_verify(int argc, char **argv)
     vc.odd = cfg.odd;
     vc.dm = dm;
     vc.dp = dp;
-    ssi_verify_header(out.fp, vc.H);
+    vc.tail = cfg.tail;
+    ssi_verify_header(out.fp, vc.H, vc.tail);
     failures = ssi_verify_rows(out.fp, "", &vc, &cfg.g);
     if (failures < 0) {
         ssi_out_abort(&out);

@@ -59,8 +59,9 @@ static int verify_case(ssi_plot *pl, const char *id, const char *title, const ss
     vc.odd = 0;
     vc.dm = dm;
     vc.dp = dp;
+    vc.tail = 0;
     fputs("curve,label,", out.fp);
-    ssi_verify_header(out.fp, vc.H);
+    ssi_verify_header(out.fp, vc.H, 0);
     failed = ssi_verify_rows(out.fp, "0,case,", &vc, &g);
     if (failed < 0 || ssi_out_commit(&out) != 0) {
         if (failed < 0)

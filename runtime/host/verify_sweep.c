@@ -45,6 +45,7 @@ int ssi_verify_hb(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p, int H,
                   double omega, int kb_st, const ssi_real *z, ssi_hb_point *r)
 {
     ssi_hb_point_start(r, m, H, odd, omega, kb_st);
+    r->tail = w->tail;
     if (kb_st != SSI_SUCCESS)
         return kb_st;
     return ssi_hb_point_solve(w, m, p, omega, z, H, odd, r);
@@ -60,14 +61,25 @@ void ssi_verify_put_hb_tail(FILE *fp, const ssi_hb_point *r)
             ssi_status_name(r->status));
 }
 
-void ssi_verify_header(FILE *fp, int H)
+void ssi_verify_put_tail(FILE *fp, const ssi_hb_point *r)
+{
+    if (!r->tail)
+        return;
+    if (r->status == SSI_SUCCESS)
+        fprintf(fp, ",%d", r->K);
+    else
+        fputc(',', fp);
+}
+
+void ssi_verify_header(FILE *fp, int H, int tail)
 {
     if (H > 1)
-        fputs("omega,A1_kb,A1_hb,A1_th,err_A1,err_A1_hb,A2_kb,A2_hb,A2_th,err_A2,err_A2_hb,"
-              "A3_kb,A3_hb,A3_th,err_A3,err_A3_hb,A4_kb,A4_hb,A4_th,err_A4,err_A4_hb,"
-              "mu1_hb,mu1_th,err_mu1,err_mu1_hb,mu2_hb,mu2_th,err_mu2,err_mu2_hb,"
-              "half1_th,err_half1,half2_th,err_half2,mean1_hb,mean1_th,mean2_hb,mean2_th,"
-              "top_harmonic,top_peak,hb_stable,hb_status,cycles,kb_jump,status\n", fp);
+        fprintf(fp, "omega,A1_kb,A1_hb,A1_th,err_A1,err_A1_hb,A2_kb,A2_hb,A2_th,err_A2,err_A2_hb,"
+                    "A3_kb,A3_hb,A3_th,err_A3,err_A3_hb,A4_kb,A4_hb,A4_th,err_A4,err_A4_hb,"
+                    "mu1_hb,mu1_th,err_mu1,err_mu1_hb,mu2_hb,mu2_th,err_mu2,err_mu2_hb,"
+                    "half1_th,err_half1,half2_th,err_half2,mean1_hb,mean1_th,mean2_hb,mean2_th,"
+                    "top_harmonic,top_peak,hb_stable,hb_status,cycles,kb_jump,status%s\n",
+                tail ? ",hb_tail" : "");
     else
         fputs("omega,A1_kb,A1_th,err_A1,A2_kb,A2_th,err_A2,A3_kb,A3_th,err_A3,"
               "A4_kb,A4_th,err_A4,mu1_th,err_mu1,mu2_th,err_mu2,half1_th,"
@@ -110,6 +122,8 @@ long ssi_verify_rows(FILE *fp, const char *key, const ssi_verify_case *v, const 
         ssi_opt_error("verify: out of memory for the harmonic-balance workspace");
         return -1;
     }
+    if (hb)
+        hw.tail = v->tail;
     kb_st = ssi_th_kb_start(&kb, v->m, v->p,
                             g->a < SSI_VERIFY_OMEGA_START ? g->a : SSI_VERIFY_OMEGA_START);
     for (k = 0; k < g->n; ++k) {
@@ -184,7 +198,10 @@ long ssi_verify_rows(FILE *fp, const char *key, const ssi_verify_case *v, const 
         }
         if (hb)
             ssi_verify_put_hb_tail(fp, &h);
-        fprintf(fp, ",%d,%d,%s\n", r.cycles, jumped, status);
+        fprintf(fp, ",%d,%d,%s", r.cycles, jumped, status);
+        if (hb)
+            ssi_verify_put_tail(fp, &h);
+        fputc('\n', fp);
         if (ferror(fp))
             break;
     }

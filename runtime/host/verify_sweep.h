@@ -28,7 +28,8 @@ double ssi_vgrid_value(const ssi_vgrid *g, long k);
 
 /* One case: the variant m with constants p, time-history options o and
  * start (enum ssi_th_start); H > 1 adds harmonic balance (odd: odd
- * harmonics only) of the declared model dm (constants dp) behind m. */
+ * harmonics only; tail: with the slaved tail, docs/hb-tail.md) of the
+ * declared model dm (constants dp) behind m. */
 typedef struct ssi_verify_case {
     const ssi_model *m;
     const ssi_real *p;
@@ -37,10 +38,12 @@ typedef struct ssi_verify_case {
     int H, odd;
     const ssi_dmodel *dm;
     const ssi_real *dp;
+    int tail;
 } ssi_verify_case;
 
-/* The columns of the rows (H > 1: with the _hb columns). */
-void ssi_verify_header(FILE *fp, int H);
+/* The columns of the rows (H > 1: with the _hb columns; tail: and a last
+ * column hb_tail, ssi_verify_put_tail's). */
+void ssi_verify_header(FILE *fp, int H, int tail);
 
 /* The rows of v over grid g, each after the text key ("" for none).
  * Returns the points that failed (no KB solution, no steady state, or HB
@@ -61,5 +64,8 @@ int ssi_verify_hb(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p, int H,
                   double omega, int kb_st, const ssi_real *z, ssi_hb_point *r);
 /* ",top_harmonic,hb_stable,hb_status" of r. */
 void ssi_verify_put_hb_tail(FILE *fp, const ssi_hb_point *r);
+/* With the tail asked (r->tail): ",K", the order of r's state (2H + 1, or
+ * H where the tail did not settle), "," where r is unsolved; else nothing. */
+void ssi_verify_put_tail(FILE *fp, const ssi_hb_point *r);
 
 #endif

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # cli_tail.sh SSI: `--tail` (the slaved tail, ssi_hb_tail) end to end on
-# `ssi solve` and `ssi spectrum --grid`: the tail column, the state it
+# `ssi solve`, `ssi spectrum --grid` and `ssi verify`: the tail column, the state it
 # reports against the order-(2H + 1) solve it approximates, the harmonic
 # content up to 2H + 1, an elastic point (the tail is exactly 0), and bad
 # input (exit 2, one line naming the option and the range, no output).
@@ -45,6 +45,19 @@ e2=$("$ssi" solve --model paper --omega 0.7 --alpha 1 --harmonics 7 --tail | tai
 awk -F, 'NR == 1 && $NF != "tail" { exit 1 } NR > 1 && $NF != 15 { exit 1 }
          END { exit NR != 5 }' "$tmp/s.csv" || fail "spectrum tail column: $(cat "$tmp/s.csv")"
 
+# ssi verify (variant and declared paths): the hb_tail column, and the HB
+# error against the time history smaller with the tail (err_A2_hb at
+# Omega 0.5, chi 5: 4.9e-4 plain, 1.5e-4 with the tail)
+for sel in "--grid 0.5:0.5:1" "--model paper --omega 0.5"; do
+    v=$("$ssi" verify $sel --chi 5 --harmonics 15 --tail 2>/dev/null)
+    w=$("$ssi" verify $sel --chi 5 --harmonics 15 2>/dev/null)
+    paste -d, <(echo "$v" | tail -1) <(echo "$w" | tail -1) | awk -F, -v hv="$(echo "$v" | head -1)" '{
+        n = split(hv, h, ","); for (i = 1; i <= n; i++) c[h[i]] = i
+        t = $(c["err_A2_hb"]); p = $(n + c["err_A2_hb"]); if (t < 0) t = -t; if (p < 0) p = -p
+        if ($n != 31 || h[n] != "hb_tail" || !(t < 0.5 * p)) exit 1 }' ||
+        fail "verify $sel --tail: $(echo "$v" | tail -1) / $(echo "$w" | tail -1)"
+done
+
 # near a mode (H Omega below the first, 1): the tail does not settle, the
 # order-H row stands with the warning and tail = H, and stderr says so
 u=$("$ssi" solve --model paper --omega 0.05 --harmonics 15 --tail 2>"$tmp/e" | tail -1)
@@ -57,6 +70,8 @@ expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" solve --model paper
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" solve --model paper --omega 1 --harmonics 63 --tail
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" spectrum --model paper --grid 0.5:1:3 --tail
 expect_bad "--tail: needs --grid" spectrum --model paper --harmonics 7 --tail
+expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" verify --grid 0.5:1:2 --tail
+expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" verify --model paper --omega 1 --harmonics 63 --tail
 
 [ $nfail -eq 0 ] && echo "PASS cli_tail" || echo "cli_tail: $nfail failure(s)"
 exit $((nfail > 0))
