@@ -82,7 +82,7 @@ static int hb_point(ssi_hb *s, const ssi_bench_hb_model *bm, ssi_real *buf, ssi_
                     ssi_real *X)
 {
     ssi_real zk[SSI_NZ_MAX];
-    static ssi_real Y[BHB_NX];
+    ssi_real Y[BHB_NX];
     ssi_hb t;
     int k, st;
 

@@ -75,7 +75,7 @@ static int solve_order(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
  * with w->s re-bound to K; where it does not settle, r stays as it was. */
 static void apply_tail(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p, ssi_hb_point *r)
 {
-    static ssi_real Y[SSI_HB_NS_MAX * SSI_HB_NC(SSI_HB_H_MAX)];
+    ssi_real Y[SSI_HB_NS_MAX * SSI_HB_NC(SSI_HB_H_MAX)]; /* on the stack: one host per thread */
     const int K = SSI_HB_TAIL_K(r->H);
     ssi_hb t;
 
