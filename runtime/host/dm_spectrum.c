@@ -103,10 +103,10 @@ static void ds_usage(const ssi_dmodel *m, FILE *fp)
                 "                              continuation of its equations, or each grid\n"
                 "                              row from its KB solution; integer in [1, " SSI_HB_H_MAX_S "]\n"
                 "  --odd                       with --harmonics: odd harmonics only\n"
-                "  --tail                      with --grid and --harmonics H: each point takes\n"
-                "                              the slaved tail, harmonics H+1..min(2H+1, "
-                SSI_HB_H_MAX_S ")\n"
-                "                              (docs/hb-tail.md); column tail\n"
+                "  --tail                      with --harmonics H: each row takes the slaved\n"
+                "                              tail, harmonics H+1..min(2H+1, " SSI_HB_H_MAX_S ")\n"
+                "                              (docs/hb-tail.md; the continuation itself is\n"
+                "                              of the order-H equations); column tail\n"
                 "  --output FILE               CSV to FILE (default stdout '-')\n"
                 "  --allow-partial             exit 0 even if some point failed\n"
                 "Exit status: 0 ok, 1 output error, 2 bad input, 3 a point failed.\n\n",
@@ -261,6 +261,7 @@ static int cont_spectrum(const ssi_dmodel *m, const ssi_real *p, const ds_args *
             return SSI_EXIT_FAILURE;
         }
         c.hb = &hb;
+        hb.w.tail = a->tail;
         ssi_hb_spec_header(&hb);
         rc = ssi_hb_cont_run(&hb.w, m, p, (int)a->harmonics, a->odd, &so, 1, hb_row, &c, &sum);
         ssi_hb_spec_close(&hb);
@@ -287,6 +288,8 @@ static int cont_spectrum(const ssi_dmodel *m, const ssi_real *p, const ds_args *
     }
     if (c.hb != NULL && hb.truncated > 0)
         ssi_hb_warn_truncation("spectrum", hb.truncated, sum.points, "points");
+    if (c.hb != NULL && hb.unsettled > 0)
+        ssi_hb_warn_unsettled("spectrum", hb.unsettled, sum.points);
     return SSI_EXIT_OK;
 }
 
@@ -335,12 +338,8 @@ int ssi_dm_cmd_spectrum(const char *name, int argc, char **argv)
                       "(an extreme combination of in-range inputs)", m->base.name);
         return SSI_EXIT_USAGE;
     }
-    if (a.tail && (!a.have_grid || ssi_hb_opt_tail(a.harmonics) != 0)) {
-        if (!a.have_grid)
-            ssi_opt_error("--tail: needs --grid a:b:n (the continuation solves the order-H "
-                          "equations)");
+    if (a.tail && ssi_hb_opt_tail(a.harmonics) != 0)
         return SSI_EXIT_USAGE;
-    }
     if (!a.have_grid)
         return cont_spectrum(m, p, &a);
     if (a.harmonics > 1 && ssi_hb_host_alloc(&w) != 0) {

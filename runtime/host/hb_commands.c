@@ -79,7 +79,7 @@ void ssi_hb_spec_header(ssi_hb_spec *s)
         s->fp = NULL;
         return;
     }
-    ssi_hb_csv_header(mem, s->m, 0);
+    ssi_hb_csv_header(mem, s->m, s->w.tail);
     fclose(mem);
     put_trimmed(s->fp, buf, len);
     free(buf);
@@ -104,6 +104,8 @@ int ssi_hb_spec_put(ssi_hb_spec *s, const ssi_hb_point *h, int kb_ok, int branch
     } else if (kb_ok && ssi_hb_point_truncated(h)) {
         s->truncated++;
     }
+    if (kb_ok && h->status == SSI_SUCCESS && ssi_hb_point_unsettled(h))
+        s->unsettled++;
     mem = open_memstream(&buf, &len);
     if (mem == NULL)
         return 1;

@@ -41,6 +41,7 @@ typedef struct ssi_hb_spec {
     int first_status;        /* status of the first of them              */
     double omega_failed;     /* where                                    */
     int truncated;           /* rows where ssi_hb_point_truncated      */
+    int unsettled;           /* rows whose slaved tail did not settle  */
 } ssi_hb_spec;
 
 int ssi_hb_spec_open(ssi_hb_spec *s, FILE *fp, const ssi_dmodel *m, const ssi_real *p, int H,

@@ -24,6 +24,7 @@ static int make_row(ssi_hb_cont *c, const ssi_pac_pt *pt, int floquet, ssi_hb_po
     int st, i;
 
     ssi_hb_point_start(r, c->m, c->H, c->odd, pt->omega, SSI_SUCCESS);
+    r->tail = c->w->tail;
     ssi_hb_set_unknowns(s, pt->z, r->X);
     st = ssi_hb_residual_pinned(s, pt->omega, r->X, s->R, s->J, 0);
     r->status = st;
@@ -34,6 +35,15 @@ static int make_row(ssi_hb_cont *c, const ssi_pac_pt *pt, int floquet, ssi_hb_po
     for (i = 0; i < s->n; i++)
         r->rnorm = fmax(r->rnorm, fabs(s->R[i]));
     r->ngauge = s->ngauge;
+    if (r->tail && c->H > 1 && c->H < SSI_HB_H_MAX) {
+        /* the curve goes on at order H: w->s comes back to it (its
+         * buffer is scratch between the corrector's calls) */
+        c->saved = *s;
+        ssi_hb_point_tail(c->w, c->p, r);
+        st = ssi_hb_point_finish(c->w, c->p, r, floquet);
+        *s = c->saved;
+        return st;
+    }
     return ssi_hb_point_finish(c->w, c->p, r, floquet);
 }
 
@@ -63,11 +73,15 @@ static int start(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p, int H, 
 {
     ssi_real zkb[SSI_NZ_MAX];
     ssi_hb_point r0;
+    const int tail = w->tail;
     int rc;
 
     rc = ssi_spec_start(&m->base, p, (double)co->omega_min, NULL, (double)co->ftol, zkb);
+    /* the order-H solution itself (its row takes the tail in make_row) */
+    w->tail = 0;
     if (rc == SSI_SUCCESS)
         rc = ssi_hb_point_peaks(w, m, p, (double)co->omega_min, zkb, H, odd, &r0);
+    w->tail = tail;
     if (rc == SSI_SUCCESS)
         rc = ssi_hb_init(&w->s, m, p, H, odd, w->buf, w->len);
     if (rc == SSI_SUCCESS)
@@ -126,6 +140,7 @@ int ssi_hb_cont_run(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
         /* one marked row where the curve stopped */
         ssi_hb_point_start(&r, m, H, odd,
                            isnan(sum->omega_reached) ? o->omega_min : sum->omega_reached, rc);
+        r.tail = w->tail;
         stop = emit(&c, NULL, &r, sum, cb, user);
         sum->status = rc;
     }

@@ -21,6 +21,7 @@ typedef struct ssi_hb_cont {
     ssi_pac pac;
     ssi_real *buf;           /* ssi_pac_buf_len(unknowns) reals (heap)     */
     ssi_real X[SSI_HB_NS_MAX * SSI_HB_NC(SSI_HB_H_MAX)]; /* residual scratch */
+    ssi_hb saved;            /* w->s at order H while a row takes the tail */
 } ssi_hb_cont;
 
 /* Per-point callback: the core point pt (kind, branch, tangent, active
@@ -33,7 +34,9 @@ typedef int (*ssi_hb_cont_cb)(const ssi_hb_cont *c, const ssi_pac_pt *pt,
  * [o->omega_min, o->omega_max] (o->cont's tuning) from the HB solution at
  * omega_min solved from the KB start there (ssi_spec_start on m->base,
  * then ssi_hb_point_solve).  Every point (start, steps, folds, end) goes
- * to cb with its row (with the Floquet verdict when floquet).  On a
+ * to cb with its row (with the Floquet verdict when floquet; with
+ * w->tail each row takes the slaved tail, ssi_hb_point_tail, while the
+ * curve stays that of the order-H equations).  On a
  * failure one last row with that status at the last omega reached is
  * delivered (pt NULL).  sum as ssi_spectrum_cont's.  Returns SSI_SUCCESS,
  * SSI_CONTINUE (cb stopped) or the failure.

@@ -71,10 +71,9 @@ static int solve_order(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
     return st;
 }
 
-/* The slaved tail of r's order-H solution in w->s, into r->X at order K
- * with w->s re-bound to K; where it does not settle, r stays as it was. */
-static void apply_tail(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p, ssi_hb_point *r)
+void ssi_hb_point_tail(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r)
 {
+    const ssi_dmodel *m = r->m;
     ssi_real Y[SSI_HB_NS_MAX * SSI_HB_NC(SSI_HB_H_MAX)]; /* on the stack: one host per thread */
     const int K = SSI_HB_TAIL_K(r->H);
     ssi_hb t;
@@ -97,6 +96,7 @@ static int point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
     int st, k, Hprev;
 
     ssi_hb_point_start(r, m, H, odd, omega, SSI_SUCCESS);
+    r->tail = w->tail;
     st = ssi_hb_init(&w->s, m, p, H, odd, w->buf, w->len);
     if (st == SSI_SUCCESS) {
         /* from KB through the coarse order (docs/harmonic-balance.md, "The
@@ -121,9 +121,8 @@ static int point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
     r->ngauge = w->s.ngauge;
     if (st != SSI_SUCCESS)
         return st;
-    r->tail = w->tail;
     if (w->tail && H > 1 && H < SSI_HB_H_MAX)
-        apply_tail(w, m, p, r);
+        ssi_hb_point_tail(w, p, r);
     return ssi_hb_point_finish(w, p, r, floquet);
 }
 

@@ -77,6 +77,12 @@ int ssi_hb_point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
                        double omega, const ssi_real *z_kb, int H, int odd,
                        ssi_hb_point *r);
 
+/* The slaved tail of r's order-H solution X, solved by w->s at r->omega
+ * (constants p), into r->X at order K = SSI_HB_TAIL_K(r->H) with w->s
+ * re-bound to K (r->K = K); where it does not settle, r and w->s's order
+ * stay as they were (r->K = H). */
+void ssi_hb_point_tail(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r);
+
 /* The same without the Floquet verdict (stable = -1, rho = NAN): the
  * solution, outputs, peaks and truncation only, for the sweeps of
  * `ssi peak` and `ssi findings` that read peaks off many points. */

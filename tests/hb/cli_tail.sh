@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # cli_tail.sh SSI: `--tail` (the slaved tail, ssi_hb_tail) end to end on
-# `ssi solve`, `ssi spectrum --grid` and `ssi verify`: the tail column, the state it
+# `ssi solve`, `ssi spectrum` (grid and continuation) and `ssi verify`:
+# the tail column, the state it
 # reports against the order-(2H + 1) solve it approximates, the harmonic
 # content up to 2H + 1, an elastic point (the tail is exactly 0), and bad
 # input (exit 2, one line naming the option and the range, no output).
@@ -45,6 +46,23 @@ e2=$("$ssi" solve --model paper --omega 0.7 --alpha 1 --harmonics 7 --tail | tai
 awk -F, 'NR == 1 && $NF != "tail" { exit 1 } NR > 1 && $NF != 15 { exit 1 }
          END { exit NR != 5 }' "$tmp/s.csv" || fail "spectrum tail column: $(cat "$tmp/s.csv")"
 
+# the continuation (spectrum without --grid): every row carries the tail,
+# and its first row (Omega = 0.5) is `ssi solve --tail` there: A1..A4,
+# mu1, mu2 to 1e-5 (the same order-7 solution to 1e-8, but the tail's
+# chord step runs on J at the point there and on the Newton solve's last
+# factors in solve: measured 8e-7 apart, where the tail itself is 3e-5 to
+# 2e-4 from the order-15 solution)
+"$ssi" spectrum --model paper "${pt[@]}" --omega-min 0.5 --omega-max 1.2 --harmonics 7 --tail \
+    >"$tmp/c.csv" 2>/dev/null || fail "continuation --tail exit $?"
+awk -F, 'NR == 1 && $(NF - 2) != "tail" { exit 1 } NR > 1 && $(NF - 2) != 15 { exit 1 }
+         END { exit NR < 10 }' "$tmp/c.csv" || fail "continuation tail column: $(head -3 "$tmp/c.csv")"
+c1=$(sed -n 2p "$tmp/c.csv")
+s1=$("$ssi" solve --model paper --omega 0.5 "${pt[@]}" --harmonics 7 --tail 2>/dev/null | tail -1)
+paste -d, <(echo "$c1") <(echo "$s1") | awk -F, '{ split("2 4 6 7 8 9", c, " ")
+    for (i in c) { j = c[i]; d = $j - $(j + 23); if (d < 0) d = -d
+        if (d > 1e-5 * (1 + ($j < 0 ? -$j : $j))) exit 1 } }' ||
+    fail "continuation's first tailed row against solve --tail: $c1 / $s1"
+
 # ssi verify (variant and declared paths): the hb_tail column, and the HB
 # error against the time history smaller with the tail (err_A2_hb at
 # Omega 0.5, chi 5: 4.9e-4 plain, 1.5e-4 with the tail)
@@ -69,7 +87,6 @@ grep -q "warning: at 1 of 1 points the slaved tail did not settle" "$tmp/e" ||
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" solve --model paper --omega 1 --tail
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" solve --model paper --omega 1 --harmonics 63 --tail
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" spectrum --model paper --grid 0.5:1:3 --tail
-expect_bad "--tail: needs --grid" spectrum --model paper --harmonics 7 --tail
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" verify --grid 0.5:1:2 --tail
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" verify --model paper --omega 1 --harmonics 63 --tail
 
