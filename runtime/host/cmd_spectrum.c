@@ -403,7 +403,7 @@ int ssi_cmd_peak(int argc, char **argv)
             rc = ssi_hb_variant_model("peak", use, &dm, dp) != 0
                      ? SSI_EBADMODEL
                      : ssi_peak_hb_ductility(use->model, use->p, dm, dp, &so, (int)a.harmonics,
-                                             a.odd, &ph);
+                                             a.odd, 0, &ph);
             memset(&pk, 0, sizeof pk);
             pk.mu[0] = ph.mu[0];
             pk.mu[1] = ph.mu[1];

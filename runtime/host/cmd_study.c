@@ -263,7 +263,7 @@ static int hb_peak_case(const study_args *a, const ssi_cli_model *mk, const ssi_
     rc = ssi_hb_variant_model("study", mk, &dm, dp) != 0
              ? SSI_EBADMODEL
              : ssi_peak_hb_ductility(mk->model, mk->p, dm, dp, so, (int)a->o.harmonics, a->o.odd,
-                                     &ph);
+                                     0, &ph);
     ok = rc == SSI_SUCCESS;
     for (e = 0; ok && e < 2; e++)
         ok = isfinite(ph.mu[e]) && isfinite(ph.omega[e]);

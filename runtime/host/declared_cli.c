@@ -148,6 +148,9 @@ static void usage(const ssi_dmodel *m, const ssi_dm_args *a, FILE *fp)
                     "                              by golden section in Omega (to %g); adds the columns\n"
                     "                              top_harmonic, top_peak; integer in [1, %d], 1 = KB\n"
                     "  --odd                       with --harmonics: odd harmonics only\n"
+                    "  --tail                      with --harmonics H: every HB solve takes the\n"
+                    "                              slaved tail (docs/hb-tail.md); adds the column\n"
+                    "                              tail_unsettled\n"
                     "  --model NAME                one of: ", m->base.name, m->base.name,
                 m->base.description, m->source, a->omin, a->omax, SSI_PEAK_HB_OMEGA_TOL,
                 SSI_HB_H_MAX);
@@ -196,6 +199,7 @@ int ssi_dm_cli_parse_args(const ssi_dmodel *m, int argc, char **argv, ssi_dm_arg
         opts[i++] = (struct option){"omega-max", required_argument, NULL, DM_OPT_OMAX};
         opts[i++] = (struct option){"harmonics", required_argument, NULL, DM_OPT_HARM};
         opts[i++] = (struct option){"odd", no_argument, NULL, DM_OPT_ODD};
+        opts[i++] = (struct option){"tail", no_argument, NULL, DM_OPT_TAIL};
     } else {
         opts[i++] = (struct option){"omega", required_argument, NULL, DM_OPT_OMEGA};
         opts[i++] = (struct option){"harmonics", required_argument, NULL, DM_OPT_HARM};

@@ -86,9 +86,9 @@ void ssi_dm_cli_range_text(const ssi_dmodel *m, const double *in, int i, char *b
  * of them for the constants p over so's range; returns the ssi_status
  * (its status column).  *truncated (nullable): 1 where a truncation
  * indicator at the maxima is above SSI_HB_TOP_WARN, else 0. */
-void ssi_dm_peak_header(FILE *fp, const ssi_dmodel *m, int H);
+void ssi_dm_peak_header(FILE *fp, const ssi_dmodel *m, int H, int tail);
 int ssi_dm_peak_row(FILE *fp, const ssi_dmodel *m, const ssi_real *p, const ssi_spec_opts *so,
-                    int H, int odd, int *truncated);
+                    int H, int odd, int tail, int *truncated);
 
 /* What a subcommand takes besides the model's inputs: solve's --omega and
  * peak's range with their harmonic-balance options (dm_solve.c), or the

@@ -328,7 +328,7 @@ static void panel_sweep(dfig *x, const sweep_spec *sw)
     so.omega_min = x->o->omega_min;
     so.omega_max = x->o->omega_max;
     fprintf(out.fp, "curve,label,%s,", sw->input);
-    ssi_dm_peak_header(out.fp, m, 1);
+    ssi_dm_peak_header(out.fp, m, 1, 0);
     for (k = 0; k < npts; k++) {
         const double v = sw->lo + (sw->hi - sw->lo) * k / (npts - 1);
         double in[SSI_DM_NIN_MAX];
@@ -341,7 +341,7 @@ static void panel_sweep(dfig *x, const sweep_spec *sw)
         ssi_csv_num(out.fp, v);
         fputc(',', out.fp);
         ++x->st->spectra;
-        if (ssi_dm_peak_row(out.fp, m, p, &so, 1, 0, NULL) != SSI_SUCCESS) {
+        if (ssi_dm_peak_row(out.fp, m, p, &so, 1, 0, 0, NULL) != SSI_SUCCESS) {
             ++x->st->failures;
             if (!x->o->quiet)
                 fprintf(stderr, "ssi: figures: peak ductility of model %s at %s=%g failed\n",

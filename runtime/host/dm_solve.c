@@ -116,27 +116,31 @@ int ssi_dm_cmd_solve(const char *name, int argc, char **argv)
     return SSI_EXIT_NOCONV;
 }
 
-void ssi_dm_peak_header(FILE *fp, const ssi_dmodel *m, int H)
+void ssi_dm_peak_header(FILE *fp, const ssi_dmodel *m, int H, int tail)
 {
     int e;
 
     for (e = 0; e < m->base.ne; e++)
         fprintf(fp, "%smu%d,omega_mu%d", e ? "," : "", e + 1, e + 1);
-    fputs(H > 1 ? ",top_harmonic,top_peak,hb_failed,status\n" : ",status\n", fp);
+    fputs(H > 1 ? (tail ? ",top_harmonic,top_peak,hb_failed,tail_unsettled,status\n"
+                        : ",top_harmonic,top_peak,hb_failed,status\n")
+                 : ",status\n",
+          fp);
 }
 
 int ssi_dm_peak_row(FILE *fp, const ssi_dmodel *m, const ssi_real *p, const ssi_spec_opts *so,
-                    int H, int odd, int *truncated)
+                    int H, int odd, int tail, int *truncated)
 {
     ssi_peak pk;
     ssi_peak_hb ph;
-    int rc, e, ok, hb_failed = 0;
+    int rc, e, ok, hb_failed = 0, unsettled = 0;
     double top = NAN, tpk = NAN;
 
     if (H > 1) {
         /* the true peaks of the HB orbits (hb_commands.h) */
-        rc = ssi_peak_hb_ductility(&m->base, p, m, p, so, H, odd, &ph);
+        rc = ssi_peak_hb_ductility(&m->base, p, m, p, so, H, odd, tail, &ph);
         hb_failed = ph.hb_failures;
+        unsettled = ph.tail_unsettled;
         memset(&pk, 0, sizeof pk);
         for (e = 0; e < m->base.ne; e++) {
             pk.mu[e] = ph.mu[e];
@@ -169,6 +173,11 @@ int ssi_dm_peak_row(FILE *fp, const ssi_dmodel *m, const ssi_real *p, const ssi_
         fputc(',', fp);
         if (ok)
             fprintf(fp, "%d", hb_failed);
+        if (tail) {
+            fputc(',', fp);
+            if (ok)
+                fprintf(fp, "%d", unsettled);
+        }
     }
     if (rc == SSI_SUCCESS && !ok)
         rc = SSI_ENONFINITE;
@@ -213,8 +222,8 @@ int ssi_dm_cmd_peak(const char *name, int argc, char **argv)
     }
     so.omega_min = a.omin;
     so.omega_max = a.omax;
-    ssi_dm_peak_header(stdout, m, (int)a.harmonics);
-    rc = ssi_dm_peak_row(stdout, m, p, &so, (int)a.harmonics, a.odd, &trunc);
+    ssi_dm_peak_header(stdout, m, (int)a.harmonics, a.tail);
+    rc = ssi_dm_peak_row(stdout, m, p, &so, (int)a.harmonics, a.odd, a.tail, &trunc);
     if (trunc)
         ssi_hb_warn_truncation("peak", 1, 1, "rows");
     if (rc == SSI_SUCCESS)

@@ -253,7 +253,7 @@ static int work_case(long j, char **buf, size_t *len, void *user)
         int truncated = 0;
 
         put_key(fp, &a->st, c);
-        rc = ssi_dm_peak_row(fp, a->m, p, &x->so, H, a->o.odd, &truncated);
+        rc = ssi_dm_peak_row(fp, a->m, p, &x->so, H, a->o.odd, 0, &truncated);
         ssi_study_tally_add(x->trunc, truncated, 1);
     } else {
         char *key = NULL;
@@ -321,7 +321,7 @@ int ssi_dm_cmd_study(const char *name, int argc, char **argv)
     for (i = 0; i < a->st.nvary; i++)
         fprintf(out.fp, "%s,", a->st.vary[i].name);
     if (a->o.what == SSI_STUDY_PEAK)
-        ssi_dm_peak_header(out.fp, m, (int)a->o.harmonics);
+        ssi_dm_peak_header(out.fp, m, (int)a->o.harmonics, 0);
     else
         ssi_dm_sweep_header(out.fp, m, (int)a->o.harmonics, 0);
     x.trunc = &trunc;

@@ -152,7 +152,7 @@ int ssi_fig_ductility_hb(const ssi_model *m, const ssi_inputs *in, double omega_
     ssi_spec_opts_default(&o);
     o.omega_min = omega_min;
     o.omega_max = omega_max;
-    st = ssi_peak_hb_ductility(m, p, dm, dp, &o, H, 0, &ph);
+    st = ssi_peak_hb_ductility(m, p, dm, dp, &o, H, 0, 0, &ph);
     out->ne = 2;
     for (e = 0; e < 2; e++) {
         out->mu[e] = ph.mu[e];

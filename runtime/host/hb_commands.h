@@ -68,6 +68,8 @@ typedef struct ssi_peak_hb {
                                        out of the maximum; the caller says
                                        so)                                 */
     int evals;                      /* HB solves of the refinement          */
+    int tail_unsettled;             /* tail: continuation points whose slaved
+                                       tail did not settle (order H stands) */
     int status;
 } ssi_peak_hb;
 
@@ -78,11 +80,12 @@ typedef struct ssi_peak_hb {
  * the largest true peak is refined by golden section in Omega between its
  * neighbours on the same branch (the KB start there polished at fixed
  * Omega from the neighbours' interpolation) to SSI_PEAK_HB_OMEGA_TOL.
+ * With tail every HB solve takes the slaved tail (hb_point.h, w->tail).
  * Returns SSI_SUCCESS or the failure (out->status).
  */
 #define SSI_PEAK_HB_OMEGA_TOL 1e-9
 int ssi_peak_hb_ductility(const ssi_model *km, const ssi_real *kp, const ssi_dmodel *m,
-                          const ssi_real *p, const ssi_spec_opts *o, int H, int odd,
+                          const ssi_real *p, const ssi_spec_opts *o, int H, int odd, int tail,
                           ssi_peak_hb *out);
 
 #endif

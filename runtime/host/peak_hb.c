@@ -91,7 +91,7 @@ static trial mu_at(refine *x, double omega)
 }
 
 int ssi_peak_hb_ductility(const ssi_model *km, const ssi_real *kp, const ssi_dmodel *m,
-                          const ssi_real *p, const ssi_spec_opts *o, int H, int odd,
+                          const ssi_real *p, const ssi_spec_opts *o, int H, int odd, int tail,
                           ssi_peak_hb *out)
 {
     static const double gr = 0.61803398874989484820;
@@ -113,6 +113,7 @@ int ssi_peak_hb_ductility(const ssi_model *km, const ssi_real *kp, const ssi_dmo
         out->status = SSI_ENONFINITE;
         return out->status;
     }
+    w.tail = tail;
     st = ssi_spectrum_cont(km, kp, o, NULL, collect, &c, &sum);
     if (st == SSI_CONTINUE)
         st = SSI_ENONFINITE; /* only collect stops: no memory */
@@ -128,6 +129,7 @@ int ssi_peak_hb_ductility(const ssi_model *km, const ssi_real *kp, const ssi_dmo
             out->hb_failures++;
             continue;
         }
+        out->tail_unsettled += ssi_hb_point_unsettled(&r);
         for (e = 0; e < m->base.ne; e++) {
             c.pt[i].mu[e] = r.mu[e];
             c.pt[i].tpk[e] = r.top_el[e];

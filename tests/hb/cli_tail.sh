@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # cli_tail.sh SSI: `--tail` (the slaved tail, ssi_hb_tail) end to end on
-# `ssi solve`, `ssi spectrum` (grid and continuation) and `ssi verify`:
-# the tail column, the state it
+# `ssi solve`, `ssi spectrum` (grid and continuation), `ssi peak` and `ssi
+# verify`: the tail column, the state it
 # reports against the order-(2H + 1) solve it approximates, the harmonic
 # content up to 2H + 1, an elastic point (the tail is exactly 0), and bad
 # input (exit 2, one line naming the option and the range, no output).
@@ -63,6 +63,19 @@ paste -d, <(echo "$c1") <(echo "$s1") | awk -F, '{ split("2 4 6 7 8 9", c, " ")
         if (d > 1e-5 * (1 + ($j < 0 ? -$j : $j))) exit 1 } }' ||
     fail "continuation's first tailed row against solve --tail: $c1 / $s1"
 
+# ssi peak: the true peaks of the tailed orbits (H = 7 to 15) against
+# H = 15's (mu1 at Omega 0.4 off by 6.3e-3 plain, 3.2e-6 with the tail), and
+# the count of unsettled points, 0 here
+pk=$("$ssi" peak --model paper "${pt[@]}" --omega-min 0.4 --omega-max 1.2 --harmonics 7 --tail 2>/dev/null)
+p7=$("$ssi" peak --model paper "${pt[@]}" --omega-min 0.4 --omega-max 1.2 --harmonics 7 2>/dev/null | tail -1)
+p15=$("$ssi" peak --model paper "${pt[@]}" --omega-min 0.4 --omega-max 1.2 --harmonics 15 2>/dev/null | tail -1)
+[ "$(echo "$pk" | head -1)" = "mu1,omega_mu1,mu2,omega_mu2,top_harmonic,top_peak,hb_failed,tail_unsettled,status" ] ||
+    fail "peak --tail header: $(echo "$pk" | head -1)"
+paste -d, <(echo "$pk" | tail -1) <(echo "$p7") <(echo "$p15") | awk -F, '{
+    dt = $1 - $18; dp = $10 - $18; if (dt < 0) dt = -dt; if (dp < 0) dp = -dp
+    if ($8 != 0 || $9 != "ok" || !(dp > 1e-4) || dt > 0.2 * dp) exit 1 }' ||
+    fail "peak --tail against H = 7 and 15: $(echo "$pk" | tail -1) / $p7 / $p15"
+
 # ssi verify (variant and declared paths): the hb_tail column, and the HB
 # error against the time history smaller with the tail (err_A2_hb at
 # Omega 0.5, chi 5: 4.9e-4 plain, 1.5e-4 with the tail)
@@ -88,6 +101,7 @@ expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" solve --model paper
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" solve --model paper --omega 1 --harmonics 63 --tail
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" spectrum --model paper --grid 0.5:1:3 --tail
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" verify --grid 0.5:1:2 --tail
+expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" peak --model paper --tail
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" verify --model paper --omega 1 --harmonics 63 --tail
 
 [ $nfail -eq 0 ] && echo "PASS cli_tail" || echo "cli_tail: $nfail failure(s)"
