@@ -116,5 +116,10 @@ if(SSI_HAVE_HB_CONT)
     add_test(NAME hb_sweep_long
              COMMAND bash ${CMAKE_SOURCE_DIR}/tests/hb/sweep_random.sh $<TARGET_FILE:ssi>)
     set_tests_properties(hb_sweep_long PROPERTIES LABELS long TIMEOUT 1800)
+    # The slaved tail at random inputs against order H and 2H + 1
+    # (tests/hb/tail_sweep.sh), ~30 s.
+    add_test(NAME hb_tail_sweep_long
+             COMMAND bash ${CMAKE_SOURCE_DIR}/tests/hb/tail_sweep.sh $<TARGET_FILE:ssi>)
+    set_tests_properties(hb_tail_sweep_long PROPERTIES LABELS long TIMEOUT 1800)
   endif()
 endif()
