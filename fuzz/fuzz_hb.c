@@ -8,7 +8,8 @@
  * documented statuses only; success with finite results; the kept
  * Jacobian bit for bit the direct one (ssi_hb_law.h); the element's F the
  * same at order H and at 2H + 1 with zeros above H (another sampling
- * grid for its events); a solve's success
+ * grid for its events) and raised to 2H + 1 from the order-H call's
+ * pieces (ssi_hb_bilinear_raise); a solve's success
  * meeting ftol or the rounding level, recomputed here from the equations;
  * the slaved tail of a solution settled where it succeeds.
  */
@@ -93,6 +94,24 @@ static void fuzz_element(fz_reader *r)
 #else
             CHECK(e <= 1e6 * DBL_EPSILON * nc1, "element: F depends on the sampling grid");
 #endif
+            /* and raised from the order-H call's pieces to 2H + 1: the same
+             * F at every harmonic, without the event search */
+            if (ssi_hb_bilinear_keep(&ws, &kp)) {
+                static ssi_real F3[NCM];
+                ssi_real yf;
+
+                rc = ssi_hb_bilinear_raise(2 * H + 1, c2, alpha, &kp, F3, &yf, &ws3);
+                CHECK(rc == SSI_SUCCESS || rc == SSI_ENONFINITE, "element: raise refused its own call");
+                for (i = 0, e = 0.0; rc == SSI_SUCCESS && i < SSI_HB_NC(2 * H + 1); i++)
+                    e = fmax(e, fabs((double)F3[i] - (double)F2[i]));
+#ifdef SSI_SINGLE
+                CHECK(e <= 2048.0 * (double)FLT_EPSILON * nc1, "element: raised F differs");
+#else
+                CHECK(e <= 1e6 * DBL_EPSILON * nc1, "element: raised F differs");
+#endif
+                CHECK(rc != SSI_SUCCESS || (yf >= SSI_C(0.0) && yf <= SSI_C(1.0) + 1e-6),
+                      "element: raised yield fraction outside [0, 1]");
+            }
         }
     }
     if (!want_dF)

@@ -559,6 +559,65 @@ static void test_between_samples(tu_rng *r)
            "sampling): max |F_H - F_2H+1| / |c|_1 = %.3g (tol 1e-12)\n", ncase, nclose, worst);
 }
 
+/* 9. The force at order K from the pieces kept at order H
+ * (ssi_hb_bilinear_raise, the slaved tail's first round) against the
+ * element evaluated at K on the same deformation (its own samples and
+ * event search), yielding and elastic, and its refusals. */
+static void test_raise(tu_rng *r)
+{
+    const int Hs[] = {3, 7, 15, 31};
+    static ssi_hb_elem_kept kp;
+    double worst = 0.0, wy = 0.0, F[NMAX], G[NMAX], c[NMAX], y;
+    int ih, rep, i, ncase = 0, nyield = 0, bad = 0;
+    ssi_hb_elem_info b;
+
+    for (ih = 0; ih < 4; ih++)
+        for (rep = 0; rep < 60; rep++) {
+            const int H = Hs[ih], K = 2 * H + 1, n = SSI_HB_NC(H), nk = SSI_HB_NC(K);
+            const double al = tu_uniform(r, 0.0, 0.5);
+            double e = 0.0, sc;
+
+            /* every third stays elastic (first harmonic below 0.6) */
+            rand_poly(r, H, tu_uniform(r, -1.0, 1.0),
+                      rep % 3 == 0 ? tu_uniform(r, 0.1, 0.6) : tu_uniform(r, 1.5, 15.0), 1.0, 0, 0.0,
+                      c);
+            for (i = n; i < nk; i++)
+                c[i] = 0.0;
+            if (call(H, c, al, F, NULL, NULL) != SSI_SUCCESS || !ssi_hb_bilinear_keep(&ws, &kp) ||
+                call(K, c, al, G, NULL, &b) != SSI_SUCCESS)
+                continue;
+            if (ssi_hb_bilinear_raise(K, c, al, &kp, F, &y, &ws) != SSI_SUCCESS) {
+                bad++;
+                printf("FAIL raise refused a kept call (H %d)\n", H);
+                continue;
+            }
+            for (i = 0; i < nk; i++)
+                e = fmax(e, fabs(F[i] - G[i]));
+            sc = norm1(n, c);
+            check(e <= 1e-12 * sc, "F raised from order H vs evaluated at 2H + 1", e, 1e-12 * sc);
+            check(fabs(y - (double)b.yield_frac) <= 1e-12, "yield fraction raised vs evaluated",
+                  fabs(y - (double)b.yield_frac), 1e-12);
+            worst = fmax(worst, e / sc);
+            wy = fmax(wy, fabs(y - (double)b.yield_frac));
+            nyield += b.yielding;
+            ncase++;
+            /* refusals: another deformation, an order below the call's */
+            c[1] += 1e-3;
+            bad += ssi_hb_bilinear_raise(K, c, al, &kp, F, &y, &ws) != SSI_EBADPARAM;
+            c[1] -= 1e-3;
+            c[n] = 1e-3;
+            bad += ssi_hb_bilinear_raise(K, c, al, &kp, F, &y, &ws) != SSI_EBADPARAM;
+            c[n] = 0.0;
+            bad += H > 1 && ssi_hb_bilinear_raise(H - 1, c, al, &kp, F, &y, &ws) != SSI_EBADPARAM;
+        }
+    failures += bad;
+    check(nyield >= 60 && ncase - nyield >= 20, "yielding and elastic cases",
+          (double)(ncase - nyield), 20.0);
+    printf("9. raised from the kept pieces (%d cases, %d yielding): max |F - F_2H+1| / |c|_1 = "
+           "%.3g (tol 1e-12), yield fraction %.3g; %d refusals wrong\n",
+           ncase, nyield, worst, wy, bad);
+}
+
 int main(void)
 {
     tu_rng r;
@@ -575,5 +634,6 @@ int main(void)
     test_gauge(&r);
     test_halfwave(&r);
     test_between_samples(&r);
+    test_raise(&r);
     return tu_finish("test_hb_bilinear", failures);
 }

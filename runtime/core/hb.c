@@ -312,40 +312,14 @@ static int ssi_hb_jac_assemble(ssi_hb *s, ssi_real *J, int sym)
                : ssi_all_finite_long(n * n, J) ? SSI_SUCCESS : SSI_ENONFINITE;
 }
 
-int ssi_hb_residual(ssi_hb *s, ssi_real omega, const ssi_real *X,
-                    ssi_real *R, ssi_real *J, ssi_real *dRdw)
+/* R (and dRdw) over the rows from the element forces in s->Fe, with the
+ * coefficients at omega evaluated (ssi_hb_residual). */
+static int ssi_hb_rows(ssi_hb *s, const ssi_real *X, ssi_real *R, ssi_real *dRdw)
 {
-    const ssi_dmodel *m;
-    int ns, ne, nc, nsig, n, i, j, e, mm, r, st;
+    const ssi_dmodel *m = s->m;
+    const int ns = m->ns, ne = m->base.ne, nc = s->nc, nsig = m->base.nsigma, n = s->n;
+    int i, j, e, mm, r = 0;
 
-    if (s == 0 || X == 0 || R == 0 || !isfinite(omega) || omega < SSI_C(0.0))
-        return SSI_EBADPARAM;
-    m = s->m;
-    ns = m->ns;
-    ne = m->base.ne;
-    nc = s->nc;
-    nsig = m->base.nsigma;
-    n = s->n;
-    if (!ssi_all_finite(ns * nc, X))
-        return SSI_ENONFINITE;
-    st = ssi_hb_coefs(s, omega, dRdw != 0);
-    if (st != SSI_SUCCESS)
-        return st;
-    for (e = 0; e < ne; e++) {
-        ssi_real *ce = s->ce + (ptrdiff_t)e * nc;
-
-        ssi_hb_element_coefs(s, X, e, ce);
-        if (!ssi_all_finite(nc, ce))
-            return SSI_ENONFINITE;
-        st = ssi_hb_bilinear(s->H, ce, s->lawp[e], s->Fe + (ptrdiff_t)e * nc,
-                             J ? s->dFe + (ptrdiff_t)e * nc * nc : 0, &s->info[e],
-                             &s->ews);
-        if (st != SSI_SUCCESS)
-            return st;
-        ssi_hb_bilinear_keep(&s->ews, &s->kept[e]);
-    }
-    /* residual and dR/dOmega, row by row */
-    r = 0;
     for (i = 0; i < ns; i++) {
         for (mm = 0; mm < nc; mm++) {
             const int k = ssi_hb_k(mm);
@@ -386,9 +360,81 @@ int ssi_hb_residual(ssi_hb *s, ssi_real omega, const ssi_real *X,
     }
     if (!ssi_all_finite(n, R) || (dRdw && !ssi_all_finite(n, dRdw)))
         return SSI_ENONFINITE;
-    if (J == 0)
-        return SSI_SUCCESS;
+    return SSI_SUCCESS;
+}
+
+int ssi_hb_residual(ssi_hb *s, ssi_real omega, const ssi_real *X,
+                    ssi_real *R, ssi_real *J, ssi_real *dRdw)
+{
+    int ns, ne, nc, e, st;
+
+    if (s == 0 || X == 0 || R == 0 || !isfinite(omega) || omega < SSI_C(0.0))
+        return SSI_EBADPARAM;
+    ns = s->m->ns;
+    ne = s->m->base.ne;
+    nc = s->nc;
+    if (!ssi_all_finite(ns * nc, X))
+        return SSI_ENONFINITE;
+    st = ssi_hb_coefs(s, omega, dRdw != 0);
+    if (st != SSI_SUCCESS)
+        return st;
+    for (e = 0; e < ne; e++) {
+        ssi_real *ce = s->ce + (ptrdiff_t)e * nc;
+
+        ssi_hb_element_coefs(s, X, e, ce);
+        if (!ssi_all_finite(nc, ce))
+            return SSI_ENONFINITE;
+        st = ssi_hb_bilinear(s->H, ce, s->lawp[e], s->Fe + (ptrdiff_t)e * nc,
+                             J ? s->dFe + (ptrdiff_t)e * nc * nc : 0, &s->info[e],
+                             &s->ews);
+        if (st != SSI_SUCCESS)
+            return st;
+        ssi_hb_bilinear_keep(&s->ews, &s->kept[e]);
+    }
+    st = ssi_hb_rows(s, X, R, dRdw);
+    if (st != SSI_SUCCESS || J == 0)
+        return st;
     return ssi_hb_jac_assemble(s, J, 0);
+}
+
+int ssi_hb_residual_raised(ssi_hb *t, const ssi_hb *s, ssi_real omega, const ssi_real *Y,
+                           ssi_real *R)
+{
+    const int nc = t->nc;
+    int e, st, raised;
+
+    st = ssi_hb_coefs(t, omega, 0);
+    if (st != SSI_SUCCESS)
+        return st;
+    for (e = 0; e < t->m->base.ne; e++) {
+        ssi_real *ce = t->ce + (ptrdiff_t)e * nc;
+        ssi_hb_elem_info *in = &t->info[e];
+
+        ssi_hb_element_coefs(t, Y, e, ce);
+        if (!ssi_all_finite(nc, ce))
+            return SSI_ENONFINITE;
+        /* s's pieces are those of Y's deformation where they were kept at
+         * the same coefficients (ssi_hb_bilinear_raise checks it) */
+        raised = 0;
+        if (s->kept[e].H == s->H)
+            raised = ssi_hb_bilinear_raise(t->H, ce, t->lawp[e], &s->kept[e],
+                                           t->Fe + (ptrdiff_t)e * nc, &in->yield_frac,
+                                           &t->ews) == SSI_SUCCESS;
+        if (raised) {
+            /* what the tail reads of the state (the rest is the next
+             * full evaluation's) */
+            in->yielding = s->kept[e].yielding;
+            in->dmax = in->dmin = in->peak = in->offset_mean = SSI_C(0.0);
+            in->nevents = 0;
+            t->kept[e].H = 0;
+            continue;
+        }
+        st = ssi_hb_bilinear(t->H, ce, t->lawp[e], t->Fe + (ptrdiff_t)e * nc, 0, in, &t->ews);
+        if (st != SSI_SUCCESS)
+            return st;
+        ssi_hb_bilinear_keep(&t->ews, &t->kept[e]);
+    }
+    return ssi_hb_rows(t, Y, R, 0);
 }
 
 void ssi_hb_from_kb(const ssi_hb *s, const ssi_real *z, ssi_real *X)

@@ -821,6 +821,37 @@ ssi_real ssi_hb_bilinear_mean_slope(const ssi_hb_elem_kept *kp)
     return kp->yielding || kp->has_src ? kp->alpha : SSI_C(1.0);
 }
 
+int ssi_hb_bilinear_raise(int K, const ssi_real *c, ssi_real alpha, const ssi_hb_elem_kept *kp,
+                          ssi_real *F, ssi_real *yield_frac, ssi_hb_elem_ws *ws)
+{
+    ssi_real xp, y = SSI_C(0.0);
+    int i, n;
+
+    if (ws == 0 || kp == 0 || c == 0 || F == 0 || yield_frac == 0 || kp->H < 1 || K < kp->H ||
+        K > SSI_HB_H_MAX || !(alpha == kp->alpha))
+        return SSI_EBADPARAM;
+    n = SSI_HB_NC(K);
+    for (i = 0; i < n; i++)
+        if (!(c[i] == (i < SSI_HB_NC(kp->H) ? kp->c[i] : SSI_C(0.0))))
+            return SSI_EBADPARAM;
+    if (!kp->yielding) {
+        for (i = 0; i < n; i++)
+            F[i] = c[i];
+        F[0] -= (SSI_C(1.0) - alpha) * kp->seg_val[0];
+    } else {
+        ws->nseg = kp->nseg;
+        for (i = 0; i <= kp->nseg; i++)
+            ws->seg_theta[i] = kp->seg_theta[i];
+        for (i = 0; i < kp->nseg; i++)
+            ws->seg_val[i] = kp->seg_val[i];
+        hb_assemble(ws, K, c, alpha, F, 0, 0, &xp);
+        for (i = 1; i < kp->nseg; i += 2)
+            y += kp->seg_theta[i + 1] - kp->seg_theta[i];
+    }
+    *yield_frac = y / HB_TWO_PI;
+    return ssi_all_finite(n, F) ? SSI_SUCCESS : SSI_ENONFINITE;
+}
+
 int ssi_hb_bilinear_jac(int H, const ssi_real *c, ssi_real alpha,
                         const ssi_hb_elem_kept *kp, int odd, ssi_real *dF, ssi_hb_elem_ws *ws)
 {

@@ -43,6 +43,13 @@ void ssi_hb_gauge_find(ssi_hb *s, const ssi_real *J);
 void ssi_hb_gauge_means(ssi_hb *s);
 void ssi_hb_gauge_apply(const ssi_hb *s, const ssi_real *X, ssi_real *R, ssi_real *J);
 
+/* ssi_hb_residual of t (order K) at Y, whose harmonics above s->H are 0 and
+ * the others X solved by s (s's last residual at X): each element's force
+ * from the pieces s kept (ssi_hb_bilinear_raise, no event search), or
+ * located afresh where none were kept.  t->info[e] then holds yielding and
+ * yield_frac only, the slaved tail's first round (hb_tail.c). */
+int ssi_hb_residual_raised(ssi_hb *t, const ssi_hb *s, ssi_real omega, const ssi_real *Y,
+                           ssi_real *R);
 /* Factors of J for ssi_hb_step_on_factors: those of the last Newton solve
  * (s->lu_ok), or else J's at X and omega factored afresh (which
  * overwrites s->R, s->dx and the element states). */

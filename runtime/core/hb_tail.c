@@ -109,7 +109,9 @@ int ssi_hb_tail(ssi_hb *s, ssi_hb *t, ssi_real omega, const ssi_real *X, ssi_rea
     /* round 0: the tail the solved harmonics drive (their rows are at the
      * solve's tolerance); then rounds of both steps from one residual */
     for (round = 0; round < SSI_HB_TAIL_ROUNDS; round++) {
-        st = ssi_hb_residual(t, omega, Y, t->R, 0, 0);
+        /* round 0 on s's pieces: Y is X's deformation still */
+        st = round == 0 ? ssi_hb_residual_raised(t, s, omega, Y, t->R)
+                        : ssi_hb_residual(t, omega, Y, t->R, 0, 0);
         if (st != SSI_SUCCESS)
             return st;
         if (round > 0) {

@@ -161,6 +161,18 @@ int ssi_hb_bilinear_jac(int H, const ssi_real *c, ssi_real alpha,
                         const ssi_hb_elem_kept *kp, int odd, ssi_real *dF,
                         ssi_hb_elem_ws *ws);
 
+/* F[2K + 1] of the call kept in kp at an order K >= kp->H, without
+ * locating the events again: c is that call's coefficients with zeros
+ * above kp->H (checked, SSI_EBADPARAM otherwise, or for a NULL argument,
+ * nothing kept, K out of range, another alpha), the same deformation, so
+ * the same pieces; only their integrals run to harmonic K.  Equal to
+ * ssi_hb_bilinear's F at K to rounding (that call locates the same events
+ * from its own samples).  *yield_frac gets the fraction of the period on
+ * yielding pieces (ssi_hb_elem_info's).  SSI_ENONFINITE where F
+ * overflows.  The slaved tail's first round (hb_tail.c) uses it. */
+int ssi_hb_bilinear_raise(int K, const ssi_real *c, ssi_real alpha, const ssi_hb_elem_kept *kp,
+                          ssi_real *F, ssi_real *yield_frac, ssi_hb_elem_ws *ws);
+
 /* d(theta) of the trig polynomial c of order H (layout above); dd
  * (nullable) gets d'(theta).  SSI_EBADPARAM for H outside [0, SSI_HB_H_MAX]
  * or NULL c or d. */
