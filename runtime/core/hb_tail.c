@@ -1,26 +1,27 @@
 /*
  * ssi core: the slaved tail of a harmonic-balance solve (ssi_hb.h,
- * ssi_hb_tail; docs/hb-tail.md).  An order-H
- * solution leaves out the harmonics above H, and through the elements'
- * event times that tail feeds back on the low harmonics: with the massless
- * footing's k^-3.2 decay the first harmonics err by about the tail's
- * sum, 3e-4 at H = 31 in the soft tall cases.  Here the harmonics H+1..K
- * are slaved to the solved ones, one 2 ns x 2 ns solve per harmonic
+ * ssi_hb_tail; docs/hb-tail.md).  An order-H solution leaves out the
+ * harmonics above H, and through the elements' event times that tail feeds
+ * back on the low harmonics: with the massless footing's k^-3.2 decay the
+ * first harmonics err by about the tail's sum, 3e-4 at H = 31 in the soft
+ * tall cases.  Here the harmonics H+1..K are slaved to the solved ones,
+ * one 2 ns x 2 ns solve per harmonic
  *   (H(k Omega) + sum_e C_e(k Omega) kbar_e kappa_e) dX_k = -E_k,
  * the linear part of harmonic k (hb.c) with each element's mean tangent
  * kbar_e = 1 - (1 - alpha_e) (fraction of the period yielding), exact for
  * an elastic element and off by the tangent's harmonics 2k and up for a
- * yielding one, which are small against k^2 Omega^2 at high k.  Then the
- * low harmonics take one chord step on the Newton solve's factors for the
- * residual the tail leaves in their rows, and the tail takes its step
- * again from the same residual.  That is the postprocessed
- * Galerkin method (Garcia-Archilla, Novo and Titi, SIAM J. Numer. Anal. 35,
- * 1998) with one defect correction of the low modes.  Where the tail
- * harmonics lie near a mode (H Omega below it) the blocks miss the
- * elements' coupling between harmonics and the step is poor: the rounds
- * then repeat, each an element evaluation, until the tail's step has
- * fallen to SSI_HB_TAIL_DROP of its first; their fixed point is the
- * order-K solution.
+ * yielding one, which are small against k^2 Omega^2 at high k.  Round 0
+ * takes the residual at X's own deformation from the pieces the solve kept
+ * (ssi_hb_residual_raised); each later round takes the residual at the new
+ * state, a chord step of the low harmonics on the Newton solve's factors
+ * for what the tail leaves in their rows, and the tail's step again from
+ * that residual.  That is the postprocessed Galerkin method
+ * (Garcia-Archilla, Novo and Titi, SIAM J. Numer. Anal. 35, 1998) with
+ * defect correction of the low modes.  Where a tail harmonic lies near a
+ * mode the blocks miss the elements' coupling between harmonics and the
+ * steps converge slowly or not at all: the rounds stop when the tail's
+ * step has fallen to SSI_HB_TAIL_DROP of its first, or fail after
+ * SSI_HB_TAIL_ROUNDS; their fixed point is the order-K solution.
  */
 #include "ssi_hb.h"
 #include "hb_internal.h"

@@ -164,25 +164,28 @@ int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
 int ssi_hb_solve_kb(ssi_hb *s, ssi_real omega, const ssi_real *z, ssi_real *X,
                     ssi_real ftol, int max_iter);
 
-/* The slaved tail (docs/hb-tail.md): from X
- * solved by ssi_hb_solve on s at omega (order H), the state Y of order
- * K = t->H > H whose harmonics H+1..K are slaved to X, one small linear
- * solve per harmonic with the elements' mean tangents, and whose harmonics
- * 0..H take one chord step on the solve's last factors for the feedback
- * of that tail through the elements (hb_tail.c).  Not a solution of the
- * order-K equations: an approximation of theirs at about the cost of two
- * element evaluations at K, where the order-H solution errs by the tail's
- * sum (more where the tail lies near a mode, below).  t: bound by ssi_hb_init to s's model, constants and odd at K, on
- * a buffer of its own; SSI_HB_TAIL_K(H) is the K the host uses.  Y
+/* The slaved tail (docs/hb-tail.md, hb_tail.c): from X solved by
+ * ssi_hb_solve on s at omega (order H), the state Y of order K = t->H > H
+ * whose harmonics H+1..K are slaved to X (one small linear solve per
+ * harmonic with the elements' mean tangents) and whose harmonics 0..H take
+ * chord steps on the solve's last factors for that tail's feedback through
+ * the elements.  Not a solution of the order-K equations but an
+ * approximation of theirs, where the order-H solution errs by about the
+ * tail's sum; it costs about one element evaluation at K plus the
+ * piecewise integrals of another (round 0 reuses the pieces s kept at X).
+ * t: bound by ssi_hb_init to s's model, constants and odd at K, on a
+ * buffer of its own; SSI_HB_TAIL_K(H) is the K the host uses.  Y
  * (ns (2K + 1) reals) may not alias X.  SSI_EBADPARAM for a t not so
  * bound or a bad omega; else the statuses of ssi_hb_residual and the LU.
- * Where s has no factors (the solve's start met ftol) and the tail is
- * not 0, J is factored at X. */
+ * Where s has no factors (the solve's start met ftol) and the tail is not
+ * 0, J is factored at X. */
 #define SSI_HB_TAIL_K(H) (2 * (H) + 1 < SSI_HB_H_MAX ? 2 * (H) + 1 : SSI_HB_H_MAX)
-/* Rounds of the two steps: at most SSI_HB_TAIL_ROUNDS element evaluations
- * at K, until the tail's step is SSI_HB_TAIL_DROP of its first or less
- * (two rounds in the documented cases); else SSI_EMAXITER, and Y is not
- * to be used.  t->iters gets the rounds, t->tail_ratio the last drop. */
+/* Rounds of the two steps: at most SSI_HB_TAIL_ROUNDS, until the tail's
+ * step is SSI_HB_TAIL_DROP of round 0's or less (round 0 and one more at
+ * most tailed points of the documented cases; where a tail harmonic
+ * k Omega lies near a natural frequency they may not settle); else
+ * SSI_EMAXITER, and Y is not to be used.  t->iters gets the rounds,
+ * t->tail_ratio the last drop. */
 #define SSI_HB_TAIL_ROUNDS 8
 #define SSI_HB_TAIL_DROP SSI_C(0.05)
 int ssi_hb_tail(ssi_hb *s, ssi_hb *t, ssi_real omega, const ssi_real *X, ssi_real *Y);
