@@ -60,6 +60,8 @@ static void usage(FILE *fp)
           "                              the columns of `ssi spectrum --harmonics`;\n"
           "                              integer in [1, " SSI_HB_H_MAX_S "], default 1 (KB)\n"
           "  --odd                       with --harmonics: odd harmonics only\n"
+          "  --tail                      with --harmonics H: the slaved tail, as `ssi\n"
+          "                              peak/spectrum --tail` (docs/hb-tail.md)\n"
           "  --model NAME                a declared model instead, any of its inputs\n"
           "                              varied (ssi study --model NAME --help)\n"
           "  -h, --help                  print this help and exit\n"
@@ -247,6 +249,7 @@ static void hb_header(const study_args *a, FILE *fp, int flags)
     if (ssi_opt_model_finish(&mk) != 0 || ssi_hb_variant_model("study", &mk, &dm, dp) != 0 ||
         ssi_hb_spec_open(&hs, fp, dm, dp, (int)a->o.harmonics, a->o.odd, flags) != 0)
         return;
+    hs.w.tail = a->o.tail;
     ssi_hb_spec_header(&hs);
     ssi_hb_spec_close(&hs);
 }
@@ -263,7 +266,7 @@ static int hb_peak_case(const study_args *a, const ssi_cli_model *mk, const ssi_
     rc = ssi_hb_variant_model("study", mk, &dm, dp) != 0
              ? SSI_EBADMODEL
              : ssi_peak_hb_ductility(mk->model, mk->p, dm, dp, so, (int)a->o.harmonics, a->o.odd,
-                                     0, &ph);
+                                     a->o.tail, &ph);
     ok = rc == SSI_SUCCESS;
     for (e = 0; ok && e < 2; e++)
         ok = isfinite(ph.mu[e]) && isfinite(ph.omega[e]);
@@ -282,10 +285,12 @@ static int hb_peak_case(const study_args *a, const ssi_cli_model *mk, const ssi_
         fputc(',', fp);
         ssi_csv_num(fp, fmax(ph.top_peak[0], ph.top_peak[1]));
         fprintf(fp, ",%d", ph.hb_failures);
+        if (a->o.tail)
+            fprintf(fp, ",%d", ph.tail_unsettled);
         *truncated = ssi_hb_truncated(fmax(ph.top[0], ph.top[1]),
                                       fmax(ph.top_peak[0], ph.top_peak[1]));
     } else {
-        fputs(",,,,,,", fp);
+        fputs(a->o.tail ? ",,,,,,," : ",,,,,,", fp);
     }
     fprintf(fp, ",%s\n", ssi_status_name(rc));
     return rc;
@@ -332,6 +337,7 @@ static int work_case(long j, char **buf, size_t *len, void *user)
             fclose(fp);
             return SSI_EBADMODEL;
         }
+        hx.hs.w.tail = a->o.tail;
         if (a->o.have_grid)
             rc = ssi_spectrum_grid(mk.model, mk.p, &x->so, NULL, &a->o.grid, hb_row_cb, &hx, &sum);
         else
@@ -438,8 +444,11 @@ int ssi_cmd_study(int argc, char **argv)
     for (i = 0; i < a.st.nvary; i++)
         fprintf(out.fp, "%s,", a.st.vary[i].name);
     if (a.o.what == SSI_STUDY_PEAK)
-        fputs(a.o.harmonics > 1 ? "mu1,omega_mu1,mu2,omega_mu2,top_harmonic,top_peak,hb_failed,status\n"
-                              : "mu1,omega_mu1,mu2,omega_mu2,status\n", out.fp);
+        fputs(a.o.harmonics <= 1 ? "mu1,omega_mu1,mu2,omega_mu2,status\n"
+              : a.o.tail ? "mu1,omega_mu1,mu2,omega_mu2,top_harmonic,top_peak,hb_failed,"
+                           "tail_unsettled,status\n"
+                         : "mu1,omega_mu1,mu2,omega_mu2,top_harmonic,top_peak,hb_failed,status\n",
+              out.fp);
     else if (a.o.harmonics > 1)
         hb_header(&a, out.fp, x.csv_flags);
     else

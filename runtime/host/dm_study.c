@@ -107,6 +107,8 @@ static void dy_usage(const ssi_dmodel *m, FILE *fp)
                 "  --harmonics H               harmonic balance with harmonics 0..H, as `ssi\n"
                 "                              peak/spectrum --harmonics`; integer in [1, %d]\n"
                 "  --odd                       with --harmonics: odd harmonics only\n"
+                "  --tail                      with --harmonics H: the slaved tail, as `ssi\n"
+                "                              peak/spectrum --tail` (docs/hb-tail.md)\n"
                 "Exit status: 0 ok, 1 output error, 2 bad input, 3 a case did not converge.\n\n",
             m->base.name, m->base.name, m->base.description, m->source, m->base.name,
             m->base.name, SSI_STUDY_MAX_VARY, SSI_SPEC_OMEGA_MIN, SSI_SPEC_OMEGA_MAX,
@@ -253,7 +255,7 @@ static int work_case(long j, char **buf, size_t *len, void *user)
         int truncated = 0;
 
         put_key(fp, &a->st, c);
-        rc = ssi_dm_peak_row(fp, a->m, p, &x->so, H, a->o.odd, 0, &truncated);
+        rc = ssi_dm_peak_row(fp, a->m, p, &x->so, H, a->o.odd, a->o.tail, &truncated);
         ssi_study_tally_add(x->trunc, truncated, 1);
     } else {
         char *key = NULL;
@@ -272,6 +274,8 @@ static int work_case(long j, char **buf, size_t *len, void *user)
         }
         put_key(kf, &a->st, c);
         fclose(kf);
+        if (H > 1)
+            w.tail = a->o.tail;
         ssi_dm_sweep(fp, key, a->m, p, &a->o.grid, H, a->o.odd, &w, &sum);
         ssi_study_tally_add(x->trunc, sum.truncated, a->o.grid.n);
         if (H > 1)
@@ -321,9 +325,9 @@ int ssi_dm_cmd_study(const char *name, int argc, char **argv)
     for (i = 0; i < a->st.nvary; i++)
         fprintf(out.fp, "%s,", a->st.vary[i].name);
     if (a->o.what == SSI_STUDY_PEAK)
-        ssi_dm_peak_header(out.fp, m, (int)a->o.harmonics, 0);
+        ssi_dm_peak_header(out.fp, m, (int)a->o.harmonics, a->o.tail);
     else
-        ssi_dm_sweep_header(out.fp, m, (int)a->o.harmonics, 0);
+        ssi_dm_sweep_header(out.fp, m, (int)a->o.harmonics, a->o.tail);
     x.trunc = &trunc;
     rc = ssi_study_stream(count, (int)a->o.window, (int)a->o.threads, work_case, &x, out.fp, &em);
     if (a->o.harmonics > 1 && trunc.flagged > 0)

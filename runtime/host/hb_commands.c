@@ -128,6 +128,7 @@ int ssi_hb_spec_row(ssi_hb_spec *s, const ssi_spec_row *r)
     int i;
 
     ssi_hb_point_start(&h, s->m, s->H, s->odd, r->omega, r->status);
+    h.tail = s->w.tail;
     if (r->status == SSI_SUCCESS) {
         for (i = 0; i < r->nz && i < SSI_NZ_MAX; i++)
             z[i] = (ssi_real)r->z[i];

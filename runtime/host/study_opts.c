@@ -32,7 +32,8 @@ void ssi_study_longopts(struct option *opts, int base)
         {"output", required_argument, NULL, SSI_STUDY_OPT_OUTPUT},
         {"allow-partial", no_argument, NULL, SSI_STUDY_OPT_PARTIAL},
         {"threads", required_argument, NULL, SSI_STUDY_OPT_THREADS},
-        {"window", required_argument, NULL, SSI_STUDY_OPT_WINDOW}};
+        {"window", required_argument, NULL, SSI_STUDY_OPT_WINDOW},
+        {"tail", no_argument, NULL, SSI_STUDY_OPT_TAIL}};
     int k;
 
     for (k = 0; k < SSI_STUDY_NOPT; k++) {
@@ -76,6 +77,9 @@ int ssi_study_opt(int k, const char *arg, ssi_study_opts *o)
     case SSI_STUDY_OPT_ODD:
         o->odd = 1;
         return 0;
+    case SSI_STUDY_OPT_TAIL:
+        o->tail = 1;
+        return 0;
     case SSI_STUDY_OPT_OUTPUT:
         if (arg[0] == '\0') {
             ssi_opt_error("--output: invalid value '': expected a file name or '-'");
@@ -98,7 +102,8 @@ int ssi_study_opt(int k, const char *arg, ssi_study_opts *o)
 
 int ssi_study_opts_check(const ssi_study_opts *o)
 {
-    if (ssi_hb_opt_check("study", o->harmonics, o->odd) != 0)
+    if (ssi_hb_opt_check("study", o->harmonics, o->odd) != 0 ||
+        (o->tail && ssi_hb_opt_tail(o->harmonics) != 0))
         return SSI_EXIT_USAGE;
     if (o->have_grid && o->what != SSI_STUDY_SPECTRUM) {
         ssi_opt_error("--grid: invalid value '%s': only with --what spectrum", o->grid_arg);

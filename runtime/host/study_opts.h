@@ -21,7 +21,7 @@ enum {
     SSI_STUDY_OPT_VARY, SSI_STUDY_OPT_WHAT, SSI_STUDY_OPT_GRID, SSI_STUDY_OPT_OMIN,
     SSI_STUDY_OPT_OMAX, SSI_STUDY_OPT_SHARD, SSI_STUDY_OPT_HARM, SSI_STUDY_OPT_ODD,
     SSI_STUDY_OPT_OUTPUT, SSI_STUDY_OPT_PARTIAL, SSI_STUDY_OPT_THREADS, SSI_STUDY_OPT_WINDOW,
-    SSI_STUDY_NOPT
+    SSI_STUDY_OPT_TAIL, SSI_STUDY_NOPT
 };
 
 typedef struct ssi_study_opts {
@@ -38,6 +38,7 @@ typedef struct ssi_study_opts {
     long threads, window;         /* 0: the defaults                         */
     long harmonics;               /* > 1: harmonic balance                   */
     int odd;
+    int tail;                     /* the slaved tail (docs/hb-tail.md)       */
 } ssi_study_opts;
 
 /* Defaults: peak over [SSI_SPEC_OMEGA_MIN, SSI_SPEC_OMEGA_MAX], stdout, KB. */
@@ -50,7 +51,7 @@ void ssi_study_longopts(struct option *opts, int base);
  * line naming option, value and range. */
 int ssi_study_opt(int k, const char *arg, ssi_study_opts *o);
 
-/* After all options: --odd needs --harmonics, --grid only with spectrum
+/* After all options: --odd and --tail need --harmonics, --grid only with spectrum
  * and not with an Omega range, omega-min < omega-max.  0, or
  * SSI_EXIT_USAGE after one line. */
 int ssi_study_opts_check(const ssi_study_opts *o);

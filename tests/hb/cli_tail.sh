@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # cli_tail.sh SSI: `--tail` (the slaved tail, ssi_hb_tail) end to end on
-# `ssi solve`, `ssi spectrum` (grid and continuation), `ssi peak` and `ssi
-# verify`: the tail column, the state it
+# `ssi solve`, `ssi spectrum` (grid and continuation), `ssi peak`, `ssi
+# study` and `ssi verify`: the tail column, the state it
 # reports against the order-(2H + 1) solve it approximates, the harmonic
 # content up to 2H + 1, an elastic point (the tail is exactly 0), and bad
 # input (exit 2, one line naming the option and the range, no output).
@@ -76,6 +76,18 @@ paste -d, <(echo "$pk" | tail -1) <(echo "$p7") <(echo "$p15") | awk -F, '{
     if ($8 != 0 || $9 != "ok" || !(dp > 1e-4) || dt > 0.2 * dp) exit 1 }' ||
     fail "peak --tail against H = 7 and 15: $(echo "$pk" | tail -1) / $p7 / $p15"
 
+# ssi study (declared and variant): a case's peak row is `ssi peak --tail`'s
+# at its inputs, and every spectrum row carries the tail column
+st=$("$ssi" study --model paper --vary chi=5,30 --harmonics 7 --tail --threads 2 2>/dev/null)
+ps=$("$ssi" peak --model paper --chi 5 --harmonics 7 --tail 2>/dev/null | tail -1)
+[ "$(echo "$st" | sed -n 2p | cut -d, -f3-)" = "$ps" ] || fail "study --tail case 0 against peak --tail: $st / $ps"
+sv=$("$ssi" study --vary chi=5,30 --harmonics 7 --tail 2>/dev/null | head -1)
+[ "$sv" = "case,chi,mu1,omega_mu1,mu2,omega_mu2,top_harmonic,top_peak,hb_failed,tail_unsettled,status" ] ||
+    fail "variant study --tail header: $sv"
+"$ssi" study --model paper --vary chi=5,30 --what spectrum --grid 0.4:1.2:3 --harmonics 7 --tail \
+    2>/dev/null | awk -F, 'NR == 1 && $NF != "tail" { exit 1 } NR > 1 && $NF != 15 { exit 1 }
+                          END { exit NR != 7 }' || fail "study spectrum --tail rows"
+
 # ssi verify (variant and declared paths): the hb_tail column, and the HB
 # error against the time history smaller with the tail (err_A2_hb at
 # Omega 0.5, chi 5: 4.9e-4 plain, 1.5e-4 with the tail)
@@ -102,6 +114,8 @@ expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" solve --model paper
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" spectrum --model paper --grid 0.5:1:3 --tail
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" verify --grid 0.5:1:2 --tail
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" peak --model paper --tail
+expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" study --vary chi=5,30 --tail
+expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" study --model paper --vary chi=5,30 --tail
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" verify --model paper --omega 1 --harmonics 63 --tail
 
 [ $nfail -eq 0 ] && echo "PASS cli_tail" || echo "cli_tail: $nfail failure(s)"
