@@ -480,7 +480,7 @@ static int verify_declared(const char *name, int argc, char **argv)
             ssi_verify_put_hb_tail(out.fp, &h);
         fprintf(out.fp, ",%d,%d,%s", r.cycles, jumped, status);
         if (hb)
-            ssi_verify_put_tail(out.fp, &h);
+            ssi_hb_csv_tail(out.fp, &h);
         fputc('\n', out.fp);
         if (ferror(out.fp))
             break;

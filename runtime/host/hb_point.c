@@ -324,11 +324,18 @@ void ssi_hb_csv_row(FILE *fp, const ssi_hb_point *r)
         fprintf(fp, ",%s%s%s", tr ? "truncation" : "", tr && un ? ";" : "",
                 un ? "tail_unsettled" : tr ? "" : "-");
     }
-    if (r->tail && ok)
-        fprintf(fp, ",%d", r->K);
-    else if (r->tail)
-        fputc(',', fp);
+    ssi_hb_csv_tail(fp, r);
     fputc('\n', fp);
+}
+
+void ssi_hb_csv_tail(FILE *fp, const ssi_hb_point *r)
+{
+    if (!r->tail)
+        return;
+    if (r->status == SSI_SUCCESS)
+        fprintf(fp, ",%d", r->K);
+    else
+        fputc(',', fp);
 }
 
 void ssi_hb_csv_harmonics(FILE *fp, const ssi_hb_point *r)

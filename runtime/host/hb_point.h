@@ -141,6 +141,11 @@ void ssi_hb_warn_truncation(const char *cmd, long n, long of, const char *unit);
 void ssi_hb_csv_header(FILE *fp, const ssi_dmodel *m, int tail);
 void ssi_hb_csv_row(FILE *fp, const ssi_hb_point *r);
 
+/* With the tail asked (r->tail): ",K", the order of r's state (2H + 1, or
+ * H where the tail did not settle), "," where r is unsolved; else nothing.
+ * The tail column of ssi_hb_csv_row and of `ssi verify`. */
+void ssi_hb_csv_tail(FILE *fp, const ssi_hb_point *r);
+
 /* The harmonic content: "dof,k,cos,sin,amplitude" per structure DOF and
  * active harmonic. */
 void ssi_hb_csv_harmonics(FILE *fp, const ssi_hb_point *r);

@@ -61,16 +61,6 @@ void ssi_verify_put_hb_tail(FILE *fp, const ssi_hb_point *r)
             ssi_status_name(r->status));
 }
 
-void ssi_verify_put_tail(FILE *fp, const ssi_hb_point *r)
-{
-    if (!r->tail)
-        return;
-    if (r->status == SSI_SUCCESS)
-        fprintf(fp, ",%d", r->K);
-    else
-        fputc(',', fp);
-}
-
 void ssi_verify_header(FILE *fp, int H, int tail)
 {
     if (H > 1)
@@ -200,7 +190,7 @@ long ssi_verify_rows(FILE *fp, const char *key, const ssi_verify_case *v, const 
             ssi_verify_put_hb_tail(fp, &h);
         fprintf(fp, ",%d,%d,%s", r.cycles, jumped, status);
         if (hb)
-            ssi_verify_put_tail(fp, &h);
+            ssi_hb_csv_tail(fp, &h);
         fputc('\n', fp);
         if (ferror(fp))
             break;

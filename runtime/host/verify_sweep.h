@@ -42,7 +42,7 @@ typedef struct ssi_verify_case {
 } ssi_verify_case;
 
 /* The columns of the rows (H > 1: with the _hb columns; tail: and a last
- * column hb_tail, ssi_verify_put_tail's). */
+ * column hb_tail, ssi_hb_csv_tail's). */
 void ssi_verify_header(FILE *fp, int H, int tail);
 
 /* The rows of v over grid g, each after the text key ("" for none).
@@ -64,8 +64,5 @@ int ssi_verify_hb(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p, int H,
                   double omega, int kb_st, const ssi_real *z, ssi_hb_point *r);
 /* ",top_harmonic,hb_stable,hb_status" of r. */
 void ssi_verify_put_hb_tail(FILE *fp, const ssi_hb_point *r);
-/* With the tail asked (r->tail): ",K", the order of r's state (2H + 1, or
- * H where the tail did not settle), "," where r is unsolved; else nothing. */
-void ssi_verify_put_tail(FILE *fp, const ssi_hb_point *r);
 
 #endif
