@@ -19,6 +19,14 @@
 #include "ssi_hb.h"
 
 #define NCM SSI_HB_NC(SSI_HB_H_MAX)
+/* Two computations of one element force F (of deformation c, |c|_1 = nc1)
+ * that locate its events apart agree to this (rounding of the event
+ * times, several hundred operations deep). */
+#ifdef SSI_SINGLE
+#define FZ_F_TOL(nc1) (2048.0 * (double)FLT_EPSILON * (nc1))
+#else
+#define FZ_F_TOL(nc1) (1e6 * DBL_EPSILON * (nc1))
+#endif
 
 /* The order: small most of the time (fast runs), any up to the maximum. */
 static int fz_order(fz_reader *r, int hmax)
@@ -89,11 +97,7 @@ static void fuzz_element(fz_reader *r)
         if (ssi_hb_bilinear(2 * H + 1, c2, alpha, F2, NULL, NULL, &ws3) == SSI_SUCCESS) {
             for (i = 0; i < n; i++)
                 e = fmax(e, fabs((double)F[i] - (double)F2[i]));
-#ifdef SSI_SINGLE
-            CHECK(e <= 2048.0 * (double)FLT_EPSILON * nc1, "element: F depends on the sampling grid");
-#else
-            CHECK(e <= 1e6 * DBL_EPSILON * nc1, "element: F depends on the sampling grid");
-#endif
+            CHECK(e <= FZ_F_TOL(nc1), "element: F depends on the sampling grid");
             /* and raised from the order-H call's pieces to 2H + 1: the same
              * F at every harmonic, without the event search */
             if (ssi_hb_bilinear_keep(&ws, &kp)) {
@@ -104,11 +108,7 @@ static void fuzz_element(fz_reader *r)
                 CHECK(rc == SSI_SUCCESS || rc == SSI_ENONFINITE, "element: raise refused its own call");
                 for (i = 0, e = 0.0; rc == SSI_SUCCESS && i < SSI_HB_NC(2 * H + 1); i++)
                     e = fmax(e, fabs((double)F3[i] - (double)F2[i]));
-#ifdef SSI_SINGLE
-                CHECK(e <= 2048.0 * (double)FLT_EPSILON * nc1, "element: raised F differs");
-#else
-                CHECK(e <= 1e6 * DBL_EPSILON * nc1, "element: raised F differs");
-#endif
+                CHECK(e <= FZ_F_TOL(nc1), "element: raised F differs");
                 CHECK(rc != SSI_SUCCESS || (yf >= SSI_C(0.0) && yf <= SSI_C(1.0) + 1e-6),
                       "element: raised yield fraction outside [0, 1]");
             }
