@@ -146,8 +146,10 @@ static void fuzz_element(fz_reader *r)
 
 /* The slaved tail of a solution X of s (ssi_hb_tail) to the host's order:
  * documented statuses; success with a finite Y whose tail settled (its
- * last step at most SSI_HB_TAIL_DROP of its first, or no tail at all). */
-static void fuzz_tail(ssi_hb *s, ssi_real omega, const ssi_real *X)
+ * last step at most SSI_HB_TAIL_DROP of its first, or no tail at all);
+ * where it did not, ssi_hb_tail_solve's Newton solve at K to ftol:
+ * documented statuses, success only with a finite Y. */
+static void fuzz_tail(ssi_hb *s, ssi_real omega, const ssi_real *X, ssi_real ftol)
 {
     static ssi_real tbuf[BUFLEN], Y[SSI_HB_NS_MAX * SSI_HB_NC(SSI_HB_H_MAX)];
     const int K = SSI_HB_TAIL_K(s->H);
@@ -161,8 +163,16 @@ static void fuzz_tail(ssi_hb *s, ssi_real omega, const ssi_real *X)
     CHECK(rc == SSI_SUCCESS || rc == SSI_ENONFINITE || rc == SSI_ESINGULAR ||
               rc == SSI_EMAXITER,
           "tail: a documented status");
-    if (rc != SSI_SUCCESS)
+    if (rc != SSI_SUCCESS) {
+        /* the host's path: the order-K equations by Newton from X */
+        rc = ssi_hb_tail_solve(s, &t, omega, X, Y, ftol, 30);
+        CHECK(rc == SSI_SUCCESS || rc == SSI_ENONFINITE || rc == SSI_ESINGULAR ||
+                  rc == SSI_EMAXITER || rc == SSI_ENOPROG,
+              "tail by Newton: a documented status");
+        CHECK(rc != SSI_SUCCESS || (t.tail_newton && all_finite(s->m->ns * t.nc, Y)),
+              "tail by Newton: success without a finite Y");
         return;
+    }
     CHECK(all_finite(s->m->ns * t.nc, Y), "tail: success with a non-finite Y");
     CHECK(t.iters >= 1 && t.iters <= SSI_HB_TAIL_ROUNDS &&
               (t.iters == 1 || t.tail_ratio <= SSI_HB_TAIL_DROP),
@@ -273,7 +283,7 @@ static void fuzz_model(fz_reader *r)
     ssi_hb_unknowns(&s, X, x);
     fz_levels(s.n, R, J, x, &rmax, &lvl);
     CHECK(rmax <= (double)ftol || rmax <= lvl, "model: solve success above ftol and rounding");
-    fuzz_tail(&s, omega, X);
+    fuzz_tail(&s, omega, X, ftol);
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)

@@ -407,14 +407,16 @@ static void check_gauge_pin(const ssi_dmodel *m, double *in, double w, const cha
 /* The slaved tail (ssi_hb_tail) of an order-7 solution against the order-15
  * solution it approximates: over all harmonics and over the solved ones
  * 0..7 the tail must bring the state 50 times closer (measured: at least
- * 98 times over every model at defaults and random inputs; 40 times when
- * the blocks leave out the elements' mean tangent); where the elements
- * add no harmonics (elastic) Y is the order-15 solution. */
+ * 65 times over every model at defaults and random inputs; 27 times with
+ * the rounds stopped at a drop of 0.05 instead of SSI_HB_TAIL_DROP, 40
+ * times when the blocks leave out the elements' mean tangent); where the
+ * elements add no harmonics (elastic) Y is the order-15 solution.  Where
+ * the rounds settle, ssi_hb_tail_solve must be ssi_hb_tail bit for bit. */
 #define TAIL_GAIN 0.02
 static ssi_real tbuf_[SSI_HB_BUF_LEN(NS, SSI_HB_NE_MAX, SSI_DM_NSIGMA_MAX, 15)];
 static void check_tail(const ssi_dmodel *m, const double *in, double w, const char *where)
 {
-    ssi_real p[SSI_DM_NP_MAX], z[2 * NS], X[NMAX], XK[NMAX], Y[NMAX];
+    ssi_real p[SSI_DM_NP_MAX], z[2 * NS], X[NMAX], XK[NMAX], Y[NMAX], Y2[NMAX];
     ssi_hb s, t;
     char at[256];
     int bad, j, mm, st;
@@ -440,6 +442,12 @@ static void check_tail(const ssi_dmodel *m, const double *in, double w, const ch
         fprintf(stderr, "FAIL %s (%s): %s\n", m->base.name, at, ssi_status_name(st));
         return;
     }
+    /* where the rounds settle, the host's ssi_hb_tail_solve is ssi_hb_tail */
+    if (ssi_hb_tail_solve(&s, &t, w, X, Y2, 1e-12, 60) != SSI_SUCCESS || t.tail_newton ||
+        memcmp(Y, Y2, sizeof(ssi_real) * (size_t)(m->ns * t.nc)) != 0) {
+        failures++;
+        fprintf(stderr, "FAIL %s (%s): ssi_hb_tail_solve is not ssi_hb_tail\n", m->base.name, at);
+    }
     for (j = 0; j < m->ns; j++)
         for (mm = 0; mm < t.nc; mm++) {
             const double x = mm < s.nc ? X[j * s.nc + mm] : 0.0, xk = XK[j * t.nc + mm];
@@ -458,6 +466,52 @@ static void check_tail(const ssi_dmodel *m, const double *in, double w, const ch
     }
     record(7, et, TAIL_GAIN * eh, m->base.name, at);
     record(7, etl, TAIL_GAIN * ehl, m->base.name, at);
+}
+
+/* Where a tail harmonic k Omega lies near a mode the rounds need not
+ * settle: the first such Omega on 0.05:0.01:0.3 (order 7, tail 15, at
+ * inputs in) has ssi_hb_tail fail, and ssi_hb_tail_solve must return the
+ * order-15 solution by Newton (tail_newton), equal to the one solved from
+ * KB through the coarse start to 1e-9 of the KB state (both to max|R| <=
+ * 1e-12).  Returns whether such an Omega was found. */
+static int check_tail_newton(const ssi_dmodel *m, const double *in, const char *where)
+{
+    ssi_real p[SSI_DM_NP_MAX], z[2 * NS], X[NMAX], XK[NMAX], Y[NMAX];
+    ssi_hb s, t;
+    char at[256];
+    int bad, i, k, st;
+    double w, zs, e = 0.0;
+
+    if (ssi_dm_constants(m, in, p, &bad) != SSI_SUCCESS)
+        return 0;
+    for (k = 0; k <= 25; k++) {
+        w = 0.05 + 0.01 * k;
+        if (!kb(m, p, w, z))
+            continue;
+        ssi_hb_init(&s, m, p, 7, 0, buf, buflen);
+        ssi_hb_init(&t, m, p, 15, 0, tbuf_, (long)(sizeof tbuf_ / sizeof *tbuf_));
+        ssi_hb_from_kb(&s, z, X);
+        if (ssi_hb_solve(&s, w, X, 1e-12, 60) != SSI_SUCCESS ||
+            ssi_hb_tail(&s, &t, w, X, Y) == SSI_SUCCESS)
+            continue;
+        snprintf(at, sizeof at, "%s, omega %g, tail 7 -> 15 by Newton", where, w);
+        st = ssi_hb_tail_solve(&s, &t, w, X, Y, 1e-12, 60);
+        if (st != SSI_SUCCESS || !t.tail_newton || !(t.rnorm <= 1e-12)) {
+            failures++;
+            fprintf(stderr, "FAIL %s (%s): %s, tail_newton %d\n", m->base.name, at,
+                    ssi_status_name(st), t.tail_newton);
+            return 1;
+        }
+        ssi_hb_init(&t, m, p, 15, 0, tbuf_, (long)(sizeof tbuf_ / sizeof *tbuf_));
+        if (ssi_hb_solve_kb(&t, w, z, XK, 1e-12, 60) != SSI_SUCCESS)
+            return 0;
+        zs = maxabs(2 * m->ns, z);
+        for (i = 0; i < m->ns * t.nc; i++)
+            e = fmax(e, fabs(Y[i] - XK[i]) / zs);
+        record(7, e, 1e-9, m->base.name, at);
+        return 1;
+    }
+    return 0;
 }
 
 /* Half-wave symmetry: the full set's even harmonics vanish and its odd ones
@@ -650,7 +704,7 @@ static void check_bad(void)
 
 int main(void)
 {
-    int k, c, i;
+    int k, c, i, tail_newton = 0;
 
     buflen = SSI_HB_BUF_LEN((long)NS, (long)SSI_HB_NE_MAX, (long)SSI_DM_NSIGMA_MAX,
                             (long)SSI_HB_H_MAX);
@@ -683,10 +737,21 @@ int main(void)
             check_tail(m, in, tu_uniform(&rng_, 0.4, 2.2), where);
         }
         ssi_dm_defaults(m, in);
+        tail_newton += check_tail_newton(m, in, "defaults");
+        fs_random_inputs(&rng_, m, in);
+        tail_newton += check_tail_newton(m, in, "random");
+        ssi_dm_defaults(m, in);
         check_gauge_pin(m, in, 0.9, "defaults");
         fs_random_inputs(&rng_, m, in);
         check_gauge_pin(m, in, 1.3, "random");
     }
+    /* the Newton path of ssi_hb_tail_solve was taken somewhere */
+    if (tail_newton == 0) {
+        failures++;
+        fprintf(stderr, "FAIL no model's tail rounds failed on Omega 0.05..0.3\n");
+    }
+    printf("  tail by Newton (rounds unsettled): %d of %d input sets\n", tail_newton,
+           2 * ssi_dmodel_count);
     check_gauge();
     check_bad();
     test_lu_factor();

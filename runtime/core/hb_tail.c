@@ -22,6 +22,7 @@
  * steps converge slowly or not at all: the rounds stop when the tail's
  * step has fallen to SSI_HB_TAIL_DROP of its first, or fail after
  * SSI_HB_TAIL_ROUNDS; their fixed point is the order-K solution.
+ * ssi_hb_tail_solve then solves the order-K equations by Newton from X.
  */
 #include "ssi_hb.h"
 #include "hb_internal.h"
@@ -104,6 +105,7 @@ int ssi_hb_tail(ssi_hb *s, ssi_hb *t, ssi_real omega, const ssi_real *X, ssi_rea
     nk = t->nc;
     t->iters = 0;
     t->tail_ratio = SSI_C(0.0);
+    t->tail_newton = 0;
     for (j = 0; j < ns; j++)
         for (mm = 0; mm < nk; mm++)
             Y[(ptrdiff_t)j * nk + mm] = mm < nl ? X[(ptrdiff_t)j * nl + mm] : SSI_C(0.0);
@@ -156,4 +158,24 @@ int ssi_hb_tail(ssi_hb *s, ssi_hb *t, ssi_real omega, const ssi_real *X, ssi_rea
             return SSI_SUCCESS;
     }
     return SSI_EMAXITER;
+}
+
+int ssi_hb_tail_solve(ssi_hb *s, ssi_hb *t, ssi_real omega, const ssi_real *X, ssi_real *Y,
+                      ssi_real ftol, int max_iter)
+{
+    int j, mm, st, nl, nk;
+
+    st = ssi_hb_tail(s, t, omega, X, Y);
+    if (st == SSI_SUCCESS || st == SSI_EBADPARAM)
+        return st;
+    /* near a mode: the order-K equations themselves, from X (its harmonics
+     * <= H at their order-H values, the tail 0) */
+    nl = s->nc;
+    nk = t->nc;
+    for (j = 0; j < s->m->ns; j++)
+        for (mm = 0; mm < nk; mm++)
+            Y[(ptrdiff_t)j * nk + mm] = mm < nl ? X[(ptrdiff_t)j * nl + mm] : SSI_C(0.0);
+    st = ssi_hb_solve(t, omega, Y, ftol, max_iter);
+    t->tail_newton = 1;
+    return st;
 }

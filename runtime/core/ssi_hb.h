@@ -97,6 +97,7 @@ typedef struct ssi_hb {
     ssi_real rnorm;        /* max |R| at the last solve's end               */
     ssi_real tail_ratio;   /* ssi_hb_tail (on its t): the tail's last step
                               against its first, max |dX| each            */
+    int tail_newton;       /* ssi_hb_tail_solve (on its t): Y is Newton's   */
 } ssi_hb;
 
 /* Reals the buffer of ssi_hb_init needs. */
@@ -187,8 +188,17 @@ int ssi_hb_solve_kb(ssi_hb *s, ssi_real omega, const ssi_real *z, ssi_real *X,
  * SSI_EMAXITER, and Y is not to be used.  t->iters gets the rounds,
  * t->tail_ratio the last drop. */
 #define SSI_HB_TAIL_ROUNDS 8
-#define SSI_HB_TAIL_DROP SSI_C(0.05)
+#define SSI_HB_TAIL_DROP SSI_C(0.01)
 int ssi_hb_tail(ssi_hb *s, ssi_hb *t, ssi_real omega, const ssi_real *X, ssi_real *Y);
+
+/* The tail as the host takes it: ssi_hb_tail, and where its rounds do not
+ * settle (or fail), the order-K equations solved on t by ssi_hb_solve
+ * (ftol, max_iter) from X with its tail at 0, so that Y is the order-K
+ * solution either way; t->tail_newton says which (1: Newton, t->iters its
+ * steps).  SSI_EBADPARAM as ssi_hb_tail; else SSI_SUCCESS or the Newton
+ * solve's status. */
+int ssi_hb_tail_solve(ssi_hb *s, ssi_hb *t, ssi_real omega, const ssi_real *X, ssi_real *Y,
+                      ssi_real ftol, int max_iter);
 
 /* Relative size of the top harmonic: max_j |X_j,top| / max_j |X_j,1|,
  * top = the highest active harmonic (0 for H = 1). */

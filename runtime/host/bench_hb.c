@@ -75,8 +75,8 @@ static void spread(ssi_bench_hb_row *row, double *times, int repeats)
 
 /* HB at order H (odd: odd only) from the KB solution z at omega into X,
  * as ssi solve --harmonics starts it (ssi_hb_solve_kb); with K > 0 its
- * slaved tail to order K (ssi_hb_tail, on tbuf), s then bound to K
- * (unless the tail does not settle). */
+ * slaved tail to order K (ssi_hb_tail_solve, on tbuf), s then bound to K
+ * (unless that fails). */
 static int hb_point(ssi_hb *s, const ssi_bench_hb_model *bm, ssi_real *buf, ssi_real *tbuf,
                     long len, int H, int odd, int K, double omega, const double *z,
                     ssi_real *X)
@@ -92,10 +92,10 @@ static int hb_point(ssi_hb *s, const ssi_bench_hb_model *bm, ssi_real *buf, ssi_
     st = ssi_hb_solve_kb(s, (ssi_real)omega, zk, X, BHB_FTOL, BHB_MAX_ITER);
     if (st != SSI_SUCCESS || K == 0)
         return st;
-    /* as ssi solve --tail: where the tail does not settle, the order-H
-     * solution stands */
+    /* as ssi solve --tail: where neither the rounds nor the order-K Newton
+     * solve settle, the order-H solution stands */
     if (ssi_hb_init(&t, bm->dm, bm->dp, K, odd, tbuf, len) != SSI_SUCCESS ||
-        ssi_hb_tail(s, &t, (ssi_real)omega, X, Y) != SSI_SUCCESS)
+        ssi_hb_tail_solve(s, &t, (ssi_real)omega, X, Y, BHB_FTOL, BHB_MAX_ITER) != SSI_SUCCESS)
         return SSI_SUCCESS;
     t.iters = s->iters;
     *s = t;

@@ -79,10 +79,13 @@ void ssi_hb_point_tail(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r)
     ssi_hb t;
 
     if (ssi_hb_init(&t, m, p, K, r->odd, w->tbuf, w->len) != SSI_SUCCESS ||
-        ssi_hb_tail(&w->s, &t, (ssi_real)r->omega, r->X, Y) != SSI_SUCCESS)
+        ssi_hb_tail_solve(&w->s, &t, (ssi_real)r->omega, r->X, Y, SSI_HB_FTOL,
+                          SSI_HB_MAX_ITER) != SSI_SUCCESS)
         return;
-    t.rnorm = w->s.rnorm;
-    t.ngauge = w->s.ngauge;
+    if (!t.tail_newton) {
+        t.rnorm = w->s.rnorm;
+        t.ngauge = w->s.ngauge;
+    }
     w->s = t;
     memcpy(r->X, Y, sizeof(ssi_real) * (size_t)(m->ns * SSI_HB_NC(K)));
     r->K = K;

@@ -25,7 +25,7 @@ typedef struct ssi_hb_point {
     int H, odd;
     int tail;                   /* the slaved tail was asked for (--tail)    */
     int K;                      /* the order of X's layout: H, or 2H + 1 where
-                                   the tail was applied (ssi_hb_tail)        */
+                                   the tail was applied (ssi_hb_tail_solve)  */
     double omega;
     int status;                 /* ssi_status of the solve                  */
     int iters;                  /* Newton iterations at the final order     */
@@ -69,18 +69,19 @@ void ssi_hb_point_start(ssi_hb_point *r, const ssi_dmodel *m, int H, int odd, do
 /* Solve at omega from the KB solution z_kb (ssi_solve_continuation) with H
  * harmonics (odd: odd ones only).  With w->tail and 1 < H < SSI_HB_H_MAX
  * the solution then takes its slaved tail to K = SSI_HB_TAIL_K(H)
- * (ssi_hb_tail; docs/hb-tail.md): r->X has
- * order K, and w->s is bound to K for the outputs.  Where the tail does not
- * settle, the order-H solution stands (r->K = H) and the warning column
- * says so.  Returns r->status. */
+ * (ssi_hb_tail_solve; docs/hb-tail.md): r->X has order K, and w->s is
+ * bound to K for the outputs.  Where neither the tail's rounds nor the
+ * order-K Newton solve after them settle, the order-H solution stands
+ * (r->K = H) and the warning column says so.  Returns r->status. */
 int ssi_hb_point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
                        double omega, const ssi_real *z_kb, int H, int odd,
                        ssi_hb_point *r);
 
 /* The slaved tail of r's order-H solution X, solved by w->s at r->omega
  * (constants p), into r->X at order K = SSI_HB_TAIL_K(r->H) with w->s
- * re-bound to K (r->K = K); where it does not settle, r and w->s's order
- * stay as they were (r->K = H). */
+ * re-bound to K (r->K = K): ssi_hb_tail_solve, whose Newton solve where
+ * the rounds do not settle leaves w->s's rnorm and gauge its own.  Where
+ * that fails too, r and w->s's order stay as they were (r->K = H). */
 void ssi_hb_point_tail(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r);
 
 /* The same without the Floquet verdict (stable = -1, rho = NAN): the

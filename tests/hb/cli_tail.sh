@@ -101,13 +101,17 @@ for sel in "--grid 0.5:0.5:1" "--model paper --omega 0.5"; do
         fail "verify $sel --tail: $(echo "$v" | tail -1) / $(echo "$w" | tail -1)"
 done
 
-# near a mode (H Omega below the first, 1): the tail does not settle, the
-# order-H row stands with the warning and tail = H, and stderr says so
+# near a mode (k Omega on the first, 1, for a tail harmonic k): the rounds
+# do not settle and the order-31 equations are solved by Newton instead;
+# the row is `--harmonics 31`'s (to 1e-9 on A1.., mu1..), tail 31, no
+# warning
 u=$("$ssi" solve --model paper --omega 0.05 --harmonics 15 --tail 2>"$tmp/e" | tail -1)
-p=$("$ssi" solve --model paper --omega 0.05 --harmonics 15 2>/dev/null | tail -1)
-[ "$u" = "$p;tail_unsettled,15" ] || fail "unsettled tail: $u / $p"
-grep -q "warning: at 1 of 1 points the slaved tail did not settle" "$tmp/e" ||
-    fail "unsettled tail warning: $(cat "$tmp/e")"
+p=$("$ssi" solve --model paper --omega 0.05 --harmonics 31 2>/dev/null | tail -1)
+paste -d'|' <(echo "$u") <(echo "$p") | awk -F'|' '{ nu = split($1, a, ","); split($2, b, ",")
+    if (a[nu] != 31 || a[nu - 1] != "-" || a[13] != "ok") exit 1
+    for (i = 2; i <= 9; i++) { d = a[i] - b[i]; if (d < 0) d = -d; s = b[i] < 0 ? -b[i] : b[i]
+        if (d > 1e-9 * (s > 1 ? s : 1)) exit 1 } }' || fail "tail by Newton: $u / $p"
+[ ! -s "$tmp/e" ] || fail "tail by Newton printed: $(cat "$tmp/e")"
 
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" solve --model paper --omega 1 --tail
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" solve --model paper --omega 1 --harmonics 63 --tail

@@ -4,10 +4,12 @@
 # box (as sweep_random.sh draws them) per order H = 7, 15, on the grid
 # Omega = 0.05:2.4:48: each tailed row is compared with the plain order-H
 # row and the order-(2H + 1) solve (A1.., mu1.. columns, relative to the
-# order-K value).  Every row must be ok; a tailed row farther from the
-# order-K solution than the order-H row is counted and printed, as are
-# the rows whose tail did not settle.  Fails when more than 0.1 % of the
-# tailed rows are farther.  Opt-in (ctest -L long): about 30 s.
+# order-K value).  Every row must be ok and tailed (tail = K: where the
+# rounds do not settle, ssi_hb_tail_solve's Newton solve at K); a tailed
+# row farther from the order-K solution than the order-H row is counted
+# and printed.  Fails on any row not tailed or farther (measured: none of
+# 11,520; with the rounds stopped at a drop of 0.05 and no Newton solve,
+# 359 not tailed and 5 farther).  Opt-in (ctest -L long): about 30 s.
 set -uo pipefail
 ssi=${1:?usage: $0 SSI [N]}; n=${2:-20}
 draw() { awk -v a="$1" -v b="$2" -v s="$3" 'BEGIN { h = 0; for (i = 1; i <= length(s); i++) h = (h * 31 + index("0123456789abcdefghijklmnopqrstuvwxyz-=", substr(s, i, 1))) % 2147483647
@@ -43,5 +45,5 @@ for m in $models; do
     done
   done
 done
-echo "tailed rows $tot, farther from order 2H+1 than order H: $worse, unsettled: $unset_, not ok: $bad"
-[ "$bad" -eq 0 ] && [ "$tot" -gt 0 ] && [ $((1000 * worse)) -le "$tot" ]
+echo "tailed rows $tot, farther from order 2H+1 than order H: $worse, not tailed: $unset_, not ok: $bad"
+[ "$bad" -eq 0 ] && [ "$tot" -gt 0 ] && [ "$worse" -eq 0 ] && [ "$unset_" -eq 0 ]
