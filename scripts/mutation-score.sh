@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# mutation-score.sh: applies eighteen one-token mutations to runtime/core,
-# generated/, the model files and one host output, one at a time, and
+# mutation-score.sh: applies the 22 one-token mutations listed below to
+# runtime/core, generated/, the model files and one host output, one at a
+# time, and
 # checks that the test suite kills each one (some test fails, or the build
 # does).  Prints one line per mutation and the score; exits 1 when a
 # mutation survives (every one is expected to be killed:
@@ -79,8 +80,9 @@ mutations=(
   "runtime/core/hb.c|s/J\[(a \* na) \* n + b \* na\] += s->gmu \* v\[a\] \* v\[b\];/J[(a * na) * n + b * na] += s->gmu * v[a] * v[a];/|the gauge term of the pinned Jacobian (harmonic balance)|hb_models|test_hb"
   "runtime/core/hb.c|s/dRdw\[r\] = (ssi_real)k \* dv;/dRdw[r] = dv;/|the factor k of dR/dOmega at harmonic k (harmonic balance)|hb_models|test_hb"
   "runtime/core/hb_bilinear.c|s/        F\[0\] -= (SSI_C(1.0) - alpha) \* kp->seg_val\[0\];/        F[0] += (SSI_C(1.0) - alpha) * kp->seg_val[0];/|an elastic element's offset in the force raised from kept pieces (harmonic balance)|hb_bilinear|test_hb_bilinear"
-  "runtime/core/hb_tail.c|s/kbar\[e\] = SSI_C(1.0) - (SSI_C(1.0) - t->lawp\[e\]) \* t->info\[e\].yield_frac;/kbar[e] = SSI_C(1.0);/|the elements' mean tangent in the slaved tail's blocks (harmonic balance)|hb_models|test_hb"
   "runtime/core/hb_tail.c|s/            ssi_hb_axpy(s, s->Xt, SSI_C(1.0), s->dx, s->Xt);/            ssi_hb_axpy(s, s->Xt, SSI_C(0.0), s->dx, s->Xt);/|the slaved tail's correction of the solved harmonics (harmonic balance)|hb_models|test_hb"
+  "runtime/core/hb_tail.c|s/    st = ssi_hb_solve(t, omega, Y, ftol, max_iter);/    st = ssi_hb_solve(t, omega, Y, ftol, max_iter \/ 64);/|the order-K Newton solve where the slaved tail's rounds do not settle (harmonic balance)|hb_models|test_hb"
+  "runtime/core/ssi_hb.h|s/#define SSI_HB_TAIL_DROP SSI_C(0.01)/#define SSI_HB_TAIL_DROP SSI_C(0.05)/|the slaved tail's stopping drop (harmonic balance)|hb_models|test_hb"
   "runtime/host/hb_point.c|s/        r->mean\[e\] = c\[0\];/        r->mean[e] = c[1];/|an element's mean read from its first harmonic (ssi solve --harmonics)|hb_cli|ssi"
 )
 

@@ -408,8 +408,9 @@ static void check_gauge_pin(const ssi_dmodel *m, double *in, double w, const cha
  * solution it approximates: over all harmonics and over the solved ones
  * 0..7 the tail must bring the state 50 times closer (measured: at least
  * 65 times over every model at defaults and random inputs; 27 times with
- * the rounds stopped at a drop of 0.05 instead of SSI_HB_TAIL_DROP, 40
- * times when the blocks leave out the elements' mean tangent); where the
+ * the rounds stopped at a drop of 0.05 instead of SSI_HB_TAIL_DROP; the
+ * blocks' mean tangent changes only how many rounds reach the fixed
+ * point, 31 over these points with it and 37 without); where the
  * elements add no harmonics (elastic) Y is the order-15 solution.  Where
  * the rounds settle, ssi_hb_tail_solve must be ssi_hb_tail bit for bit. */
 #define TAIL_GAIN 0.02

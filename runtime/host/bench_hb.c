@@ -28,8 +28,8 @@ const char *const ssi_bench_hb_help[BHB_COUNT] = {
     "odd harmonics 1..15 only (--odd)",
     "odd harmonics 1..31 only (--odd)",
     "harmonic balance, harmonics 0..47 (2e-4 in every documented case)",
-    "harmonics 0..15 and the slaved tail to 31 (ssi_hb_tail)",
-    "harmonics 0..31 and the slaved tail to 63 (ssi_hb_tail)",
+    "harmonics 0..15 and the slaved tail to 31 (ssi_hb_tail_solve)",
+    "harmonics 0..31 and the slaved tail to 63 (ssi_hb_tail_solve)",
     "ssi's integrator to steady state (ssi verify)"};
 
 static const int bhb_order[BHB_NHB] = {7, 15, 31, 15, 31, 47, 15, 31};

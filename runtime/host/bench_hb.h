@@ -6,9 +6,10 @@
  * ssi-hb-31-odd with the odd ones only (the building's response is
  * half-wave symmetric), ssi-hb-47 at the order that meets issue 11's
  * 2e-4 in every documented case, ssi-hb-15-tail and ssi-hb-31-tail with
- * the slaved tail to order 2H + 1 (ssi_hb_tail); time-history is ssi's own integrator to steady
- * state (ssi verify's per-point cost) on a smaller subsample.  Also the
- * analytic HB Jacobian against forward differences of the same residual.
+ * the slaved tail to order 2H + 1 (ssi_hb_tail_solve); time-history is
+ * ssi's own integrator to steady state (ssi verify's per-point cost) on a
+ * smaller subsample.  Also the analytic HB Jacobian against forward
+ * differences of the same residual.
  */
 #ifndef SSI_BENCH_HB_H
 #define SSI_BENCH_HB_H

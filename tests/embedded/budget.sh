@@ -92,7 +92,7 @@ cis=$(find "$bin/CMakeFiles/ssi_core_$t.dir" -name '*.ci' | sort | while read -r
     if [[ $b == ssi_dm_* && " $solvable " != *" $b "* ]]; then continue; fi
     echo "$f"
 done)
-out=$(awk -v lib="$libs" -v roots='ssi_newton_solve ssi_cont_step ssi_cont_init ssi_constants ssi_linear_guess ssi_hb_bilinear ssi_hb_solve ssi_hb_tail' \
+out=$(awk -v lib="$libs" -v roots='ssi_newton_solve ssi_cont_step ssi_cont_init ssi_constants ssi_linear_guess ssi_hb_bilinear ssi_hb_solve ssi_hb_tail ssi_hb_tail_solve' \
     -v indirect='^ssi_(gen|dm)_[a-z0-9_]+_(residual|residual_sg|sigma|coef|kinematics|law_args)$' \
     -f "$here/stack_usage.awk" $cis) || fail=1
 echo "$out"

@@ -48,10 +48,11 @@ awk -F, 'NR == 1 && $NF != "tail" { exit 1 } NR > 1 && $NF != 15 { exit 1 }
 
 # the continuation (spectrum without --grid): every row carries the tail,
 # and its first row (Omega = 0.5) is `ssi solve --tail` there: A1..A4,
-# mu1, mu2 to 1e-5 (the same order-7 solution to 1e-8, but the tail's
+# mu1, mu2 to 1e-7 (the same order-7 solution to 1e-8, but the tail's
 # chord step runs on J at the point there and on the Newton solve's last
-# factors in solve: measured 8e-7 apart, where the tail itself is 3e-5 to
-# 2e-4 from the order-15 solution)
+# factors in solve: measured 1.1e-8 apart, 8e-7 with the rounds stopped
+# at a drop of 0.05, where the tail itself is 3e-5 to 2e-4 from the
+# order-15 solution)
 "$ssi" spectrum --model paper "${pt[@]}" --omega-min 0.5 --omega-max 1.2 --harmonics 7 --tail \
     >"$tmp/c.csv" 2>/dev/null || fail "continuation --tail exit $?"
 awk -F, 'NR == 1 && $(NF - 2) != "tail" { exit 1 } NR > 1 && $(NF - 2) != 15 { exit 1 }
@@ -60,7 +61,7 @@ c1=$(sed -n 2p "$tmp/c.csv")
 s1=$("$ssi" solve --model paper --omega 0.5 "${pt[@]}" --harmonics 7 --tail 2>/dev/null | tail -1)
 paste -d, <(echo "$c1") <(echo "$s1") | awk -F, '{ split("2 4 6 7 8 9", c, " ")
     for (i in c) { j = c[i]; d = $j - $(j + 23); if (d < 0) d = -d
-        if (d > 1e-5 * (1 + ($j < 0 ? -$j : $j))) exit 1 } }' ||
+        if (d > 1e-7 * (1 + ($j < 0 ? -$j : $j))) exit 1 } }' ||
     fail "continuation's first tailed row against solve --tail: $c1 / $s1"
 
 # ssi peak: the true peaks of the tailed orbits (H = 7 to 15) against
