@@ -82,7 +82,11 @@ void ssi_hb_point_tail(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r)
         ssi_hb_tail_solve(&w->s, &t, (ssi_real)r->omega, r->X, Y, SSI_HB_FTOL,
                           SSI_HB_MAX_ITER) != SSI_SUCCESS)
         return;
-    if (!t.tail_newton) {
+    if (t.tail_newton) {
+        /* the order-K equations were solved: their residual and gauge */
+        r->rnorm = t.rnorm;
+        r->ngauge = t.ngauge;
+    } else {
         t.rnorm = w->s.rnorm;
         t.ngauge = w->s.ngauge;
     }

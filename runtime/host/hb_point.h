@@ -80,7 +80,7 @@ int ssi_hb_point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
 /* The slaved tail of r's order-H solution X, solved by w->s at r->omega
  * (constants p), into r->X at order K = SSI_HB_TAIL_K(r->H) with w->s
  * re-bound to K (r->K = K): ssi_hb_tail_solve, whose Newton solve where
- * the rounds do not settle leaves w->s's rnorm and gauge its own.  Where
+ * the rounds do not settle gives r and w->s its residual and gauge.  Where
  * that fails too, r and w->s's order stay as they were (r->K = H). */
 void ssi_hb_point_tail(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r);
 
