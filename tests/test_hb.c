@@ -411,8 +411,10 @@ static void check_gauge_pin(const ssi_dmodel *m, double *in, double w, const cha
  * the rounds stopped at a drop of 0.05 instead of SSI_HB_TAIL_DROP; the
  * blocks' mean tangent changes only how many rounds reach the fixed
  * point, 31 over these points with it and 37 without); where the
- * elements add no harmonics (elastic) Y is the order-15 solution.  Where
- * the rounds settle, ssi_hb_tail_solve must be ssi_hb_tail bit for bit. */
+ * elements add no harmonics (elastic) Y is the order-15 solution.  The
+ * order-15 equations' max|R| at Y must be 50 times below that at X
+ * (measured 190 to 10^4 times).  Where the rounds settle,
+ * ssi_hb_tail_solve must be ssi_hb_tail bit for bit. */
 #define TAIL_GAIN 0.02
 static ssi_real tbuf_[SSI_HB_BUF_LEN(NS, SSI_HB_NE_MAX, SSI_DM_NSIGMA_MAX, 15)];
 static void check_tail(const ssi_dmodel *m, const double *in, double w, const char *where)
@@ -467,6 +469,21 @@ static void check_tail(const ssi_dmodel *m, const double *in, double w, const ch
     }
     record(7, et, TAIL_GAIN * eh, m->base.name, at);
     record(7, etl, TAIL_GAIN * ehl, m->base.name, at);
+    {   /* the order-15 equations' residual: at Y against X's (padded) */
+        static ssi_real RK[NMAX], XP[NMAX];
+        double ry = 0.0, rx = 0.0;
+
+        ssi_hb_residual(&t, w, Y, RK, 0, 0);
+        for (j = 0; j < t.n; j++)
+            ry = fmax(ry, fabs(RK[j]));
+        for (j = 0; j < m->ns; j++)
+            for (mm = 0; mm < t.nc; mm++)
+                XP[j * t.nc + mm] = mm < s.nc ? X[j * s.nc + mm] : 0.0;
+        ssi_hb_residual(&t, w, XP, RK, 0, 0);
+        for (j = 0; j < t.n; j++)
+            rx = fmax(rx, fabs(RK[j]));
+        record(7, ry, TAIL_GAIN * rx, m->base.name, at);
+    }
 }
 
 /* Where a tail harmonic k Omega lies near a mode the rounds need not

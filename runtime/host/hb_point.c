@@ -83,8 +83,8 @@ void ssi_hb_point_tail(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r)
                           SSI_HB_MAX_ITER) != SSI_SUCCESS)
         return;
     if (t.tail_newton) {
-        /* the order-K equations were solved: their residual and gauge */
-        r->rnorm = t.rnorm;
+        /* the order-K equations were solved, with their own gauge
+         * (r->rnorm: ssi_hb_point_finish) */
         r->ngauge = t.ngauge;
     } else {
         t.rnorm = w->s.rnorm;
@@ -146,6 +146,12 @@ int ssi_hb_point_finish(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r, int 
     ssi_dm_outputs(m, z1, p, r->out);
     /* the element states at the solution */
     st = ssi_hb_residual(&w->s, omega, r->X, w->s.R, 0, 0);
+    if (st == SSI_SUCCESS && r->K > r->H) {
+        /* a tailed state: how far it is from solving the order-K equations */
+        r->rnorm = 0.0;
+        for (e = 0; e < w->s.n; e++)
+            r->rnorm = fmax(r->rnorm, fabs((double)w->s.R[e]));
+    }
     for (e = 0; st == SSI_SUCCESS && e < m->base.ne; e++) {
         const ssi_hb_elem_info *in = &w->s.info[e];
 

@@ -40,7 +40,8 @@ typedef struct ssi_hb_point {
     double top_peak;            /* max of top_el: the elements' truncation,
                                    which top misses where a mode lies just
                                    above H Omega                            */
-    double rnorm;               /* max |R| of the harmonic equations        */
+    double rnorm;               /* max |R| of the harmonic equations (of
+                                   order K at a tailed state)               */
     int ngauge;                 /* neutral mean directions pinned           */
     int stable;                 /* Floquet verdict (hb_floquet.h): 1, 0, -1 */
     double rho;                 /* largest non-neutral |multiplier|         */
@@ -80,8 +81,10 @@ int ssi_hb_point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
 /* The slaved tail of r's order-H solution X, solved by w->s at r->omega
  * (constants p), into r->X at order K = SSI_HB_TAIL_K(r->H) with w->s
  * re-bound to K (r->K = K): ssi_hb_tail_solve, whose Newton solve where
- * the rounds do not settle gives r and w->s its residual and gauge.  Where
- * that fails too, r and w->s's order stay as they were (r->K = H). */
+ * the rounds do not settle gives r and w->s its gauge.  Where that fails
+ * too, r and w->s's order stay as they were (r->K = H).
+ * ssi_hb_point_finish then sets r->rnorm of a tailed state (r->K > r->H)
+ * to max|R| of the order-K equations there. */
 void ssi_hb_point_tail(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r);
 
 /* The same without the Floquet verdict (stable = -1, rho = NAN): the

@@ -113,6 +113,14 @@ paste -d'|' <(echo "$u") <(echo "$p") | awk -F'|' '{ nu = split($1, a, ","); spl
     for (i = 2; i <= 9; i++) { d = a[i] - b[i]; if (d < 0) d = -d; s = b[i] < 0 ? -b[i] : b[i]
         if (d > 1e-9 * (s > 1 ? s : 1)) exit 1 } }' || fail "tail by Newton: $u / $p"
 [ ! -s "$tmp/e" ] || fail "tail by Newton printed: $(cat "$tmp/e")"
+# the residual column of a tailed row is the order-K equations' max|R| at
+# its state: at the solver's tolerance where Newton solved them, and
+# between the solve's 1e-10 and 1e-4 where the rounds settled (soft soil,
+# Omega = 0.5: 1.4e-6; the order-15 solve's own is 1.7e-13)
+r=$(echo "$u" | cut -d, -f16)
+awk -v r="$r" 'BEGIN { exit !(r <= 1e-10) }' || fail "tail by Newton: residual $r"
+r=$("$ssi" solve --model paper --chi 5 --omega 0.5 --harmonics 15 --tail 2>/dev/null | tail -1 | cut -d, -f16)
+awk -v r="$r" 'BEGIN { exit !(r > 1e-10 && r < 1e-4) }' || fail "tailed row's residual $r"
 
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" solve --model paper --omega 1 --tail
 expect_bad "--tail: needs --harmonics H with H in \[2, 62\]" solve --model paper --omega 1 --harmonics 63 --tail
