@@ -513,6 +513,12 @@ static int check_tail_newton(const ssi_dmodel *m, const double *in, const char *
             ssi_hb_tail(&s, &t, w, X, Y) == SSI_SUCCESS)
             continue;
         snprintf(at, sizeof at, "%s, omega %g, tail 7 -> 15 by Newton", where, w);
+        /* the rounds end early only on a step above round 0's */
+        if (t.iters < SSI_HB_TAIL_ROUNDS && !(t.tail_ratio > 1.0)) {
+            failures++;
+            fprintf(stderr, "FAIL %s (%s): rounds failed after %d with a drop of %g\n",
+                    m->base.name, at, t.iters, t.tail_ratio);
+        }
         st = ssi_hb_tail_solve(&s, &t, w, X, Y, 1e-12, 60);
         if (st != SSI_SUCCESS || !t.tail_newton || !(t.rnorm <= 1e-12)) {
             failures++;

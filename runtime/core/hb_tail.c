@@ -21,7 +21,8 @@
  * mode the blocks miss the elements' coupling between harmonics and the
  * steps converge slowly or not at all: the rounds stop when the tail's
  * step has fallen to SSI_HB_TAIL_DROP of its first, or fail after
- * SSI_HB_TAIL_ROUNDS; their fixed point is the order-K solution.
+ * SSI_HB_TAIL_ROUNDS or as soon as a step exceeds the first; their fixed
+ * point is the order-K solution.
  * ssi_hb_tail_solve then solves the order-K equations by Newton from X.
  */
 #include "ssi_hb.h"
@@ -156,6 +157,9 @@ int ssi_hb_tail(ssi_hb *s, ssi_hb *t, ssi_real omega, const ssi_real *X, ssi_rea
         t->tail_ratio = d1 > SSI_C(0.0) ? d / d1 : SSI_C(0.0);
         if (round > 0 && !(t->tail_ratio > SSI_HB_TAIL_DROP))
             return SSI_SUCCESS;
+        /* a step above round 0's: the rounds diverge (near a mode) */
+        if (round > 0 && t->tail_ratio > SSI_C(1.0))
+            return SSI_EMAXITER;
     }
     return SSI_EMAXITER;
 }

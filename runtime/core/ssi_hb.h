@@ -184,9 +184,10 @@ int ssi_hb_solve_kb(ssi_hb *s, ssi_real omega, const ssi_real *z, ssi_real *X,
 /* Rounds of the two steps: at most SSI_HB_TAIL_ROUNDS, until the tail's
  * step is SSI_HB_TAIL_DROP of round 0's or less (round 0 and one more at
  * most tailed points of the documented cases; where a tail harmonic
- * k Omega lies near a natural frequency they may not settle); else
- * SSI_EMAXITER, and Y is not to be used.  t->iters gets the rounds,
- * t->tail_ratio the last drop. */
+ * k Omega lies near a natural frequency they may not settle); else, and
+ * as soon as a step exceeds round 0's (diverging), SSI_EMAXITER, and Y is
+ * not to be used.  t->iters gets the rounds, t->tail_ratio the last
+ * drop. */
 #define SSI_HB_TAIL_ROUNDS 8
 #define SSI_HB_TAIL_DROP SSI_C(0.01)
 int ssi_hb_tail(ssi_hb *s, ssi_hb *t, ssi_real omega, const ssi_real *X, ssi_real *Y);
