@@ -93,6 +93,17 @@ static int hb_tail_step(const ssi_hb *s, ssi_hb *t, ssi_real *Y, ssi_real *dmax)
     return SSI_SUCCESS;
 }
 
+/* Y (t's layout) = X (s's) with the harmonics above s->H at 0. */
+static void hb_tail_pad(const ssi_hb *s, const ssi_hb *t, const ssi_real *X, ssi_real *Y)
+{
+    const int nl = s->nc, nk = t->nc;
+    int j, mm;
+
+    for (j = 0; j < s->m->ns; j++)
+        for (mm = 0; mm < nk; mm++)
+            Y[(ptrdiff_t)j * nk + mm] = mm < nl ? X[(ptrdiff_t)j * nl + mm] : SSI_C(0.0);
+}
+
 int ssi_hb_tail(ssi_hb *s, ssi_hb *t, ssi_real omega, const ssi_real *X, ssi_real *Y)
 {
     ssi_real d1 = SSI_C(0.0), d = SSI_C(0.0);
@@ -107,9 +118,7 @@ int ssi_hb_tail(ssi_hb *s, ssi_hb *t, ssi_real omega, const ssi_real *X, ssi_rea
     t->iters = 0;
     t->tail_ratio = SSI_C(0.0);
     t->tail_newton = 0;
-    for (j = 0; j < ns; j++)
-        for (mm = 0; mm < nk; mm++)
-            Y[(ptrdiff_t)j * nk + mm] = mm < nl ? X[(ptrdiff_t)j * nl + mm] : SSI_C(0.0);
+    hb_tail_pad(s, t, X, Y);
     /* round 0: the tail the solved harmonics drive (their rows are at the
      * solve's tolerance); then rounds of both steps from one residual */
     for (round = 0; round < SSI_HB_TAIL_ROUNDS; round++) {
@@ -167,18 +176,13 @@ int ssi_hb_tail(ssi_hb *s, ssi_hb *t, ssi_real omega, const ssi_real *X, ssi_rea
 int ssi_hb_tail_solve(ssi_hb *s, ssi_hb *t, ssi_real omega, const ssi_real *X, ssi_real *Y,
                       ssi_real ftol, int max_iter)
 {
-    int j, mm, st, nl, nk;
+    int st;
 
     st = ssi_hb_tail(s, t, omega, X, Y);
     if (st == SSI_SUCCESS || st == SSI_EBADPARAM)
         return st;
-    /* near a mode: the order-K equations themselves, from X (its harmonics
-     * <= H at their order-H values, the tail 0) */
-    nl = s->nc;
-    nk = t->nc;
-    for (j = 0; j < s->m->ns; j++)
-        for (mm = 0; mm < nk; mm++)
-            Y[(ptrdiff_t)j * nk + mm] = mm < nl ? X[(ptrdiff_t)j * nl + mm] : SSI_C(0.0);
+    /* near a mode: the order-K equations themselves, from X */
+    hb_tail_pad(s, t, X, Y);
     st = ssi_hb_solve(t, omega, Y, ftol, max_iter);
     t->tail_newton = 1;
     return st;
