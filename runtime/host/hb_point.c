@@ -138,7 +138,7 @@ int ssi_hb_point_finish(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r, int 
     const ssi_dmodel *m = r->m;
     const double omega = r->omega;
     ssi_real z1[2 * SSI_HB_NS_MAX], c[SSI_HB_NC(SSI_HB_H_MAX)];
-    int st, e;
+    int st, e, i;
 
     r->top = ssi_hb_top_harmonic(&w->s, r->X);
     r->top_peak = 0.0;
@@ -149,8 +149,8 @@ int ssi_hb_point_finish(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r, int 
     if (st == SSI_SUCCESS && r->K > r->H) {
         /* a tailed state: how far it is from solving the order-K equations */
         r->rnorm = 0.0;
-        for (e = 0; e < w->s.n; e++)
-            r->rnorm = fmax(r->rnorm, fabs((double)w->s.R[e]));
+        for (i = 0; i < w->s.n; i++)
+            r->rnorm = fmax(r->rnorm, fabs((double)w->s.R[i]));
     }
     for (e = 0; st == SSI_SUCCESS && e < m->base.ne; e++) {
         const ssi_hb_elem_info *in = &w->s.info[e];
