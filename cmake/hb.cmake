@@ -90,6 +90,10 @@ target_compile_options(hb_error_table PRIVATE ${SSI_WARN} -Werror)
 
 # --tail, the slaved tail, on solve and spectrum --grid (tests/hb/cli_tail.sh).
 add_test(NAME hb_tail_cli COMMAND bash ${CMAKE_SOURCE_DIR}/tests/hb/cli_tail.sh $<TARGET_FILE:ssi>)
+# --auto-tail, the tail where truncated only, against the plain and --tail
+# rows on every command that takes it (tests/hb/cli_auto_tail.sh).
+add_test(NAME hb_auto_tail_cli
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/hb/cli_auto_tail.sh $<TARGET_FILE:ssi>)
 
 # --harmonics on spectrum, verify, peak and findings (tests/hb/cli_hb_commands.sh).
 add_test(NAME hb_cli_commands

@@ -180,7 +180,8 @@ static int parse_only(const char *arg, int *wanted, int *wanted_hb)
                           "of ssi-newton, ssi-continuation, gsl-hybrids, "
                           "gsl-hybrid, gsl-hybridsj, gsl-newton, ssi-hb-7, "
                           "ssi-hb-15, ssi-hb-31, ssi-hb-15-odd, ssi-hb-31-odd, "
-                          "ssi-hb-47, ssi-hb-15-tail, ssi-hb-31-tail, time-history", tok);
+                          "ssi-hb-47, ssi-hb-15-tail, ssi-hb-31-tail, ssi-hb-15-auto, "
+                          "time-history", tok);
             return -1;
         }
     }

@@ -20,7 +20,7 @@
 
 const char *const ssi_bench_hb_names[BHB_COUNT] = {
     "ssi-hb-7",      "ssi-hb-15", "ssi-hb-31",   "ssi-hb-15-odd",
-    "ssi-hb-31-odd", "ssi-hb-47", "ssi-hb-15-tail", "ssi-hb-31-tail", "time-history"};
+    "ssi-hb-31-odd", "ssi-hb-47", "ssi-hb-15-tail", "ssi-hb-31-tail", "ssi-hb-15-auto", "time-history"};
 const char *const ssi_bench_hb_help[BHB_COUNT] = {
     "harmonic balance, harmonics 0..7, from KB",
     "harmonic balance, harmonics 0..15, from KB",
@@ -30,12 +30,15 @@ const char *const ssi_bench_hb_help[BHB_COUNT] = {
     "harmonic balance, harmonics 0..47 (2e-4 in every documented case)",
     "harmonics 0..15 and the slaved tail to 31 (ssi_hb_tail_solve)",
     "harmonics 0..31 and the slaved tail to 63 (ssi_hb_tail_solve)",
+    "harmonics 0..15, the tail to 31 where truncated (--auto-tail)",
     "ssi's integrator to steady state (ssi verify)"};
 
-static const int bhb_order[BHB_NHB] = {7, 15, 31, 15, 31, 47, 15, 31};
-static const int bhb_odd[BHB_NHB] = {0, 0, 0, 1, 1, 0, 0, 0};
-/* the slaved tail's order, or 0 */
-static const int bhb_tail[BHB_NHB] = {0, 0, 0, 0, 0, 0, 31, 63};
+static const int bhb_order[BHB_NHB] = {7, 15, 31, 15, 31, 47, 15, 31, 15};
+static const int bhb_odd[BHB_NHB] = {0, 0, 0, 1, 1, 0, 0, 0, 0};
+/* which points take the slaved tail, to order SSI_HB_TAIL_K(H) */
+static const int bhb_tail[BHB_NHB] = {SSI_HB_TAIL_NONE, SSI_HB_TAIL_NONE, SSI_HB_TAIL_NONE,
+                                      SSI_HB_TAIL_NONE, SSI_HB_TAIL_NONE, SSI_HB_TAIL_NONE,
+                                      SSI_HB_TAIL_ALL,  SSI_HB_TAIL_ALL,  SSI_HB_TAIL_AUTO};
 
 static int cmp_double(const void *a, const void *b)
 {
@@ -74,11 +77,13 @@ static void spread(ssi_bench_hb_row *row, double *times, int repeats)
 }
 
 /* HB at order H (odd: odd only) from the KB solution z at omega into X,
- * as ssi solve --harmonics starts it (ssi_hb_solve_kb); with K > 0 its
- * slaved tail to order K (ssi_hb_tail_solve, on tbuf), s then bound to K
- * (unless that fails). */
+ * as ssi solve --harmonics starts it (ssi_hb_solve_kb); where tail (an
+ * SSI_HB_TAIL_* mode) asks for it, as ssi solve --tail or --auto-tail
+ * (ssi_hb_point_tail_if), its slaved tail to order SSI_HB_TAIL_K(H)
+ * (ssi_hb_tail_solve, on tbuf), s then bound to that order (unless it
+ * fails). */
 static int hb_point(ssi_hb *s, const ssi_bench_hb_model *bm, ssi_real *buf, ssi_real *tbuf,
-                    long len, int H, int odd, int K, double omega, const double *z,
+                    long len, int H, int odd, int tail, double omega, const double *z,
                     ssi_real *X)
 {
     ssi_real zk[SSI_NZ_MAX];
@@ -90,11 +95,12 @@ static int hb_point(ssi_hb *s, const ssi_bench_hb_model *bm, ssi_real *buf, ssi_
         zk[k] = (ssi_real)z[k];
     ssi_hb_init(s, bm->dm, bm->dp, H, odd, buf, len);
     st = ssi_hb_solve_kb(s, (ssi_real)omega, zk, X, BHB_FTOL, BHB_MAX_ITER);
-    if (st != SSI_SUCCESS || K == 0)
+    if (st != SSI_SUCCESS || tail == SSI_HB_TAIL_NONE ||
+        (tail == SSI_HB_TAIL_AUTO && !ssi_hb_state_truncated(s, X)))
         return st;
     /* as ssi solve --tail: where neither the rounds nor the order-K Newton
      * solve settle, the order-H solution stands */
-    if (ssi_hb_init(&t, bm->dm, bm->dp, K, odd, tbuf, len) != SSI_SUCCESS ||
+    if (ssi_hb_init(&t, bm->dm, bm->dp, SSI_HB_TAIL_K(H), odd, tbuf, len) != SSI_SUCCESS ||
         ssi_hb_tail_solve(s, &t, (ssi_real)omega, X, Y, BHB_FTOL, BHB_MAX_ITER) != SSI_SUCCESS)
         return SSI_SUCCESS;
     t.iters = s->iters;
@@ -274,7 +280,7 @@ void ssi_bench_hb_run(const ssi_bench_hb_model *bm, const double *omega, const d
         double t0, h;
         int n, rr, col;
 
-        hb_point(&s, bm, buf, tbuf, len, 15, 0, 0, omega[k], kb + nz * k, X);
+        hb_point(&s, bm, buf, tbuf, len, 15, 0, SSI_HB_TAIL_NONE, omega[k], kb + nz * k, X);
         n = dm->ns * s.nc;
         out->jac_H = 15;
         t0 = clock();

@@ -6,7 +6,8 @@
  * ssi-hb-31-odd with the odd ones only (the building's response is
  * half-wave symmetric), ssi-hb-47 at the order that meets issue 11's
  * 2e-4 in every documented case, ssi-hb-15-tail and ssi-hb-31-tail with
- * the slaved tail to order 2H + 1 (ssi_hb_tail_solve); time-history is
+ * the slaved tail to order 2H + 1 (ssi_hb_tail_solve), ssi-hb-15-auto with
+ * it only where the order-15 state is truncated (--auto-tail); time-history is
  * ssi's own integrator to steady state (ssi verify's per-point cost) on a
  * smaller subsample.  Also the analytic HB Jacobian against forward
  * differences of the same residual.
@@ -20,7 +21,7 @@
 #include "timehistory.h"
 
 enum { BHB_HB7, BHB_HB15, BHB_HB31, BHB_HB15_ODD, BHB_HB31_ODD, BHB_HB47, BHB_HB15_TAIL,
-       BHB_HB31_TAIL, BHB_TH, BHB_COUNT };
+       BHB_HB31_TAIL, BHB_HB15_AUTO, BHB_TH, BHB_COUNT };
 #define BHB_NHB BHB_TH
 
 typedef struct ssi_bench_hb_row {

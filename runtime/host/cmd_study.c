@@ -62,6 +62,8 @@ static void usage(FILE *fp)
           "  --odd                       with --harmonics: odd harmonics only\n"
           "  --tail                      with --harmonics H: the slaved tail, as `ssi\n"
           "                              peak/spectrum --tail` (docs/hb-tail.md)\n"
+          "  --auto-tail                 with --harmonics H: the tail only where the\n"
+          "                              order-H state is truncated\n"
           "  --model NAME                a declared model instead, any of its inputs\n"
           "                              varied (ssi study --model NAME --help)\n"
           "  -h, --help                  print this help and exit\n"

@@ -26,7 +26,7 @@
 
 enum {
     OPT_GRID = SSI_OPT_USER, OPT_OUTPUT, OPT_SEGMENTS, OPT_TOL, OPT_MAX_CYCLES,
-    OPT_START, OPT_STEPPER, OPT_RTOL, OPT_NO_LOCATE, OPT_OMEGA, OPT_HARMONICS, OPT_ODD, OPT_TAIL,
+    OPT_START, OPT_STEPPER, OPT_RTOL, OPT_NO_LOCATE, OPT_OMEGA, OPT_HARMONICS, OPT_ODD, OPT_TAIL, OPT_AUTO_TAIL,
     OPT_HELP = 'h'
 };
 
@@ -45,6 +45,7 @@ static const struct option verify_opts[] = {
     {"harmonics", required_argument, NULL, OPT_HARMONICS},
     {"odd", no_argument, NULL, OPT_ODD},
     {"tail", no_argument, NULL, OPT_TAIL},
+    {"auto-tail", no_argument, NULL, OPT_AUTO_TAIL},
     {"help", no_argument, NULL, OPT_HELP},
     {NULL, 0, NULL, 0}
 };
@@ -78,7 +79,9 @@ static const char verify_options_help[] =
           "                              hb_status\n"
           "  --odd                       with --harmonics: odd harmonics only\n"
           "  --tail                      with --harmonics H: HB with the slaved tail\n"
-          "                              (docs/hb-tail.md); column hb_tail\n";
+          "                              (docs/hb-tail.md); column hb_tail\n"
+          "  --auto-tail                 with --harmonics H: the tail only where the\n"
+          "                              order-H state is truncated; column hb_tail\n";
 
 static void usage(FILE *fp)
 {
@@ -166,7 +169,7 @@ typedef struct verify_cfg {
     const char *output;
     long harmonics;          /* > 1: harmonic balance columns            */
     int odd;
-    int tail;                /* --tail: HB with the slaved tail          */
+    int tail;                /* --tail, --auto-tail: SSI_HB_TAIL_*       */
 } verify_cfg;
 
 static void verify_cfg_init(verify_cfg *c)
@@ -256,8 +259,9 @@ static int verify_option(verify_cfg *c, int code, const char *arg)
         c->odd = 1;
         return 1;
     case OPT_TAIL:
-        c->tail = 1;
-        return 1;
+    case OPT_AUTO_TAIL:
+        return ssi_hb_opt_tail_mode(&c->tail, code == OPT_TAIL ? SSI_HB_TAIL_ALL
+                                                                : SSI_HB_TAIL_AUTO) != 0 ? -1 : 1;
     default:
         return 0;
     }
@@ -354,7 +358,7 @@ static int verify_declared(const char *name, int argc, char **argv)
         return SSI_EXIT_USAGE;
     }
     if (ssi_hb_opt_check("verify", c.harmonics, c.odd) != 0 ||
-        (c.tail && ssi_hb_opt_tail(c.harmonics) != 0))
+        ssi_hb_opt_tail(c.harmonics, c.tail) != 0)
         return SSI_EXIT_USAGE;
     hb = c.harmonics > 1;
     if (ssi_dm_constants(m, in, p, &bad) != SSI_SUCCESS) {
@@ -493,7 +497,7 @@ static int verify_declared(const char *name, int argc, char **argv)
 /* ---- the built-in variants ---------------------------------------------- */
 int ssi_cmd_verify(int argc, char **argv)
 {
-    struct option longopts[SSI_OPT_MODEL_COUNT + 14];
+    struct option longopts[SSI_OPT_MODEL_COUNT + sizeof verify_opts / sizeof verify_opts[0]];
     const char *declared = ssi_dm_cli_model_arg(argc, argv);
     ssi_cli_model mo;
     verify_cfg cfg;
@@ -561,7 +565,7 @@ int ssi_cmd_verify(int argc, char **argv)
         return SSI_EXIT_USAGE;
     }
     if (ssi_hb_opt_check("verify", cfg.harmonics, cfg.odd) != 0 ||
-        (cfg.tail && ssi_hb_opt_tail(cfg.harmonics) != 0))
+        ssi_hb_opt_tail(cfg.harmonics, cfg.tail) != 0)
         return SSI_EXIT_USAGE;
     hb = cfg.harmonics > 1;
     if (hb && ssi_hb_variant_model("verify", &mo, &dm, dp) != 0)

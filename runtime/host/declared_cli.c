@@ -18,7 +18,8 @@
 
 #define DM_OPT_INPUT 1000
 enum { DM_OPT_MODEL = 900, DM_OPT_OMEGA, DM_OPT_HELP, DM_OPT_OMIN, DM_OPT_OMAX,
-       DM_OPT_HARM, DM_OPT_ODD, DM_OPT_HOUT, DM_OPT_TAIL };
+       DM_OPT_HARM, DM_OPT_ODD, DM_OPT_HOUT, DM_OPT_TAIL,
+       DM_OPT_AUTO_TAIL };
 
 
 /* A built-in variant of generated/ssi_gen.h of that name. */
@@ -151,6 +152,8 @@ static void usage(const ssi_dmodel *m, const ssi_dm_args *a, FILE *fp)
                     "  --tail                      with --harmonics H: every HB solve takes the\n"
                     "                              slaved tail (docs/hb-tail.md); adds the column\n"
                     "                              tail_unsettled\n"
+                    "  --auto-tail                 with --harmonics H: the tail only where the\n"
+                    "                              order-H state is truncated\n"
                     "  --model NAME                one of: ", m->base.name, m->base.name,
                 m->base.description, m->source, a->omin, a->omax, SSI_PEAK_HB_OMEGA_TOL,
                 SSI_HB_H_MAX);
@@ -165,6 +168,9 @@ static void usage(const ssi_dmodel *m, const ssi_dm_args *a, FILE *fp)
                     "  --harmonics-out FILE        with --harmonics: the harmonic content as CSV\n"
                     "  --tail                      with --harmonics H: add the slaved tail, harmonics\n"
                     "                              H+1..min(2H+1, %d) (docs/hb-tail.md); column tail\n"
+                    "  --auto-tail                 with --harmonics H: the tail only where the\n"
+                    "                              order-H state is truncated (top_harmonic or\n"
+                    "                              top_peak above 1e-3); column tail\n"
                     "  --model NAME                one of: ", m->base.name, m->base.name,
                 m->base.description, m->source, SSI_HB_H_MAX, SSI_HB_H_MAX);
     print_models(fp);
@@ -200,12 +206,14 @@ int ssi_dm_cli_parse_args(const ssi_dmodel *m, int argc, char **argv, ssi_dm_arg
         opts[i++] = (struct option){"harmonics", required_argument, NULL, DM_OPT_HARM};
         opts[i++] = (struct option){"odd", no_argument, NULL, DM_OPT_ODD};
         opts[i++] = (struct option){"tail", no_argument, NULL, DM_OPT_TAIL};
+        opts[i++] = (struct option){"auto-tail", no_argument, NULL, DM_OPT_AUTO_TAIL};
     } else {
         opts[i++] = (struct option){"omega", required_argument, NULL, DM_OPT_OMEGA};
         opts[i++] = (struct option){"harmonics", required_argument, NULL, DM_OPT_HARM};
         opts[i++] = (struct option){"odd", no_argument, NULL, DM_OPT_ODD};
         opts[i++] = (struct option){"harmonics-out", required_argument, NULL, DM_OPT_HOUT};
         opts[i++] = (struct option){"tail", no_argument, NULL, DM_OPT_TAIL};
+        opts[i++] = (struct option){"auto-tail", no_argument, NULL, DM_OPT_AUTO_TAIL};
     }
     opts[i++] = (struct option){"help", no_argument, NULL, DM_OPT_HELP};
     opts[i] = (struct option){NULL, 0, NULL, 0};
@@ -246,8 +254,10 @@ int ssi_dm_cli_parse_args(const ssi_dmodel *m, int argc, char **argv, ssi_dm_arg
             a->odd = 1;
             continue;
         }
-        if (code == DM_OPT_TAIL) {
-            a->tail = 1;
+        if (code == DM_OPT_TAIL || code == DM_OPT_AUTO_TAIL) {
+            if (ssi_hb_opt_tail_mode(&a->tail, code == DM_OPT_TAIL ? SSI_HB_TAIL_ALL
+                                                                    : SSI_HB_TAIL_AUTO) != 0)
+                return SSI_EXIT_USAGE;
             continue;
         }
         if (code == DM_OPT_HOUT) {
@@ -286,7 +296,7 @@ int ssi_dm_cli_parse_args(const ssi_dmodel *m, int argc, char **argv, ssi_dm_arg
         ssi_opt_error("--harmonics-out: needs --harmonics H with H in [2, %d]", SSI_HB_H_MAX);
         return SSI_EXIT_USAGE;
     }
-    if (a->tail && ssi_hb_opt_tail(a->harmonics) != 0)
+    if (ssi_hb_opt_tail(a->harmonics, a->tail) != 0)
         return SSI_EXIT_USAGE;
     if (a->odd && a->harmonics < 2) {
         ssi_opt_error("--odd: needs --harmonics H with H in [2, %d]", SSI_HB_H_MAX);

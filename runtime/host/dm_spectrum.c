@@ -27,7 +27,7 @@
 #include "spectrum.h"
 #include "timehistory.h"
 
-enum { DS_GRID = SSI_DM_OPT_EXTRA, DS_OUTPUT, DS_PARTIAL, DS_HARM, DS_ODD, DS_TAIL, DS_WMIN,
+enum { DS_GRID = SSI_DM_OPT_EXTRA, DS_OUTPUT, DS_PARTIAL, DS_HARM, DS_ODD, DS_TAIL, DS_AUTO_TAIL, DS_WMIN,
        DS_WMAX };
 
 typedef struct ds_args {
@@ -77,8 +77,10 @@ static int ds_handle(int code, const char *arg, void *ctx)
         a->odd = 1;
         return 0;
     case DS_TAIL:
-        a->tail = 1;
-        return 0;
+    case DS_AUTO_TAIL:
+        return ssi_hb_opt_tail_mode(&a->tail, code == DS_TAIL ? SSI_HB_TAIL_ALL
+                                                              : SSI_HB_TAIL_AUTO) != 0
+                   ? SSI_EXIT_USAGE : 0;
     default:
         return SSI_EXIT_USAGE;
     }
@@ -107,6 +109,8 @@ static void ds_usage(const ssi_dmodel *m, FILE *fp)
                 "                              tail, harmonics H+1..min(2H+1, " SSI_HB_H_MAX_S ")\n"
                 "                              (docs/hb-tail.md; the continuation itself is\n"
                 "                              of the order-H equations); column tail\n"
+                "  --auto-tail                 with --harmonics H: the tail only at rows whose\n"
+                "                              order-H state is truncated; column tail\n"
                 "  --output FILE               CSV to FILE (default stdout '-')\n"
                 "  --allow-partial             exit 0 even if some point failed\n"
                 "Exit status: 0 ok, 1 output error, 2 bad input, 3 a point failed.\n\n",
@@ -302,6 +306,7 @@ int ssi_dm_cmd_spectrum(const char *name, int argc, char **argv)
         {"harmonics", required_argument, NULL, DS_HARM},
         {"odd", no_argument, NULL, DS_ODD},
         {"tail", no_argument, NULL, DS_TAIL},
+        {"auto-tail", no_argument, NULL, DS_AUTO_TAIL},
         {"omega-min", required_argument, NULL, DS_WMIN},
         {"omega-max", required_argument, NULL, DS_WMAX},
         {NULL, 0, NULL, 0}};
@@ -338,7 +343,7 @@ int ssi_dm_cmd_spectrum(const char *name, int argc, char **argv)
                       "(an extreme combination of in-range inputs)", m->base.name);
         return SSI_EXIT_USAGE;
     }
-    if (a.tail && ssi_hb_opt_tail(a.harmonics) != 0)
+    if (ssi_hb_opt_tail(a.harmonics, a.tail) != 0)
         return SSI_EXIT_USAGE;
     if (!a.have_grid)
         return cont_spectrum(m, p, &a);

@@ -109,6 +109,8 @@ static void dy_usage(const ssi_dmodel *m, FILE *fp)
                 "  --odd                       with --harmonics: odd harmonics only\n"
                 "  --tail                      with --harmonics H: the slaved tail, as `ssi\n"
                 "                              peak/spectrum --tail` (docs/hb-tail.md)\n"
+                "  --auto-tail                 with --harmonics H: the tail only where the\n"
+                "                              order-H state is truncated\n"
                 "Exit status: 0 ok, 1 output error, 2 bad input, 3 a case did not converge.\n\n",
             m->base.name, m->base.name, m->base.description, m->source, m->base.name,
             m->base.name, SSI_STUDY_MAX_VARY, SSI_SPEC_OMEGA_MIN, SSI_SPEC_OMEGA_MAX,

@@ -35,14 +35,17 @@ static int make_row(ssi_hb_cont *c, const ssi_pac_pt *pt, int floquet, ssi_hb_po
     for (i = 0; i < s->n; i++)
         r->rnorm = fmax(r->rnorm, fabs(s->R[i]));
     r->ngauge = s->ngauge;
-    if (r->tail && c->H > 1 && c->H < SSI_HB_H_MAX) {
-        /* the curve goes on at order H: w->s comes back to it (its
-         * buffer is scratch between the corrector's calls) */
+    if (r->tail != SSI_HB_TAIL_NONE) {
+        /* the curve goes on at order H: w->s comes back to it where the
+         * tail was taken (its buffer is scratch between the corrector's
+         * calls) */
         c->saved = *s;
-        ssi_hb_point_tail(c->w, c->p, r);
-        st = ssi_hb_point_finish(c->w, c->p, r, floquet);
-        *s = c->saved;
-        return st;
+        ssi_hb_point_tail_if(c->w, c->p, r);
+        if (r->tail_tried) {
+            st = ssi_hb_point_finish(c->w, c->p, r, floquet);
+            *s = c->saved;
+            return st;
+        }
     }
     return ssi_hb_point_finish(c->w, c->p, r, floquet);
 }

@@ -78,6 +78,7 @@ void ssi_hb_point_tail(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r)
     const int K = SSI_HB_TAIL_K(r->H);
     ssi_hb t;
 
+    r->tail_tried = 1;
     if (ssi_hb_init(&t, m, p, K, r->odd, w->tbuf, w->len) != SSI_SUCCESS ||
         ssi_hb_tail_solve(&w->s, &t, (ssi_real)r->omega, r->X, Y, SSI_HB_FTOL,
                           SSI_HB_MAX_ITER) != SSI_SUCCESS)
@@ -93,6 +94,24 @@ void ssi_hb_point_tail(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r)
     w->s = t;
     memcpy(r->X, Y, sizeof(ssi_real) * (size_t)(m->ns * SSI_HB_NC(K)));
     r->K = K;
+}
+
+int ssi_hb_state_truncated(const ssi_hb *s, const ssi_real *X)
+{
+    double top_peak = 0.0;
+    int e;
+
+    for (e = 0; e < s->m->base.ne; e++)
+        top_peak = fmax(top_peak, (double)ssi_hb_element_top(s, X, e));
+    return ssi_hb_truncated((double)ssi_hb_top_harmonic(s, X), top_peak);
+}
+
+void ssi_hb_point_tail_if(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r)
+{
+    if (w->tail == SSI_HB_TAIL_NONE || r->H < 2 || r->H >= SSI_HB_H_MAX ||
+        (w->tail == SSI_HB_TAIL_AUTO && !ssi_hb_state_truncated(&w->s, r->X)))
+        return;
+    ssi_hb_point_tail(w, p, r);
 }
 
 static int point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
@@ -128,8 +147,7 @@ static int point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
     r->ngauge = w->s.ngauge;
     if (st != SSI_SUCCESS)
         return st;
-    if (w->tail && H > 1 && H < SSI_HB_H_MAX)
-        ssi_hb_point_tail(w, p, r);
+    ssi_hb_point_tail_if(w, p, r);
     return ssi_hb_point_finish(w, p, r, floquet);
 }
 
@@ -222,13 +240,30 @@ int ssi_hb_observe(ssi_hb *s, double omega, const ssi_real *X, double *q, double
     return st;
 }
 
-int ssi_hb_opt_tail(long H)
+static const char *tail_option(int mode)
 {
-    if (H >= 2 && H < SSI_HB_H_MAX)
+    return mode == SSI_HB_TAIL_AUTO ? "--auto-tail" : "--tail";
+}
+
+int ssi_hb_opt_tail(long H, int mode)
+{
+    if (mode == SSI_HB_TAIL_NONE || (H >= 2 && H < SSI_HB_H_MAX))
         return 0;
-    ssi_opt_error("--tail: needs --harmonics H with H in [2, %d] (the tail's order "
-                  "min(2H + 1, %d) must lie above H)", SSI_HB_H_MAX - 1, SSI_HB_H_MAX);
+    ssi_opt_error("%s: needs --harmonics H with H in [2, %d] (the tail's order "
+                  "min(2H + 1, %d) must lie above H)", tail_option(mode), SSI_HB_H_MAX - 1,
+                  SSI_HB_H_MAX);
     return -1;
+}
+
+int ssi_hb_opt_tail_mode(int *mode, int want)
+{
+    if (*mode != SSI_HB_TAIL_NONE && *mode != want) {
+        ssi_opt_error("%s: not with %s (every point, or the truncated ones only: choose one)",
+                      tail_option(want), tail_option(*mode));
+        return -1;
+    }
+    *mode = want;
+    return 0;
 }
 
 int ssi_hb_truncated(double top, double top_peak)
@@ -243,7 +278,7 @@ int ssi_hb_point_truncated(const ssi_hb_point *r)
 
 int ssi_hb_point_unsettled(const ssi_hb_point *r)
 {
-    return r->tail && r->K == r->H;
+    return r->tail_tried && r->K == r->H;
 }
 
 void ssi_hb_warn_unsettled(const char *cmd, long n, long of)

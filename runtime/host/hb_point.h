@@ -15,6 +15,11 @@
 
 /* The top harmonic above this fraction of the first gets a warning. */
 #define SSI_HB_TOP_WARN 1e-3
+/* Which points take the slaved tail (ssi_hb_host.tail, ssi_hb_point.tail):
+ * none; every one (--tail); or those whose order-H state is truncated,
+ * ssi_hb_state_truncated (--auto-tail, docs/hb-tail.md, "Where truncated
+ * only"). */
+enum { SSI_HB_TAIL_NONE, SSI_HB_TAIL_ALL, SSI_HB_TAIL_AUTO };
 /* SSI_HB_H_MAX as a string, for the help texts' ranges. */
 #define SSI_HB_XSTR(x) #x
 #define SSI_HB_STR(x) SSI_HB_XSTR(x)
@@ -23,7 +28,8 @@
 typedef struct ssi_hb_point {
     const ssi_dmodel *m;
     int H, odd;
-    int tail;                   /* the slaved tail was asked for (--tail)    */
+    int tail;                   /* the tail mode asked for (SSI_HB_TAIL_*)   */
+    int tail_tried;             /* the tail was applied (all, or truncated)  */
     int K;                      /* the order of X's layout: H, or 2H + 1 where
                                    the tail was applied (ssi_hb_tail_solve)  */
     double omega;
@@ -55,7 +61,8 @@ typedef struct ssi_hb_host {
     ssi_real *buf;
     long len;
     struct ssi_dm_td *td;       /* the time-domain form, for Floquet        */
-    int tail;                   /* 1: each point takes the slaved tail       */
+    int tail;                   /* which points take the slaved tail
+                                   (SSI_HB_TAIL_*)                           */
     ssi_real *tbuf;             /* its order's workspace (len reals)         */
 } ssi_hb_host;
 
@@ -68,10 +75,10 @@ void ssi_hb_point_start(ssi_hb_point *r, const ssi_dmodel *m, int H, int odd, do
                         int status);
 
 /* Solve at omega from the KB solution z_kb (ssi_solve_continuation) with H
- * harmonics (odd: odd ones only).  With w->tail and 1 < H < SSI_HB_H_MAX
- * the solution then takes its slaved tail to K = SSI_HB_TAIL_K(H)
- * (ssi_hb_tail_solve; docs/hb-tail.md): r->X has order K, and w->s is
- * bound to K for the outputs.  Where neither the tail's rounds nor the
+ * harmonics (odd: odd ones only).  Where w->tail asks for it at this point
+ * (ssi_hb_point_tail_if) the solution then takes its slaved tail to K =
+ * SSI_HB_TAIL_K(H) (ssi_hb_tail_solve; docs/hb-tail.md): r->X has order
+ * K, and w->s is bound to K for the outputs.  Where neither the tail's rounds nor the
  * order-K Newton solve after them settle, the order-H solution stands
  * (r->K = H) and the warning column says so.  Returns r->status. */
 int ssi_hb_point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
@@ -86,6 +93,19 @@ int ssi_hb_point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
  * ssi_hb_point_finish then sets r->rnorm of a tailed state (r->K > r->H)
  * to max|R| of the order-K equations there. */
 void ssi_hb_point_tail(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r);
+
+/* ssi_hb_point_tail where w->tail asks for it at r (solved at order H by
+ * w->s, whose last residual was at r->X, as ssi_hb_solve leaves it): with
+ * SSI_HB_TAIL_ALL at every point, with SSI_HB_TAIL_AUTO where
+ * ssi_hb_state_truncated; never with H = 1 or H = SSI_HB_H_MAX.  Sets
+ * r->tail_tried where it calls it. */
+void ssi_hb_point_tail_if(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r);
+
+/* Whether the state X of s (s's last residual at X, which gives the
+ * elements' ranges) is truncated: ssi_hb_truncated of its top_harmonic
+ * (ssi_hb_top_harmonic) and of its elements' largest ssi_hb_element_top.
+ * The test of SSI_HB_TAIL_AUTO, the same as the warning column's. */
+int ssi_hb_state_truncated(const ssi_hb *s, const ssi_real *X);
 
 /* The same without the Floquet verdict (stable = -1, rho = NAN): the
  * solution, outputs, peaks and truncation only, for the sweeps of
@@ -118,15 +138,21 @@ int ssi_hb_observe(ssi_hb *s, double omega, const ssi_real *X, double *q, double
  * docs/harmonic-balance.md, "Gauge and history-dependent peaks"). */
 int ssi_hb_history_dependent(const ssi_hb *s, int e);
 
-/* --tail's check: 0 where H leaves the tail room (2 <= H < SSI_HB_H_MAX),
- * else -1 after one line naming the valid range. */
-int ssi_hb_opt_tail(long H);
+/* The check of --tail (mode SSI_HB_TAIL_ALL) or --auto-tail
+ * (SSI_HB_TAIL_AUTO): 0 where H leaves the tail room (2 <= H <
+ * SSI_HB_H_MAX), else -1 after one line naming the option and the valid
+ * range.  With SSI_HB_TAIL_NONE, 0. */
+int ssi_hb_opt_tail(long H, int mode);
+/* The parsers' --tail and --auto-tail: *mode = want, or -1 after one line
+ * where the other one was given already (they exclude each other). */
+int ssi_hb_opt_tail_mode(int *mode, int want);
 
 /* Whether truncation indicators call for a higher H: top_harmonic or
  * top_peak above SSI_HB_TOP_WARN; for r's own, ssi_hb_point_truncated. */
 int ssi_hb_truncated(double top, double top_peak);
 int ssi_hb_point_truncated(const ssi_hb_point *r);
-/* Whether r asked for the slaved tail and it did not settle (r->K = H). */
+/* Whether r took the slaved tail (r->tail_tried) and it did not settle
+ * (r->K = H). */
 int ssi_hb_point_unsettled(const ssi_hb_point *r);
 /* The warning line of cmd where n of its `of` points did not settle their
  * tail. */

@@ -33,7 +33,8 @@ void ssi_study_longopts(struct option *opts, int base)
         {"allow-partial", no_argument, NULL, SSI_STUDY_OPT_PARTIAL},
         {"threads", required_argument, NULL, SSI_STUDY_OPT_THREADS},
         {"window", required_argument, NULL, SSI_STUDY_OPT_WINDOW},
-        {"tail", no_argument, NULL, SSI_STUDY_OPT_TAIL}};
+        {"tail", no_argument, NULL, SSI_STUDY_OPT_TAIL},
+        {"auto-tail", no_argument, NULL, SSI_STUDY_OPT_AUTO_TAIL}};
     int k;
 
     for (k = 0; k < SSI_STUDY_NOPT; k++) {
@@ -78,8 +79,10 @@ int ssi_study_opt(int k, const char *arg, ssi_study_opts *o)
         o->odd = 1;
         return 0;
     case SSI_STUDY_OPT_TAIL:
-        o->tail = 1;
-        return 0;
+    case SSI_STUDY_OPT_AUTO_TAIL:
+        return ssi_hb_opt_tail_mode(&o->tail, k == SSI_STUDY_OPT_TAIL ? SSI_HB_TAIL_ALL
+                                                                      : SSI_HB_TAIL_AUTO) != 0
+                   ? SSI_EXIT_USAGE : 0;
     case SSI_STUDY_OPT_OUTPUT:
         if (arg[0] == '\0') {
             ssi_opt_error("--output: invalid value '': expected a file name or '-'");
@@ -103,7 +106,7 @@ int ssi_study_opt(int k, const char *arg, ssi_study_opts *o)
 int ssi_study_opts_check(const ssi_study_opts *o)
 {
     if (ssi_hb_opt_check("study", o->harmonics, o->odd) != 0 ||
-        (o->tail && ssi_hb_opt_tail(o->harmonics) != 0))
+        ssi_hb_opt_tail(o->harmonics, o->tail) != 0)
         return SSI_EXIT_USAGE;
     if (o->have_grid && o->what != SSI_STUDY_SPECTRUM) {
         ssi_opt_error("--grid: invalid value '%s': only with --what spectrum", o->grid_arg);

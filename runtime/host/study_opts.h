@@ -21,7 +21,7 @@ enum {
     SSI_STUDY_OPT_VARY, SSI_STUDY_OPT_WHAT, SSI_STUDY_OPT_GRID, SSI_STUDY_OPT_OMIN,
     SSI_STUDY_OPT_OMAX, SSI_STUDY_OPT_SHARD, SSI_STUDY_OPT_HARM, SSI_STUDY_OPT_ODD,
     SSI_STUDY_OPT_OUTPUT, SSI_STUDY_OPT_PARTIAL, SSI_STUDY_OPT_THREADS, SSI_STUDY_OPT_WINDOW,
-    SSI_STUDY_OPT_TAIL, SSI_STUDY_NOPT
+    SSI_STUDY_OPT_TAIL, SSI_STUDY_OPT_AUTO_TAIL, SSI_STUDY_NOPT
 };
 
 typedef struct ssi_study_opts {
@@ -38,7 +38,8 @@ typedef struct ssi_study_opts {
     long threads, window;         /* 0: the defaults                         */
     long harmonics;               /* > 1: harmonic balance                   */
     int odd;
-    int tail;                     /* the slaved tail (docs/hb-tail.md)       */
+    int tail;                     /* the slaved tail: SSI_HB_TAIL_* (hb_point.h,
+                                     docs/hb-tail.md)                        */
 } ssi_study_opts;
 
 /* Defaults: peak over [SSI_SPEC_OMEGA_MIN, SSI_SPEC_OMEGA_MAX], stdout, KB. */

@@ -46,7 +46,8 @@ hb = d["harmonic_balance"]
 assert [c["name"] for c in hb["contenders"]] == ["ssi-hb-7", "ssi-hb-15", "ssi-hb-31",
                                                  "ssi-hb-15-odd", "ssi-hb-31-odd",
                                                  "ssi-hb-47", "ssi-hb-15-tail",
-                                                 "ssi-hb-31-tail", "time-history"], hb
+                                                 "ssi-hb-31-tail", "ssi-hb-15-auto",
+                                                 "time-history"], hb
 for c in hb["contenders"]:
     assert set(c) == {"name", "points", "us_per_point", "us_per_point_min", "us_per_point_max",
                       "iterations_per_point", "max_deviation_from_time_history",

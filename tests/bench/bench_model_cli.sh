@@ -66,7 +66,7 @@ hb = d["harmonic_balance"]
 names = [c["name"] for c in hb["contenders"]]
 assert names == ["ssi-hb-7", "ssi-hb-15", "ssi-hb-31", "ssi-hb-15-odd",
                  "ssi-hb-31-odd", "ssi-hb-47", "ssi-hb-15-tail", "ssi-hb-31-tail",
-                 "time-history"], names
+                 "ssi-hb-15-auto", "time-history"], names
 th = hb["contenders"][-1]
 assert th["points"] == 1 and th["iterations_per_point"] >= 4, th
 for c in hb["contenders"][:-1]:

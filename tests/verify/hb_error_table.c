@@ -25,13 +25,16 @@
 #include "ssi_hb.h"
 #include "timehistory.h"
 
-#define NH 9
+#define NH 10
 /* the two error measures: complex first harmonics, or their amplitudes */
 #define NM 2
 
-/* order H, and with the slaved tail (ssi_hb_tail) to order tails[] */
-static const int orders[NH] = {1, 3, 7, 15, 31, 47, 63, 15, 31};
-static const int tails[NH] = {0, 0, 0, 0, 0, 0, 0, 31, 63};
+/* order H, and with the slaved tail (ssi_hb_tail_solve, as the host takes
+ * it) to order tails[]: at every point, or with autos[] only where the
+ * order-H state is truncated (--auto-tail, ssi_hb_state_truncated) */
+static const int orders[NH] = {1, 3, 7, 15, 31, 47, 63, 15, 31, 15};
+static const int tails[NH] = {0, 0, 0, 0, 0, 0, 0, 31, 63, 31};
+static const int autos[NH] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 1};
 
 static void print_header(void)
 {
@@ -40,7 +43,7 @@ static void print_header(void)
     printf("| alpha | h1/R | chi | points |");
     for (oi = 0; oi < NH; oi++)
         if (tails[oi])
-            printf(" H = %d, tail %d |", orders[oi], tails[oi]);
+            printf(" H = %d, %stail %d |", orders[oi], autos[oi] ? "auto " : "", tails[oi]);
         else
             printf(" H = %d |", orders[oi]);
     printf("\n|---|---|---|---|");
@@ -119,9 +122,9 @@ int main(void)
                             worst[0][oi] = worst[1][oi] = INFINITY;
                             continue;
                         }
-                        if (tails[oi] > 0) {
+                        if (tails[oi] > 0 && (!autos[oi] || ssi_hb_state_truncated(&s, X))) {
                             if (ssi_hb_init(&t, dm, p, tails[oi], 0, tbuf, len) != SSI_SUCCESS ||
-                                ssi_hb_tail(&s, &t, w, X, Y) != SSI_SUCCESS) {
+                                ssi_hb_tail_solve(&s, &t, w, X, Y, 1e-11, 60) != SSI_SUCCESS) {
                                 worst[0][oi] = worst[1][oi] = INFINITY;
                                 continue;
                             }
