@@ -152,15 +152,19 @@ static ssi_real hb_zero(int H, const ssi_real *c, int which, ssi_real target,
  * (conj P_k + i conj Q_k)/2 at e^{-ik theta}, P_k = ik X_k and Q_k =
  * -k^2 X_k (X_k = c_{2k-1} - i c_{2k}), so one radix-2 FFT of size m (m >
  * 2H, a power of two) gives all the samples.  Twiddles: the first octant
- * by rotation, the rest by symmetry. */
+ * by rotation, the rest by symmetry.  With m >= 4H + 4 the coefficients
+ * sit at k and m - k (k <= H), so each pair (i, i + m/2) of the first
+ * butterflies holds one of them at most: they go straight to their
+ * bit-reversed places, that pass done, (z, z) for i = k and (z, -z) for
+ * i + m/2 = m - k (exactly what the butterfly with twiddle 1 gives). */
 static void hb_sample_fft(ssi_hb_elem_ws *ws, int H, const ssi_real *c, int m)
 {
     ssi_real *re = ws->sre, *im = ws->sim, *wr = ws->twr, *wi = ws->twi;
     const ssi_real h = HB_TWO_PI / (ssi_real)m, ph = HB_GRID_OFF * h;
     const ssi_real c1 = SSI_COS(ph), s1 = SSI_SIN(ph), ch = SSI_COS(h), sh = SSI_SIN(h);
     const int m2 = m / 2, m4 = m / 4, m8 = m / 8;
-    ssi_real ck = c1, sk = s1, t, ur, ui, vr, vi;
-    int k, i, j, bit, len, half, step;
+    ssi_real ck = c1, sk = s1, t, ur, ui, vr, vi, zr, zi;
+    int k, i, j, bit, len, half, step, pp, pm;
 
     for (i = 0; i < m; i++)
         re[i] = im[i] = SSI_C(0.0);
@@ -171,11 +175,22 @@ static void hb_sample_fft(ssi_hb_elem_ws *ws, int H, const ssi_real *c, int m)
         const ssi_real zpr = SSI_C(0.5) * (pr - qi), zpi = SSI_C(0.5) * (pim + qr);
         const ssi_real zmr = SSI_C(0.5) * (pr + qi), zmi = SSI_C(0.5) * (qr - pim);
 
+        /* the bit-reversed places of k and m/2 - k (the pair of m - k) */
+        for (pp = 0, pm = 0, bit = 1, j = m2; bit < m; bit <<= 1, j >>= 1) {
+            pp |= (k & bit) ? j : 0;
+            pm |= ((m2 - k) & bit) ? j : 0;
+        }
         /* times e^{+-ik ph}: the grid's offset */
-        re[k] = zpr * ck - zpi * sk;
-        im[k] = zpr * sk + zpi * ck;
-        re[m - k] = zmr * ck + zmi * sk;
-        im[m - k] = zmi * ck - zmr * sk;
+        zr = zpr * ck - zpi * sk;
+        zi = zpr * sk + zpi * ck;
+        re[pp] = re[pp + 1] = zr;
+        im[pp] = im[pp + 1] = zi;
+        zr = zmr * ck + zmi * sk;
+        zi = zmi * ck - zmr * sk;
+        re[pm] = zr;
+        im[pm] = zi;
+        re[pm + 1] = -zr;
+        im[pm + 1] = -zi;
         t = ck * c1 - sk * s1;
         sk = sk * c1 + ck * s1;
         ck = t;
@@ -195,21 +210,26 @@ static void hb_sample_fft(ssi_hb_elem_ws *ws, int H, const ssi_real *c, int m)
         wr[i] = -wi[i - m4];
         wi[i] = wr[i - m4];
     }
-    /* bit reversal, then the butterflies (decimation in time) */
-    for (i = 1, j = 0; i < m; i++) {
-        for (bit = m2; j & bit; bit >>= 1)
-            j ^= bit;
-        j ^= bit;
-        if (i < j) {
-            t = re[i];
-            re[i] = re[j];
-            re[j] = t;
-            t = im[i];
-            im[i] = im[j];
-            im[j] = t;
-        }
+    /* the butterflies after the first (decimation in time): the second,
+     * its twiddles 1 and i, without multiplications (bit for bit the
+     * general butterfly's), then the rest */
+    for (i = 0; i < m; i += 4) {
+        ur = re[i];
+        ui = im[i];
+        re[i] = ur + re[i + 2];
+        im[i] = ui + im[i + 2];
+        re[i + 2] = ur - re[i + 2];
+        im[i + 2] = ui - im[i + 2];
+        ur = re[i + 1];
+        ui = im[i + 1];
+        vr = -im[i + 3];
+        vi = re[i + 3];
+        re[i + 1] = ur + vr;
+        im[i + 1] = ui + vi;
+        re[i + 3] = ur - vr;
+        im[i + 3] = ui - vi;
     }
-    for (len = 2; len <= m; len <<= 1) {
+    for (len = 8; len <= m; len <<= 1) {
         half = len / 2;
         step = m / len;
         for (i = 0; i < m; i += len) {
@@ -555,9 +575,10 @@ static void hb_assemble(ssi_hb_elem_ws *ws, int H, const ssi_real *c, ssi_real a
     const int n = SSI_HB_NC(H), nseg = ws->nseg, h2 = 2 * H;
     const ssi_real om = SSI_C(1.0) - alpha, ipi = SSI_C(1.0) / SSI_PI;
     ssi_real *ta = ws->trig[0], *tb = ws->trig[1], *sw, *mu = ws->mu, *phi = ws->phi;
-    /* yc[m] = int_Y cos m theta, ys[m] = int_Y sin m theta, m = -2H..2H */
+    /* yc[m] = int_Y cos m theta, ys[m] = int_Y sin m theta, m = -2H..2H,
+     * summed as m yc[m], m ys[m] over the yield pieces, divided once */
     ssi_real *yc = ws->ymom[0] + h2, *ys = ws->ymom[1] + h2;
-    ssi_real len, e, sd, xpint = SSI_C(0.0), mf;
+    ssi_real len, e, sd, xpint = SSI_C(0.0), mf[SSI_HB_H_MAX + 1];
     int i, j, k, l, m, seg;
 
     if (F != 0)
@@ -568,6 +589,8 @@ static void hb_assemble(ssi_hb_elem_ws *ws, int H, const ssi_real *c, ssi_real a
             dF[i] = SSI_C(0.0);
     for (m = -h2; m <= h2; m++)
         yc[m] = ys[m] = SSI_C(0.0);
+    for (m = 1; m <= H; m++)
+        mf[m] = ipi / (ssi_real)m;
     hb_trig(h2, ws->seg_theta[0], ta);
     for (seg = 0; seg < nseg; seg++) {
         len = ws->seg_theta[seg + 1] - ws->seg_theta[seg];
@@ -576,9 +599,8 @@ static void hb_assemble(ssi_hb_elem_ws *ws, int H, const ssi_real *c, ssi_real a
         mu[0] = len / HB_TWO_PI;
         for (m = 1; m <= H; m++) {
             const int im = 2 * m - 1;
-            mf = ipi / (ssi_real)m;
-            mu[im] = (tb[im] - ta[im]) * mf;
-            mu[im + 1] = (ta[im - 1] - tb[im - 1]) * mf;
+            mu[im] = (tb[im] - ta[im]) * mf[m];
+            mu[im + 1] = (ta[im - 1] - tb[im - 1]) * mf[m];
         }
         if (seg % 2 == 0) {
             e = -om * ws->seg_val[seg];
@@ -615,8 +637,8 @@ static void hb_assemble(ssi_hb_elem_ws *ws, int H, const ssi_real *c, ssi_real a
             yc[0] += len;
             for (m = 1; m <= h2; m++) {
                 const int im = 2 * m - 1;
-                yc[m] += (tb[im] - ta[im]) / (ssi_real)m;
-                ys[m] += (ta[im - 1] - tb[im - 1]) / (ssi_real)m;
+                yc[m] += tb[im] - ta[im];
+                ys[m] += ta[im - 1] - tb[im - 1];
             }
         }
         if (F != 0)
@@ -631,6 +653,8 @@ static void hb_assemble(ssi_hb_elem_ws *ws, int H, const ssi_real *c, ssi_real a
      *   cos k sin l: (S(k+l) - S(k-l))/2    sin k cos l: (S(k+l) + S(k-l))/2
      * then F_i = c_i - (1 - alpha)/N_i int_Y d phi_i + (the sum above). */
     for (m = 1; m <= h2; m++) {
+        yc[m] /= (ssi_real)m;
+        ys[m] /= (ssi_real)m;
         yc[-m] = yc[m];
         ys[-m] = -ys[m];
     }
