@@ -437,6 +437,41 @@ int ssi_hb_residual_raised(ssi_hb *t, const ssi_hb *s, ssi_real omega, const ssi
     return ssi_hb_rows(t, Y, R, 0);
 }
 
+int ssi_hb_residual_lifted(ssi_hb *s, ssi_real omega, const ssi_real *X, ssi_real *R)
+{
+    const int nc = s->nc;
+    int e, i, st;
+
+    if (!ssi_all_finite(s->m->ns * nc, X))
+        return SSI_ENONFINITE;
+    st = ssi_hb_coefs(s, omega, 0);
+    if (st != SSI_SUCCESS)
+        return st;
+    for (e = 0; e < s->m->base.ne; e++) {
+        ssi_real *ce = s->ce + (ptrdiff_t)e * nc;
+        ssi_hb_elem_kept *kp = &s->kept[e];
+
+        ssi_hb_element_coefs(s, X, e, ce);
+        if (!ssi_all_finite(nc, ce))
+            return SSI_ENONFINITE;
+        if (kp->H >= 1 && kp->H < s->H &&
+            ssi_hb_bilinear_raise(s->H, ce, s->lawp[e], kp, s->Fe + (ptrdiff_t)e * nc,
+                                  &s->info[e].yield_frac, &s->ews) == SSI_SUCCESS) {
+            /* the same pieces, now of the order-H coefficients */
+            for (i = 0; i < nc; i++)
+                kp->c[i] = ce[i];
+            kp->H = s->H;
+            continue;
+        }
+        st = ssi_hb_bilinear(s->H, ce, s->lawp[e], s->Fe + (ptrdiff_t)e * nc, 0, &s->info[e],
+                             &s->ews);
+        if (st != SSI_SUCCESS)
+            return st;
+        ssi_hb_bilinear_keep(&s->ews, &s->kept[e]);
+    }
+    return ssi_hb_rows(s, X, R, 0);
+}
+
 void ssi_hb_from_kb(const ssi_hb *s, const ssi_real *z, ssi_real *X)
 {
     const int ns = s->m->ns, nc = s->nc;

@@ -50,6 +50,15 @@ void ssi_hb_gauge_apply(const ssi_hb *s, const ssi_real *X, ssi_real *R, ssi_rea
  * yield_frac only, the slaved tail's first round (hb_tail.c). */
 int ssi_hb_residual_raised(ssi_hb *t, const ssi_hb *s, ssi_real omega, const ssi_real *Y,
                            ssi_real *R);
+/* ssi_hb_residual of s at X whose harmonics above an element's kept order
+ * are 0 and whose others are the kept ones (s re-bound from that order,
+ * s->kept[e] and s->info[e] left from its last residual at the same
+ * deformation): the force from the kept pieces (ssi_hb_bilinear_raise, no
+ * event search), the pieces then kept at s's own order for the Jacobian,
+ * and info[e] as it was (its yield fraction refreshed); an element without
+ * such pieces is evaluated afresh.  The coarse start's first residual at H
+ * (hb_newton.c). */
+int ssi_hb_residual_lifted(ssi_hb *s, ssi_real omega, const ssi_real *X, ssi_real *R);
 /* Factors of J for ssi_hb_step_on_factors: those of the last Newton solve
  * (s->lu_ok), or else J's at X and omega factored afresh (which
  * overwrites s->R, s->dx and the element states). */

@@ -193,9 +193,10 @@ static int ssi_hb_symmetric(const ssi_hb *s, const ssi_real *X, ssi_real ftol)
 }
 
 /* ssi_hb_solve; want_gauge 0 (a coarse start) skips the neutral
- * directions at a start that already meets ftol. */
+ * directions at a start that already meets ftol; lifted: the start's
+ * residual from the coarse order's kept pieces (ssi_hb_residual_lifted). */
 static int ssi_hb_newton(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
-                         int max_iter, int want_gauge)
+                         int max_iter, int want_gauge, int lifted)
 {
     int it, i, h, st, n, have_rr = 0, reuse = 0, sym = 0;
     ssi_real rn, scale, f0, ft, t;
@@ -220,7 +221,8 @@ static int ssi_hb_newton(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
          * no gauge (no means), so a start whose R already meets ftol needs
          * no J at all. */
         if (!have_rr) {
-            st = ssi_hb_residual(s, omega, X, s->Rr, 0, 0);
+            st = it == 0 && lifted ? ssi_hb_residual_lifted(s, omega, X, s->Rr)
+                                   : ssi_hb_residual(s, omega, X, s->Rr, 0, 0);
             if (st != SSI_SUCCESS)
                 return st;
             rn = ssi_maxabs(n, s->Rr);
@@ -319,7 +321,7 @@ static int ssi_hb_newton(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
 int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
                  int max_iter)
 {
-    return ssi_hb_newton(s, omega, X, ftol, max_iter, 1);
+    return ssi_hb_newton(s, omega, X, ftol, max_iter, 1, 0);
 }
 
 /* Whether every element stays elastic at the KB solution z (its
@@ -350,7 +352,7 @@ int ssi_hb_solve_kb(ssi_hb *s, ssi_real omega, const ssi_real *z, ssi_real *X,
 {
     const ssi_dmodel *m;
     const ssi_real *p;
-    int H, odd, st, j, mm, nch, ncl, coarse = 0;
+    int H, odd, st, j, mm, nch, ncl, e, coarse = 0, kh[SSI_HB_NE_MAX] = {0};
 
     if (s == 0 || z == 0 || X == 0)
         return SSI_EBADPARAM;
@@ -367,12 +369,18 @@ int ssi_hb_solve_kb(ssi_hb *s, ssi_real omega, const ssi_real *z, ssi_real *X,
         ssi_hb_init(s, m, p, SSI_HB_COARSE_H, odd, s->buf, s->buf_len) == SSI_SUCCESS) {
         /* the coarse harmonics in place, in the coarse layout */
         ssi_hb_from_kb(s, z, X);
-        coarse = ssi_hb_newton(s, omega, X, SSI_HB_COARSE_TOL, max_iter, 0) == SSI_SUCCESS;
+        coarse = ssi_hb_newton(s, omega, X, SSI_HB_COARSE_TOL, max_iter, 0, 0) == SSI_SUCCESS;
         j = s->iters;
+        /* the element pieces at the coarse solution (ssi_hb_init clears
+         * their order alone): the start's residual at H lifts them */
+        for (e = 0; e < m->base.ne; e++)
+            kh[e] = s->kept[e].H;
         st = ssi_hb_init(s, m, p, H, odd, s->buf, s->buf_len);
         if (st != SSI_SUCCESS)
             return st;
         s->iters_coarse = j;
+        for (e = 0; coarse && e < m->base.ne; e++)
+            s->kept[e].H = kh[e];
         if (coarse) {
             /* spread the coarse layout out to order H, from the top */
             for (j = m->ns - 1; j >= 0; j--)
@@ -381,7 +389,9 @@ int ssi_hb_solve_kb(ssi_hb *s, ssi_real omega, const ssi_real *z, ssi_real *X,
                         mm < ncl ? X[(ptrdiff_t)j * ncl + mm] : SSI_C(0.0);
         }
     }
-    if (!coarse)
+    if (!coarse) {
         ssi_hb_from_kb(s, z, X);
-    return ssi_hb_solve(s, omega, X, ftol, max_iter);
+        return ssi_hb_solve(s, omega, X, ftol, max_iter);
+    }
+    return ssi_hb_newton(s, omega, X, ftol, max_iter, 1, 1);
 }
