@@ -54,6 +54,13 @@ target_link_libraries(test_hb PRIVATE ssi_hb PkgConfig::GSL m)
 target_compile_options(test_hb PRIVATE ${SSI_WARN} -Werror)
 add_test(NAME hb_models COMMAND test_hb)
 
+# The coarse start's lifted residual (tests/test_hb_lift.c).
+add_executable(test_hb_lift tests/test_hb_lift.c)
+target_include_directories(test_hb_lift PRIVATE tests runtime/core)
+target_link_libraries(test_hb_lift PRIVATE ssi_hb PkgConfig::GSL m)
+target_compile_options(test_hb_lift PRIVATE ${SSI_WARN} -Werror)
+add_test(NAME hb_lift COMMAND test_hb_lift)
+
 # Harmonic balance against the converged time history (tests/verify/).
 add_executable(test_verify_hb_th tests/verify/test_hb_th.c runtime/host/options.c)
 target_link_libraries(test_verify_hb_th PRIVATE ssi_hb_host ssi_th m)
