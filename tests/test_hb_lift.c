@@ -30,16 +30,6 @@ static ssi_real *buf;
 static long buflen;
 static ssi_real R1[NMAX], R2[NMAX], J1[NMAX * NMAX], J2[NMAX * NMAX];
 
-static double maxabs(long n, const ssi_real *v)
-{
-    double m = 0.0;
-    long i;
-
-    for (i = 0; i < n; i++)
-        m = fmax(m, fabs(v[i]));
-    return m;
-}
-
 static double maxdiff(long n, const ssi_real *a, const ssi_real *b)
 {
     double m = 0.0;
@@ -114,8 +104,8 @@ static void check_point(const ssi_dmodel *m, const ssi_real *p, double w, const 
      * to rounding) and the force is continuous at each event, so R and J
      * differ at rounding (measured below 1e-13 relative). */
     {
-        const double er = maxdiff(n, R1, R2) / (1.0 + maxabs(n, R2));
-        const double ej = maxdiff(n * n, J1, J2) / (1.0 + maxabs(n * n, J2));
+        const double er = maxdiff(n, R1, R2) / (1.0 + tu_maxabs((int)n, R2));
+        const double ej = maxdiff(n * n, J1, J2) / (1.0 + tu_maxabs((int)(n * n), J2));
 
         worst_r = fmax(worst_r, er);
         worst_j = fmax(worst_j, ej);
@@ -134,7 +124,7 @@ static void check_point(const ssi_dmodel *m, const ssi_real *p, double w, const 
         return;
     }
     {
-        const double ex = maxdiff((long)m->ns * nch, X, Z) / maxabs((long)m->ns * nch, Z);
+        const double ex = maxdiff((long)m->ns * nch, X, Z) / tu_maxabs(m->ns * nch, Z);
 
         worst_x = fmax(worst_x, ex);
         /* two Newton solves to 1e-11 of a well-conditioned point */
