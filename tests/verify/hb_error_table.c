@@ -63,7 +63,7 @@ int main(void)
     /* each case's row of each table, printed after the sweep */
     static double rows[NM][12][NH];
     static int npts[12];
-    int ai, hi, ci, k, oi, mi, cs = 0;
+    int ai, hi, ci, k, oi, mi, cs = 0, nauto = 0, nall = 0;
     ssi_th_opts o;
 
     if (!buf || !tbuf || !dm)
@@ -122,6 +122,10 @@ int main(void)
                             worst[0][oi] = worst[1][oi] = INFINITY;
                             continue;
                         }
+                        if (autos[oi]) {
+                            nall++;
+                            nauto += ssi_hb_state_truncated(&s, X);
+                        }
                         if (tails[oi] > 0 && (!autos[oi] || ssi_hb_state_truncated(&s, X))) {
                             if (ssi_hb_init(&t, dm, p, tails[oi], 0, tbuf, len) != SSI_SUCCESS ||
                                 ssi_hb_tail_solve(&s, &t, w, X, Y, 1e-11, 60) != SSI_SUCCESS) {
@@ -177,6 +181,7 @@ int main(void)
             printf(" %.2e |", above[mi][oi]);
         printf("\n");
     }
+    printf("\nThe auto tail (H = 15) took the tail at %d of %d points.\n", nauto, nall);
     free(buf);
     free(tbuf);
     return 0;
