@@ -156,8 +156,9 @@ int ssi_hb_solve(ssi_hb *s, ssi_real omega, ssi_real *X, ssi_real ftol,
  * SSI_HB_COARSE_H through a coarse start: the same equations at order
  * SSI_HB_COARSE_H solved to max|R| <= SSI_HB_COARSE_TOL, their harmonics
  * the start at H (the rows k <= 7 are then near their solution, the higher
- * ones carry the coarse solution's element harmonics).  Where the coarse
- * solve fails, from KB's harmonics directly.  s is re-bound to the coarse
+ * ones carry the coarse solution's element harmonics), whose residual
+ * comes from the element pieces the coarse solve kept (no event search).
+ * Where the coarse solve fails, from KB's harmonics directly.  s is re-bound to the coarse
  * order on its own buffer and back; s->iters counts the steps at H,
  * s->iters_coarse those at the coarse order. */
 #define SSI_HB_COARSE_H 7
