@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # cli_auto_tail.sh SSI: `--auto-tail` (the slaved tail only where the order-H
 # state is truncated, docs/hb-tail.md "Where truncated only") end to end on
-# `ssi spectrum` (grid and continuation), `ssi solve`, `ssi peak`, `ssi
-# study` and `ssi verify`.  Its rule is checked against the plain rows'
-# warning column, which ssi_hb_point_finish computes after a fresh residual:
-# a row takes the tail exactly where the plain row warns "truncation", and
-# is then the `--tail` row; elsewhere it is the plain row.  Bad input: exit
-# 2, one line naming the option and the range.
+# `ssi spectrum` (grid and continuation; every model file at an input off
+# its defaults), `ssi solve`, `ssi peak`, `ssi study` and `ssi verify`.
+# Its rule is checked against the plain rows' warning column, which
+# ssi_hb_point_finish computes after a fresh residual: a row takes the tail
+# exactly where the plain row warns "truncation", and is then the `--tail`
+# row; elsewhere it is the plain row.  Bad input: exit 2, one line naming
+# the option and the range.
 set -uo pipefail
 ssi=$1
 . "$(dirname "$0")/../cli_lib.sh"
@@ -14,20 +15,27 @@ ssi=$1
 # yielding rows (Omega 0.9 and 1.1) and elastic ones
 pt=(--model paper --chi 5 --alpha 0.1)
 
-# same_rule PLAIN AUTO TAILED K H: row by row, AUTO is TAILED where PLAIN's
-# warning says truncation (and its tail column K), else PLAIN with tail H;
-# at least one row of each kind
-same_rule() {
+# rule_counts PLAIN AUTO TAILED K H: row by row, AUTO is TAILED where
+# PLAIN's warning says truncation (and its tail column K), else PLAIN with
+# tail H; prints the counts of tailed and plain rows, exit 1 on a mismatch
+rule_counts() {
     paste -d'|' "$1" "$2" "$3" | awk -F'|' -v K="$4" -v H="$5" '
         NR == 1 { nh = split($1, h, ","); for (i = 1; i <= nh; i++) c[h[i]] = i
                   if ($2 != $1 ",tail" && $2 != $3) exit 1; next }
         { np = split($1, p, ","); na = split($2, a, ",")
           if ($1 ~ /^omega/) next
           w = p[c["warning"]]
-          if (w ~ /truncation/) { if ($2 != $3 || a[na] != K) exit 2; nt++ }
-          else if ($2 != $1 "," H) exit 3
+          if (w ~ /truncation/) { if ($2 != $3 || a[na] != K) exit 1; nt++ }
+          else if ($2 != $1 "," H) exit 1
           else nu++ }
-        END { if (!(nt > 0 && nu > 0)) exit 4 }'
+        END { print nt + 0, nu + 0 }'
+}
+# same_rule PLAIN AUTO TAILED K H: rule_counts, with a row of each kind
+same_rule() {
+    local n
+    n=$(rule_counts "$@") || return 1
+    set -- $n
+    [ "$1" -gt 0 ] && [ "$2" -gt 0 ]
 }
 
 "$ssi" spectrum "${pt[@]}" --grid 0.3:1.4:12 --harmonics 15 >"$tmp/p.csv" 2>/dev/null
@@ -52,6 +60,28 @@ for m in a t; do
 done
 same_rule "$tmp/cp.csv" "$tmp/ca.csv" "$tmp/ct.csv" 31 15 ||
     fail "continuation --auto-tail (rule $?): $(head -5 "$tmp/ca.csv")"
+
+# every model file, at an input off its defaults, H = 7 (where more rows
+# are truncated): the rule row by row, and over all models both kinds of
+# row (adding a model file adds its case)
+models=$("$ssi" solve --model nonexistent --omega 1 2>&1 | sed 's/.*expected one of: //; s/,//g')
+all_t=0; all_u=0; nm=0
+for m in $models; do
+    opts=(--alpha 0.15 --ebar 0.35 --omega-theta 1.25 --ga 1.7)
+    "$ssi" solve --model "$m" --help 2>&1 | grep -qE -- '^ *--chi( |$)' && opts+=(--chi 7 --h-ratio 2.5)
+    for f in "" --auto-tail --tail; do
+        # shellcheck disable=SC2086
+        "$ssi" spectrum --model "$m" --grid 0.1:2.4:12 --harmonics 7 "${opts[@]}" $f \
+            >"$tmp/m$f.csv" 2>/dev/null
+    done
+    n=$(rule_counts "$tmp/m.csv" "$tmp/m--auto-tail.csv" "$tmp/m--tail.csv" 15 7) ||
+        { fail "model $m: --auto-tail against plain and --tail: $(cat "$tmp/m--auto-tail.csv")"; continue; }
+    set -- $n
+    all_t=$((all_t + $1)); all_u=$((all_u + $2)); nm=$((nm + 1))
+done
+echo "every model at H = 7: $nm models, $all_t tailed rows, $all_u plain rows"
+[ "$nm" -ge 6 ] && [ "$all_t" -gt 0 ] && [ "$all_u" -gt 0 ] ||
+    fail "models: $nm checked, $all_t tailed and $all_u plain rows"
 
 # solve: one flagged point and one not
 for w in 0.5 0.9; do
