@@ -83,7 +83,7 @@ if [ ! -f "$main_dir/CMakeCache.txt" ]; then
     cmake -S "$root" -B "$main_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
     cmake --build "$main_dir" -j"$jobs" >/dev/null
 fi
-# Each of the 12 mutations must still be killed; the script restores every
+# Each of the mutations must still be killed; the script restores every
 # file it mutates, also when interrupted.
 SSI_JOBS=$jobs bash "$root/scripts/mutation-score.sh" --ci "$main_dir" ||
     { echo "FAIL: a mutation survived the test suite (docs/verification.md)"; status=1; }
