@@ -26,7 +26,8 @@
 
 enum {
     OPT_GRID = SSI_OPT_USER, OPT_OUTPUT, OPT_SEGMENTS, OPT_TOL, OPT_MAX_CYCLES,
-    OPT_START, OPT_STEPPER, OPT_RTOL, OPT_NO_LOCATE, OPT_OMEGA, OPT_HARMONICS, OPT_ODD, OPT_TAIL, OPT_AUTO_TAIL,
+    OPT_START, OPT_STEPPER, OPT_RTOL, OPT_NO_LOCATE, OPT_OMEGA, OPT_HARMONICS, OPT_ODD, OPT_TAIL,
+    OPT_AUTO_TAIL,
     OPT_HELP = 'h'
 };
 
@@ -260,8 +261,9 @@ static int verify_option(verify_cfg *c, int code, const char *arg)
         return 1;
     case OPT_TAIL:
     case OPT_AUTO_TAIL:
-        return ssi_hb_opt_tail_mode(&c->tail, code == OPT_TAIL ? SSI_HB_TAIL_ALL
-                                                                : SSI_HB_TAIL_AUTO) != 0 ? -1 : 1;
+        return ssi_hb_opt_tail_mode(&c->tail,
+                                    code == OPT_TAIL ? SSI_HB_TAIL_ALL : SSI_HB_TAIL_AUTO) != 0
+                   ? -1 : 1;
     default:
         return 0;
     }

@@ -27,8 +27,8 @@
 #include "spectrum.h"
 #include "timehistory.h"
 
-enum { DS_GRID = SSI_DM_OPT_EXTRA, DS_OUTPUT, DS_PARTIAL, DS_HARM, DS_ODD, DS_TAIL, DS_AUTO_TAIL, DS_WMIN,
-       DS_WMAX };
+enum { DS_GRID = SSI_DM_OPT_EXTRA, DS_OUTPUT, DS_PARTIAL, DS_HARM, DS_ODD, DS_TAIL, DS_AUTO_TAIL,
+       DS_WMIN, DS_WMAX };
 
 typedef struct ds_args {
     int have_grid;
