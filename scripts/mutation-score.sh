@@ -85,7 +85,7 @@ mutations=(
   "runtime/core/ssi_hb.h|s/#define SSI_HB_TAIL_DROP SSI_C(0.01)/#define SSI_HB_TAIL_DROP SSI_C(0.05)/|the slaved tail's stopping drop (harmonic balance)|hb_models|test_hb"
   "runtime/host/hb_point.c|s/        r->mean\[e\] = c\[0\];/        r->mean[e] = c[1];/|an element's mean read from its first harmonic (ssi solve --harmonics)|hb_cli|ssi"
   "runtime/core/hb.c|s/                kp->c\[i\] = ce\[i\];/                kp->c[i] = SSI_C(0.0);/|the lifted pieces' coefficients at the fine order (harmonic balance's coarse start)|hb_lift|test_hb_lift"
-  "runtime/host/hb_point.c|s/(w->tail == SSI_HB_TAIL_AUTO \&\& !ssi_hb_state_truncated/(w->tail == SSI_HB_TAIL_AUTO \&\& ssi_hb_state_truncated/|the rule of --auto-tail (ssi solve, spectrum, peak, study, verify)|hb_auto_tail_cli|ssi"
+  "runtime/host/hb_point.c|s/    return ssi_hb_state_truncated(s, X);/    return !ssi_hb_state_truncated(s, X);/|the rule of --auto-tail (ssi solve, spectrum, peak, study, verify)|hb_auto_tail_cli|ssi"
 )
 
 current=

@@ -95,8 +95,7 @@ static int hb_point(ssi_hb *s, const ssi_bench_hb_model *bm, ssi_real *buf, ssi_
         zk[k] = (ssi_real)z[k];
     ssi_hb_init(s, bm->dm, bm->dp, H, odd, buf, len);
     st = ssi_hb_solve_kb(s, (ssi_real)omega, zk, X, BHB_FTOL, BHB_MAX_ITER);
-    if (st != SSI_SUCCESS || tail == SSI_HB_TAIL_NONE ||
-        (tail == SSI_HB_TAIL_AUTO && !ssi_hb_state_truncated(s, X)))
+    if (st != SSI_SUCCESS || !ssi_hb_tail_wanted(tail, s, X))
         return st;
     /* as ssi solve --tail: where neither the rounds nor the order-K Newton
      * solve settle, the order-H solution stands */

@@ -106,12 +106,19 @@ int ssi_hb_state_truncated(const ssi_hb *s, const ssi_real *X)
     return ssi_hb_truncated((double)ssi_hb_top_harmonic(s, X), top_peak);
 }
 
+int ssi_hb_tail_wanted(int mode, const ssi_hb *s, const ssi_real *X)
+{
+    if (mode == SSI_HB_TAIL_NONE || s->H < 2 || s->H >= SSI_HB_H_MAX)
+        return 0;
+    if (mode == SSI_HB_TAIL_ALL)
+        return 1;
+    return ssi_hb_state_truncated(s, X);
+}
+
 void ssi_hb_point_tail_if(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r)
 {
-    if (w->tail == SSI_HB_TAIL_NONE || r->H < 2 || r->H >= SSI_HB_H_MAX ||
-        (w->tail == SSI_HB_TAIL_AUTO && !ssi_hb_state_truncated(&w->s, r->X)))
-        return;
-    ssi_hb_point_tail(w, p, r);
+    if (ssi_hb_tail_wanted(w->tail, &w->s, r->X))
+        ssi_hb_point_tail(w, p, r);
 }
 
 static int point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,

@@ -95,11 +95,16 @@ int ssi_hb_point_solve(ssi_hb_host *w, const ssi_dmodel *m, const ssi_real *p,
 void ssi_hb_point_tail(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r);
 
 /* ssi_hb_point_tail where w->tail asks for it at r (solved at order H by
- * w->s, whose last residual was at r->X, as ssi_hb_solve leaves it): with
- * SSI_HB_TAIL_ALL at every point, with SSI_HB_TAIL_AUTO where
- * ssi_hb_state_truncated; never with H = 1 or H = SSI_HB_H_MAX.  Sets
- * r->tail_tried where it calls it. */
+ * w->s, whose last residual was at r->X, as ssi_hb_solve leaves it):
+ * ssi_hb_tail_wanted.  Sets r->tail_tried where it calls it. */
 void ssi_hb_point_tail_if(ssi_hb_host *w, const ssi_real *p, ssi_hb_point *r);
+
+/* Whether the state X solved by s (its last residual at X) takes the
+ * slaved tail under mode (SSI_HB_TAIL_*): with SSI_HB_TAIL_ALL at every
+ * point, with SSI_HB_TAIL_AUTO where ssi_hb_state_truncated; never with
+ * SSI_HB_TAIL_NONE, H = 1 or H = SSI_HB_H_MAX.  The rule of every command,
+ * the bench and hb_error_table. */
+int ssi_hb_tail_wanted(int mode, const ssi_hb *s, const ssi_real *X);
 
 /* Whether the state X of s (s's last residual at X, which gives the
  * elements' ranges) is truncated: ssi_hb_truncated of its top_harmonic

@@ -31,7 +31,7 @@
 
 /* order H, and with the slaved tail (ssi_hb_tail_solve, as the host takes
  * it) to order tails[]: at every point, or with autos[] only where the
- * order-H state is truncated (--auto-tail, ssi_hb_state_truncated) */
+ * order-H state is truncated (--auto-tail): ssi_hb_tail_wanted */
 static const int orders[NH] = {1, 3, 7, 15, 31, 47, 63, 15, 31, 15};
 static const int tails[NH] = {0, 0, 0, 0, 0, 0, 0, 31, 63, 31};
 static const int autos[NH] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 1};
@@ -114,7 +114,10 @@ int main(void)
                         static ssi_real X[SSI_HB_NS_MAX * SSI_HB_NC(63)], Y[SSI_HB_NS_MAX * SSI_HB_NC(63)];
                         double q[8], peak[2], e[NM] = {0.0, 0.0};
                         ssi_hb s, t;
-                        int el, hist[SSI_HB_NE_MAX];
+                        int el, hist[SSI_HB_NE_MAX], wanted;
+                        const int mode = !tails[oi]  ? SSI_HB_TAIL_NONE
+                                         : autos[oi] ? SSI_HB_TAIL_AUTO
+                                                     : SSI_HB_TAIL_ALL;
 
                         ssi_hb_init(&s, dm, p, orders[oi], 0, buf, len);
                         ssi_hb_from_kb(&s, kb.z, X);
@@ -122,11 +125,12 @@ int main(void)
                             worst[0][oi] = worst[1][oi] = INFINITY;
                             continue;
                         }
+                        wanted = ssi_hb_tail_wanted(mode, &s, X);
                         if (autos[oi]) {
                             nall++;
-                            nauto += ssi_hb_state_truncated(&s, X);
+                            nauto += wanted;
                         }
-                        if (tails[oi] > 0 && (!autos[oi] || ssi_hb_state_truncated(&s, X))) {
+                        if (wanted) {
                             if (ssi_hb_init(&t, dm, p, tails[oi], 0, tbuf, len) != SSI_SUCCESS ||
                                 ssi_hb_tail_solve(&s, &t, w, X, Y, 1e-11, 60) != SSI_SUCCESS) {
                                 worst[0][oi] = worst[1][oi] = INFINITY;
