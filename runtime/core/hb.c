@@ -363,6 +363,29 @@ static int ssi_hb_rows(ssi_hb *s, const ssi_real *X, ssi_real *R, ssi_real *dRdw
     return SSI_SUCCESS;
 }
 
+/* Element e's deformation coefficients at X into s->ce (returned through
+ * *ce); SSI_ENONFINITE where they overflow. */
+static int hb_elem_coefs(ssi_hb *s, const ssi_real *X, int e, ssi_real **ce)
+{
+    *ce = s->ce + (ptrdiff_t)e * s->nc;
+    ssi_hb_element_coefs(s, X, e, *ce);
+    return ssi_all_finite(s->nc, *ce) ? SSI_SUCCESS : SSI_ENONFINITE;
+}
+
+/* Element e's force (and with dF its Jacobian) from its coefficients in
+ * s->ce, events located afresh, into s->Fe and info; its pieces kept. */
+static int hb_elem_eval(ssi_hb *s, int e, ssi_real *dF, ssi_hb_elem_info *info)
+{
+    const int nc = s->nc;
+    int st;
+
+    st = ssi_hb_bilinear(s->H, s->ce + (ptrdiff_t)e * nc, s->lawp[e],
+                         s->Fe + (ptrdiff_t)e * nc, dF, info, &s->ews);
+    if (st == SSI_SUCCESS)
+        ssi_hb_bilinear_keep(&s->ews, &s->kept[e]);
+    return st;
+}
+
 int ssi_hb_residual(ssi_hb *s, ssi_real omega, const ssi_real *X,
                     ssi_real *R, ssi_real *J, ssi_real *dRdw)
 {
@@ -379,17 +402,13 @@ int ssi_hb_residual(ssi_hb *s, ssi_real omega, const ssi_real *X,
     if (st != SSI_SUCCESS)
         return st;
     for (e = 0; e < ne; e++) {
-        ssi_real *ce = s->ce + (ptrdiff_t)e * nc;
+        ssi_real *ce;
 
-        ssi_hb_element_coefs(s, X, e, ce);
-        if (!ssi_all_finite(nc, ce))
-            return SSI_ENONFINITE;
-        st = ssi_hb_bilinear(s->H, ce, s->lawp[e], s->Fe + (ptrdiff_t)e * nc,
-                             J ? s->dFe + (ptrdiff_t)e * nc * nc : 0, &s->info[e],
-                             &s->ews);
+        st = hb_elem_coefs(s, X, e, &ce);
+        if (st == SSI_SUCCESS)
+            st = hb_elem_eval(s, e, J ? s->dFe + (ptrdiff_t)e * nc * nc : 0, &s->info[e]);
         if (st != SSI_SUCCESS)
             return st;
-        ssi_hb_bilinear_keep(&s->ews, &s->kept[e]);
     }
     st = ssi_hb_rows(s, X, R, dRdw);
     if (st != SSI_SUCCESS || J == 0)
@@ -407,12 +426,12 @@ int ssi_hb_residual_raised(ssi_hb *t, const ssi_hb *s, ssi_real omega, const ssi
     if (st != SSI_SUCCESS)
         return st;
     for (e = 0; e < t->m->base.ne; e++) {
-        ssi_real *ce = t->ce + (ptrdiff_t)e * nc;
         ssi_hb_elem_info *in = &t->info[e];
+        ssi_real *ce;
 
-        ssi_hb_element_coefs(t, Y, e, ce);
-        if (!ssi_all_finite(nc, ce))
-            return SSI_ENONFINITE;
+        st = hb_elem_coefs(t, Y, e, &ce);
+        if (st != SSI_SUCCESS)
+            return st;
         /* s's pieces are those of Y's deformation where they were kept at
          * the same coefficients (ssi_hb_bilinear_raise checks it) */
         raised = 0;
@@ -429,10 +448,9 @@ int ssi_hb_residual_raised(ssi_hb *t, const ssi_hb *s, ssi_real omega, const ssi
             t->kept[e].H = 0;
             continue;
         }
-        st = ssi_hb_bilinear(t->H, ce, t->lawp[e], t->Fe + (ptrdiff_t)e * nc, 0, in, &t->ews);
+        st = hb_elem_eval(t, e, 0, in);
         if (st != SSI_SUCCESS)
             return st;
-        ssi_hb_bilinear_keep(&t->ews, &t->kept[e]);
     }
     return ssi_hb_rows(t, Y, R, 0);
 }
@@ -448,12 +466,12 @@ int ssi_hb_residual_lifted(ssi_hb *s, ssi_real omega, const ssi_real *X, ssi_rea
     if (st != SSI_SUCCESS)
         return st;
     for (e = 0; e < s->m->base.ne; e++) {
-        ssi_real *ce = s->ce + (ptrdiff_t)e * nc;
         ssi_hb_elem_kept *kp = &s->kept[e];
+        ssi_real *ce;
 
-        ssi_hb_element_coefs(s, X, e, ce);
-        if (!ssi_all_finite(nc, ce))
-            return SSI_ENONFINITE;
+        st = hb_elem_coefs(s, X, e, &ce);
+        if (st != SSI_SUCCESS)
+            return st;
         if (kp->H >= 1 && kp->H < s->H &&
             ssi_hb_bilinear_raise(s->H, ce, s->lawp[e], kp, s->Fe + (ptrdiff_t)e * nc,
                                   &s->info[e].yield_frac, &s->ews) == SSI_SUCCESS) {
@@ -463,11 +481,9 @@ int ssi_hb_residual_lifted(ssi_hb *s, ssi_real omega, const ssi_real *X, ssi_rea
             kp->H = s->H;
             continue;
         }
-        st = ssi_hb_bilinear(s->H, ce, s->lawp[e], s->Fe + (ptrdiff_t)e * nc, 0, &s->info[e],
-                             &s->ews);
+        st = hb_elem_eval(s, e, 0, &s->info[e]);
         if (st != SSI_SUCCESS)
             return st;
-        ssi_hb_bilinear_keep(&s->ews, &s->kept[e]);
     }
     return ssi_hb_rows(s, X, R, 0);
 }
